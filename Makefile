@@ -1,0 +1,14 @@
+# The two commands of the README. Both run the idempotent setup first.
+.PHONY: setup demo test bench
+
+setup:
+	@bash scripts/setup.sh
+
+demo: setup
+	.venv/bin/artibench quickstart
+
+test: setup
+	.venv/bin/python -m pytest
+
+bench: setup
+	.venv/bin/python bench/expert_success.py

@@ -1,0 +1,179 @@
+"""Scripted expert for opening a drawer: IK keyframes, interpolated, driving ``pd_joint_pos``.
+
+Why not mplib or ``pd_ee_pose``: mplib 0.1.1 segfaults under numpy 2, and ``pd_ee_pose`` silently
+holds its previous target when its IK fails. Here every keyframe is solved with SAPIEN's
+pinocchio IK, whose success flag we check: an unreachable keyframe becomes a recorded failure
+reason (``ik_unreachable:<keyframe>``), never a silent hold.
+
+The plan (all poses in the world frame, converted to the robot root frame for IK):
+  1. ``pre_grasp``: 10 cm in front of the handle, hand level, fingers open (joint-space move);
+  2. ``grasp``: the TCP on the handle axis (straight line, IK at each 1 cm waypoint);
+  3. ``close``: the gripper closes and holds;
+  4. ``pull``: straight back along the drawer's opening direction by ``pull_fraction`` of its travel.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import sapien
+from scipy.spatial.transform import Rotation
+
+# ManiSkill's Panda gripper controller normalises its action: -1 → finger target -0.01 m
+# (below zero, so the fingers keep squeezing a thin bar), +1 → 0.04 m (fully open).
+GRIPPER_OPEN = 1.0
+GRIPPER_CLOSED = -1.0
+
+
+class ExpertFailure(RuntimeError):
+    """The expert cannot produce a plan; ``reason`` is stored as the episode's failure reason."""
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class DrawerExpertConfig:
+    """Tuning of the drawer expert (metres, radians, control steps)."""
+
+    pre_grasp_distance: float = 0.10  # stand-off in front of the handle before the approach
+    cartesian_step: float = 0.01  # waypoint spacing on straight-line segments
+    pull_step: float = 0.008  # slower while pulling, so the grasp holds
+    max_joint_step: float = 0.06  # rad per control step on joint-space moves
+    close_steps: int = 10  # control steps to close the gripper and settle
+    settle_steps: int = 5  # steps holding still after the pull
+    pull_fraction: float = 0.75  # of the joint's travel (the predicate asks for 0.5)
+    ik_iterations: int = 200
+
+    def __post_init__(self) -> None:
+        if not 0 < self.pull_fraction <= 1:
+            raise ValueError(f"DrawerExpertConfig.pull_fraction must be in (0, 1], got {self.pull_fraction}")
+        for name in ("pre_grasp_distance", "cartesian_step", "pull_step", "max_joint_step"):
+            if getattr(self, name) <= 0:
+                raise ValueError(f"DrawerExpertConfig.{name} must be > 0, got {getattr(self, name)}")
+
+
+@dataclass
+class Plan:
+    """A planned action sequence with its phase markers.
+
+    ``actions`` is (T, 8): 7 Panda joint targets + 1 gripper target; ``phases`` maps each phase
+    name to the first action index that belongs to it; ``keyframes`` holds the world TCP pose
+    (x, y, z, qw, qx, qy, qz) of each keyframe.
+    """
+
+    actions: np.ndarray
+    phases: dict[str, int] = field(default_factory=dict)
+    keyframes: dict[str, np.ndarray] = field(default_factory=dict)
+    contact_point: np.ndarray | None = None  # world, on the handle
+    trajectory: np.ndarray | None = None  # (K, 3) world TCP positions after contact
+
+
+def grasp_rotation(pull_dir: np.ndarray, current: Rotation) -> Rotation:
+    """Hand orientation for a horizontal bar: approach (TCP z) into the cabinet, fingers
+    closing vertically (TCP y = ±world z), so they close across the bar.
+
+    The gripper is symmetric, so of the two finger-axis signs we take the one nearer the hand's
+    ``current`` orientation: it keeps the wrist away from its joint limits."""
+    z = -pull_dir / np.linalg.norm(pull_dir)
+    candidates = []
+    for sign in (1.0, -1.0):
+        y = np.array([0.0, 0.0, sign])
+        y = y - z * (y @ z)
+        y /= np.linalg.norm(y)
+        candidates.append(Rotation.from_matrix(np.stack([np.cross(y, z), y, z], axis=1)))
+    return min(candidates, key=lambda r: (r * current.inv()).magnitude())
+
+
+def _pose(p: np.ndarray, rot: Rotation) -> sapien.Pose:
+    x, y, z, w = rot.as_quat()
+    return sapien.Pose(p=np.asarray(p, dtype=np.float64), q=[w, x, y, z])
+
+
+class DrawerExpert:
+    """Plans an opening of the env's target drawer from the current state.
+
+    Args:
+        env: an unwrapped ``ArtiOpenDrawerEnv`` (CPU simulation, one sub-scene).
+        config: tuning.
+    """
+
+    def __init__(self, env, config: DrawerExpertConfig | None = None):
+        self.env = env
+        self.config = config or DrawerExpertConfig()
+        robot = env.agent.robot
+        self._pm = robot.create_pinocchio_model()
+        names = [link.name for link in robot.get_links()]
+        self._tcp_index = names.index(env.agent.ee_link_name)
+        self._mask = [1] * 7 + [0, 0]
+
+    # ------------------------------------------------------------------ IK
+    def _ik(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str) -> np.ndarray:
+        root = self.env.agent.robot.pose.sp
+        target = root.inv() * world_pose
+        q, ok, _err = self._pm.compute_inverse_kinematics(
+            self._tcp_index, target, initial_qpos=q_init, active_qmask=self._mask,
+            max_iterations=self.config.ik_iterations,
+        )
+        if not ok:
+            raise ExpertFailure(f"ik_unreachable:{name}")
+        return np.asarray(q, dtype=np.float64)
+
+    def _line(self, start: np.ndarray, end: np.ndarray, rot: Rotation, q: np.ndarray,
+              step: float, name: str) -> list[np.ndarray]:
+        n = max(1, int(np.ceil(np.linalg.norm(end - start) / step)))
+        out = []
+        for i in range(1, n + 1):
+            q = self._ik(_pose(start + (end - start) * i / n, rot), q, name)
+            out.append(q)
+        return out
+
+    def _joint_move(self, q0: np.ndarray, q1: np.ndarray) -> list[np.ndarray]:
+        n = max(1, int(np.ceil(np.max(np.abs(q1[:7] - q0[:7])) / self.config.max_joint_step)))
+        return [q0 + (q1 - q0) * i / n for i in range(1, n + 1)]
+
+    # ------------------------------------------------------------------ plan
+    def plan(self) -> Plan:
+        """Compute the full action sequence from the current state.
+
+        Raises:
+            ExpertFailure: a keyframe has no IK solution.
+        """
+        cfg, env = self.config, self.env
+        q0 = env.agent.robot.get_qpos()[0].cpu().numpy().astype(np.float64)
+        handle = env.handle_pose().p.astype(np.float64)
+        pull = env.pull_direction().astype(np.float64)
+        tcp_q = env.agent.tcp.pose.sp.q  # w, x, y, z
+        rot = grasp_rotation(pull, Rotation.from_quat([*tcp_q[1:], tcp_q[0]]))
+        pre = handle + pull * cfg.pre_grasp_distance
+        travel = cfg.pull_fraction * env.cabinet_spec.joint_limit
+        end = handle + pull * travel
+
+        q_pre = self._ik(_pose(pre, rot), q0, "pre_grasp")
+        rows: list[tuple[np.ndarray, float]] = []
+        phases: dict[str, int] = {}
+
+        def add(phase: str, qs: list[np.ndarray], gripper: float) -> None:
+            phases.setdefault(phase, len(rows))
+            rows.extend((q, gripper) for q in qs)
+
+        add("pre_grasp", self._joint_move(q0, q_pre), GRIPPER_OPEN)
+        approach = self._line(pre, handle, rot, q_pre, cfg.cartesian_step, "grasp")
+        add("grasp", approach, GRIPPER_OPEN)
+        add("close", [approach[-1]] * cfg.close_steps, GRIPPER_CLOSED)
+        pull_qs = self._line(handle, end, rot, approach[-1], cfg.pull_step, "pull")
+        add("pull", pull_qs, GRIPPER_CLOSED)
+        add("settle", [pull_qs[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
+
+        actions = np.array([np.concatenate([q[:7], [g]]) for q, g in rows], dtype=np.float32)
+        n_traj = len(pull_qs) + 1
+        trajectory = handle[None] + pull[None] * np.linspace(0.0, travel, n_traj)[:, None]
+        w, x, y, z = _pose(pre, rot).q
+        kf = lambda p: np.concatenate([p, [w, x, y, z]]).astype(np.float32)  # noqa: E731
+        return Plan(
+            actions=actions, phases=phases,
+            keyframes={"pre_grasp": kf(pre), "grasp": kf(handle), "pull_end": kf(end)},
+            contact_point=handle.astype(np.float32), trajectory=trajectory.astype(np.float32),
+        )

@@ -1,0 +1,58 @@
+"""Versioned success predicates.
+
+A predicate is named ``<name>@<version>``; the pair is stored with every episode, so a change of
+threshold is a new version and old episodes keep the meaning they were judged with.
+Predicates are pure functions of joint state (batched torch tensors), so they can be re-evaluated
+on stored data.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+
+import torch
+
+Predicate = Callable[[torch.Tensor, torch.Tensor], dict[str, torch.Tensor]]
+PREDICATES: dict[str, Predicate] = {}
+
+
+def register_predicate(key: str) -> Callable[[Predicate], Predicate]:
+    """Register a predicate under ``name@version``."""
+    if "@" not in key:
+        raise ValueError(f"predicate key must be 'name@version', got {key!r}")
+
+    def wrap(fn: Predicate) -> Predicate:
+        if key in PREDICATES:
+            raise ValueError(f"predicate {key!r} is already registered")
+        fn.key = key  # type: ignore[attr-defined]
+        PREDICATES[key] = fn
+        return fn
+
+    return wrap
+
+
+def get_predicate(key: str) -> Predicate:
+    """Look up a registered predicate, with a message listing the known ones."""
+    try:
+        return PREDICATES[key]
+    except KeyError:
+        raise ValueError(f"unknown success predicate {key!r}; known: {sorted(PREDICATES)}") from None
+
+
+#: fraction of the joint range a prismatic part must travel to count as open (version 1)
+PRISMATIC_OPEN_FRACTION = 0.5
+
+
+@register_predicate("prismatic_open@1")
+def prismatic_open_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, torch.Tensor]:
+    """A drawer is open when it has slid out by at least half of its travel.
+
+    Args:
+        qpos: (B,) joint displacement in metres (0 = closed).
+        q_max: (B,) the joint's upper limit in metres.
+
+    Returns:
+        ``success`` (B,) bool and ``open_fraction`` (B,) float in [0, 1].
+    """
+    frac = torch.clamp(qpos / q_max, 0.0, 1.0)
+    return {"success": frac >= PRISMATIC_OPEN_FRACTION, "open_fraction": frac}

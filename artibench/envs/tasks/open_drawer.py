@@ -1,0 +1,161 @@
+"""ArtiOpenDrawer-v1: open drawer k of a procedural cabinet with a Panda arm."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import sapien
+import torch
+
+from mani_skill.agents.robots import PandaWristCam
+from mani_skill.envs.sapien_env import BaseEnv
+from mani_skill.sensors.camera import CameraConfig
+from mani_skill.utils import sapien_utils
+from mani_skill.utils.building.ground import build_ground
+from mani_skill.utils.registration import register_env
+from mani_skill.utils.structs.pose import Pose
+from mani_skill.utils.structs.types import SimConfig
+
+from artibench.envs.assets.cabinet import CabinetSpec, build_cabinet
+from artibench.envs.predicates import get_predicate
+
+#: Sensor uid in ManiSkill → camera key in ArtiBench datasets (``observation.images.<key>``).
+CAMERAS = {"front": "front_camera", "wrist": "hand_camera"}
+CAMERA_SIZE = 128
+
+
+@register_env("ArtiOpenDrawer-v1", max_episode_steps=200)
+class ArtiOpenDrawerEnv(BaseEnv):
+    """
+    **Task Description:**
+    Open drawer ``drawer_index`` (0 = top) of a procedural cabinet with the Panda arm by grasping
+    its handle and pulling it out along its prismatic joint.
+
+    **Randomizations:**
+    - the cabinet's position on the floor: x in ``cabinet_x ± placement_xy[0]``, y in
+      ``± placement_xy[1]`` (metres);
+    - the cabinet's yaw about +z: ``π ± placement_yaw`` (it faces the robot);
+    - the robot's initial joint positions: the Panda "rest" keyframe plus uniform noise of
+      ``robot_init_qpos_noise`` rad on each arm joint.
+    All randomness is drawn from the episode seed given to ``reset(seed=...)``.
+
+    **Success Conditions:**
+    The versioned predicate ``predicate`` (default ``prismatic_open@1``) holds on the target
+    drawer's joint: see ``artibench.envs.predicates``.
+    """
+
+    SUPPORTED_ROBOTS = ["panda_wristcam"]
+    agent: PandaWristCam
+
+    def __init__(
+        self,
+        *args,
+        cabinet: dict | None = None,
+        drawer_index: int = 0,
+        cabinet_x: float = 0.95,  # the Panda's rest pose reaches x = 0.62: keep clear of it
+        placement_xy: tuple[float, float] = (0.04, 0.08),
+        placement_yaw: float = np.deg2rad(10.0),
+        robot_init_qpos_noise: float = 0.02,
+        predicate: str = "prismatic_open@1",
+        robot_uids: str = "panda_wristcam",
+        **kwargs,
+    ):
+        self.cabinet_spec = CabinetSpec(**(cabinet or {}))
+        if not 0 <= drawer_index < self.cabinet_spec.n_drawers:
+            raise ValueError(
+                f"drawer_index {drawer_index} out of range for a cabinet with "
+                f"{self.cabinet_spec.n_drawers} drawers"
+            )
+        self.drawer_index = int(drawer_index)
+        self.cabinet_x = float(cabinet_x)
+        self.placement_xy = tuple(float(v) for v in placement_xy)
+        self.placement_yaw = float(placement_yaw)
+        self.robot_init_qpos_noise = float(robot_init_qpos_noise)
+        self.predicate = get_predicate(predicate)
+        super().__init__(*args, robot_uids=robot_uids, **kwargs)
+
+    # ------------------------------------------------------------------ configuration
+    @property
+    def _default_sim_config(self):
+        return SimConfig(sim_freq=100, control_freq=20)
+
+    @property
+    def _default_sensor_configs(self):
+        # Looks over the robot's right shoulder at the cabinet front.
+        pose = sapien_utils.look_at(eye=[0.05, -0.55, 0.95], target=[0.62, 0.0, 0.42])
+        return [CameraConfig(CAMERAS["front"], pose=pose, width=CAMERA_SIZE, height=CAMERA_SIZE,
+                             fov=1.1, near=0.01, far=5.0)]
+
+    @property
+    def _default_human_render_camera_configs(self):
+        pose = sapien_utils.look_at([-0.3, -1.0, 1.1], [0.6, 0.0, 0.4])
+        return CameraConfig("render_camera", pose=pose, width=512, height=512, fov=1.0)
+
+    # ------------------------------------------------------------------ hooks
+    def _load_agent(self, options: dict):
+        super()._load_agent(options, sapien.Pose(p=[0, 0, 0]))
+
+    def _load_scene(self, options: dict):
+        self.ground = build_ground(self.scene)
+        self.cabinet = build_cabinet(
+            self.scene, self.cabinet_spec, name="cabinet",
+            initial_pose=sapien.Pose(p=[self.cabinet_x, 0, 0], q=[0, 0, 0, 1]),
+        )
+        self.target_link = self.cabinet.links_map[f"drawer_{self.drawer_index}"]
+        self.target_joint = self.cabinet.joints_map[f"drawer_{self.drawer_index}_joint"]
+        self.target_qidx = [j.name for j in self.cabinet.active_joints].index(
+            self.target_joint.name
+        )
+
+    def _initialize_episode(self, env_idx: torch.Tensor, options: dict):
+        b = len(env_idx)
+        rng = self._batched_episode_rng[env_idx]
+        dx = rng.uniform(-self.placement_xy[0], self.placement_xy[0])
+        dy = rng.uniform(-self.placement_xy[1], self.placement_xy[1])
+        dyaw = rng.uniform(-self.placement_yaw, self.placement_yaw)
+        p = np.stack([self.cabinet_x + dx, dy, np.zeros(b)], axis=-1)
+        yaw = np.pi + dyaw
+        q = np.stack([np.cos(yaw / 2), np.zeros(b), np.zeros(b), np.sin(yaw / 2)], axis=-1)
+        self.cabinet.set_pose(Pose.create_from_pq(p=torch.tensor(p, dtype=torch.float32),
+                                                  q=torch.tensor(q, dtype=torch.float32)))
+        n = self.cabinet.max_dof
+        self.cabinet.set_qpos(torch.zeros((b, n)))
+        self.cabinet.set_qvel(torch.zeros((b, n)))
+
+        rest = self.agent.keyframes["rest"].qpos
+        noise = rng.uniform(-self.robot_init_qpos_noise, self.robot_init_qpos_noise, size=(7,))
+        qpos = np.tile(rest, (b, 1))
+        qpos[:, :7] += noise.reshape(b, 7)
+        self.agent.reset(torch.tensor(qpos, dtype=torch.float32))
+
+    def evaluate(self) -> dict[str, torch.Tensor]:
+        q = self.cabinet.get_qpos()[:, self.target_qidx]
+        result = self.predicate(q, torch.full_like(q, self.cabinet_spec.joint_limit))
+        result["drawer_qpos"] = q
+        return result
+
+    def _get_obs_extra(self, info: dict) -> dict[str, Any]:
+        return dict(tcp_pose=self.agent.tcp.pose.raw_pose)
+
+    def compute_dense_reward(self, obs: Any, action: torch.Tensor, info: dict):
+        # Progress along the joint: the benchmark reports success, the reward is for RL users.
+        return info["open_fraction"]
+
+    def compute_normalized_dense_reward(self, obs: Any, action: torch.Tensor, info: dict):
+        return self.compute_dense_reward(obs=obs, action=action, info=info)
+
+    # ------------------------------------------------------------------ privileged geometry
+    def handle_pose(self) -> sapien.Pose:
+        """World pose of the target handle's grasp point (orientation of the drawer link)."""
+        link_pose = self.target_link.pose.sp
+        return link_pose * sapien.Pose(self.cabinet_spec.handle_local_position())
+
+    def pull_direction(self) -> np.ndarray:
+        """Unit vector, world frame, along which the target drawer opens."""
+        rot = self.target_link.pose.sp.to_transformation_matrix()[:3, :3]
+        return rot[:, 0]
+
+    def object_names(self) -> dict[int, str]:
+        """Segmentation id → entity name, for the sidecar's legend."""
+        return {int(k): v.name for k, v in self.segmentation_id_map.items()}

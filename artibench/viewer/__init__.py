@@ -1,0 +1,1 @@
+"""ArtiBench room: viewer."""

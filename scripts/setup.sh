@@ -1,0 +1,85 @@
+#!/usr/bin/env bash
+# Idempotent setup for ArtiBench on Debian 12 / Ubuntu (no GPU needed).
+#   1. system packages: FFmpeg libraries (torchcodec decodes LeRobot videos with them),
+#      the Vulkan loader and Mesa's lavapipe >= 24 (SAPIEN renders on the CPU with it;
+#      Debian 12's own Mesa 22 cannot, so it comes from bookworm-backports there);
+#   2. a virtual environment in .venv with the package and its dev tools, re-installed
+#      only when pyproject.toml changes (a stamp keyed by its hash);
+#   3. a render check: SAPIEN takes one picture, or we say what to do.
+# A second run installs nothing and takes seconds.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+VENV="${ARTIBENCH_VENV:-.venv}"
+PY="${PYTHON:-python3.11}"
+command -v "$PY" >/dev/null 2>&1 || PY=python3
+say() { printf '[setup] %s\n' "$*"; }
+
+SUDO=""
+if [ "$(id -u)" != "0" ]; then command -v sudo >/dev/null 2>&1 && SUDO="sudo"; fi
+
+mesa_major() {  # prints the installed mesa-vulkan-drivers major version, or 0
+  local v; v=$(dpkg-query -W -f='${Version}' mesa-vulkan-drivers 2>/dev/null || true)
+  v=${v#*:}; echo "${v%%.*}" | grep -E '^[0-9]+$' || echo 0
+}
+have_pkg() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
+
+# ---------------------------------------------------------------- 1. system packages
+if command -v apt-get >/dev/null 2>&1; then
+  need=()
+  have_pkg ffmpeg || need+=(ffmpeg)
+  have_pkg libvulkan1 || need+=(libvulkan1)
+  mesa_ok=1; [ "$(mesa_major)" -ge 24 ] || mesa_ok=0
+  if [ ${#need[@]} -gt 0 ] || [ $mesa_ok = 0 ]; then
+    say "installing system packages: ${need[*]} $( [ $mesa_ok = 0 ] && echo 'mesa-vulkan-drivers(>=24)')"
+    export DEBIAN_FRONTEND=noninteractive
+    codename=$(. /etc/os-release && echo "${VERSION_CODENAME:-}")
+    if [ $mesa_ok = 0 ] && [ "$codename" = "bookworm" ]; then
+      if ! grep -rqs "bookworm-backports" /etc/apt/sources.list /etc/apt/sources.list.d/; then
+        say "adding bookworm-backports (Mesa >= 24 for lavapipe)"
+        echo "deb http://deb.debian.org/debian bookworm-backports main" \
+          | $SUDO tee /etc/apt/sources.list.d/bookworm-backports.list >/dev/null
+      fi
+    fi
+    $SUDO apt-get update -qq
+    [ ${#need[@]} -gt 0 ] && $SUDO apt-get install -y -qq "${need[@]}" >/dev/null
+    if [ $mesa_ok = 0 ]; then
+      if [ "$codename" = "bookworm" ]; then
+        $SUDO apt-get install -y -qq -t bookworm-backports mesa-vulkan-drivers libvulkan1 >/dev/null
+      else
+        $SUDO apt-get install -y -qq mesa-vulkan-drivers >/dev/null
+      fi
+    fi
+  fi
+else
+  say "no apt-get: make sure FFmpeg libraries, a Vulkan loader and Mesa >= 24 (or a GPU driver) are installed"
+fi
+
+# ---------------------------------------------------------------- 2. virtual environment
+stamp="$VENV/.artibench-deps"
+want=$(cat pyproject.toml | sha256sum | cut -d' ' -f1)
+if [ ! -x "$VENV/bin/python" ]; then
+  say "creating $VENV"
+  "$PY" -m venv "$VENV"
+fi
+if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
+  say "installing artibench and its dependencies into $VENV (first time: a few minutes)"
+  "$VENV/bin/python" -m pip install -q --upgrade pip
+  "$VENV/bin/python" -m pip install -q -e ".[dev]"
+  echo "$want" > "$stamp"
+elif ! "$VENV/bin/python" -c "import artibench" 2>/dev/null; then
+  # the stamp matches but the editable link is gone (e.g. a fresh clone reusing a venv)
+  "$VENV/bin/python" -m pip install -q --no-deps -e .
+fi
+
+# ---------------------------------------------------------------- 3. render check
+if ! "$VENV/bin/python" -m artibench.envs.render_check; then
+  cat >&2 <<'MSG'
+[setup] SAPIEN could not render. It needs a Vulkan driver:
+  - without a GPU: Mesa's lavapipe >= 24 (Debian 12: add bookworm-backports and
+    `apt-get install -t bookworm-backports mesa-vulkan-drivers libvulkan1`);
+  - with an NVIDIA GPU: the driver's Vulkan ICD (nvidia_icd.json).
+  Check with `vulkaninfo --summary` (package vulkan-tools).
+MSG
+  exit 1
+fi
+say "ready: $VENV"
