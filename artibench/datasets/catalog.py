@@ -1,0 +1,193 @@
+"""The catalog: one DuckDB file (``catalog.duckdb``) indexing every episode, run and dataset.
+
+The catalog is an index, not the only copy: each dataset's manifest is the source of truth for
+its episodes, and ``sync_dataset`` replaces a dataset's rows from its manifest in one transaction
+(idempotent, so a run killed between writing a dataset and indexing it is healed by the next).
+
+DuckDB allows one read-write process at a time; readers open it ``read_only``.
+Schema changes are numbered migrations recorded in ``schema_version``.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from pathlib import Path
+
+import duckdb
+
+from artibench.datasets.episode import COLUMNS, EpisodeRecord
+
+SCHEMA_VERSION = 1
+
+# Each entry upgrades the schema from version i to i + 1. Never edit a released entry.
+MIGRATIONS: list[str] = [
+    """
+    CREATE TABLE episodes (
+        uid VARCHAR PRIMARY KEY,
+        dataset VARCHAR NOT NULL,
+        task VARCHAR NOT NULL,
+        instruction VARCHAR NOT NULL,
+        variation VARCHAR NOT NULL,
+        level VARCHAR NOT NULL CHECK (level IN ('L0', 'L1', 'L2', 'L3', 'L4')),
+        seed BIGINT NOT NULL,
+        env_id VARCHAR NOT NULL,
+        env_kwargs JSON NOT NULL,
+        source VARCHAR NOT NULL CHECK (source IN ('demo', 'rollout')),
+        run_id VARCHAR NOT NULL,
+        success BOOLEAN NOT NULL,
+        failure_reason VARCHAR,
+        failed_step INTEGER,
+        predicate VARCHAR NOT NULL,
+        frames INTEGER NOT NULL,
+        fps INTEGER NOT NULL,
+        sidecar_path VARCHAR NOT NULL,
+        sidecar_sha256 VARCHAR NOT NULL,
+        created_at TIMESTAMP NOT NULL,
+        episode_index INTEGER
+    );
+    CREATE TABLE datasets (
+        name VARCHAR PRIMARY KEY,
+        path VARCHAR NOT NULL,
+        version VARCHAR NOT NULL,
+        episodes INTEGER NOT NULL,
+        frames INTEGER NOT NULL,
+        updated_at TIMESTAMP NOT NULL
+    );
+    CREATE TABLE runs (
+        run_id VARCHAR PRIMARY KEY,
+        kind VARCHAR NOT NULL,
+        config JSON NOT NULL,
+        status VARCHAR NOT NULL,
+        started_at TIMESTAMP NOT NULL,
+        finished_at TIMESTAMP
+    );
+    """,
+]
+
+
+class CatalogError(RuntimeError):
+    """The catalog cannot be opened or upgraded; the message names the file."""
+
+
+class Catalog:
+    """A handle on ``catalog.duckdb``. Use as a context manager.
+
+    Args:
+        path: the DuckDB file (created, with the current schema, if missing and not read-only).
+        read_only: open without write access (many readers may do so at once).
+    """
+
+    def __init__(self, path: Path, read_only: bool = False):
+        self.path = Path(path)
+        if read_only and not self.path.exists():
+            raise CatalogError(f"catalog not found: {self.path}")
+        try:
+            self.con = duckdb.connect(str(self.path), read_only=read_only)
+        except duckdb.Error as exc:
+            raise CatalogError(f"cannot open catalog {self.path}: {exc}") from exc
+        if not read_only:
+            self._migrate()
+        elif self.schema_version() != SCHEMA_VERSION:
+            raise CatalogError(
+                f"catalog {self.path} has schema version {self.schema_version()}, this code expects "
+                f"{SCHEMA_VERSION}: open it once read-write to upgrade it"
+            )
+
+    def __enter__(self) -> Catalog:
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def close(self) -> None:
+        self.con.close()
+
+    # ------------------------------------------------------------------ schema
+    def schema_version(self) -> int:
+        exists = self.con.execute(
+            "SELECT count(*) FROM information_schema.tables WHERE table_name = 'schema_version'"
+        ).fetchone()[0]
+        if not exists:
+            return 0
+        return int(self.con.execute("SELECT coalesce(max(version), 0) FROM schema_version").fetchone()[0])
+
+    def _migrate(self) -> None:
+        current = self.schema_version()
+        if current > SCHEMA_VERSION:
+            raise CatalogError(
+                f"catalog {self.path} has schema version {current}, newer than this code's "
+                f"{SCHEMA_VERSION}: upgrade artibench"
+            )
+        if current == SCHEMA_VERSION:
+            return
+        self.con.execute("BEGIN TRANSACTION")
+        try:
+            self.con.execute(
+                "CREATE TABLE IF NOT EXISTS schema_version (version INTEGER, applied_at TIMESTAMP)"
+            )
+            for version in range(current, SCHEMA_VERSION):
+                self.con.execute(MIGRATIONS[version])
+                self.con.execute("INSERT INTO schema_version VALUES (?, now())", [version + 1])
+            self.con.execute("COMMIT")
+        except duckdb.Error as exc:
+            self.con.execute("ROLLBACK")
+            raise CatalogError(f"cannot upgrade catalog {self.path} from version {current}: {exc}") from exc
+
+    # ------------------------------------------------------------------ episodes
+    def sync_dataset(self, name: str, path: str, version: str, records: Iterable[EpisodeRecord]) -> int:
+        """Make the catalog's rows for dataset ``name`` exactly ``records``, atomically.
+
+        Returns:
+            The number of episode rows written.
+        """
+        rows = [r.to_dict() for r in records]
+        placeholders = ", ".join("?" for _ in COLUMNS)
+        self.con.execute("BEGIN TRANSACTION")
+        try:
+            self.con.execute("DELETE FROM episodes WHERE dataset = ?", [name])
+            if rows:
+                self.con.executemany(
+                    f"INSERT INTO episodes ({', '.join(COLUMNS)}) VALUES ({placeholders})",
+                    [[row[c] for c in COLUMNS] for row in rows],
+                )
+            stored = [r for r in rows if r["episode_index"] is not None]
+            self.con.execute(
+                "INSERT OR REPLACE INTO datasets VALUES (?, ?, ?, ?, ?, now())",
+                [name, path, version, len(stored), sum(r["frames"] for r in stored)],
+            )
+            self.con.execute("COMMIT")
+        except duckdb.Error:
+            self.con.execute("ROLLBACK")
+            raise
+        return len(rows)
+
+    def episodes(self, dataset: str | None = None) -> list[EpisodeRecord]:
+        """Episode records, ordered by dataset then episode index (unstored last), then seed."""
+        sql = f"SELECT {', '.join(COLUMNS)} FROM episodes"
+        args: list = []
+        if dataset is not None:
+            sql += " WHERE dataset = ?"
+            args.append(dataset)
+        sql += " ORDER BY dataset, episode_index NULLS LAST, seed"
+        out = []
+        for row in self.con.execute(sql, args).fetchall():
+            d = dict(zip(COLUMNS, row, strict=True))
+            d["created_at"] = d["created_at"].isoformat()
+            out.append(EpisodeRecord.from_dict(d))
+        return out
+
+    def episode(self, uid: str) -> EpisodeRecord:
+        """One episode by uid (a unique prefix of at least 6 characters also works).
+
+        Raises:
+            KeyError: naming the uid, when no (or more than one) episode matches.
+        """
+        hits = [r for r in self.episodes() if r.uid == uid or (len(uid) >= 6 and r.uid.startswith(uid))]
+        if len(hits) != 1:
+            what = "no episode" if not hits else f"{len(hits)} episodes"
+            raise KeyError(f"{what} with uid {uid!r} in catalog {self.path}")
+        return hits[0]
+
+    def query(self, sql: str, params: list | None = None) -> list[tuple]:
+        """Run SQL and return all rows."""
+        return self.con.execute(sql, params or []).fetchall()

@@ -1,0 +1,93 @@
+"""LeRobot v3.0 reading and writing, through LeRobot's own classes only.
+
+* ``write_episode_dataset``: one episode → a complete, finalized single-episode dataset
+  (``LeRobotDataset.create`` / ``add_frame`` / ``save_episode`` / ``finalize``).
+* ``aggregate``: many such datasets → one, with ``lerobot.datasets.aggregate.aggregate_datasets``.
+* ``load_dataset``: the stock ``LeRobotDataset(repo_id, root=...)``.
+
+Why single-episode datasets: LeRobot's parquet files are unreadable until their writer is closed
+by ``finalize()``, so a kill mid-recording loses or misaligns data (lerobot #2495, #3522). A
+finalized single-episode dataset is durable the moment it is renamed into place.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+from pathlib import Path
+
+import numpy as np
+
+from artibench.datasets.features import TASK, Feature, to_lerobot_features
+
+# Nothing is ever fetched from the Hub at run time; LeRobot must only read local roots.
+os.environ.setdefault("HF_HUB_OFFLINE", "1")
+
+ROBOT_TYPE = "panda"
+#: SVT-AV1 is LeRobot's default codec; PyAV's wheel ships it, torchcodec decodes it with FFmpeg.
+VCODEC = "libsvtav1"
+
+
+def write_episode_dataset(
+    root: Path,
+    repo_id: str,
+    fps: int,
+    features: dict[str, Feature],
+    frames: dict[str, np.ndarray],
+    instruction: str,
+) -> None:
+    """Write one episode as a finalized LeRobot dataset at ``root`` (which must not exist).
+
+    Args:
+        root: destination folder.
+        repo_id: the dataset's LeRobot repo id (``<org>/<name>``).
+        fps: frames per second.
+        features: ArtiBench features (see ``features.episode_features``).
+        frames: key → array with T rows; string features are (T,) arrays of str, booleans (T,).
+        instruction: the episode's language instruction (LeRobot ``task``).
+    """
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    n = {k: len(v) for k, v in frames.items()}
+    if set(n) != set(features):
+        raise ValueError(f"episode frames have keys {sorted(n)}, features expect {sorted(features)}")
+    if len(set(n.values())) != 1:
+        raise ValueError(f"episode streams have different lengths: {n}")
+    ds = LeRobotDataset.create(
+        repo_id=repo_id, fps=fps, features=to_lerobot_features(features), root=root,
+        robot_type=ROBOT_TYPE, use_videos=True, vcodec=VCODEC,
+    )
+    try:
+        for t in range(next(iter(n.values()))):
+            frame = {}
+            for key, feat in features.items():
+                value = frames[key][t]
+                if feat.dtype == "string":
+                    value = str(value)
+                elif feat.shape == (1,) and np.ndim(value) == 0:
+                    value = np.asarray([value], dtype=feat.dtype)
+                frame[key] = value
+            frame[TASK] = instruction
+            ds.add_frame(frame)
+        ds.save_episode()
+    finally:
+        ds.finalize()
+
+
+def aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
+    """Concatenate finalized datasets (in order) into a new dataset at ``dest``."""
+    from lerobot.datasets.aggregate import aggregate_datasets
+
+    # aggregate_datasets logs every file it copies at INFO; keep the user's console readable
+    logging.getLogger().setLevel(max(logging.getLogger().level, logging.WARNING))
+    aggregate_datasets(
+        repo_ids=[repo_id] * len(sources), aggr_repo_id=repo_id, roots=[Path(s) for s in sources],
+        aggr_root=Path(dest),
+    )
+
+
+def load_dataset(root: Path, repo_id: str, **kwargs):
+    """The stock ``LeRobotDataset`` over a local root (no Hub access)."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    return LeRobotDataset(repo_id, root=Path(root), **kwargs)
