@@ -93,21 +93,49 @@ def _pose(p: np.ndarray, rot: Rotation) -> sapien.Pose:
 
 
 class DrawerExpert:
-    """Plans an opening of the env's target drawer from the current state.
+    """Plans an opening of the env's target drawer at ``reset`` and replays it in ``act``.
+
+    Implements ``artibench.envs.recorder.Controller``.
 
     Args:
-        env: an unwrapped ``ArtiOpenDrawerEnv`` (CPU simulation, one sub-scene).
         config: tuning.
     """
 
-    def __init__(self, env, config: DrawerExpertConfig | None = None):
-        self.env = env
+    def __init__(self, config: DrawerExpertConfig | None = None):
         self.config = config or DrawerExpertConfig()
-        robot = env.agent.robot
-        self._pm = robot.create_pinocchio_model()
-        names = [link.name for link in robot.get_links()]
-        self._tcp_index = names.index(env.agent.ee_link_name)
-        self._mask = [1] * 7 + [0, 0]
+        self.env = None
+        self.current_plan: Plan | None = None
+
+    def reset(self, env) -> None:
+        """Plan from the env's current state. Raises ``ExpertFailure`` if a keyframe is unreachable."""
+        if self.env is not env:
+            robot = env.agent.robot
+            self._pm = robot.create_pinocchio_model()
+            self._tcp_index = [link.name for link in robot.get_links()].index(env.agent.ee_link_name)
+            self._mask = [1] * 7 + [0, 0]
+            self.env = env
+        self.current_plan = None
+        self.current_plan = self.plan()
+
+    def act(self, t: int, obs: dict) -> np.ndarray | None:
+        """The planned action for frame ``t``, or ``None`` after the last one."""
+        actions = self.current_plan.actions
+        return actions[t] if t < len(actions) else None
+
+    @property
+    def phases(self) -> dict[str, int]:
+        return self.current_plan.phases if self.current_plan else {}
+
+    def summary(self) -> dict:
+        """The plan and the affordance (contact point + post-contact trajectory), JSON-ready."""
+        p = self.current_plan
+        if p is None:
+            return {}
+        return {
+            "plan": {"phases": p.phases, "keyframes": {k: v.tolist() for k, v in p.keyframes.items()}},
+            "affordance": {"frame": "world", "contact_point": p.contact_point.tolist(),
+                           "trajectory": p.trajectory.tolist()},
+        }
 
     # ------------------------------------------------------------------ IK
     def _ik(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str) -> np.ndarray:

@@ -1,0 +1,284 @@
+"""The data root and the kill-safe way episodes enter a dataset.
+
+Layout of a data root (``ARTIBENCH_HOME``, default ``~/.artibench``)::
+
+    catalog.duckdb                       the index (see catalog.py)
+    datasets/<name>                      symlink → .versions/<flat name>-<stamp>, swapped atomically
+    datasets/.versions/<flat>-<stamp>/   a complete LeRobot v3 dataset, plus
+        sidecars/<uid>.mcap              one MCAP sidecar per episode
+        artibench/episodes.jsonl         the manifest: one EpisodeRecord per episode attempt
+    staging/<name>/<uid>/                a finished episode not yet merged: a single-episode
+                                         LeRobot dataset, its sidecar and its record
+    runs/<run_id>/                       run configs and outputs
+
+Commit protocol (each step leaves the root consistent if the process dies right after it):
+  1. ``stage``: an episode is written under a temporary name and renamed into ``staging/``;
+  2. ``commit``: the current version and the staged episodes are merged by LeRobot's
+     ``aggregate_datasets`` into a new version folder (temporary name, then renamed);
+  3. the ``datasets/<name>`` symlink is replaced atomically (``os.replace``);
+  4. the catalog is synced from the new manifest in one transaction;
+  5. merged staging folders and the old version are removed.
+Anything left with a ``.tmp`` name is debris of a killed step and is removed on the next open.
+"""
+
+from __future__ import annotations
+
+import fcntl
+import json
+import os
+import re
+import shutil
+import time
+from dataclasses import dataclass, replace
+from pathlib import Path
+
+from artibench.datasets.catalog import Catalog
+from artibench.datasets.episode import EpisodeRecord
+from artibench.datasets.features import Feature
+from artibench.datasets.lerobot_io import aggregate, write_episode_dataset
+from artibench.datasets.sidecar import SidecarData, write_sidecar
+
+NAME_RE = re.compile(r"^[a-z0-9][a-z0-9_\-]*(/[a-z0-9][a-z0-9_\-]*)?$")
+MANIFEST = Path("artibench") / "episodes.jsonl"
+REPO_ORG = "artibench"
+
+
+class DatasetExistsError(RuntimeError):
+    """The dataset already exists and neither resume nor overwrite was asked for."""
+
+
+def default_home() -> Path:
+    """``$ARTIBENCH_HOME`` or ``~/.artibench``."""
+    return Path(os.environ.get("ARTIBENCH_HOME", Path.home() / ".artibench")).expanduser()
+
+
+def validate_name(name: str) -> str:
+    """A dataset name is ``<suite>/<split>`` or one such segment: lowercase, digits, ``_``, ``-``."""
+    if not NAME_RE.match(name or ""):
+        raise ValueError(
+            f"invalid dataset name {name!r}: use '<suite>/<split>' made of lowercase letters, "
+            "digits, '_' and '-'"
+        )
+    return name
+
+
+def _fsync_dir(path: Path) -> None:
+    fd = os.open(path, os.O_RDONLY)
+    try:
+        os.fsync(fd)
+    finally:
+        os.close(fd)
+
+
+def _write_text_atomic(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    with open(tmp, "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+@dataclass(frozen=True)
+class DataRoot:
+    """Paths of one data root."""
+
+    path: Path
+
+    @property
+    def catalog_path(self) -> Path:
+        return self.path / "catalog.duckdb"
+
+    @property
+    def datasets_dir(self) -> Path:
+        return self.path / "datasets"
+
+    @property
+    def versions_dir(self) -> Path:
+        return self.datasets_dir / ".versions"
+
+    @property
+    def runs_dir(self) -> Path:
+        return self.path / "runs"
+
+    def dataset_path(self, name: str) -> Path:
+        return self.datasets_dir / validate_name(name)
+
+    def staging_path(self, name: str) -> Path:
+        return self.path / "staging" / validate_name(name)
+
+    def catalog(self, read_only: bool = False) -> Catalog:
+        if not read_only:
+            self.path.mkdir(parents=True, exist_ok=True)
+        return Catalog(self.catalog_path, read_only=read_only)
+
+
+@dataclass
+class CommitResult:
+    """What a commit wrote."""
+
+    path: Path
+    version: str
+    stored_episodes: int
+    attempts: int
+    frames: int
+    new_episodes: int
+
+
+class DatasetStore:
+    """Stages and commits the episodes of one dataset. Holds an exclusive lock while open.
+
+    Args:
+        root: the data root.
+        name: the dataset name (``<suite>/<split>``).
+        features: the dataset's features (the same for every episode).
+        fps: frames per second.
+    """
+
+    def __init__(self, root: DataRoot, name: str, features: dict[str, Feature], fps: int):
+        self.root, self.name, self.features, self.fps = root, validate_name(name), features, fps
+        self.repo_id = f"{REPO_ORG}/{name.replace('/', '__')}"
+        self.link = root.dataset_path(name)
+        self.staging = root.staging_path(name)
+        self._lock_file = None
+
+    # ------------------------------------------------------------------ lifecycle
+    def __enter__(self) -> DatasetStore:
+        self.staging.mkdir(parents=True, exist_ok=True)
+        self._lock_file = open(self.staging / ".lock", "w")
+        try:
+            fcntl.flock(self._lock_file, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            self._lock_file.close()
+            raise RuntimeError(f"dataset {self.name!r} is being written by another process") from None
+        self._remove_debris()
+        return self
+
+    def __exit__(self, *exc) -> None:
+        if self._lock_file is not None:
+            self._lock_file.close()
+            self._lock_file = None
+
+    def _remove_debris(self) -> None:
+        for p in self.staging.glob(".tmp-*"):
+            shutil.rmtree(p, ignore_errors=True)
+        flat = self.name.replace("/", "__")
+        current = self.link.resolve() if self.link.is_symlink() else None
+        for p in self.root.versions_dir.glob(f"{flat}-*"):
+            if p.resolve() != current:
+                shutil.rmtree(p, ignore_errors=True)
+
+    # ------------------------------------------------------------------ reading
+    def exists(self) -> bool:
+        """True when the dataset has a committed version or staged episodes."""
+        return self.link.is_symlink() or bool(self.staged())
+
+    def manifest(self) -> list[EpisodeRecord]:
+        """The committed episode records, in dataset order."""
+        path = self.link / MANIFEST
+        if not path.is_file():
+            return []
+        return [EpisodeRecord.from_dict(json.loads(line)) for line in path.read_text().splitlines() if line]
+
+    def staged(self) -> list[tuple[Path, EpisodeRecord]]:
+        """Finished but uncommitted episodes, ordered by seed."""
+        out = []
+        for d in self.staging.iterdir() if self.staging.is_dir() else []:
+            rec = d / "record.json"
+            if d.is_dir() and not d.name.startswith(".") and rec.is_file():
+                out.append((d, EpisodeRecord.from_dict(json.loads(rec.read_text()))))
+        return sorted(out, key=lambda x: x[1].seed)
+
+    def known_uids(self) -> set[str]:
+        return {r.uid for r in self.manifest()} | {r.uid for _, r in self.staged()}
+
+    # ------------------------------------------------------------------ writing
+    def stage(self, record: EpisodeRecord, frames: dict | None, sidecar: SidecarData) -> EpisodeRecord:
+        """Write one finished episode to staging, atomically.
+
+        Args:
+            record: the episode's record (``sidecar_*`` and ``episode_index`` are filled in here).
+            frames: the LeRobot streams (see ``lerobot_io.write_episode_dataset``), or ``None`` to
+                keep only the record and sidecar (a failed demonstration).
+            sidecar: the MCAP content.
+        """
+        tmp = self.staging / f".tmp-{record.uid}-{os.getpid()}"
+        shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir(parents=True)
+        if frames is not None:
+            write_episode_dataset(tmp / "lerobot", self.repo_id, self.fps, self.features, frames,
+                                  record.instruction)
+        sha = write_sidecar(tmp / "sidecar.mcap", sidecar)
+        rel = (self.link / "sidecars" / f"{record.uid}.mcap").relative_to(self.root.path)
+        record = replace(record, sidecar_path=str(rel), sidecar_sha256=sha,
+                         episode_index=0 if frames is not None else None)
+        _write_text_atomic(tmp / "record.json", json.dumps(record.to_dict()))
+        _fsync_dir(tmp)
+        final = self.staging / record.uid
+        shutil.rmtree(final, ignore_errors=True)
+        os.replace(tmp, final)
+        _fsync_dir(self.staging)
+        return record
+
+    def commit(self, catalog: Catalog, overwrite: bool = False) -> CommitResult:
+        """Merge staged episodes into a new version and swap it in (see the module docstring).
+
+        Args:
+            catalog: an open read-write catalog, synced at the end.
+            overwrite: start from nothing instead of the current version.
+        """
+        base = [] if overwrite else self.manifest()
+        staged = [(d, r) for d, r in self.staged() if r.uid not in {b.uid for b in base}]
+        current = self.link.resolve() if self.link.is_symlink() else None
+        flat = self.name.replace("/", "__")
+        version = f"{flat}-{time.strftime('%Y%m%dT%H%M%S')}-{time.time_ns() % 10**9:09d}"
+        final = self.root.versions_dir / version
+        tmp = self.root.versions_dir / f".tmp-{version}"
+        self.root.versions_dir.mkdir(parents=True, exist_ok=True)
+
+        sources = []
+        if current is not None and any(r.episode_index is not None for r in base):
+            sources.append(current)
+        sources += [d / "lerobot" for d, r in staged if r.episode_index is not None]
+        if sources:
+            aggregate(sources, tmp, self.repo_id)
+        else:
+            tmp.mkdir(parents=True)
+        (tmp / "sidecars").mkdir(exist_ok=True)
+        (tmp / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
+
+        records, index = [], 0
+        for rec in base:
+            os.link(current / "sidecars" / f"{rec.uid}.mcap", tmp / "sidecars" / f"{rec.uid}.mcap")
+            records.append(rec)
+            index += rec.episode_index is not None
+        for d, rec in staged:
+            shutil.copy2(d / "sidecar.mcap", tmp / "sidecars" / f"{rec.uid}.mcap")
+            stored = rec.episode_index is not None
+            records.append(replace(rec, episode_index=index if stored else None))
+            index += stored
+        _write_text_atomic(tmp / MANIFEST, "".join(json.dumps(r.to_dict()) + "\n" for r in records))
+        _fsync_dir(tmp)
+        os.replace(tmp, final)
+
+        self.link.parent.mkdir(parents=True, exist_ok=True)
+        tmp_link = self.link.with_name(f".{self.link.name}.tmp-{os.getpid()}")
+        if tmp_link.is_symlink():
+            tmp_link.unlink()
+        os.symlink(os.path.relpath(final, self.link.parent), tmp_link)
+        os.replace(tmp_link, self.link)
+        _fsync_dir(self.link.parent)
+
+        catalog.sync_dataset(self.name, str(self.link.relative_to(self.root.path)), version, records)
+        for d, _ in self.staged():
+            shutil.rmtree(d, ignore_errors=True)
+        if current is not None and current != final:
+            shutil.rmtree(current, ignore_errors=True)
+        stored = [r for r in records if r.episode_index is not None]
+        return CommitResult(self.link, version, len(stored), len(records),
+                            sum(r.frames for r in stored), len(staged))
+
+    def discard_staged(self) -> None:
+        """Remove staged episodes (used by ``--overwrite`` before regenerating)."""
+        for d, _ in self.staged():
+            shutil.rmtree(d, ignore_errors=True)

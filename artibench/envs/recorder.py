@@ -1,0 +1,238 @@
+"""Run a controller in an ArtiBench env and record everything an episode stores.
+
+Frame convention (LeRobot's): frame ``t`` holds observation ``o_t``, the action ``a_t`` chosen at
+``o_t``, and ``next.success`` = the success predicate after ``a_t``. The observation after the last
+action is not stored.
+
+Outputs of ``record_episode``: the LeRobot streams (``features.episode_features`` keys), the MCAP
+sidecar content (depth, segmentation, calibration, full simulator state, joints, events, plan,
+affordance) and the outcome (success, failure reason, failed step).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Protocol
+
+import numpy as np
+import open3d as o3d
+import torch
+from mani_skill.envs.utils.observations.observations import sensor_data_to_pointcloud
+
+from artibench.datasets import features as F
+from artibench.datasets.sidecar import CameraStream, SidecarData, SidecarEvent
+from artibench.envs.tasks.open_drawer import CAMERAS
+
+#: points kept in the fused cloud lie in this world box (metres): the robot's workspace
+WORKSPACE_LOW = np.array([-0.3, -0.9, 0.005])
+WORKSPACE_HIGH = np.array([1.6, 0.9, 1.6])
+
+
+class Controller(Protocol):
+    """What the recorder drives: an expert, a policy, or an agent."""
+
+    def reset(self, env) -> None:
+        """Prepare for a new episode (e.g. plan). May raise ``ExpertFailure``."""
+
+    def act(self, t: int, obs: dict) -> np.ndarray | None:
+        """Action (8,) for frame ``t``, or ``None`` when the controller is done."""
+
+
+@dataclass(frozen=True)
+class RecorderConfig:
+    """What to record and how."""
+
+    n_points: int = 1024  # fused point-cloud size per frame
+    voxel_size: float = 0.01  # metres; voxel pass before farthest-point sampling (speed)
+    cameras: tuple[str, ...] = tuple(CAMERAS)
+
+    def __post_init__(self) -> None:
+        if self.n_points < 1:
+            raise ValueError(f"RecorderConfig.n_points must be >= 1, got {self.n_points}")
+        unknown = set(self.cameras) - set(CAMERAS)
+        if unknown:
+            raise ValueError(f"RecorderConfig.cameras: unknown {sorted(unknown)}; known {sorted(CAMERAS)}")
+
+
+@dataclass
+class RecordedEpisode:
+    """One recorded episode (T frames)."""
+
+    frames: dict[str, np.ndarray]
+    sidecar: SidecarData
+    success: bool
+    failure_reason: str | None
+    failed_step: int | None
+    events: list[SidecarEvent] = field(default_factory=list)
+
+    @property
+    def num_frames(self) -> int:
+        return len(self.frames[F.ACTION])
+
+
+def fuse_pointcloud(obs: dict, env, cfg: RecorderConfig, exclude_ids: set[int]) -> np.ndarray:
+    """Fused world-frame point cloud of every camera, (n_points, 6) = xyz + rgb in [0, 1].
+
+    Uses ManiSkill's own camera-to-world fusion, then keeps valid points inside the workspace
+    that are not ``exclude_ids`` (the ground), voxel-downsamples and farthest-point samples.
+    """
+    sensors = {uid: env._sensors[uid] for uid in obs["sensor_data"]}
+    view = {"sensor_data": {k: dict(v) for k, v in obs["sensor_data"].items()},
+            "sensor_param": obs["sensor_param"]}
+    pcd = sensor_data_to_pointcloud(view, sensors)["pointcloud"]
+    xyzw = pcd["xyzw"][0].cpu().numpy()
+    rgb = pcd["rgb"][0].cpu().numpy().astype(np.float32) / 255.0
+    seg = pcd["segmentation"][0, :, 0].cpu().numpy()
+    keep = (xyzw[:, 3] > 0) & ~np.isin(seg, list(exclude_ids))
+    keep &= np.all((xyzw[:, :3] >= WORKSPACE_LOW) & (xyzw[:, :3] <= WORKSPACE_HIGH), axis=1)
+    pts, cols = xyzw[keep, :3].astype(np.float64), rgb[keep].astype(np.float64)
+    out = np.zeros((cfg.n_points, 6), dtype=np.float32)
+    if len(pts) == 0:
+        return out
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts))
+    cloud.colors = o3d.utility.Vector3dVector(cols)
+    cloud = cloud.voxel_down_sample(cfg.voxel_size)
+    if len(cloud.points) > cfg.n_points:
+        cloud = cloud.farthest_point_down_sample(cfg.n_points)
+    p, c = np.asarray(cloud.points), np.asarray(cloud.colors)
+    # fewer points than asked for: repeat them (deterministically) to keep a fixed shape
+    idx = np.arange(cfg.n_points) % len(p)
+    out[:, :3], out[:, 3:] = p[idx], c[idx]
+    return out
+
+
+def _np(x) -> np.ndarray:
+    return x.cpu().numpy() if isinstance(x, torch.Tensor) else np.asarray(x)
+
+
+class _EpisodeBuffer:
+    """Per-frame lists, turned into arrays by ``finish``."""
+
+    def __init__(self, env, cfg: RecorderConfig):
+        self.u, self.cfg = env, cfg
+        self.legend = env.object_names()
+        self.ground = {i for i, n in self.legend.items() if n == "ground"}
+        self.joint_names = [j.name for j in env.agent.robot.active_joints] + [
+            j.name for j in env.cabinet.active_joints]
+        self.state, self.cloud, self.action, self.success = [], [], [], []
+        self.rgb = {c: [] for c in cfg.cameras}
+        self.depth = {c: [] for c in cfg.cameras}
+        self.seg = {c: [] for c in cfg.cameras}
+        self.extr = {c: [] for c in cfg.cameras}
+        self.qpos, self.qvel, self.sim_state, self.tcp = [], [], [], []
+        self.events: list[SidecarEvent] = []
+
+    def add_observation(self, obs: dict, action: np.ndarray) -> None:
+        u = self.u
+        for cam in self.cfg.cameras:
+            d = obs["sensor_data"][CAMERAS[cam]]
+            self.rgb[cam].append(_np(d["rgb"][0]))
+            self.depth[cam].append(_np(d["depth"][0, ..., 0]).clip(0).astype(np.uint16))
+            self.seg[cam].append(_np(d["segmentation"][0, ..., 0]).astype(np.uint16))
+            self.extr[cam].append(_np(obs["sensor_param"][CAMERAS[cam]]["extrinsic_cv"][0]))
+        q = _np(obs["agent"]["qpos"][0])
+        tcp_pose = _np(obs["extra"]["tcp_pose"][0])
+        self.state.append(np.concatenate([q, tcp_pose]).astype(np.float32))
+        self.cloud.append(fuse_pointcloud(obs, u, self.cfg, self.ground).ravel())
+        self.action.append(np.asarray(action, dtype=np.float32))
+        self.qpos.append(np.concatenate([q, _np(u.cabinet.get_qpos()[0])]))
+        self.qvel.append(np.concatenate([_np(obs["agent"]["qvel"][0]), _np(u.cabinet.get_qvel()[0])]))
+        self.sim_state.append(_np(u.get_state()[0]).astype(np.float32))
+        self.tcp.append(tcp_pose)
+
+    def finish(self, variation: str, level: str, plan: dict, success: bool,
+               failure_reason: str | None, failed_step: int | None) -> RecordedEpisode:
+        u, cfg, n = self.u, self.cfg, len(self.action)
+        j = len(self.joint_names)
+        frames = {F.image_key(c): np.asarray(self.rgb[c], dtype=np.uint8).reshape(n, *_shape(u, c), 3)
+                  for c in cfg.cameras}
+        frames[F.OBS_STATE] = np.asarray(self.state, dtype=np.float32).reshape(n, len(F.STATE_NAMES))
+        frames[F.OBS_POINTCLOUD] = np.asarray(self.cloud, dtype=np.float32).reshape(n, cfg.n_points * 6)
+        frames[F.ACTION] = np.asarray(self.action, dtype=np.float32).reshape(n, len(F.ACTION_NAMES))
+        frames[F.VARIATION] = np.array([variation] * n, dtype=object)
+        frames[F.LEVEL] = np.array([level] * n, dtype=object)
+        frames[F.SUCCESS] = np.asarray(self.success, dtype=bool).reshape(n)
+        cams = {}
+        for c in cfg.cameras:
+            h, w = _shape(u, c)
+            cams[c] = CameraStream(
+                depth=np.asarray(self.depth[c], dtype=np.uint16).reshape(n, h, w),
+                segmentation=np.asarray(self.seg[c], dtype=np.uint16).reshape(n, h, w),
+                intrinsic=_np(u._sensors[CAMERAS[c]].get_params()["intrinsic_cv"][0]),
+                extrinsic=np.asarray(self.extr[c], dtype=np.float32).reshape(n, 3, 4),
+            )
+        sim = np.asarray(self.sim_state, dtype=np.float32)
+        sidecar = SidecarData(
+            fps=u.control_freq, cameras=cams, joint_names=self.joint_names,
+            qpos=np.asarray(self.qpos, dtype=np.float32).reshape(n, j),
+            qvel=np.asarray(self.qvel, dtype=np.float32).reshape(n, j),
+            sim_state=sim.reshape(n, -1) if n else np.zeros((0, 0), np.float32),
+            tcp_pose=np.asarray(self.tcp, dtype=np.float32).reshape(n, 7),
+            events=self.events, plan=plan.get("plan", {}), affordance=plan.get("affordance", {}),
+            segmentation_legend=self.legend,
+        )
+        return RecordedEpisode(frames, sidecar, success, failure_reason, failed_step, self.events)
+
+
+def record_episode(env, controller: Controller, seed: int, variation: str, level: str,
+                   cfg: RecorderConfig | None = None) -> RecordedEpisode:
+    """Reset ``env`` with ``seed``, run ``controller`` to its end, and record the episode.
+
+    Args:
+        env: a ``gym.make``'d ArtiBench env with ``obs_mode="rgb+depth+segmentation+position"``
+            and ``control_mode="pd_joint_pos"``.
+        controller: see ``Controller``; an optional ``phases`` attribute (name → first frame)
+            becomes ``phase`` events, an optional ``summary()`` the sidecar's plan and affordance.
+        seed: the episode seed.
+        variation: variation id, stored per frame.
+        level: generalization level, stored per frame.
+        cfg: recorder options.
+    """
+    cfg = cfg or RecorderConfig()
+    u = env.unwrapped
+    obs, _ = env.reset(seed=seed)
+    buf = _EpisodeBuffer(u, cfg)
+    summary = lambda: getattr(controller, "summary", dict)()  # noqa: E731
+    try:
+        controller.reset(u)
+    except Exception as exc:  # ExpertFailure and planner errors: a recorded failure, not a crash
+        reason = getattr(exc, "reason", f"controller_error:{type(exc).__name__}: {exc}")
+        buf.events.append(SidecarEvent(0, "failure", {"reason": reason}, level="ERROR"))
+        return buf.finish(variation, level, summary(), False, reason, 0)
+    phase_at = {v: k for k, v in (getattr(controller, "phases", None) or {}).items()}
+
+    grasping = success_seen = success = False
+    failure_reason: str | None = None
+    failed_step: int | None = None
+    t = 0
+    while (action := controller.act(t, obs)) is not None:
+        buf.add_observation(obs, action)
+        if t in phase_at:
+            buf.events.append(SidecarEvent(t, "phase", {"phase": phase_at[t]}))
+        obs, _, _, _, info = env.step(action)
+        success = bool(info["success"][0])
+        buf.success.append(success)
+        now_grasping = bool(u.agent.is_grasping(u.target_link)[0])
+        if now_grasping != grasping:
+            buf.events.append(SidecarEvent(t, "grasp" if now_grasping else "release",
+                                           {"link": u.target_link.name}))
+            if grasping and not success and failure_reason is None:
+                failure_reason, failed_step = "grasp_lost", t  # slipped before the part was open
+        grasping = now_grasping
+        if success and not success_seen:
+            buf.events.append(SidecarEvent(t, "success", {"open_fraction": float(info["open_fraction"][0])}))
+            success_seen = True
+        t += 1
+
+    if success:
+        failure_reason, failed_step = None, None
+    elif failure_reason is None:
+        failure_reason, failed_step = "predicate_false_at_end", max(t - 1, 0)
+    if failure_reason:
+        buf.events.append(SidecarEvent(failed_step or 0, "failure", {"reason": failure_reason}, level="ERROR"))
+    return buf.finish(variation, level, summary(), success, failure_reason, failed_step)
+
+
+def _shape(u, cam: str) -> tuple[int, int]:
+    c = u._sensors[CAMERAS[cam]].config
+    return int(c.height), int(c.width)
