@@ -133,6 +133,16 @@ class Catalog:
             self.con.execute("ROLLBACK")
             raise CatalogError(f"cannot upgrade catalog {self.path} from version {current}: {exc}") from exc
 
+    # ------------------------------------------------------------------ runs
+    def start_run(self, run_id: str, kind: str, config_json: str) -> None:
+        """Record a run as started (its config is stored as given)."""
+        self.con.execute("INSERT OR REPLACE INTO runs VALUES (?, ?, ?, 'running', now(), NULL)",
+                         [run_id, kind, config_json])
+
+    def finish_run(self, run_id: str, status: str) -> None:
+        """Mark a run finished with ``status`` (finished | failed)."""
+        self.con.execute("UPDATE runs SET status = ?, finished_at = now() WHERE run_id = ?", [status, run_id])
+
     # ------------------------------------------------------------------ episodes
     def sync_dataset(self, name: str, path: str, version: str, records: Iterable[EpisodeRecord]) -> int:
         """Make the catalog's rows for dataset ``name`` exactly ``records``, atomically.

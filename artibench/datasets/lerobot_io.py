@@ -22,6 +22,8 @@ from artibench.datasets.features import TASK, Feature, to_lerobot_features
 
 # Nothing is ever fetched from the Hub at run time; LeRobot must only read local roots.
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
+# SVT-AV1 prints its whole configuration per video at its default level; errors only.
+os.environ.setdefault("SVT_LOG", "1")
 
 ROBOT_TYPE = "panda"
 #: SVT-AV1 is LeRobot's default codec; PyAV's wheel ships it, torchcodec decodes it with FFmpeg.
@@ -76,7 +78,10 @@ def write_episode_dataset(
 
 def aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
     """Concatenate finalized datasets (in order) into a new dataset at ``dest``."""
+    import av
     from lerobot.datasets.aggregate import aggregate_datasets
+
+    av.logging.set_level(av.logging.ERROR)  # the mp4 muxer narrates its second pass otherwise
 
     # aggregate_datasets logs every file it copies at INFO; keep the user's console readable
     logging.getLogger().setLevel(max(logging.getLogger().level, logging.WARNING))

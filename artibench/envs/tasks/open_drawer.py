@@ -145,6 +145,11 @@ class ArtiOpenDrawerEnv(BaseEnv):
     def compute_normalized_dense_reward(self, obs: Any, action: torch.Tensor, info: dict):
         return self.compute_dense_reward(obs=obs, action=action, info=info)
 
+    @property
+    def camera_size(self) -> int:
+        """Side of every (square) camera image, in pixels."""
+        return CAMERA_SIZE
+
     # ------------------------------------------------------------------ privileged geometry
     def handle_pose(self) -> sapien.Pose:
         """World pose of the target handle's grasp point (orientation of the drawer link)."""

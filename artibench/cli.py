@@ -1,0 +1,51 @@
+"""The `artibench` command: one verb per subcommand, each a thin call into `pipelines/`."""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+from typing import Annotated
+
+import tyro
+
+from artibench.pipelines.generate import GenerateConfig, generate
+from artibench.pipelines.quickstart import QuickstartConfig, quickstart
+from artibench.pipelines.view import ViewConfig, view
+
+#: flags without a ``--cfg.`` prefix
+Flags = tyro.conf.arg(name="")
+
+#: errors that are the user's input, reported as one line (no traceback)
+USER_ERRORS = (ValueError, KeyError, FileNotFoundError, PermissionError, RuntimeError)
+
+
+def quickstart_cmd(cfg: Annotated[QuickstartConfig, Flags]) -> None:
+    """Generate a few drawer-opening demos, record one in Rerun, and print where everything went."""
+    print(quickstart(cfg).render())
+
+
+def generate_cmd(cfg: Annotated[GenerateConfig, Flags]) -> None:
+    """Generate scripted demonstrations into a LeRobot dataset + MCAP sidecars + catalog."""
+    print(generate(cfg).render())
+
+
+def view_cmd(cfg: Annotated[ViewConfig, Flags]) -> None:
+    """Write a Rerun recording (.rrd) of a stored episode."""
+    out: Path = view(cfg)
+    print(f"recording {out}   (open it: rerun {out})")
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the console script. Returns the exit code."""
+    commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd}
+    try:
+        tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
+    except USER_ERRORS as exc:
+        msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
+        print(f"artibench: error: {msg}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
