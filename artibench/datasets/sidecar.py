@@ -53,10 +53,15 @@ _JSON_SCHEMAS = {
         "type": "object",
         "properties": {"frame": {"type": "integer"}, "state": {"type": "array", "items": {"type": "number"}}},
     },
-    "artibench.Plan": {"type": "object", "properties": {"phases": {"type": "object"}, "keyframes": {"type": "object"}}},
+    "artibench.Plan": {
+        "type": "object",
+        "properties": {"phases": {"type": "object"}, "keyframes": {"type": "object"}},
+    },
     "artibench.Affordance": {
         "type": "object",
-        "properties": {"contact_point": {"type": "array"}, "trajectory": {"type": "array"}, "frame": {"type": "string"}},
+        "properties": {
+            "contact_point": {"type": "array"}, "trajectory": {"type": "array"}, "frame": {"type": "string"},
+        },
     },
 }
 

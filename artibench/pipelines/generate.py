@@ -11,7 +11,7 @@ import json
 import os
 import time
 from dataclasses import asdict, dataclass, field
-from datetime import datetime, timezone
+from datetime import UTC, datetime
 from pathlib import Path
 
 from tqdm import tqdm
@@ -19,7 +19,11 @@ from tqdm import tqdm
 from artibench.datasets.episode import EpisodeRecord, episode_uid
 from artibench.datasets.features import episode_features
 from artibench.datasets.store import (
-    DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name,
+    DataRoot,
+    DatasetExistsError,
+    DatasetStore,
+    default_home,
+    validate_name,
 )
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
@@ -121,7 +125,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         )
 
     started = time.time()
-    run_id = f"generate-{datetime.now(timezone.utc).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
+    run_id = f"generate-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
     with store, root.catalog() as catalog:
         catalog.start_run(run_id, "generate", json.dumps(asdict(cfg), default=str))
         if store.link.is_symlink():  # heal a run killed between its swap and its catalog sync
@@ -145,7 +149,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
                 source="demo", run_id=run_id, success=ep.success, failure_reason=ep.failure_reason,
                 failed_step=ep.failed_step, predicate=env.unwrapped.predicate.key, frames=ep.num_frames,
                 fps=fps, sidecar_path="", sidecar_sha256="",
-                created_at=datetime.now(timezone.utc).isoformat(),
+                created_at=datetime.now(UTC).isoformat(),
             )
             keep = ep.num_frames > 0 and (ep.success or cfg.keep_failures)
             store.stage(record, ep.frames if keep else None, ep.sidecar)

@@ -7,7 +7,6 @@ from typing import Any
 import numpy as np
 import sapien
 import torch
-
 from mani_skill.agents.robots import PandaWristCam
 from mani_skill.envs.sapien_env import BaseEnv
 from mani_skill.sensors.camera import CameraConfig

@@ -1,0 +1,1 @@
+"""ArtiBench room: envs — ManiSkill3 tasks, procedural assets, cameras, scripted experts."""

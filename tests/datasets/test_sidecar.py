@@ -1,0 +1,68 @@
+import numpy as np
+import pytest
+from mcap.reader import make_reader
+
+from artibench.datasets.sidecar import CameraStream, SidecarData, SidecarEvent, read_sidecar, sha256_file, write_sidecar
+
+
+def _data(T=4, H=6, W=5) -> SidecarData:
+    rng = np.random.default_rng(0)
+    ext = np.tile(np.concatenate([np.eye(3), [[0.1], [0.2], [0.3]]], axis=1), (T, 1, 1)).astype(np.float32)
+    cam = CameraStream(depth=rng.integers(0, 4000, (T, H, W)).astype(np.uint16),
+                       segmentation=rng.integers(0, 20, (T, H, W)).astype(np.uint16),
+                       intrinsic=np.array([[50.0, 0, 2.5], [0, 50.0, 3.0], [0, 0, 1]]), extrinsic=ext)
+    return SidecarData(
+        fps=20, cameras={"front": cam}, joint_names=["a", "b"],
+        qpos=rng.random((T, 2), dtype=np.float32), qvel=rng.random((T, 2), dtype=np.float32),
+        sim_state=rng.random((T, 9), dtype=np.float32),
+        tcp_pose=np.tile(np.array([0.1, 0.2, 0.3, 1, 0, 0, 0], np.float32), (T, 1)),
+        events=[SidecarEvent(1, "grasp", {"link": "drawer_0"}), SidecarEvent(3, "success")],
+        plan={"phases": {"pull": 2}}, affordance={"contact_point": [1.0, 2.0, 3.0], "trajectory": [[1, 2, 3]]},
+        metadata={"uid": "abc", "fps": "20"}, segmentation_legend={1: "panda_link0", 17: "drawer_0"},
+    )
+
+
+def test_round_trip(tmp_path):
+    data = _data()
+    sha = write_sidecar(tmp_path / "e.mcap", data)
+    assert sha == sha256_file(tmp_path / "e.mcap") and len(sha) == 64
+    back = read_sidecar(tmp_path / "e.mcap")
+    assert back.fps == 20 and back.num_frames == 4 and back.joint_names == ["a", "b"]
+    np.testing.assert_array_equal(back.cameras["front"].depth, data.cameras["front"].depth)
+    np.testing.assert_array_equal(back.cameras["front"].segmentation, data.cameras["front"].segmentation)
+    np.testing.assert_allclose(back.cameras["front"].intrinsic, data.cameras["front"].intrinsic)
+    np.testing.assert_allclose(back.cameras["front"].extrinsic, data.cameras["front"].extrinsic, atol=1e-6)
+    np.testing.assert_allclose(back.qpos, data.qpos, rtol=1e-6)
+    np.testing.assert_allclose(back.sim_state, data.sim_state, rtol=1e-6)
+    np.testing.assert_allclose(back.tcp_pose, data.tcp_pose, atol=1e-6)
+    assert [(e.frame, e.name, e.data) for e in back.events] == [(1, "grasp", {"link": "drawer_0"}), (3, "success", {})]
+    assert back.plan == data.plan and back.affordance == data.affordance
+    assert back.segmentation_legend == data.segmentation_legend
+    assert back.metadata["uid"] == "abc"
+
+
+def test_standard_schemas_for_the_mcap_reader(tmp_path):
+    write_sidecar(tmp_path / "e.mcap", _data())
+    with open(tmp_path / "e.mcap", "rb") as f:
+        summary = make_reader(f).get_summary()
+    schemas = {s.name: s.encoding for s in summary.schemas.values()}
+    topics = {c.topic for c in summary.channels.values()}
+    assert schemas["foxglove.RawImage"] == "protobuf"
+    foxglove = {"foxglove.CameraCalibration", "foxglove.FrameTransforms", "foxglove.JointStates", "foxglove.Log"}
+    assert foxglove <= set(schemas)
+    expected = {"/camera/front/depth", "/camera/front/segmentation", "/tf", "/joint_states", "/sim/state", "/events"}
+    assert expected <= topics
+    assert summary.statistics.message_count > 0
+
+
+def test_missing_and_corrupt_files_are_named(tmp_path):
+    with pytest.raises(FileNotFoundError, match="nope.mcap"):
+        read_sidecar(tmp_path / "nope.mcap")
+    (tmp_path / "bad.mcap").write_bytes(b"not an mcap file at all")
+    with pytest.raises(ValueError, match="bad.mcap"):
+        read_sidecar(tmp_path / "bad.mcap")
+
+
+def test_write_leaves_no_temporary_file(tmp_path):
+    write_sidecar(tmp_path / "e.mcap", _data())
+    assert [p.name for p in tmp_path.iterdir()] == ["e.mcap"]

@@ -1,0 +1,106 @@
+"""The commit protocol: staged episodes are durable, commits are atomic, debris is removed."""
+
+import json
+
+import numpy as np
+import pytest
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+from artibench.datasets import features as F
+from artibench.datasets.episode import EpisodeRecord, episode_uid
+from artibench.datasets.sidecar import SidecarData, sha256_file
+from artibench.datasets.store import DataRoot, DatasetStore, validate_name
+
+T, SIZE, NPTS = 6, 64, 4
+FEATS = F.episode_features(["front"], SIZE, NPTS)
+
+
+def _episode(seed: int, success=True):
+    rng = np.random.default_rng(seed)
+    frames = {
+        F.image_key("front"): rng.integers(0, 255, (T, SIZE, SIZE, 3), dtype=np.uint8),
+        F.OBS_STATE: rng.random((T, 16), dtype=np.float32),
+        F.OBS_POINTCLOUD: rng.random((T, NPTS * 6), dtype=np.float32),
+        F.ACTION: np.full((T, 8), seed, np.float32), F.VARIATION: np.array(["v"] * T, dtype=object),
+        F.LEVEL: np.array(["L0"] * T, dtype=object), F.SUCCESS: np.zeros(T, bool),
+    }
+    sidecar = SidecarData(fps=20, cameras={}, joint_names=["j"], qpos=np.zeros((T, 1), np.float32),
+                          qvel=np.zeros((T, 1), np.float32), sim_state=np.zeros((T, 2), np.float32),
+                          tcp_pose=np.tile(np.array([0, 0, 0, 1, 0, 0, 0], np.float32), (T, 1)))
+    record = EpisodeRecord(
+        uid=episode_uid("E-v1", "v", seed, "demo"), dataset="s/train", task="t", instruction="do it",
+        variation="v", level="L0", seed=seed, env_id="E-v1", env_kwargs="{}", source="demo", run_id="r",
+        success=success, failure_reason=None if success else "predicate_false_at_end", failed_step=None,
+        predicate="p@1", frames=T, fps=20, sidecar_path="", sidecar_sha256="", created_at="2026-01-01T00:00:00",
+    )
+    return record, frames, sidecar
+
+
+def _store(home):
+    return DatasetStore(DataRoot(home), "s/train", FEATS, fps=20)
+
+
+def test_stage_commit_append(tmp_path):
+    root = DataRoot(tmp_path)
+    with _store(tmp_path) as store, root.catalog() as cat:
+        for seed in (0, 1):
+            rec, frames, side = _episode(seed)
+            store.stage(rec, frames, side)
+        rec, _, side = _episode(2, success=False)
+        store.stage(rec, None, side)  # a failed demo: record and sidecar only
+        first = store.commit(cat)
+        assert (first.stored_episodes, first.attempts, first.frames) == (2, 3, 2 * T)
+        rec, frames, side = _episode(3)
+        store.stage(rec, frames, side)
+        second = store.commit(cat)
+        rows = cat.episodes("s/train")
+    assert second.stored_episodes == 3 and second.version != first.version
+    assert [(r.seed, r.episode_index) for r in rows] == [(0, 0), (1, 1), (3, 2), (2, None)]
+    ds = LeRobotDataset(store.repo_id, root=tmp_path / "datasets/s/train")
+    assert ds.num_episodes == 3 and ds.num_frames == 3 * T
+    assert float(ds[2 * T][F.ACTION][0]) == 3.0  # the appended episode's frames are its own
+    for r in rows:
+        assert sha256_file(tmp_path / r.sidecar_path) == r.sidecar_sha256
+    versions = list((tmp_path / "datasets/.versions").iterdir())
+    assert len(versions) == 1 and (tmp_path / "datasets/s/train").resolve() == versions[0]
+    assert store.staged() == []
+
+
+def test_staged_episodes_survive_a_kill_and_debris_is_removed(tmp_path):
+    with _store(tmp_path) as store:
+        rec, frames, side = _episode(0)
+        store.stage(rec, frames, side)
+    # what a killed run leaves: a half-written staging folder and an unfinished version folder
+    (tmp_path / "staging/s/train/.tmp-deadbeef-123").mkdir()
+    (tmp_path / "datasets/.versions").mkdir(parents=True)
+    (tmp_path / "datasets/.versions/s__train-orphan").mkdir()
+    with _store(tmp_path) as store, DataRoot(tmp_path).catalog() as cat:
+        assert [r.seed for _, r in store.staged()] == [0]
+        assert not (tmp_path / "staging/s/train/.tmp-deadbeef-123").exists()
+        assert not (tmp_path / "datasets/.versions/s__train-orphan").exists()
+        assert store.commit(cat).stored_episodes == 1
+
+
+def test_manifest_is_the_source_of_truth(tmp_path):
+    with _store(tmp_path) as store, DataRoot(tmp_path).catalog() as cat:
+        rec, frames, side = _episode(0)
+        store.stage(rec, frames, side)
+        store.commit(cat)
+        lines = (tmp_path / "datasets/s/train/artibench/episodes.jsonl").read_text().splitlines()
+        assert [json.loads(x)["uid"] for x in lines] == [rec.uid]
+        cat.query("DELETE FROM episodes")  # a catalog that lost its rows is rebuilt from the manifest
+        cat.sync_dataset("s/train", "datasets/s/train", "v", store.manifest())
+        assert [r.uid for r in cat.episodes("s/train")] == [rec.uid]
+
+
+def test_one_writer_at_a_time(tmp_path):
+    with _store(tmp_path):
+        with pytest.raises(RuntimeError, match="another process"):
+            _store(tmp_path).__enter__()
+
+
+def test_dataset_names_are_validated():
+    for bad in ("", "UPPER/x", "a/b/c", "../x", "a b"):
+        with pytest.raises(ValueError, match="invalid dataset name"):
+            validate_name(bad)
+    assert validate_name("artibench-s/train") == "artibench-s/train"

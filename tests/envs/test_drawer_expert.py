@@ -1,0 +1,58 @@
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import artibench.envs.registry  # noqa: F401
+from artibench.envs.experts.drawer_expert import DrawerExpert, ExpertFailure
+
+
+def run_expert(seed: int, **env_kwargs) -> bool:
+    env = gym.make("ArtiOpenDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos", **env_kwargs)
+    env.reset(seed=seed)
+    expert = DrawerExpert()
+    expert.reset(env.unwrapped)
+    t, info = 0, None
+    while (a := expert.act(t, None)) is not None:
+        _, _, _, _, info = env.step(a)
+        t += 1
+    env.close()
+    return bool(info["success"][0])
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_expert_opens_the_top_drawer(seed):
+    assert run_expert(seed)
+
+
+def test_expert_opens_other_drawers():
+    assert run_expert(4, drawer_index=1)
+
+
+def test_unreachable_keyframe_is_a_named_failure():
+    env = gym.make("ArtiOpenDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos", cabinet_x=2.5)
+    env.reset(seed=0)
+    with pytest.raises(ExpertFailure) as err:
+        DrawerExpert().reset(env.unwrapped)
+    env.close()
+    assert err.value.reason.startswith("ik_unreachable:")
+
+
+def test_plan_summary_holds_the_affordance():
+    env = gym.make("ArtiOpenDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos")
+    env.reset(seed=1)
+    expert = DrawerExpert()
+    expert.reset(env.unwrapped)
+    handle = env.unwrapped.handle_pose().p
+    env.close()
+    s = expert.summary()
+    assert np.allclose(s["affordance"]["contact_point"], handle, atol=1e-5)
+    traj = np.array(s["affordance"]["trajectory"])
+    assert traj.shape[1] == 3 and np.linalg.norm(traj[-1] - traj[0]) > 0.2
+    assert list(s["plan"]["phases"]) == ["pre_grasp", "grasp", "close", "pull", "settle"]
+
+
+@pytest.mark.slow
+def test_expert_success_rate_over_50_seeds():
+    wins = sum(run_expert(seed) for seed in range(50))
+    print(f"drawer expert: {wins}/50 = {2 * wins} %")
+    assert wins >= 48  # >= 95 %

@@ -1,0 +1,62 @@
+import shutil
+
+import pytest
+
+from artibench.datasets.sidecar import sha256_file
+from artibench.datasets.store import DataRoot, DatasetExistsError
+from artibench.pipelines.generate import GenerateConfig, generate
+from tests.conftest import N_POINTS, tree_digest
+
+
+def test_generated_rows_match_the_dataset(generated):
+    home, summary = generated
+    assert (summary.attempted, summary.succeeded, summary.stored_episodes) == (2, 2, 2)
+    with DataRoot(home).catalog(read_only=True) as c:
+        rows = c.episodes("quickstart/open_drawer")
+        runs = c.query("SELECT kind, status FROM runs")
+    assert [r.seed for r in rows] == [0, 1]
+    for r in rows:
+        assert r.success and r.failure_reason is None and r.predicate == "prismatic_open@1"
+        assert r.level == "L0" and r.source == "demo" and r.frames > 50 and r.fps == 20
+        assert sha256_file(home / r.sidecar_path) == r.sidecar_sha256
+    assert summary.frames == sum(r.frames for r in rows)
+    assert ("generate", "finished") in runs
+    assert "quickstart/open_drawer" in summary.render() and "yield" in summary.render()
+
+
+def test_existing_dataset_without_flags_changes_nothing(generated):
+    home, _ = generated
+    before = tree_digest(home)
+    with pytest.raises(DatasetExistsError, match="--resume"):
+        generate(GenerateConfig(episodes=2, home=home, n_points=N_POINTS, progress=False))
+    assert tree_digest(home) == before
+
+
+def test_bad_input_touches_nothing(tmp_path):
+    with pytest.raises(ValueError, match="unknown task 'fly'"):
+        GenerateConfig(task="fly", home=tmp_path / "h")
+    with pytest.raises(ValueError, match="invalid dataset name"):
+        GenerateConfig(dataset="Bad Name", home=tmp_path / "h")
+    with pytest.raises(ValueError, match="mutually exclusive"):
+        GenerateConfig(resume=True, overwrite=True)
+    with pytest.raises(ValueError, match="episodes"):
+        GenerateConfig(episodes=0)
+    blocker = tmp_path / "a_file"
+    blocker.write_text("x")
+    with pytest.raises(PermissionError, match="not writable"):
+        generate(GenerateConfig(episodes=1, home=blocker / "home", progress=False))
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a_file"]
+
+
+def test_resume_adds_only_the_missing_seeds(generated, tmp_path):
+    src, _ = generated
+    home = tmp_path / "home"
+    shutil.copytree(src, home, symlinks=True)
+    with DataRoot(home).catalog(read_only=True) as c:
+        before = {r.uid: r.sidecar_sha256 for r in c.episodes()}
+    summary = generate(GenerateConfig(episodes=3, home=home, n_points=N_POINTS, resume=True, progress=False))
+    assert (summary.attempted, summary.skipped, summary.stored_episodes) == (1, 2, 3)
+    with DataRoot(home).catalog(read_only=True) as c:
+        rows = c.episodes("quickstart/open_drawer")
+    assert [(r.seed, r.episode_index) for r in rows] == [(0, 0), (1, 1), (2, 2)]
+    assert {r.uid: r.sidecar_sha256 for r in rows if r.seed < 2} == before
