@@ -16,6 +16,7 @@ import logging
 import os
 from pathlib import Path
 
+import av
 import numpy as np
 
 from artibench.datasets.features import TASK, Feature, to_lerobot_features
@@ -24,10 +25,13 @@ from artibench.datasets.features import TASK, Feature, to_lerobot_features
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 # SVT-AV1 prints its whole configuration per video at its default level; errors only.
 os.environ.setdefault("SVT_LOG", "1")
+av.logging.set_level(av.logging.ERROR)  # encoders and muxers narrate every file otherwise
 
 ROBOT_TYPE = "panda"
-#: SVT-AV1 is LeRobot's default codec; PyAV's wheel ships it, torchcodec decodes it with FFmpeg.
-VCODEC = "libsvtav1"
+#: H.264, one of LeRobot's valid codecs: on 2 CPU cores it encodes an episode's two 128² videos
+#: ~4× faster than LeRobot's default SVT-AV1 (1.2 s vs 5.2 s for 106 frames) at the same
+#: reconstruction error (bench/generation_cost.py); torchcodec decodes it with the system FFmpeg.
+VCODEC = "h264"
 
 
 def write_episode_dataset(
@@ -78,10 +82,7 @@ def write_episode_dataset(
 
 def aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
     """Concatenate finalized datasets (in order) into a new dataset at ``dest``."""
-    import av
     from lerobot.datasets.aggregate import aggregate_datasets
-
-    av.logging.set_level(av.logging.ERROR)  # the mp4 muxer narrates its second pass otherwise
 
     # aggregate_datasets logs every file it copies at INFO; keep the user's console readable
     logging.getLogger().setLevel(max(logging.getLogger().level, logging.WARNING))

@@ -44,7 +44,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
     drawer's joint: see ``artibench.envs.predicates``.
     """
 
-    SUPPORTED_ROBOTS = ["panda_wristcam"]
+    SUPPORTED_ROBOTS = ["panda_wristcam", "panda"]
     agent: PandaWristCam
 
     def __init__(

@@ -1,0 +1,56 @@
+"""Success rate of the scripted drawer expert over many seeds (state-only simulation: fast).
+
+    python bench/expert_success.py [--seeds 50] [--drawer 0]
+
+Prints the rate, the failure reasons and the mean episode length; the figure recorded in
+docs/BENCHMARKS.md comes from this script.
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import time
+
+import numpy as np
+from tqdm import tqdm
+
+from artibench.datasets.tasks import get_task
+from artibench.envs.experts.drawer_expert import DrawerExpert, ExpertFailure
+from artibench.envs.factory import make_env
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--seeds", type=int, default=50)
+    ap.add_argument("--drawer", type=int, default=0, help="drawer index, 0 = top")
+    args = ap.parse_args()
+    env = make_env(get_task("open_drawer"), obs_mode="state_dict", drawer_index=args.drawer)
+    expert, reasons, lengths, opened = DrawerExpert(), collections.Counter(), [], []
+    start = time.time()
+    for seed in tqdm(range(args.seeds), desc=f"expert drawer {args.drawer}"):
+        env.reset(seed=seed)
+        try:
+            expert.reset(env.unwrapped)
+        except ExpertFailure as exc:
+            reasons[exc.reason] += 1
+            continue
+        t, info = 0, None
+        while (a := expert.act(t, None)) is not None:
+            _, _, _, _, info = env.step(a)
+            t += 1
+        lengths.append(t)
+        opened.append(float(info["open_fraction"][0]))
+        if not bool(info["success"][0]):
+            reasons["predicate_false_at_end"] += 1
+    env.close()
+    wins = args.seeds - sum(reasons.values())
+    print(f"drawer {args.drawer}: success {wins}/{args.seeds} = {100 * wins / args.seeds:.1f} %")
+    print(f"  failures: {dict(reasons) or 'none'}")
+    print(f"  episode length: mean {np.mean(lengths):.1f} steps (min {min(lengths)}, max {max(lengths)})")
+    print(f"  final open fraction: mean {np.mean(opened):.3f}, min {min(opened):.3f}")
+    print(f"  wall time: {time.time() - start:.1f} s (state-only, CPU)")
+
+
+if __name__ == "__main__":
+    main()
