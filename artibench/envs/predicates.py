@@ -56,3 +56,17 @@ def prismatic_open_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, torc
     """
     frac = torch.clamp(qpos / q_max, 0.0, 1.0)
     return {"success": frac >= PRISMATIC_OPEN_FRACTION, "open_fraction": frac}
+
+
+#: fraction of the joint range under which a prismatic part counts as closed (version 1)
+PRISMATIC_CLOSED_FRACTION = 0.05
+
+
+@register_predicate("prismatic_closed@1")
+def prismatic_closed_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, torch.Tensor]:
+    """A drawer is closed when it is within 5 % of its travel from home (1.5 cm for 0.3 m).
+
+    Args and returns as ``prismatic_open_v1``.
+    """
+    frac = torch.clamp(qpos / q_max, 0.0, 1.0)
+    return {"success": frac <= PRISMATIC_CLOSED_FRACTION, "open_fraction": frac}

@@ -21,7 +21,7 @@ from mani_skill.envs.utils.observations.observations import sensor_data_to_point
 
 from artibench.datasets import features as F
 from artibench.datasets.sidecar import CameraStream, SidecarData, SidecarEvent
-from artibench.envs.tasks.open_drawer import CAMERAS
+from artibench.envs.tasks.drawer import CAMERAS
 
 #: points kept in the fused cloud lie in this world box (metres): the robot's workspace
 WORKSPACE_LOW = np.array([-0.3, -0.9, 0.005])

@@ -1,11 +1,17 @@
 """The explicit list of ArtiBench environments. Importing this module registers them all."""
 
-from artibench.envs.tasks.open_drawer import ArtiOpenDrawerEnv
+from functools import partial
+
+from artibench.envs.tasks.drawer import ArtiCloseDrawerEnv, ArtiOpenDrawerEnv
 
 #: env id → class, for tests that parametrise over every registered env
-ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv}
+ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv, "ArtiCloseDrawer-v1": ArtiCloseDrawerEnv}
 
-from artibench.envs.experts.drawer_expert import DrawerExpert  # noqa: E402
+from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig  # noqa: E402
 
 #: expert id (name@version, stored with every demo) → controller factory
-EXPERTS = {"drawer_ik@1": DrawerExpert}
+EXPERTS = {
+    "drawer_ik@1": DrawerExpert,
+    # pushes 2 % past home so the drawer seats against its limit
+    "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02)),
+}

@@ -9,7 +9,7 @@ The plan (all poses in the world frame, converted to the robot root frame for IK
   1. ``pre_grasp``: 10 cm in front of the handle, hand level, fingers open (joint-space move);
   2. ``grasp``: the TCP on the handle axis (straight line, IK at each 1 cm waypoint);
   3. ``close``: the gripper closes and holds;
-  4. ``pull``: straight back along the drawer's opening direction by ``pull_fraction`` of its travel.
+  4. ``pull`` (or ``push``): straight along the drawer's axis to ``target_fraction`` of its travel.
 """
 
 from __future__ import annotations
@@ -44,12 +44,14 @@ class DrawerExpertConfig:
     max_joint_step: float = 0.06  # rad per control step on joint-space moves
     close_steps: int = 10  # control steps to close the gripper and settle
     settle_steps: int = 5  # steps holding still after the pull
-    pull_fraction: float = 0.75  # of the joint's travel (the predicate asks for 0.5)
+    # where to move the drawer, as a fraction of its travel: 0.75 opens it (prismatic_open@1 asks
+    # for 0.5); a value <= 0 closes it
+    target_fraction: float = 0.75
     ik_iterations: int = 200
 
     def __post_init__(self) -> None:
-        if not 0 < self.pull_fraction <= 1:
-            raise ValueError(f"DrawerExpertConfig.pull_fraction must be in (0, 1], got {self.pull_fraction}")
+        if not -0.1 <= self.target_fraction <= 1:
+            raise ValueError(f"DrawerExpertConfig.target_fraction must be in [-0.1, 1], got {self.target_fraction}")
         for name in ("pre_grasp_distance", "cartesian_step", "pull_step", "max_joint_step"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"DrawerExpertConfig.{name} must be > 0, got {getattr(self, name)}")
@@ -176,7 +178,9 @@ class DrawerExpert:
         tcp_q = env.agent.tcp.pose.sp.q  # w, x, y, z
         rot = grasp_rotation(pull, Rotation.from_quat([*tcp_q[1:], tcp_q[0]]))
         pre = handle + pull * cfg.pre_grasp_distance
-        travel = cfg.pull_fraction * env.cabinet_spec.joint_limit
+        limit = env.cabinet_spec.joint_limit
+        q_now = float(env.cabinet.get_qpos()[0, env.target_qidx])
+        travel = cfg.target_fraction * limit - q_now  # > 0 pulls out, < 0 pushes in
         end = handle + pull * travel
 
         q_pre = self._ik(_pose(pre, rot), q0, "pre_grasp")
@@ -191,8 +195,9 @@ class DrawerExpert:
         approach = self._line(pre, handle, rot, q_pre, cfg.cartesian_step, "grasp")
         add("grasp", approach, GRIPPER_OPEN)
         add("close", [approach[-1]] * cfg.close_steps, GRIPPER_CLOSED)
-        pull_qs = self._line(handle, end, rot, approach[-1], cfg.pull_step, "pull")
-        add("pull", pull_qs, GRIPPER_CLOSED)
+        move = "pull" if travel > 0 else "push"
+        pull_qs = self._line(handle, end, rot, approach[-1], cfg.pull_step, move)
+        add(move, pull_qs, GRIPPER_CLOSED)
         add("settle", [pull_qs[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
 
         actions = np.array([np.concatenate([q[:7], [g]]) for q, g in rows], dtype=np.float32)

@@ -1,4 +1,4 @@
-"""ArtiOpenDrawer-v1: open drawer k of a procedural cabinet with a Panda arm."""
+"""Drawer tasks on a procedural cabinet with a Panda arm: ArtiOpenDrawer-v1 and ArtiCloseDrawer-v1."""
 
 from __future__ import annotations
 
@@ -22,6 +22,13 @@ from artibench.envs.predicates import get_predicate
 #: Sensor uid in ManiSkill → camera key in ArtiBench datasets (``observation.images.<key>``).
 CAMERAS = {"front": "front_camera", "wrist": "hand_camera"}
 CAMERA_SIZE = 128
+
+#: named initial arm poses (7 joints + 2 fingers). "rest" is ManiSkill's Panda keyframe, its TCP
+#: low and 0.62 m forward; "retracted" (solved with SAPIEN's IK for a TCP at (0.30, 0, 0.55),
+#: gripper down) keeps the arm clear of drawers that start open toward it.
+ROBOT_POSES = {
+    "retracted": [-0.0046, -0.7632, -0.0031, -2.1806, 0.0113, 1.4364, 0.7796, 0.04, 0.04],
+}
 
 
 @register_env("ArtiOpenDrawer-v1", max_episode_steps=200)
@@ -57,6 +64,8 @@ class ArtiOpenDrawerEnv(BaseEnv):
         placement_yaw: float = np.deg2rad(10.0),
         robot_init_qpos_noise: float = 0.02,
         predicate: str = "prismatic_open@1",
+        initial_open_fraction: float = 0.0,
+        robot_init: str = "rest",
         robot_uids: str = "panda_wristcam",
         **kwargs,
     ):
@@ -72,6 +81,12 @@ class ArtiOpenDrawerEnv(BaseEnv):
         self.placement_yaw = float(placement_yaw)
         self.robot_init_qpos_noise = float(robot_init_qpos_noise)
         self.predicate = get_predicate(predicate)
+        if not 0.0 <= initial_open_fraction <= 1.0:
+            raise ValueError(f"initial_open_fraction must be in [0, 1], got {initial_open_fraction}")
+        self.initial_open_fraction = float(initial_open_fraction)
+        if robot_init != "rest" and robot_init not in ROBOT_POSES:
+            raise ValueError(f"robot_init must be 'rest' or one of {sorted(ROBOT_POSES)}, got {robot_init!r}")
+        self.robot_init = robot_init
         super().__init__(*args, robot_uids=robot_uids, **kwargs)
 
     # ------------------------------------------------------------------ configuration
@@ -119,10 +134,13 @@ class ArtiOpenDrawerEnv(BaseEnv):
         self.cabinet.set_pose(Pose.create_from_pq(p=torch.tensor(p, dtype=torch.float32),
                                                   q=torch.tensor(q, dtype=torch.float32)))
         n = self.cabinet.max_dof
-        self.cabinet.set_qpos(torch.zeros((b, n)))
+        q_cab = torch.zeros((b, n))
+        q_cab[:, self.target_qidx] = self.initial_open_fraction * self.cabinet_spec.joint_limit
+        self.cabinet.set_qpos(q_cab)
         self.cabinet.set_qvel(torch.zeros((b, n)))
 
-        rest = self.agent.keyframes["rest"].qpos
+        rest = (self.agent.keyframes["rest"].qpos if self.robot_init == "rest"
+                else np.asarray(ROBOT_POSES[self.robot_init]))
         noise = rng.uniform(-self.robot_init_qpos_noise, self.robot_init_qpos_noise, size=(7,))
         qpos = np.tile(rest, (b, 1))
         qpos[:, :7] += noise.reshape(b, 7)
@@ -163,3 +181,25 @@ class ArtiOpenDrawerEnv(BaseEnv):
     def object_names(self) -> dict[int, str]:
         """Segmentation id → entity name, for the sidecar's legend."""
         return {int(k): v.name for k, v in self.segmentation_id_map.items()}
+
+
+@register_env("ArtiCloseDrawer-v1", max_episode_steps=200)
+class ArtiCloseDrawerEnv(ArtiOpenDrawerEnv):
+    """
+    **Task Description:**
+    Close drawer ``drawer_index`` (0 = top), which starts pulled out by ``initial_open_fraction``
+    of its travel, by grasping its handle and pushing it home.
+
+    **Randomizations:**
+    As ``ArtiOpenDrawer-v1`` (cabinet position and yaw, arm joint noise); the arm starts from the
+    "retracted" pose so that the open drawer does not touch it.
+
+    **Success Conditions:**
+    The versioned predicate ``predicate`` (default ``prismatic_closed@1``) holds on the target
+    drawer's joint.
+    """
+
+    def __init__(self, *args, initial_open_fraction: float = 0.6, predicate: str = "prismatic_closed@1",
+                 robot_init: str = "retracted", **kwargs):
+        super().__init__(*args, initial_open_fraction=initial_open_fraction, predicate=predicate,
+                         robot_init=robot_init, **kwargs)
