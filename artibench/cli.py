@@ -4,19 +4,20 @@ from __future__ import annotations
 
 import sys
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Literal
 
 import tyro
 
 from artibench.pipelines.generate import GenerateConfig, generate
 from artibench.pipelines.quickstart import QuickstartConfig, quickstart
+from artibench.pipelines.splits import SplitsConfig, make_splits, show_suite
 from artibench.pipelines.view import ViewConfig, view
 
 #: flags without a ``--cfg.`` prefix
 Flags = tyro.conf.arg(name="")
 
 #: errors that are the user's input, reported as one line (no traceback)
-USER_ERRORS = (ValueError, KeyError, FileNotFoundError, PermissionError, RuntimeError)
+USER_ERRORS = (ValueError, KeyError, FileNotFoundError, FileExistsError, PermissionError, RuntimeError)
 
 
 def quickstart_cmd(cfg: Annotated[QuickstartConfig, Flags]) -> None:
@@ -35,9 +36,20 @@ def view_cmd(cfg: Annotated[ViewConfig, Flags]) -> None:
     print(f"recording {out}   (open it: rerun {out})")
 
 
+def suite_cmd(action: tyro.conf.Positional[Literal["show"]], name: tyro.conf.Positional[str] = "artibench-s") -> None:
+    """Print a suite: counts, then every variation with its level (`artibench suite show artibench-s`)."""
+    print(show_suite(name))
+
+
+def splits_cmd(cfg: Annotated[SplitsConfig, Flags]) -> None:
+    """Write a suite's split manifest (level, split, task, variation, episode seed) with its content hash."""
+    print(make_splits(cfg))
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
-    commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd}
+    commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
+                "suite": suite_cmd, "splits": splits_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

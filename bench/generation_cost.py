@@ -96,7 +96,8 @@ def main() -> None:
     floor = raw_sapien_picture_ms(args.steps)
     n = ep.num_frames
     print(f"physics-only env step           {physics:8.2f} ms")
-    print(f"env step, 2 cameras rendered    {rendered:8.2f} ms  ({rendered / max(floor, 1e-9) / 2:.1f}× the raw floor per camera)")
+    ratio = rendered / max(floor, 1e-9) / 2
+    print(f"env step, 2 cameras rendered    {rendered:8.2f} ms  ({ratio:.1f}× the raw floor per camera)")
     print(f"point-cloud fusion per frame    {fusion:8.2f} ms  ({cfg.n_points} points)")
     print(f"raw SAPIEN picture (1 camera)   {floor:8.2f} ms  (colour + position, 128×128)")
     print(f"one episode recorded            {episode_s:8.2f} s   ({n} frames, {episode_s / n * 1e3:.0f} ms/frame)")

@@ -6,6 +6,7 @@ import gymnasium as gym
 
 import artibench.envs.registry  # noqa: F401  (registers the ArtiBench envs)
 from artibench.datasets.tasks import TaskSpec
+from artibench.envs.tasks.drawer import CAMERA_SIZE, CONTROL_FREQ  # noqa: F401  (re-exported)
 
 #: every texture the recorder stores, rendered in one pass per camera
 OBS_MODE = "rgb+depth+segmentation+position"

@@ -12,6 +12,8 @@ from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfi
 #: expert id (name@version, stored with every demo) → controller factory
 EXPERTS = {
     "drawer_ik@1": DrawerExpert,
-    # pushes 2 % past home so the drawer seats against its limit
-    "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02)),
+    # pushes 2 % past home so the drawer seats against its limit; approaches 30° downward, which keeps
+    # joint 6 inside its range for handles near the base (bench/suite_experts.py: 0° 74–86 %,
+    # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
+    "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
 }

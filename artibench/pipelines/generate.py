@@ -1,5 +1,9 @@
 """`artibench generate`: scripted demonstrations → LeRobot dataset + MCAP sidecars + catalog.
 
+Two sources of episodes: one built-in task (``--task``, seeds ``seed_start …``), or a suite split
+(``--suite artibench-s --split train``): the split manifest's rows, written under
+``<home>/splits/<suite>/seed-<k>/`` first so the dataset always names the manifest it came from.
+
 Resumable: every finished episode is staged durably (see ``datasets.store``); a killed run
 continues with ``--resume`` and neither repeats nor loses an episode. Without ``--resume`` or
 ``--overwrite`` an existing dataset is an error that changes nothing on disk.
@@ -7,6 +11,7 @@ continues with ``--resume`` and neither repeats nor loses an episode. Without ``
 
 from __future__ import annotations
 
+import fnmatch
 import json
 import os
 import time
@@ -18,6 +23,7 @@ from tqdm import tqdm
 
 from artibench.datasets.episode import EpisodeRecord, episode_uid
 from artibench.datasets.features import episode_features
+from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import (
     DataRoot,
     DatasetExistsError,
@@ -25,21 +31,32 @@ from artibench.datasets.store import (
     default_home,
     validate_name,
 )
-from artibench.datasets.tasks import get_task
-from artibench.envs.factory import make_env
+from artibench.datasets.suite import SPLITS, load_suite
+from artibench.datasets.tasks import TaskSpec, get_task
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.physics_gate import require_gate
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.registry import EXPERTS
+from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 
 
 @dataclass
 class GenerateConfig:
     """Configuration of one generation run."""
 
-    # --- what
+    # --- what: one built-in task ...
     task: str = "open_drawer"  # task id (see `artibench.datasets.tasks`)
-    dataset: str = "quickstart/open_drawer"  # dataset name, '<suite>/<split>'
     episodes: int = 5  # number of episode seeds to attempt
     seed_start: int = 0  # seeds are seed_start .. seed_start + episodes - 1
+    # --- ... or a suite split (then task/episodes/seed_start are unused)
+    suite: str | None = None  # suite name or YAML path, e.g. artibench-s
+    split: str = "train"  # train | test
+    split_seed: int = 0  # the split manifest's seed
+    episodes_per_variation: int | None = None  # default: 50 for train, 25 for test (the paper's protocol)
+    skip_unsupported: bool = False  # generate the simulated variations, list the others
+    only: tuple[str, ...] = ()  # variation id patterns (fnmatch) to restrict a suite split to
+    dataset: str | None = None  # dataset name; default '<suite>/<split>' or 'quickstart/<task>'
+
     # --- where
     home: Path | None = None  # data root; default $ARTIBENCH_HOME or ~/.artibench
     # --- existing data
@@ -57,8 +74,18 @@ class GenerateConfig:
             raise ValueError(f"seed_start must be >= 0, got {self.seed_start}")
         if self.resume and self.overwrite:
             raise ValueError("--resume and --overwrite are mutually exclusive")
+        if self.split not in SPLITS:
+            raise ValueError(f"split must be one of {SPLITS}, got {self.split!r}")
+        if self.episodes_per_variation is not None and self.episodes_per_variation < 1:
+            raise ValueError(f"episodes_per_variation must be >= 1, got {self.episodes_per_variation}")
+        if self.suite is None:
+            get_task(self.task)
+        else:
+            load_suite(self.suite)  # fails here, naming the file and field, before anything is written
+        if self.dataset is None:
+            stem = self.suite if self.suite is not None and "/" not in self.suite else None
+            self.dataset = f"{stem}/{self.split}" if stem else f"quickstart/{self.task}"
         validate_name(self.dataset)
-        get_task(self.task)
         RecorderConfig(n_points=self.n_points)
 
 
@@ -76,6 +103,9 @@ class GenerateSummary:
     frames: int
     seconds: float
     failures: dict[str, int] = field(default_factory=dict)
+    per_variation: dict[str, tuple[int, int]] = field(default_factory=dict)  # id → (attempted, succeeded)
+    unsupported: list[str] = field(default_factory=list)
+    manifest_path: Path | None = None
 
     @property
     def yield_rate(self) -> float:
@@ -92,6 +122,14 @@ class GenerateSummary:
                          f"{self.seconds / self.attempted:.1f} s/episode)")
         if self.failures:
             lines.append("failures  " + ", ".join(f"{k}: {v}" for k, v in sorted(self.failures.items())))
+        if len(self.per_variation) > 1:
+            for vid, (n, ok) in sorted(self.per_variation.items()):
+                lines.append(f"  {vid:44s} {ok}/{n}")
+        if self.unsupported:
+            lines.append(f"skipped   {len(self.unsupported)} variations not simulated yet: "
+                         + ", ".join(self.unsupported))
+        if self.manifest_path:
+            lines.append(f"manifest  {self.manifest_path}")
         lines += [f"sidecars  {self.dataset_path / 'sidecars'}", f"catalog   {self.catalog_path}"]
         return "\n".join(lines)
 
@@ -105,18 +143,55 @@ def check_writable(path: Path) -> None:
         raise PermissionError(f"data root {path} is not writable (checked {probe})")
 
 
+def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int]], list[str], Path | None]:
+    """The (spec, seed) episodes to attempt, the unsupported variation ids, and the manifest path.
+
+    Raises:
+        UnsupportedVariation: a variation of the split has no simulator and skip_unsupported is off.
+    """
+    if cfg.suite is None:
+        spec = get_task(cfg.task)
+        return [(spec, s) for s in range(cfg.seed_start, cfg.seed_start + cfg.episodes)], [], None
+    suite = load_suite(cfg.suite)
+    n = cfg.episodes_per_variation
+    manifest = build_manifest(suite, cfg.split_seed, train_episodes=n or 50, test_episodes=n or 25)
+    rows = manifest.rows_of(cfg.split)
+    if cfg.only:
+        rows = [r for r in rows if any(fnmatch.fnmatchcase(r.variation, pat) for pat in cfg.only)]
+        if not rows:
+            raise ValueError(f"--only {list(cfg.only)} matches no {cfg.split} variation of suite {suite.name!r}")
+    specs, unsupported, reasons = {}, [], []
+    for vid in dict.fromkeys(r.variation for r in rows):
+        try:
+            specs[vid] = task_spec_for(suite, suite.variations[vid])
+        except UnsupportedVariation as exc:
+            unsupported.append(vid)
+            reasons.append(str(exc))
+    if unsupported and not cfg.skip_unsupported:
+        raise UnsupportedVariation(
+            f"{len(unsupported)} of {len(specs) + len(unsupported)} {cfg.split} variations cannot be simulated yet; "
+            f"pass --skip-unsupported to generate the others. First: {reasons[0]}"
+        )
+    path = None
+    if specs:
+        path = write_manifest(manifest, home / "splits" / suite.name / f"seed-{cfg.split_seed}")
+    jobs = [(specs[r.variation], r.episode_seed) for r in rows if r.variation in specs]
+    return jobs, unsupported, path
+
+
 def generate(cfg: GenerateConfig) -> GenerateSummary:
-    """Run the expert on every missing seed, stage each episode, then commit the dataset."""
-    spec = get_task(cfg.task)
+    """Run the expert on every missing episode, stage each one, then commit the dataset."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
     check_writable(home)
     root = DataRoot(home)
     rec_cfg = RecorderConfig(n_points=cfg.n_points)
-    env = make_env(spec)
-    fps = env.unwrapped.control_freq
+    jobs, unsupported, manifest_path = plan_jobs(cfg, home)
+    if not jobs:
+        raise UnsupportedVariation(f"nothing to generate: no variation of split {cfg.split!r} can be simulated yet")
+    gated: set[str] = set()
     cams = list(rec_cfg.cameras)
-    size = env.unwrapped.camera_size
-    store = DatasetStore(root, cfg.dataset, episode_features(cams, size, cfg.n_points), fps)
+    store = DatasetStore(root, cfg.dataset, episode_features(cams, CAMERA_SIZE, cfg.n_points),
+                         fps=CONTROL_FREQ)
     if store.exists() and not (cfg.resume or cfg.overwrite):
         n = len(store.manifest())
         raise DatasetExistsError(
@@ -134,13 +209,21 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         if cfg.overwrite:
             store.discard_staged()
         known = set() if cfg.overwrite else store.known_uids()
-        seeds = list(range(cfg.seed_start, cfg.seed_start + cfg.episodes))
-        todo = [s for s in seeds if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
-        expert = EXPERTS[spec.expert]()
-        succeeded, failures = 0, {}
+        todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
+        succeeded, failures, per_var = 0, {}, {}
+        env, env_key = None, None
         bar = tqdm(todo, desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
-        for seed in bar:
+        for spec, seed in bar:
+            if env_key != spec.variation:  # one scene per variation, rebuilt when it changes
+                if spec.variation not in gated:  # an asset enters a dataset only through the gate
+                    require_gate(spec, seed)
+                    gated.add(spec.variation)
+                if env is not None:
+                    env.close()
+                env, env_key = make_env(spec), spec.variation
+                expert = EXPERTS[spec.expert]()
             ep = record_episode(env, expert, seed, spec.variation, spec.level, rec_cfg)
+            fps = env.unwrapped.control_freq
             ep.sidecar.metadata = _sidecar_metadata(spec, seed, fps, run_id)
             record = EpisodeRecord(
                 uid=episode_uid(spec.env_id, spec.variation, seed, "demo"), dataset=cfg.dataset,
@@ -154,10 +237,13 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             keep = ep.num_frames > 0 and (ep.success or cfg.keep_failures)
             store.stage(record, ep.frames if keep else None, ep.sidecar)
             succeeded += ep.success
+            n, ok = per_var.get(spec.variation, (0, 0))
+            per_var[spec.variation] = (n + 1, ok + ep.success)
             if not ep.success:
                 failures[ep.failure_reason] = failures.get(ep.failure_reason, 0) + 1
             bar.set_postfix(success=f"{succeeded}/{bar.n + 1}")
-        env.close()
+        if env is not None:
+            env.close()
         if todo or store.staged() or cfg.overwrite:
             result = store.commit(catalog, overwrite=cfg.overwrite)
             stored, frames = result.stored_episodes, result.frames
@@ -167,8 +253,9 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         catalog.finish_run(run_id, "finished")
     return GenerateSummary(
         dataset=cfg.dataset, dataset_path=store.link, catalog_path=root.catalog_path,
-        attempted=len(todo), succeeded=succeeded, skipped=len(seeds) - len(todo),
+        attempted=len(todo), succeeded=succeeded, skipped=len(jobs) - len(todo),
         stored_episodes=stored, frames=frames, seconds=time.time() - started, failures=failures,
+        per_variation=per_var, unsupported=unsupported, manifest_path=manifest_path,
     )
 
 

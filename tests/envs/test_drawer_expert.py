@@ -48,7 +48,7 @@ def test_plan_summary_holds_the_affordance():
     assert np.allclose(s["affordance"]["contact_point"], handle, atol=1e-5)
     traj = np.array(s["affordance"]["trajectory"])
     assert traj.shape[1] == 3 and np.linalg.norm(traj[-1] - traj[0]) > 0.2
-    assert list(s["plan"]["phases"]) == ["pre_grasp", "grasp", "close", "pull", "settle"]
+    assert list(s["plan"]["phases"]) == ["retract", "pre_grasp", "grasp", "close", "pull", "settle"]
 
 
 @pytest.mark.slow
@@ -56,3 +56,20 @@ def test_expert_success_rate_over_50_seeds():
     wins = sum(run_expert(seed) for seed in range(50))
     print(f"drawer expert: {wins}/50 = {2 * wins} %")
     assert wins >= 48  # >= 95 %
+
+
+@pytest.mark.parametrize("seed", [0, 1])
+def test_close_expert_shuts_an_open_drawer(seed):
+    from artibench.envs.registry import EXPERTS
+
+    env = gym.make("ArtiCloseDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos")
+    env.reset(seed=seed)
+    assert float(env.unwrapped.cabinet.get_qpos()[0, 0]) > 0.15  # it starts open
+    expert = EXPERTS["drawer_close_ik@1"]()
+    expert.reset(env.unwrapped)
+    t, info = 0, None
+    while (a := expert.act(t, None)) is not None:
+        _, _, _, _, info = env.step(a)
+        t += 1
+    env.close()
+    assert bool(info["success"][0]) and "push" in expert.phases

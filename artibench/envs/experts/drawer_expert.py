@@ -6,6 +6,8 @@ pinocchio IK, whose success flag we check: an unreachable keyframe becomes a rec
 reason (``ik_unreachable:<keyframe>``), never a silent hold.
 
 The plan (all poses in the world frame, converted to the robot root frame for IK):
+  0. ``retract``: the TCP backs away from the cabinet in a straight line, so the joint-space move
+     that follows sweeps through free space, not across the other drawers' handles;
   1. ``pre_grasp``: 10 cm in front of the handle, hand level, fingers open (joint-space move);
   2. ``grasp``: the TCP on the handle axis (straight line, IK at each 1 cm waypoint);
   3. ``close``: the gripper closes and holds;
@@ -39,6 +41,7 @@ class DrawerExpertConfig:
     """Tuning of the drawer expert (metres, radians, control steps)."""
 
     pre_grasp_distance: float = 0.10  # stand-off in front of the handle before the approach
+    retract_distance: float = 0.15  # first move: straight back from the cabinet
     cartesian_step: float = 0.01  # waypoint spacing on straight-line segments
     pull_step: float = 0.008  # slower while pulling, so the grasp holds
     max_joint_step: float = 0.06  # rad per control step on joint-space moves
@@ -48,6 +51,9 @@ class DrawerExpertConfig:
     # for 0.5); a value <= 0 closes it
     target_fraction: float = 0.75
     ik_iterations: int = 200
+    # approach tilted down by this angle (the fingers still close across a horizontal bar); a
+    # level hand needs the Panda's joint 6 at its limit for low or near handles
+    approach_pitch_deg: float = 0.0
 
     def __post_init__(self) -> None:
         if not -0.1 <= self.target_fraction <= 1:
@@ -73,13 +79,16 @@ class Plan:
     trajectory: np.ndarray | None = None  # (K, 3) world TCP positions after contact
 
 
-def grasp_rotation(pull_dir: np.ndarray, current: Rotation) -> Rotation:
+def grasp_rotation(pull_dir: np.ndarray, current: Rotation, pitch_deg: float = 0.0) -> Rotation:
     """Hand orientation for a horizontal bar: approach (TCP z) into the cabinet, fingers
     closing vertically (TCP y = ±world z), so they close across the bar.
 
     The gripper is symmetric, so of the two finger-axis signs we take the one nearer the hand's
     ``current`` orientation: it keeps the wrist away from its joint limits."""
     z = -pull_dir / np.linalg.norm(pull_dir)
+    if pitch_deg:
+        z = z * np.cos(np.deg2rad(pitch_deg)) - np.array([0.0, 0.0, 1.0]) * np.sin(np.deg2rad(pitch_deg))
+        z /= np.linalg.norm(z)
     candidates = []
     for sign in (1.0, -1.0):
         y = np.array([0.0, 0.0, sign])
@@ -115,6 +124,8 @@ class DrawerExpert:
             self._pm = robot.create_pinocchio_model()
             self._tcp_index = [link.name for link in robot.get_links()].index(env.agent.ee_link_name)
             self._mask = [1] * 7 + [0, 0]
+            self._qlimits = robot.get_qlimits()[0].cpu().numpy().astype(np.float64)  # (9, 2)
+            self._rest = np.asarray(env.agent.keyframes["rest"].qpos, dtype=np.float64)
             self.env = env
         self.current_plan = None
         self.current_plan = self.plan()
@@ -141,15 +152,25 @@ class DrawerExpert:
 
     # ------------------------------------------------------------------ IK
     def _ik(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str) -> np.ndarray:
+        """IK from ``q_init``, then from the rest pose; an ``ik_unreachable`` failure if neither converges.
+
+        SAPIEN's pinocchio IK does not respect joint limits. The solution is clamped to them, which
+        is what the PD controller would do with an out-of-range target: the action sent is always
+        one the arm can hold. (Rejecting clamped solutions by forward kinematics was measured to
+        refuse plans that succeed physically: 60–86 % instead of 100 % on the opening variations.)
+        """
         root = self.env.agent.robot.pose.sp
         target = root.inv() * world_pose
-        q, ok, _err = self._pm.compute_inverse_kinematics(
-            self._tcp_index, target, initial_qpos=q_init, active_qmask=self._mask,
-            max_iterations=self.config.ik_iterations,
-        )
-        if not ok:
-            raise ExpertFailure(f"ik_unreachable:{name}")
-        return np.asarray(q, dtype=np.float64)
+        for seed in (q_init, self._rest):
+            q, ok, _err = self._pm.compute_inverse_kinematics(
+                self._tcp_index, target, initial_qpos=np.asarray(seed, dtype=np.float64),
+                active_qmask=self._mask, max_iterations=self.config.ik_iterations,
+            )
+            if ok:
+                q = np.asarray(q, dtype=np.float64)
+                q[:7] = np.clip(q[:7], self._qlimits[:7, 0], self._qlimits[:7, 1])
+                return q
+        raise ExpertFailure(f"ik_unreachable:{name}")
 
     def _line(self, start: np.ndarray, end: np.ndarray, rot: Rotation, q: np.ndarray,
               step: float, name: str) -> list[np.ndarray]:
@@ -176,14 +197,13 @@ class DrawerExpert:
         handle = env.handle_pose().p.astype(np.float64)
         pull = env.pull_direction().astype(np.float64)
         tcp_q = env.agent.tcp.pose.sp.q  # w, x, y, z
-        rot = grasp_rotation(pull, Rotation.from_quat([*tcp_q[1:], tcp_q[0]]))
+        rot = grasp_rotation(pull, Rotation.from_quat([*tcp_q[1:], tcp_q[0]]), cfg.approach_pitch_deg)
         pre = handle + pull * cfg.pre_grasp_distance
         limit = env.cabinet_spec.joint_limit
         q_now = float(env.cabinet.get_qpos()[0, env.target_qidx])
         travel = cfg.target_fraction * limit - q_now  # > 0 pulls out, < 0 pushes in
         end = handle + pull * travel
 
-        q_pre = self._ik(_pose(pre, rot), q0, "pre_grasp")
         rows: list[tuple[np.ndarray, float]] = []
         phases: dict[str, int] = {}
 
@@ -191,7 +211,14 @@ class DrawerExpert:
             phases.setdefault(phase, len(rows))
             rows.extend((q, gripper) for q in qs)
 
-        add("pre_grasp", self._joint_move(q0, q_pre), GRIPPER_OPEN)
+        tcp0 = env.agent.tcp.pose.sp
+        start = tcp0.p.astype(np.float64)
+        away = start + pull * cfg.retract_distance
+        rot0 = Rotation.from_quat([*tcp0.q[1:], tcp0.q[0]])
+        retract = self._line(start, away, rot0, q0, cfg.cartesian_step, "retract")
+        add("retract", retract, GRIPPER_OPEN)
+        q_pre = self._ik(_pose(pre, rot), retract[-1], "pre_grasp")
+        add("pre_grasp", self._joint_move(retract[-1], q_pre), GRIPPER_OPEN)
         approach = self._line(pre, handle, rot, q_pre, cfg.cartesian_step, "grasp")
         add("grasp", approach, GRIPPER_OPEN)
         add("close", [approach[-1]] * cfg.close_steps, GRIPPER_CLOSED)

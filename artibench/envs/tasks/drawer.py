@@ -22,6 +22,7 @@ from artibench.envs.predicates import get_predicate
 #: Sensor uid in ManiSkill → camera key in ArtiBench datasets (``observation.images.<key>``).
 CAMERAS = {"front": "front_camera", "wrist": "hand_camera"}
 CAMERA_SIZE = 128
+CONTROL_FREQ = 20  # Hz: one stored frame per control step
 
 #: named initial arm poses (7 joints + 2 fingers). "rest" is ManiSkill's Panda keyframe, its TCP
 #: low and 0.62 m forward; "retracted" (solved with SAPIEN's IK for a TCP at (0.30, 0, 0.55),
@@ -92,7 +93,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
     # ------------------------------------------------------------------ configuration
     @property
     def _default_sim_config(self):
-        return SimConfig(sim_freq=100, control_freq=20)
+        return SimConfig(sim_freq=100, control_freq=CONTROL_FREQ)
 
     @property
     def _default_sensor_configs(self):
@@ -200,6 +201,8 @@ class ArtiCloseDrawerEnv(ArtiOpenDrawerEnv):
     """
 
     def __init__(self, *args, initial_open_fraction: float = 0.6, predicate: str = "prismatic_closed@1",
-                 robot_init: str = "retracted", **kwargs):
+                 robot_init: str = "retracted", cabinet_x: float = 1.0, **kwargs):
+        # 5 cm further than the open task: a drawer that starts open puts its handle that much
+        # nearer the base, where a low (bottom-drawer) horizontal approach is cramped
         super().__init__(*args, initial_open_fraction=initial_open_fraction, predicate=predicate,
-                         robot_init=robot_init, **kwargs)
+                         robot_init=robot_init, cabinet_x=cabinet_x, **kwargs)

@@ -1,0 +1,79 @@
+"""The suite spec: paper counts, and malformed files failing with the culprit named."""
+
+import copy
+
+import pytest
+import yaml
+
+from artibench.datasets.suite import SUITES_DIR, SuiteError, load_suite, render_suite
+
+SPEC = yaml.safe_load((SUITES_DIR / "artibench-s.yaml").read_text())
+
+
+def test_counts_match_the_paper():
+    c = load_suite("artibench-s").counts()
+    assert (c["train_tasks"], c["train_variations"]) == (9, 12)
+    assert (c["short_test_tasks"], c["short_test_variations"]) == (16, 22)
+    assert (c["test_L0"], c["test_L1"], c["test_L2"], c["test_L3"]) == (12, 3, 4, 3)
+    assert (c["long_test_tasks"], c["long_test_variations"]) == (8, 14)
+
+
+def test_l0_variations_inherit_their_training_base():
+    s = load_suite("artibench-s")
+    v = s.variations["open_drawer/drawer/top@L0"]
+    base = s.variations[v.base]
+    assert (v.task, v.instance, v.part, v.instructions) == (base.task, base.instance, base.part, base.instructions)
+    assert v.placement == "novel" and base.placement == "train"
+
+
+def test_render_lists_every_variation():
+    s = load_suite("artibench-s")
+    text = render_suite(s)
+    assert "train: 9 tasks / 12 variations" in text
+    assert all(vid in text for vid in s.variations)
+
+
+def _load(tmp_path, doc):
+    p = tmp_path / "broken.yaml"
+    p.write_text(yaml.safe_dump(doc))
+    return load_suite(p)
+
+
+def _variation(doc, vid):
+    return next(v for v in doc["variations"] if v["id"] == vid)
+
+
+@pytest.mark.parametrize(
+    "mutate, culprit",
+    [
+        (lambda d: _variation(d, "open_drawer/drawer/top").pop("instructions"),
+         "variation 'open_drawer/drawer/top': field 'instructions': missing"),
+        (lambda d: d["instances"][0].update(category="spaceship"),
+         "instance 'drawer': field 'category': unknown category 'spaceship'"),
+        (lambda d: d["tasks"].append(dict(d["tasks"][0])), "task 'open_drawer': field 'id': duplicate id"),
+        (lambda d: _variation(d, "open_drawer_small/drawer_small/top").update(instance="drawer"),
+         "variation 'open_drawer_small/drawer_small/top': field 'level': L2 needs a novel instance"),
+        (lambda d: _variation(d, "open_trashcan/trashcan/lid").update(instance="microwave", part="door"),
+         "variation 'open_trashcan/trashcan/lid': field 'level': L3 needs a novel category"),
+        (lambda d: _variation(d, "open_drawer/drawer/middle").update(part="top"),
+         "variation 'open_drawer/drawer/middle': field 'level': L1 needs a novel part"),
+        (lambda d: _variation(d, "open_drawer/drawer/top").update(part="handle"),
+         "variation 'open_drawer/drawer/top': field 'part': instance 'drawer' has no part 'handle'"),
+        (lambda d: _variation(d, "close_drawer/drawer/top@L0").update(base="nope"),
+         "variation 'close_drawer/drawer/top@L0': field 'base'"),
+    ],
+    ids=["missing-field", "unknown-category", "duplicate-id", "L2-with-train-instance",
+         "L3-with-train-category", "L1-with-train-part", "unknown-part", "bad-base"],
+)
+def test_malformed_suites_name_the_culprit(tmp_path, mutate, culprit):
+    doc = copy.deepcopy(SPEC)
+    mutate(doc)
+    with pytest.raises(SuiteError) as err:
+        _load(tmp_path, doc)
+    assert culprit in str(err.value)
+    assert "broken.yaml" in str(err.value)
+
+
+def test_unknown_suite_names_the_known_ones():
+    with pytest.raises(ValueError, match="known suites: .*artibench-s"):
+        load_suite("artibench-xl")

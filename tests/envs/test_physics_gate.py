@@ -1,0 +1,53 @@
+"""Every simulated variation of ArtiBench-S passes the physics gate; a broken scene does not."""
+
+import dataclasses
+
+import pytest
+
+from artibench.datasets.suite import load_suite
+from artibench.envs.physics_gate import PhysicsGateError, physics_gate, require_gate
+from artibench.envs.suite_envs import UnsupportedVariation, supported, task_spec_for
+
+SUITE = load_suite("artibench-s")
+SIMULATED = [v.id for v in SUITE.variations.values() if supported(SUITE, v)]
+
+
+def test_the_drawer_variations_are_simulated():
+    assert len(SIMULATED) == 11
+    assert all(SUITE.category_of(SUITE.variations[v]).asset == "drawer_cabinet" for v in SIMULATED)
+
+
+@pytest.mark.parametrize("vid", SIMULATED)
+def test_gate_passes(vid):
+    report = physics_gate(task_spec_for(SUITE, SUITE.variations[vid]), seed=11)
+    assert report.passed, report.problems
+    assert report.rest_drift_m < 1e-3 and report.max_penetration_m < 2e-3 and report.reachable
+
+
+def test_gate_fails_a_scene_that_intersects_the_robot():
+    spec = task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    broken = dataclasses.replace(spec, env_kwargs={**spec.env_kwargs, "cabinet_x": 0.45})
+    with pytest.raises(PhysicsGateError, match="interpenetrate"):
+        require_gate(broken)
+
+
+def test_gate_fails_an_unreachable_part():
+    spec = task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    far = dataclasses.replace(spec, env_kwargs={**spec.env_kwargs, "cabinet_x": 2.5})
+    report = physics_gate(far)
+    assert not report.reachable and any("ik_unreachable" in p for p in report.problems)
+
+
+def test_unsupported_variations_say_why():
+    with pytest.raises(UnsupportedVariation, match="hinged_box"):
+        task_spec_for(SUITE, SUITE.variations["open_oven/oven3/door"])
+    with pytest.raises(UnsupportedVariation, match="distractors"):
+        task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top@L0"])
+    with pytest.raises(UnsupportedVariation, match="long-horizon"):
+        task_spec_for(SUITE, SUITE.variations["bin_dispose_trash/bin/can"])
+
+
+def test_drawer_parts_map_to_their_joint():
+    spec = task_spec_for(SUITE, SUITE.variations["close_drawer/drawer/middle"])
+    assert spec.env_id == "ArtiCloseDrawer-v1" and spec.env_kwargs["drawer_index"] == 1
+    assert spec.level == "L1" and spec.expert == "drawer_close_ik@1"
