@@ -9,8 +9,19 @@ from typing import Annotated, Literal
 import tyro
 
 from artibench.pipelines.generate import GenerateConfig, generate
+from artibench.pipelines.memory import (
+    MemoryQueryConfig,
+    MemoryReembedConfig,
+    MemorySqlConfig,
+    MemorySyncConfig,
+    memory_sql,
+    query_memory,
+    reembed_memory,
+    sync_memory,
+)
 from artibench.pipelines.quickstart import QuickstartConfig, quickstart
 from artibench.pipelines.splits import SplitsConfig, make_splits, show_suite
+from artibench.pipelines.stats import StatsConfig, stats
 from artibench.pipelines.view import ViewConfig, view
 
 #: flags without a ``--cfg.`` prefix
@@ -46,10 +57,30 @@ def splits_cmd(cfg: Annotated[SplitsConfig, Flags]) -> None:
     print(make_splits(cfg))
 
 
+MemoryCommand = (
+    Annotated[MemoryQueryConfig, tyro.conf.subcommand("query")]
+    | Annotated[MemorySqlConfig, tyro.conf.subcommand("sql")]
+    | Annotated[MemoryReembedConfig, tyro.conf.subcommand("reembed")]
+    | Annotated[MemorySyncConfig, tyro.conf.subcommand("sync")]
+)
+MEMORY_ACTIONS = {MemoryQueryConfig: query_memory, MemorySqlConfig: memory_sql,
+                  MemoryReembedConfig: reembed_memory, MemorySyncConfig: sync_memory}
+
+
+def memory_cmd(cmd: Annotated[MemoryCommand, Flags]) -> None:
+    """The affordance memory bank: query, sql (read-only), reembed, sync."""
+    print(MEMORY_ACTIONS[type(cmd)](cmd))
+
+
+def stats_cmd(cfg: Annotated[StatsConfig, Flags]) -> None:
+    """Success and memory-growth tables, and PNG plots of both."""
+    print(stats(cfg))
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
-                "suite": suite_cmd, "splits": splits_cmd}
+                "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

@@ -17,7 +17,7 @@ import duckdb
 
 from artibench.datasets.episode import COLUMNS, EpisodeRecord
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2
 
 # Each entry upgrades the schema from version i to i + 1. Never edit a released entry.
 MIGRATIONS: list[str] = [
@@ -61,6 +61,56 @@ MIGRATIONS: list[str] = [
         started_at TIMESTAMP NOT NULL,
         finished_at TIMESTAMP
     );
+    """,
+    # v2: the affordance memory bank, the object/part identity of episodes, and the views
+    """
+    ALTER TABLE episodes ADD COLUMN instance VARCHAR DEFAULT '';
+    ALTER TABLE episodes ADD COLUMN part VARCHAR DEFAULT '';
+    ALTER TABLE episodes ADD COLUMN category VARCHAR DEFAULT '';
+    ALTER TABLE episodes ADD COLUMN articulation VARCHAR DEFAULT '';
+    CREATE TABLE affordance_memory (
+        uid VARCHAR PRIMARY KEY,
+        source_episode VARCHAR NOT NULL,
+        dataset VARCHAR NOT NULL,
+        task VARCHAR NOT NULL,
+        variation VARCHAR NOT NULL,
+        object VARCHAR NOT NULL,
+        category VARCHAR NOT NULL,
+        part VARCHAR NOT NULL,
+        articulation VARCHAR NOT NULL CHECK (articulation IN ('prismatic', 'revolute')),
+        contact_point_world FLOAT[3] NOT NULL,
+        contact_point_part FLOAT[3] NOT NULL,
+        trajectory FLOAT[3][] NOT NULL,
+        crop_ref VARCHAR NOT NULL,
+        cloud_ref VARCHAR NOT NULL,
+        embedding FLOAT[] NOT NULL,
+        embedding_dim INTEGER NOT NULL,
+        embedder VARCHAR NOT NULL,
+        embedder_version VARCHAR NOT NULL,
+        inserted_at TIMESTAMP NOT NULL,
+        source_run VARCHAR NOT NULL,
+        origin VARCHAR NOT NULL CHECK (origin IN ('demo', 'rollout'))
+    );
+    CREATE VIEW memory_growth AS
+        SELECT articulation AS bucket, inserted_at, source_run, origin, uid,
+               row_number() OVER (PARTITION BY articulation ORDER BY inserted_at, uid) AS bucket_size
+        FROM affordance_memory;
+    CREATE VIEW success_by_level AS
+        SELECT source, level, count(*) AS episodes, sum(success::INTEGER) AS successes,
+               avg(success::INTEGER) AS success_rate
+        FROM episodes GROUP BY source, level;
+    CREATE VIEW success_by_task AS
+        SELECT source, task, level, count(*) AS episodes, sum(success::INTEGER) AS successes,
+               avg(success::INTEGER) AS success_rate
+        FROM episodes GROUP BY source, task, level;
+    CREATE VIEW failures AS
+        SELECT uid, dataset, source, run_id, task, variation, level, seed, failure_reason, failed_step,
+               frames, sidecar_path
+        FROM episodes WHERE NOT success;
+    CREATE VIEW generation_yield AS
+        SELECT dataset, run_id, variation, count(*) AS attempts, sum(success::INTEGER) AS successes,
+               avg(success::INTEGER) AS yield, sum(CASE WHEN success THEN frames ELSE 0 END) AS stored_frames
+        FROM episodes WHERE source = 'demo' GROUP BY dataset, run_id, variation;
     """,
 ]
 

@@ -54,6 +54,11 @@ class EpisodeRecord:
     sidecar_sha256: str
     created_at: str  # ISO 8601, UTC
     episode_index: int | None = None
+    # what was manipulated (suite identity; empty in manifests written before schema v2)
+    instance: str = ""
+    part: str = ""
+    category: str = ""
+    articulation: str = ""
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS:

@@ -25,7 +25,16 @@ from artibench.datasets.features import TASK, Feature, to_lerobot_features
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 # SVT-AV1 prints its whole configuration per video at its default level; errors only.
 os.environ.setdefault("SVT_LOG", "1")
-av.logging.set_level(av.logging.ERROR)  # encoders and muxers narrate every file otherwise
+
+
+def quiet_libav() -> None:
+    """Errors only from FFmpeg. LeRobot restores libav's default callback after each encode,
+    after which libx264 and the mp4 muxer print a dozen lines per video; call this around it."""
+    av.logging.set_level(av.logging.ERROR)
+    av.logging.set_libav_level(av.logging.ERROR)  # the native threshold, which the default callback obeys
+
+
+quiet_libav()
 
 ROBOT_TYPE = "panda"
 #: H.264, one of LeRobot's valid codecs: on 2 CPU cores it encodes an episode's two 128² videos
@@ -75,9 +84,11 @@ def write_episode_dataset(
                 frame[key] = value
             frame[TASK] = instruction
             ds.add_frame(frame)
+        quiet_libav()
         ds.save_episode()
     finally:
         ds.finalize()
+        quiet_libav()
 
 
 def aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
@@ -86,10 +97,12 @@ def aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
 
     # aggregate_datasets logs every file it copies at INFO; keep the user's console readable
     logging.getLogger().setLevel(max(logging.getLogger().level, logging.WARNING))
+    quiet_libav()
     aggregate_datasets(
         repo_ids=[repo_id] * len(sources), aggr_repo_id=repo_id, roots=[Path(s) for s in sources],
         aggr_root=Path(dest),
     )
+    quiet_libav()
 
 
 def load_dataset(root: Path, repo_id: str, **kwargs):

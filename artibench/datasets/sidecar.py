@@ -13,7 +13,10 @@ topic                                     schema                   content
 /sim/state                                JSON (jsonschema)        ManiSkill ``get_state()`` vector
 /events                                   foxglove.Log             grasp, contact, success, …
 /plan                                     JSON (jsonschema)        phases and keyframes (once)
-/affordance                               JSON (jsonschema)        contact point + trajectory (once)
+/affordance                               JSON (jsonschema)        contact point + trajectory, target
+                                                                   part id, link and pose (once)
+/part/crop                                foxglove.RawImage (rgb8) target part's first-frame crop
+/part/cloud                               JSON (jsonschema)        target part's first-frame points
 ========================================= ======================== ============================
 MCAP metadata records: ``episode`` (the episode's identity) and ``segmentation_legend``.
 
@@ -57,6 +60,7 @@ _JSON_SCHEMAS = {
         "type": "object",
         "properties": {"phases": {"type": "object"}, "keyframes": {"type": "object"}},
     },
+    "artibench.PartCloud": {"type": "object", "properties": {"points": {"type": "array"}}},
     "artibench.Affordance": {
         "type": "object",
         "properties": {
@@ -107,6 +111,8 @@ class SidecarData:
     affordance: dict = field(default_factory=dict)
     metadata: dict[str, str] = field(default_factory=dict)
     segmentation_legend: dict[int, str] = field(default_factory=dict)
+    part_crop: np.ndarray | None = None  # (h, w, 3) uint8
+    part_cloud: np.ndarray | None = None  # (n, 3) float32, world
 
     @property
     def num_frames(self) -> int:
@@ -215,6 +221,14 @@ def write_sidecar(path: Path, data: SidecarData) -> str:
             put(ch.proto("/events", Log), ev.frame, log.SerializeToString())
         put(ch.json("/plan", "artibench.Plan"), 0, json.dumps(data.plan).encode())
         put(ch.json("/affordance", "artibench.Affordance"), 0, json.dumps(data.affordance).encode())
+        if data.part_crop is not None:
+            h, w = data.part_crop.shape[:2]
+            put(ch.proto("/part/crop", RawImage), 0, RawImage(
+                timestamp=_stamp(0), frame_id="front_optical", width=w, height=h, encoding="rgb8", step=3 * w,
+                data=np.ascontiguousarray(data.part_crop, dtype=np.uint8).tobytes()).SerializeToString())
+        if data.part_cloud is not None:
+            put(ch.json("/part/cloud", "artibench.PartCloud"), 0,
+                json.dumps({"points": np.asarray(data.part_cloud, dtype=np.float32).tolist()}).encode())
         writer.finish()
         f.flush()
         os.fsync(f.fileno())
@@ -259,6 +273,8 @@ def read_sidecar(path: Path) -> SidecarData:
         raise ValueError(f"{path}: not a readable MCAP sidecar ({exc})") from exc
 
     fps_meta = meta.get("episode", {}).get("fps")
+    crop_msg = (per_topic.get("/part/crop") or [None])[0]
+    cloud_msg = (per_topic.get("/part/cloud") or [None])[0]
     cams = sorted({t.split("/")[2] for t in per_topic if t.startswith("/camera/")})
     cameras = {}
     for cam in cams:
@@ -302,4 +318,7 @@ def read_sidecar(path: Path) -> SidecarData:
         affordance=(per_topic.get("/affordance") or [{}])[0],
         metadata=meta.get("episode", {}),
         segmentation_legend={int(k): v for k, v in meta.get("segmentation_legend", {}).items()},
+        part_crop=(np.frombuffer(crop_msg.data, np.uint8).reshape(crop_msg.height, crop_msg.width, 3)
+                   if crop_msg is not None else None),
+        part_cloud=np.array(cloud_msg["points"], dtype=np.float32).reshape(-1, 3) if cloud_msg else None,
     )

@@ -38,6 +38,9 @@ class TaskSpec:
     expert: str = ""
     primitive: str = "open"
     articulation: str = "prismatic"
+    instance: str = ""  # suite instance id (the manipulated object)
+    part: str = ""  # its part id
+    category: str = ""  # the instance's category
 
     def __post_init__(self) -> None:
         if self.level not in LEVELS:
@@ -63,6 +66,8 @@ BUILTIN_TASKS: dict[str, TaskSpec] = {
         env_kwargs={"drawer_index": 0, "cabinet": {"n_drawers": 3}},
         instructions=("open the top drawer", "pull the top drawer open", "slide out the top drawer"),
         expert="drawer_ik@1",
+        # the default cabinet is ArtiBench-S's "drawer" instance (same parameters)
+        instance="drawer", part="top", category="drawer_cabinet",
     ),
 }
 

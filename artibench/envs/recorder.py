@@ -21,6 +21,7 @@ from mani_skill.envs.utils.observations.observations import sensor_data_to_point
 
 from artibench.datasets import features as F
 from artibench.datasets.sidecar import CameraStream, SidecarData, SidecarEvent
+from artibench.envs.part_view import capture_part
 from artibench.envs.tasks.drawer import CAMERAS
 
 #: points kept in the fused cloud lie in this world box (metres): the robot's workspace
@@ -121,9 +122,12 @@ class _EpisodeBuffer:
         self.extr = {c: [] for c in cfg.cameras}
         self.qpos, self.qvel, self.sim_state, self.tcp = [], [], [], []
         self.events: list[SidecarEvent] = []
+        self.part: dict | None = None  # the target part's first-frame view (part_view.capture_part)
 
     def add_observation(self, obs: dict, action: np.ndarray) -> None:
         u = self.u
+        if self.part is None:
+            self.part = capture_part(obs, u)
         for cam in self.cfg.cameras:
             d = obs["sensor_data"][CAMERAS[cam]]
             self.rgb[cam].append(_np(d["rgb"][0]))
@@ -168,9 +172,13 @@ class _EpisodeBuffer:
             qvel=np.asarray(self.qvel, dtype=np.float32).reshape(n, j),
             sim_state=sim.reshape(n, -1) if n else np.zeros((0, 0), np.float32),
             tcp_pose=np.asarray(self.tcp, dtype=np.float32).reshape(n, 7),
-            events=self.events, plan=plan.get("plan", {}), affordance=plan.get("affordance", {}),
+            events=self.events, plan=plan.get("plan", {}), affordance=dict(plan.get("affordance", {})),
             segmentation_legend=self.legend,
         )
+        if self.part is not None:
+            sidecar.part_crop, sidecar.part_cloud = self.part["crop"], self.part["cloud"]
+            sidecar.affordance.update(segmentation_id=self.part["segmentation_id"], part_link=self.part["link"],
+                                      part_pose=self.part["pose"].tolist())
         return RecordedEpisode(frames, sidecar, success, failure_reason, failed_step, self.events)
 
 

@@ -83,7 +83,8 @@ def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive
         "placement_yaw": float(np.deg2rad(placement.yaw_deg)),
     }
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
-                    instructions=v.instructions, expert=expert, primitive=primitive, articulation="prismatic")
+                    instructions=v.instructions, expert=expert, primitive=primitive, articulation="prismatic",
+                    instance=v.instance, part=v.part, category=inst.category)
 
 
 @register_simulator("drawer_cabinet", "open")

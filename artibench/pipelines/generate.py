@@ -38,6 +38,8 @@ from artibench.envs.physics_gate import require_gate
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.registry import EXPERTS
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
+from artibench.memory_store.bank import ingest
+from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 
 
 @dataclass
@@ -66,6 +68,7 @@ class GenerateConfig:
     keep_failures: bool = False  # also store the frames of failed demonstrations
     n_points: int = 1024  # fused point-cloud size per frame
     progress: bool = True  # show a progress bar
+    embedder: str = DEFAULT_EMBEDDER  # memory-bank embedder for the successful articulated demos
 
     def __post_init__(self) -> None:
         if self.episodes < 1:
@@ -106,6 +109,7 @@ class GenerateSummary:
     per_variation: dict[str, tuple[int, int]] = field(default_factory=dict)  # id → (attempted, succeeded)
     unsupported: list[str] = field(default_factory=list)
     manifest_path: Path | None = None
+    memory_added: int = 0
 
     @property
     def yield_rate(self) -> float:
@@ -130,6 +134,7 @@ class GenerateSummary:
                          + ", ".join(self.unsupported))
         if self.manifest_path:
             lines.append(f"manifest  {self.manifest_path}")
+        lines.append(f"memory    +{self.memory_added} affordance entries (table affordance_memory)")
         lines += [f"sidecars  {self.dataset_path / 'sidecars'}", f"catalog   {self.catalog_path}"]
         return "\n".join(lines)
 
@@ -232,7 +237,8 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
                 source="demo", run_id=run_id, success=ep.success, failure_reason=ep.failure_reason,
                 failed_step=ep.failed_step, predicate=env.unwrapped.predicate.key, frames=ep.num_frames,
                 fps=fps, sidecar_path="", sidecar_sha256="",
-                created_at=datetime.now(UTC).isoformat(),
+                created_at=datetime.now(UTC).isoformat(), instance=spec.instance, part=spec.part,
+                category=spec.category, articulation=spec.articulation,
             )
             keep = ep.num_frames > 0 and (ep.success or cfg.keep_failures)
             store.stage(record, ep.frames if keep else None, ep.sidecar)
@@ -250,12 +256,15 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         else:
             committed = [r for r in store.manifest() if r.episode_index is not None]
             stored, frames = len(committed), sum(r.frames for r in committed)
+        # after the commit, so memory only ever points at committed episodes; idempotent, so a
+        # run killed before this line is healed by the next one
+        added = ingest(catalog, root, store.manifest(), make_embedder(cfg.embedder))
         catalog.finish_run(run_id, "finished")
     return GenerateSummary(
         dataset=cfg.dataset, dataset_path=store.link, catalog_path=root.catalog_path,
         attempted=len(todo), succeeded=succeeded, skipped=len(jobs) - len(todo),
         stored_episodes=stored, frames=frames, seconds=time.time() - started, failures=failures,
-        per_variation=per_var, unsupported=unsupported, manifest_path=manifest_path,
+        per_variation=per_var, unsupported=unsupported, manifest_path=manifest_path, memory_added=len(added),
     )
 
 

@@ -1,0 +1,126 @@
+"""`artibench memory …`: query the affordance memory, run read-only SQL, re-embed, sync."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import duckdb
+import tyro
+
+from artibench.datasets.store import DataRoot, default_home
+from artibench.memory_store.bank import MemoryBank, ingest, load_part_view
+from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+
+
+def _root(home: Path | None) -> DataRoot:
+    return DataRoot(Path(home) if home is not None else default_home())
+
+
+@dataclass
+class MemoryQueryConfig:
+    """Top-k memory entries most similar to an episode's target part, in its bucket."""
+
+    episode: str | None = None  # query episode uid (or unique prefix); or give --task and --variation
+    task: str | None = None
+    variation: str | None = None  # with --task: the newest successful episode of that variation
+    k: int = 5
+    exclude_variation: bool = False  # leave-one-out: skip entries of the query's own variation
+    exclude_object: bool = False  # skip entries of the query's own object instance (L2-style)
+    exclude_category: bool = False  # skip entries of the query's own category (L3-style)
+    same_task: bool = False  # only entries of the query's task
+    embedder: str = DEFAULT_EMBEDDER
+    embedder_path: Path | None = None  # local weights, for embedders that need them
+    home: Path | None = None
+
+
+def query_memory(cfg: MemoryQueryConfig) -> str:
+    """The ranked hits as a table (similarity, uid, task, variation, object, part)."""
+    root = _root(cfg.home)
+    embedder = make_embedder(cfg.embedder, cfg.embedder_path)
+    with root.catalog(read_only=True) as catalog:
+        if cfg.episode:
+            record = catalog.episode(cfg.episode)
+        elif cfg.task and cfg.variation:
+            hits = [r for r in catalog.episodes() if r.task == cfg.task and r.variation == cfg.variation and r.success]
+            if not hits:
+                raise KeyError(f"no successful episode of task {cfg.task!r}, variation {cfg.variation!r}")
+            record = hits[-1]
+        else:
+            raise ValueError("give --episode, or --task with --variation")
+        if record.articulation not in ("prismatic", "revolute"):
+            raise ValueError(f"episode {record.uid} has no articulation bucket ({record.articulation!r})")
+        crop, cloud, _ = load_part_view(root, record.sidecar_path)
+        hits = MemoryBank(catalog).query(
+            embedder.embed(crop, cloud), embedder.name, embedder.version, record.articulation, cfg.k,
+            task=record.task if cfg.same_task else None, exclude_uid=record.uid,
+            exclude_variation=record.variation if cfg.exclude_variation else None,
+            exclude_object=record.instance if cfg.exclude_object else None,
+            exclude_category=record.category if cfg.exclude_category else None,
+        )
+    lines = [f"query {record.uid}  {record.variation}  bucket {record.articulation}  embedder "
+             f"{embedder.name}@{embedder.version}", f"{'similarity':>10}  {'uid':16}  variation  (object.part)"]
+    lines += [f"{h.similarity:10.4f}  {h.entry.uid:16}  {h.entry.variation}  ({h.entry.object}.{h.entry.part})"
+              for h in hits]
+    if not hits:
+        lines.append("(no entry matches)")
+    return "\n".join(lines)
+
+
+@dataclass
+class MemorySqlConfig:
+    """Read-only SQL over the catalog (episodes, affordance_memory, runs, datasets, the views)."""
+
+    sql: tyro.conf.Positional[str]  # the statement, e.g. "SELECT * FROM memory_growth"
+    home: Path | None = None
+
+
+def memory_sql(cfg: MemorySqlConfig) -> str:
+    """Run ``cfg.sql`` on a read-only connection; a write is refused with a clear message."""
+    root = _root(cfg.home)
+    with root.catalog(read_only=True) as catalog:
+        try:
+            rel = catalog.con.execute(cfg.sql)
+            rows = rel.fetchall()
+            names = [d[0] for d in rel.description] if rel.description else []
+        except duckdb.Error as exc:
+            if "read-only" in str(exc).lower():
+                raise PermissionError(f"memory sql is read-only; the statement was refused: {exc}") from None
+            raise ValueError(f"SQL error: {exc}") from None
+    out = ["\t".join(names)] + ["\t".join("" if v is None else str(v) for v in row) for row in rows]
+    return "\n".join(out) + f"\n({len(rows)} rows)"
+
+
+@dataclass
+class MemoryReembedConfig:
+    """Re-embed the whole memory with another embedder (one transaction)."""
+
+    embedder: str = DEFAULT_EMBEDDER
+    embedder_path: Path | None = None
+    home: Path | None = None
+
+
+def reembed_memory(cfg: MemoryReembedConfig) -> str:
+    embedder = make_embedder(cfg.embedder, cfg.embedder_path)  # a missing path fails here, before any write
+    root = _root(cfg.home)
+    with root.catalog() as catalog:
+        n = MemoryBank(catalog).reembed(root, embedder)
+    return f"re-embedded {n} memory entries with {embedder.name}@{embedder.version} (dim {embedder.dim})"
+
+
+@dataclass
+class MemorySyncConfig:
+    """Insert every committed successful articulated episode that memory lacks (idempotent)."""
+
+    embedder: str = DEFAULT_EMBEDDER
+    embedder_path: Path | None = None
+    home: Path | None = None
+
+
+def sync_memory(cfg: MemorySyncConfig) -> str:
+    embedder = make_embedder(cfg.embedder, cfg.embedder_path)
+    root = _root(cfg.home)
+    with root.catalog() as catalog:
+        added = ingest(catalog, root, catalog.episodes(), embedder)
+        total = MemoryBank(catalog).count()
+    return f"memory: +{len(added)} entries, {total} in all"
