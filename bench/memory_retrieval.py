@@ -3,7 +3,8 @@
     python bench/memory_retrieval.py [--sizes 10000 100000 1000000] [--queries 30] [--dim 81]
 
 Rows are synthetic unit vectors, half in each bucket; each query asks the top 5 of one bucket.
-Prints p50/p95 per size for both and their ratio.
+Prints p50/p95 per size for both and their ratio, then the same for the optional HNSW index
+(DuckDB vss) with its build time and recall@5 against exact search.
 """
 
 from __future__ import annotations
@@ -22,7 +23,8 @@ from artibench.memory_store.bank import MemoryBank
 
 def fill(cat: Catalog, emb: np.ndarray) -> None:
     n, d = emb.shape
-    table = pa.table({"embedding": pa.FixedSizeListArray.from_arrays(pa.array(emb.ravel()), d).cast(pa.list_(pa.float32()))})
+    lists = pa.FixedSizeListArray.from_arrays(pa.array(emb.ravel()), d).cast(pa.list_(pa.float32()))
+    table = pa.table({"embedding": lists})
     cat.con.register("bench_emb", table)
     cat.con.execute(f"""
         INSERT INTO affordance_memory
@@ -70,9 +72,20 @@ def main() -> None:
                 top = top[np.argsort(-sims[top])]
                 npy.append((time.perf_counter() - t) * 1e3)
                 agree += [h.entry.uid for h in hits] == [f"u{2 * i:08d}" for i in top]
-        (d50, d95), (n50, n95) = pct(ddb), pct(npy)
-        print(f"| {n:,} | {d50:.1f} / {d95:.1f} | {n50:.1f} / {n95:.1f} | {d50 / n50:.1f} | "
-              f"{agree}/{args.queries} | (built in {build:.1f} s)")
+            exact = {tuple(q): [h.entry.uid for h in bank.query(q, "bench", "1", "prismatic", 5)] for q in queries}
+            t = time.perf_counter()
+            bank.query(queries[0], "bench", "1", "prismatic", 5, index="hnsw")  # builds the index
+            hnsw_build = time.perf_counter() - t
+            hnsw, recall = [], 0
+            for q in queries:
+                t = time.perf_counter()
+                hits = bank.query(q, "bench", "1", "prismatic", 5, index="hnsw")
+                hnsw.append((time.perf_counter() - t) * 1e3)
+                recall += len({h.entry.uid for h in hits} & set(exact[tuple(q)]))
+        (d50, d95), (n50, n95), (h50, h95) = pct(ddb), pct(npy), pct(hnsw)
+        print(f"| {n:,} | {d50:.1f} / {d95:.1f} | {n50:.1f} / {n95:.1f} | {d50 / n50:.1f} | {agree}/{args.queries} | "
+              f"{hnsw_build:.0f} | {h50:.1f} / {h95:.1f} | {h50 / n50:.1f} | {recall / (5 * args.queries):.2f} |  "
+              f"(rows inserted in {build:.1f} s)")
 
 
 if __name__ == "__main__":

@@ -119,6 +119,7 @@ class MemoryBank:
     def __init__(self, catalog: Catalog):
         self.catalog = catalog
         self.con = catalog.con
+        self._hnsw: dict[tuple[str, str, str], object] = {}
 
     def __contains__(self, uid: str) -> bool:
         return bool(self.con.execute("SELECT count(*) FROM affordance_memory WHERE uid = ?", [uid]).fetchall()[0][0])
@@ -159,23 +160,48 @@ class MemoryBank:
     def query(self, embedding, embedder: str, embedder_version: str, bucket: str, k: int = 5, *,
               task: str | None = None, category: str | None = None, exclude_uid: str | None = None,
               exclude_variation: str | None = None, exclude_object: str | None = None,
-              exclude_category: str | None = None) -> list[Hit]:
+              exclude_category: str | None = None, index: str = "exact", overfetch: int = 8) -> list[Hit]:
         """Top-``k`` entries of ``bucket`` by cosine similarity, most similar first (ties by uid).
 
-        Only rows embedded by the same embedder name and version are compared.
+        Only rows embedded by the same embedder name and version are compared. ``index="hnsw"``
+        ranks ``overfetch × k`` approximate candidates instead of every row (see ``hnsw.py``);
+        the index is built on first use and kept for this bank's connection.
         """
+        if index not in ("exact", "hnsw"):
+            raise ValueError(f"index must be 'exact' or 'hnsw', got {index!r}")
         if bucket not in BUCKETS:
             raise ValueError(f"bucket must be one of {BUCKETS}, got {bucket!r}")
-        where, args = ["embedder = ?", "embedder_version = ?", "articulation = ?"], [embedder, embedder_version, bucket]
+        filters, fargs = [], []
         for col, value, op in (("task", task, "="), ("category", category, "="), ("uid", exclude_uid, "<>"),
                                ("variation", exclude_variation, "<>"), ("object", exclude_object, "<>"),
                                ("category", exclude_category, "<>")):
             if value is not None:
-                where.append(f"{col} {op} ?")
-                args.append(value)
-        sql = (f"SELECT {', '.join(COLUMNS)}, list_cosine_similarity(embedding, ?::FLOAT[]) AS similarity "
-               f"FROM affordance_memory WHERE {' AND '.join(where)} ORDER BY similarity DESC, uid LIMIT ?")
-        rows = self.con.execute(sql, [np.asarray(embedding, dtype=np.float32).tolist(), *args, int(k)]).fetchall()
+                filters.append(f"{col} {op} ?")
+                fargs.append(value)
+        query = np.asarray(embedding, dtype=np.float32).tolist()
+        if index == "hnsw":
+            from artibench.memory_store.hnsw import HnswIndex
+
+            key = (embedder, embedder_version, bucket)
+            if key not in self._hnsw:
+                self._hnsw[key] = HnswIndex(self.con, *key)
+            ranked = self._hnsw[key].search(query, k, overfetch, filters, fargs)
+            if not ranked:
+                return []
+            sims = dict(ranked)
+            rows = self.con.execute(f"SELECT {', '.join(COLUMNS)} FROM affordance_memory WHERE uid IN "
+                                    f"({', '.join('?' for _ in sims)})", list(sims)).fetchall()
+            hits = [Hit(sims[r[0]], _entry(r)) for r in rows]
+            return sorted(hits, key=lambda h: (-h.similarity, h.entry.uid))
+        where = ["embedder = ?", "embedder_version = ?", "articulation = ?", *filters]
+        args = [embedder, embedder_version, bucket, *fargs]
+        # rank on (uid, similarity) only, then fetch the k winners' rows: carrying all columns
+        # through the top-k made the query 2-3x slower (bench/memory_retrieval.py)
+        sql = (f"WITH top AS (SELECT uid, list_cosine_similarity(embedding, ?::FLOAT[]) AS similarity "
+               f"FROM affordance_memory WHERE {' AND '.join(where)} ORDER BY similarity DESC, uid LIMIT ?) "
+               f"SELECT {', '.join('m.' + c for c in COLUMNS)}, top.similarity FROM top "
+               f"JOIN affordance_memory m USING (uid) ORDER BY top.similarity DESC, m.uid")
+        rows = self.con.execute(sql, [query, *args, int(k)]).fetchall()
         return [Hit(float(r[-1]), _entry(r[:-1])) for r in rows]
 
     def reembed(self, root: DataRoot, embedder: Embedder) -> int:

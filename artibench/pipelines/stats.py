@@ -45,7 +45,9 @@ def stats(cfg: StatsConfig) -> str:
         con = catalog.con
         by_level = _table(con, "SELECT * FROM success_by_level ORDER BY source, level")
         by_task = _table(con, "SELECT * FROM success_by_task ORDER BY source, task, level")
-        growth = _table(con, "SELECT bucket, inserted_at, bucket_size FROM memory_growth ORDER BY inserted_at")
+        # bucket size after each run, runs in the order they first added an entry
+        growth = _table(con, "SELECT bucket, source_run, max(bucket_size) AS size, min(inserted_at) AS first "
+                             "FROM memory_growth GROUP BY bucket, source_run ORDER BY first")
         buckets = _table(con, "SELECT bucket, max(bucket_size) AS entries, count(DISTINCT source_run) AS runs "
                               "FROM memory_growth GROUP BY bucket ORDER BY bucket")
     out.mkdir(parents=True, exist_ok=True)
@@ -66,15 +68,22 @@ def stats(cfg: StatsConfig) -> str:
 
     bar(by_level[1], (0, 1), 4, "success by level", "success_by_level.png")
     bar(by_task[1], (0, 1, 2), 5, "success by task", "success_by_task.png")
-    fig, ax = plt.subplots(figsize=(5, 3.2))
+    runs = list(dict.fromkeys(r[1] for r in growth[1]))
+    fig, ax = plt.subplots(figsize=(max(5, 0.8 * len(runs) + 3), 3.2))
     for bucket in sorted({r[0] for r in growth[1]}):
-        pts = [(r[1], r[2]) for r in growth[1] if r[0] == bucket]
-        ax.step([p[0] for p in pts], [p[1] for p in pts], where="post", label=bucket)
+        size, xs, ys = 0, [0], [0]
+        for step, run in enumerate(runs, start=1):
+            size = max([size] + [r[2] for r in growth[1] if r[0] == bucket and r[1] == run])
+            xs.append(step)
+            ys.append(size)
+        ax.step(xs, ys, where="post", marker="o", label=bucket)
+    ax.set_xticks(range(len(runs) + 1), ["start"] + [r[-24:] for r in runs], rotation=30, ha="right", fontsize=7)
+    ax.yaxis.get_major_locator().set_params(integer=True)
+    ax.set_xlabel("run")
     ax.set_ylabel("entries")
-    ax.set_title("affordance memory size per bucket")
+    ax.set_title("affordance memory size per bucket, per run")
     if growth[1]:
         ax.legend()
-    fig.autofmt_xdate()
     fig.tight_layout()
     fig.savefig(out / "memory_growth.png", dpi=120)
     plt.close(fig)

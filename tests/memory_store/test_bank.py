@@ -75,9 +75,9 @@ def test_a_killed_transaction_leaves_no_row(tmp_path):
         from artibench.datasets.catalog import Catalog
         cat = Catalog({str(path)!r})
         cat.con.execute("BEGIN TRANSACTION")
-        cat.con.execute("INSERT INTO affordance_memory SELECT * FROM (SELECT 'ghost', 'e', 'd', 't', 'v', 'o', 'c', 'p',"
-                        " 'prismatic', [0,0,0]::FLOAT[3], [0,0,0]::FLOAT[3], [[0,0,0]]::FLOAT[3][], 'a', 'b', [1.0]::FLOAT[],"
-                        " 1, 'e', '1', now(), 'r', 'demo')")
+        cat.con.execute("INSERT INTO affordance_memory SELECT * FROM (SELECT 'ghost', 'e', 'd', 't', 'v', 'o',"
+                        " 'c', 'p', 'prismatic', [0,0,0]::FLOAT[3], [0,0,0]::FLOAT[3], [[0,0,0]]::FLOAT[3][], 'a',"
+                        " 'b', [1.0]::FLOAT[], 1, 'e', '1', now(), 'r', 'demo')")
         os.kill(os.getpid(), 9)  # killed before COMMIT
     """)
     proc = subprocess.run([sys.executable, "-c", script], capture_output=True)
@@ -89,3 +89,15 @@ def test_a_killed_transaction_leaves_no_row(tmp_path):
 def test_invalid_entries_name_the_field():
     with pytest.raises(ValueError, match="articulation"):
         _entry("u", [1, 0], bucket="spiral")
+
+
+def test_hnsw_index_agrees_with_exact_search(bank):
+    rng = np.random.default_rng(0)
+    for i in range(300):
+        bank.insert(_entry(f"u{i:03d}", rng.standard_normal(16), variation=f"v{i % 3}"))
+    for q in rng.standard_normal((5, 16)):
+        exact = [h.entry.uid for h in bank.query(q, "e", "1", "prismatic", k=3)]
+        approx = [h.entry.uid for h in bank.query(q, "e", "1", "prismatic", k=3, index="hnsw")]
+        assert approx == exact
+        filtered = bank.query(q, "e", "1", "prismatic", k=3, index="hnsw", exclude_variation="v0")
+        assert filtered and all(h.entry.variation != "v0" for h in filtered)
