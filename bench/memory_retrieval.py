@@ -48,8 +48,9 @@ def main() -> None:
     ap.add_argument("--dim", type=int, default=81)  # crop_geom@1
     args = ap.parse_args()
     rng = np.random.default_rng(0)
-    print("| rows | DuckDB p50 / p95 (ms) | numpy p50 / p95 (ms) | DuckDB ÷ numpy (p50) | same top-5 |")
-    print("|---|---|---|---|---|")
+    print("| rows | exact p50 / p95 (ms) | numpy p50 / p95 (ms) | exact ÷ numpy | same top-5 | "
+          "HNSW build (s) | HNSW p50 / p95 (ms) | HNSW ÷ numpy | HNSW recall@5 |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for n in args.sizes:
         emb = rng.standard_normal((n, args.dim)).astype(np.float32)
         emb /= np.linalg.norm(emb, axis=1, keepdims=True)

@@ -36,8 +36,7 @@ def task_spec_for(suite: Suite, variation: Variation) -> TaskSpec:
     """The runnable spec of ``variation``.
 
     Raises:
-        UnsupportedVariation: no simulator for its asset/primitive, a multi-step task, or scene
-            features (distractors) not simulated yet.
+        UnsupportedVariation: no simulator for its asset/primitive, or a multi-step task.
     """
     task = suite.tasks[variation.task]
     asset = suite.category_of(variation).asset
@@ -48,12 +47,6 @@ def task_spec_for(suite: Suite, variation: Variation) -> TaskSpec:
         raise UnsupportedVariation(
             f"variation {variation.id!r}: no simulator yet for asset {asset!r} with primitive {key[1]!r} "
             f"(supported: {sorted(SIMULATORS)})"
-        )
-    placement = suite.placements[variation.placement]
-    if placement.distractors:
-        raise UnsupportedVariation(
-            f"variation {variation.id!r}: placement {variation.placement!r} asks for {placement.distractors} "
-            "distractors, which are not simulated yet"
         )
     return SIMULATORS[key](suite, variation)
 
@@ -81,6 +74,7 @@ def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive
         "drawer_index": _drawer_index(inst.part(v.part).joint),
         "placement_xy": list(placement.xy),
         "placement_yaw": float(np.deg2rad(placement.yaw_deg)),
+        "distractors": placement.distractors,
     }
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="prismatic",

@@ -13,13 +13,14 @@ SIMULATED = [v.id for v in SUITE.variations.values() if supported(SUITE, v)]
 
 
 def test_the_drawer_variations_are_simulated():
-    assert len(SIMULATED) == 11
+    assert len(SIMULATED) == 17  # 6 train, 6 L0 test (with distractors), 3 L1, 2 L2
     assert all(SUITE.category_of(SUITE.variations[v]).asset == "drawer_cabinet" for v in SIMULATED)
 
 
 @pytest.mark.parametrize("vid", SIMULATED)
 def test_gate_passes(vid):
-    report = physics_gate(task_spec_for(SUITE, SUITE.variations[vid]), seed=11)
+    v = SUITE.variations[vid]
+    report = physics_gate(task_spec_for(SUITE, v), seed=11 if v.split == "train" else 2**30 + 11)
     assert report.passed, report.problems
     assert report.rest_drift_m < 1e-3 and report.max_penetration_m < 2e-3 and report.reachable
 
@@ -41,8 +42,6 @@ def test_gate_fails_an_unreachable_part():
 def test_unsupported_variations_say_why():
     with pytest.raises(UnsupportedVariation, match="hinged_box"):
         task_spec_for(SUITE, SUITE.variations["open_oven/oven3/door"])
-    with pytest.raises(UnsupportedVariation, match="distractors"):
-        task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top@L0"])
     with pytest.raises(UnsupportedVariation, match="long-horizon"):
         task_spec_for(SUITE, SUITE.variations["bin_dispose_trash/bin/can"])
 
@@ -51,3 +50,5 @@ def test_drawer_parts_map_to_their_joint():
     spec = task_spec_for(SUITE, SUITE.variations["close_drawer/drawer/middle"])
     assert spec.env_id == "ArtiCloseDrawer-v1" and spec.env_kwargs["drawer_index"] == 1
     assert spec.level == "L1" and spec.expert == "drawer_close_ik@1"
+    l0 = task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top@L0"])
+    assert l0.env_kwargs["distractors"] == 2 and l0.env_kwargs["placement_yaw"] > spec.env_kwargs["placement_yaw"]

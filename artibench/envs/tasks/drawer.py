@@ -44,7 +44,9 @@ class ArtiOpenDrawerEnv(BaseEnv):
       ``± placement_xy[1]`` (metres);
     - the cabinet's yaw about +z: ``π ± placement_yaw`` (it faces the robot);
     - the robot's initial joint positions: the Panda "rest" keyframe plus uniform noise of
-      ``robot_init_qpos_noise`` rad on each arm joint.
+      ``robot_init_qpos_noise`` rad on each arm joint;
+    - ``distractors`` procedural boxes (size and colour fixed per index) on the floor beside
+      the cabinet, each at a random spot 0.35–0.60 m to its left or right.
     All randomness is drawn from the episode seed given to ``reset(seed=...)``.
 
     **Success Conditions:**
@@ -67,6 +69,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
         predicate: str = "prismatic_open@1",
         initial_open_fraction: float = 0.0,
         robot_init: str = "rest",
+        distractors: int = 0,
         robot_uids: str = "panda_wristcam",
         **kwargs,
     ):
@@ -88,6 +91,9 @@ class ArtiOpenDrawerEnv(BaseEnv):
         if robot_init != "rest" and robot_init not in ROBOT_POSES:
             raise ValueError(f"robot_init must be 'rest' or one of {sorted(ROBOT_POSES)}, got {robot_init!r}")
         self.robot_init = robot_init
+        if not 0 <= int(distractors) <= 6:
+            raise ValueError(f"distractors must be in 0..6, got {distractors}")
+        self.n_distractors = int(distractors)
         super().__init__(*args, robot_uids=robot_uids, **kwargs)
 
     # ------------------------------------------------------------------ configuration
@@ -122,6 +128,15 @@ class ArtiOpenDrawerEnv(BaseEnv):
         self.target_qidx = [j.name for j in self.cabinet.active_joints].index(
             self.target_joint.name
         )
+        self.distractors = []
+        for i in range(self.n_distractors):
+            half = [0.03 + 0.01 * (i % 3), 0.03 + 0.015 * ((i + 1) % 3), 0.04 + 0.02 * (i % 2)]
+            color = [(0.8, 0.2, 0.2, 1), (0.2, 0.6, 0.3, 1), (0.2, 0.3, 0.8, 1)][i % 3]
+            b = self.scene.create_actor_builder()
+            b.add_box_collision(half_size=half, density=300)
+            b.add_box_visual(half_size=half, material=sapien.render.RenderMaterial(base_color=color))
+            b.initial_pose = sapien.Pose([0.5, 1.0 + 0.3 * i, half[2]])
+            self.distractors.append((b.build(name=f"distractor_{i}"), half))
 
     def _initialize_episode(self, env_idx: torch.Tensor, options: dict):
         b = len(env_idx)
@@ -139,6 +154,13 @@ class ArtiOpenDrawerEnv(BaseEnv):
         q_cab[:, self.target_qidx] = self.initial_open_fraction * self.cabinet_spec.joint_limit
         self.cabinet.set_qpos(q_cab)
         self.cabinet.set_qvel(torch.zeros((b, n)))
+
+        for i, (actor, half) in enumerate(self.distractors):
+            side = 1.0 if i % 2 == 0 else -1.0  # alternate sides so they never stack
+            off = rng.uniform(0.35, 0.60)
+            along = rng.uniform(-0.15, 0.15) + 0.12 * (i // 2)
+            pos = np.stack([p[:, 0] + along, p[:, 1] + side * (off + 0.2 * (i // 2)), np.full(b, half[2])], -1)
+            actor.set_pose(Pose.create_from_pq(p=torch.tensor(pos, dtype=torch.float32)))
 
         rest = (self.agent.keyframes["rest"].qpos if self.robot_init == "rest"
                 else np.asarray(ROBOT_POSES[self.robot_init]))
