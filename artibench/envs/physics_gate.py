@@ -5,7 +5,8 @@ Three checks on a variation's scene, state-only (no rendering):
     than ``max_drift`` over ``rest_seconds``;
   * reset: no two bodies interpenetrate by more than ``max_penetration`` right after reset;
   * reach: the variation's scripted expert can solve IK for every keyframe (so the part's
-    range is reachable by the Panda from its base).
+    range is reachable by the Panda from its base) for at least one of ``reach_seeds`` placements
+    (a single unreachable placement is an expert failure, recorded per episode, not an asset fault).
 """
 
 from __future__ import annotations
@@ -40,7 +41,7 @@ class GateReport:
 
 
 def physics_gate(spec: TaskSpec, seed: int = 0, rest_seconds: float = 2.0, max_drift: float = 1e-3,
-                 max_penetration: float = 2e-3) -> GateReport:
+                 max_penetration: float = 2e-3, reach_seeds: int = 3) -> GateReport:
     """Run the three checks on ``spec``'s scene reset with ``seed``."""
     env = make_env(spec, obs_mode="state_dict")
     try:
@@ -56,18 +57,25 @@ def physics_gate(spec: TaskSpec, seed: int = 0, rest_seconds: float = 2.0, max_d
         problems = []
         if worst_pen > max_penetration:
             problems.append(f"bodies interpenetrate by {worst_pen * 1000:.1f} mm at reset")
-        try:
-            EXPERTS[spec.expert]().reset(u)
-            reachable = True
-        except Exception as exc:  # ExpertFailure names the unreachable keyframe
-            reachable = False
-            problems.append(f"not reachable: {getattr(exc, 'reason', exc)}")
+        reachable, reasons = False, []
+        for k in range(reach_seeds):
+            env.reset(seed=seed + k)
+            try:
+                EXPERTS[spec.expert]().reset(u)
+                reachable = True
+                break
+            except Exception as exc:  # ExpertFailure names the unreachable keyframe
+                reasons.append(str(getattr(exc, "reason", exc)))
+        if not reachable:
+            problems.append(f"not reachable on {reach_seeds} placements: {reasons[0]}")
+        env.reset(seed=seed)
+        env.step(hold)
         drift = 0.0
         for _ in range(int(rest_seconds * u.control_freq)):
             env.step(hold)
             drift = max(drift, float(np.abs(u.cabinet.get_qpos()[0].numpy() - q0).max()))
         if drift > max_drift:
-            problems.append(f"a joint drifts {drift * 1000:.2f} mm at rest")
+            problems.append(f"a joint drifts {drift * 1000:.2f} mm (or mrad) at rest")
     finally:
         env.close()
     return GateReport(spec.variation, seed, drift, worst_pen, reachable, problems)

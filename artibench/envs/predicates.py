@@ -70,3 +70,17 @@ def prismatic_closed_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, to
     """
     frac = torch.clamp(qpos / q_max, 0.0, 1.0)
     return {"success": frac <= PRISMATIC_CLOSED_FRACTION, "open_fraction": frac}
+
+
+#: fraction of the joint range under which a revolute part counts as closed (version 1)
+REVOLUTE_CLOSED_FRACTION = 0.08
+
+
+@register_predicate("revolute_closed@1")
+def revolute_closed_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, torch.Tensor]:
+    """A door or lid is closed when within 8 % of its range from shut (8° for a 100° door).
+
+    Args and returns as ``prismatic_open_v1`` (angles in radians).
+    """
+    frac = torch.clamp(qpos / q_max, 0.0, 1.0)
+    return {"success": frac <= REVOLUTE_CLOSED_FRACTION, "open_fraction": frac}

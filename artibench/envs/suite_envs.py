@@ -89,3 +89,34 @@ def _open_drawer(suite: Suite, v: Variation) -> TaskSpec:
 @register_simulator("drawer_cabinet", "close")
 def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
     return _drawer_spec(suite, v, "ArtiCloseDrawer-v1", "drawer_close_ik@1", "close")
+
+
+HINGED_JOINTS = {"left": "door_joint", "right": "door_joint", "bottom": "door_joint", "back_top": "lid_joint"}
+
+
+@register_simulator("hinged_box", "close")
+def _close_hinged(suite: Suite, v: Variation) -> TaskSpec:
+    inst = suite.instances[v.instance]
+    hinge = inst.params.get("hinge", "left")
+    joint = inst.part(v.part).joint
+    if joint != HINGED_JOINTS.get(hinge):
+        raise UnsupportedVariation(f"variation {v.id!r}: the hinged builder has no joint {joint!r} "
+                                   f"(it builds {HINGED_JOINTS.get(hinge)!r} for a {hinge!r} hinge)")
+    if hinge == "bottom":
+        raise UnsupportedVariation(f"variation {v.id!r}: closing a bottom-hinged door is not scripted yet")
+    if hinge == "back_top":
+        # measured: PhysX joint friction does not hold a lid against gravity, so an open lid falls
+        # shut by itself (the physics gate's rest check fails); a holding hinge is still to build
+        raise UnsupportedVariation(f"variation {v.id!r}: lids are not simulated yet (an open lid falls shut)")
+    placement = suite.placements[v.placement]
+    params = {k: x for k, x in inst.params.items() if k != "seat"}
+    # a lid opened past ~45° turns its outer face away from the arm; doors start wider
+    # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
+    width = float(params.get("size", [0, 0.5, 0])[1])
+    start = 0.4 if width < 0.55 else 0.25
+    kwargs = {"hinged": params, "initial_open_fraction": start,
+              "placement_xy": list(placement.xy),
+              "placement_yaw": float(np.deg2rad(placement.yaw_deg)), "distractors": placement.distractors}
+    return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id="ArtiCloseHinged-v1", env_kwargs=kwargs,
+                    instructions=v.instructions, expert="hinge_push@1", primitive="close", articulation="revolute",
+                    instance=v.instance, part=v.part, category=inst.category)

@@ -34,7 +34,7 @@ from artibench.datasets.store import (
 from artibench.datasets.suite import SPLITS, load_suite
 from artibench.datasets.tasks import TaskSpec, get_task
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
-from artibench.envs.physics_gate import require_gate
+from artibench.envs.physics_gate import PhysicsGateError, require_gate
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.registry import EXPERTS
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
@@ -218,10 +218,20 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         succeeded, failures, per_var = 0, {}, {}
         env, env_key = None, None
         bar = tqdm(todo, desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
+        refused: set[str] = set()
         for spec, seed in bar:
+            if spec.variation in refused:
+                continue
             if env_key != spec.variation:  # one scene per variation, rebuilt when it changes
                 if spec.variation not in gated:  # an asset enters a dataset only through the gate
-                    require_gate(spec, seed)
+                    try:
+                        require_gate(spec, seed)
+                    except PhysicsGateError as exc:
+                        if not cfg.skip_unsupported:
+                            raise
+                        refused.add(spec.variation)
+                        unsupported.append(f"{spec.variation} ({exc})")
+                        continue
                     gated.add(spec.variation)
                 if env is not None:
                     env.close()
@@ -262,7 +272,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         catalog.finish_run(run_id, "finished")
     return GenerateSummary(
         dataset=cfg.dataset, dataset_path=store.link, catalog_path=root.catalog_path,
-        attempted=len(todo), succeeded=succeeded, skipped=len(jobs) - len(todo),
+        attempted=sum(n for n, _ in per_var.values()), succeeded=succeeded, skipped=len(jobs) - len(todo),
         stored_episodes=stored, frames=frames, seconds=time.time() - started, failures=failures,
         per_variation=per_var, unsupported=unsupported, manifest_path=manifest_path, memory_added=len(added),
     )

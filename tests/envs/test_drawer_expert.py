@@ -73,3 +73,21 @@ def test_close_expert_shuts_an_open_drawer(seed):
         t += 1
     env.close()
     assert bool(info["success"][0]) and "push" in expert.phases
+
+
+@pytest.mark.parametrize("hinge", ["left", "right"])
+def test_push_expert_shuts_a_side_hinged_door(hinge):
+    from artibench.envs.registry import EXPERTS
+
+    env = gym.make("ArtiCloseHinged-v1", obs_mode="state_dict", control_mode="pd_joint_pos",
+                   hinged={"size": [0.38, 0.5, 0.3], "hinge": hinge, "limit_deg": 100}, initial_open_fraction=0.4)
+    env.reset(seed=3)
+    assert float(env.unwrapped.cabinet.get_qpos()[0, 0]) > 0.5  # starts open (rad)
+    expert = EXPERTS["hinge_push@1"]()
+    expert.reset(env.unwrapped)
+    t, info = 0, None
+    while (a := expert.act(t, None)) is not None:
+        _, _, _, _, info = env.step(a)
+        t += 1
+    env.close()
+    assert bool(info["success"][0]) and list(expert.phases)[:3] == ["pre_push", "approach", "push"]

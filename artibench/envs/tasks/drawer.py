@@ -117,14 +117,22 @@ class ArtiOpenDrawerEnv(BaseEnv):
     def _load_agent(self, options: dict):
         super()._load_agent(options, sapien.Pose(p=[0, 0, 0]))
 
+    def _build_object(self, pose: sapien.Pose):
+        """Build the articulated object; return it with its target link and joint names."""
+        cabinet = build_cabinet(self.scene, self.cabinet_spec, name="cabinet", initial_pose=pose)
+        return cabinet, f"drawer_{self.drawer_index}", f"drawer_{self.drawer_index}_joint"
+
+    @property
+    def joint_limit(self) -> float:
+        """Upper limit of the target joint (m or rad)."""
+        return self.cabinet_spec.joint_limit
+
     def _load_scene(self, options: dict):
         self.ground = build_ground(self.scene)
-        self.cabinet = build_cabinet(
-            self.scene, self.cabinet_spec, name="cabinet",
-            initial_pose=sapien.Pose(p=[self.cabinet_x, 0, 0], q=[0, 0, 0, 1]),
-        )
-        self.target_link = self.cabinet.links_map[f"drawer_{self.drawer_index}"]
-        self.target_joint = self.cabinet.joints_map[f"drawer_{self.drawer_index}_joint"]
+        # ``cabinet`` is the articulated object of the task, whatever its kind
+        self.cabinet, link, joint = self._build_object(sapien.Pose(p=[self.cabinet_x, 0, 0], q=[0, 0, 0, 1]))
+        self.target_link = self.cabinet.links_map[link]
+        self.target_joint = self.cabinet.joints_map[joint]
         self.target_qidx = [j.name for j in self.cabinet.active_joints].index(
             self.target_joint.name
         )
@@ -151,7 +159,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
                                                   q=torch.tensor(q, dtype=torch.float32)))
         n = self.cabinet.max_dof
         q_cab = torch.zeros((b, n))
-        q_cab[:, self.target_qidx] = self.initial_open_fraction * self.cabinet_spec.joint_limit
+        q_cab[:, self.target_qidx] = self.initial_open_fraction * self.joint_limit
         self.cabinet.set_qpos(q_cab)
         self.cabinet.set_qvel(torch.zeros((b, n)))
 
@@ -171,7 +179,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
 
     def evaluate(self) -> dict[str, torch.Tensor]:
         q = self.cabinet.get_qpos()[:, self.target_qidx]
-        result = self.predicate(q, torch.full_like(q, self.cabinet_spec.joint_limit))
+        result = self.predicate(q, torch.full_like(q, self.joint_limit))
         result["drawer_qpos"] = q
         return result
 

@@ -1,0 +1,146 @@
+"""Scripted expert that closes a hinged door or lid by pushing its outer face along the hinge arc.
+
+Same machinery as the drawer expert (SAPIEN pinocchio IK per waypoint, ``pd_joint_pos``, named
+failures), different path. The push point is fixed on the part (away from its handle); at angle
+θ it lies at ``hinge · Rx(θ) · p`` and the face normal turns with it, so the plan is:
+  1. ``pre_push``: 10 cm off the face at the current angle, fingers closed (joint-space move);
+  2. ``approach``: straight in until the fingertips touch the face;
+  3. ``push``: along the arc to a few degrees past shut, the fingertips 5 mm "inside" the face so the
+     PD controller keeps pressing;
+  4. ``retreat``: straight back off the closed face.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sapien
+from scipy.spatial.transform import Rotation
+
+from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, DrawerExpert, DrawerExpertConfig, ExpertFailure, Plan
+
+
+@dataclass(frozen=True)
+class HingeExpertConfig:
+    """Tuning of the hinge pushing expert (metres, degrees)."""
+
+    pre_distance: float = 0.10
+    press_depth: float = 0.01  # fingertips this far inside the face while pushing
+    width_fraction: float = 0.6  # push point's distance from the hinge, as a fraction of the door width
+    push_height: tuple[float, float] = (0.35, 0.65)  # clamp of the push height (m): the Panda's comfort band
+    arc_step_deg: float = 2.0
+    overshoot_deg: float = 8.0  # the hinge's lower limit stops the part; the arm keeps pressing
+    retreat: float = 0.08
+    cartesian_step: float = 0.01
+    max_joint_step: float = 0.06
+    settle_steps: int = 5
+    ik_iterations: int = 800
+
+
+def _rot_facing(normal: np.ndarray, current: Rotation) -> Rotation:
+    """TCP orientation approaching along ``-normal``; finger axis nearest the current one."""
+    z = -normal / np.linalg.norm(normal)
+    ref = np.array([0.0, 0.0, 1.0]) if abs(z[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
+    best = None
+    for sign in (1.0, -1.0):
+        y = sign * (ref - z * (ref @ z))
+        y /= np.linalg.norm(y)
+        r = Rotation.from_matrix(np.stack([np.cross(y, z), y, z], axis=1))
+        if best is None or (r * current.inv()).magnitude() < (best * current.inv()).magnitude():
+            best = r
+    return best
+
+
+def _pose(p: np.ndarray, rot: Rotation) -> sapien.Pose:
+    x, y, z, w = rot.as_quat()
+    return sapien.Pose(p=np.asarray(p, dtype=np.float64), q=[w, x, y, z])
+
+
+class HingePushExpert(DrawerExpert):
+    """Implements ``Controller`` for ``ArtiCloseHinged-v1`` (IK helpers shared with DrawerExpert)."""
+
+    def __init__(self, config: HingeExpertConfig | None = None):
+        # arcs visit wrist orientations far from the IK seeds: allow the solver more iterations
+        super().__init__(DrawerExpertConfig(ik_iterations=(config or HingeExpertConfig()).ik_iterations))
+        self.hinge_config = config or HingeExpertConfig()
+
+    def _push_point(self, spec) -> tuple[np.ndarray, np.ndarray]:
+        """Push point and outward face normal of the closed part, object (body) frame."""
+        d, w, h = spec.size
+        cfg = self.hinge_config
+        t, z0 = spec.thickness, spec.plinth_height
+        # rigid panels: any point pushes; nearer the hinge means a shorter arc for the arm, and the
+        # handle (6 cm from the free edge) stays clear at 60 % of the width
+        z = float(np.clip(z0 + h / 2, *cfg.push_height))
+        if spec.hinge == "left":  # hinge at +y, free edge at -y
+            return np.array([d / 2 + t, w / 2 - cfg.width_fraction * w, z]), np.array([1.0, 0, 0])
+        if spec.hinge == "right":
+            return np.array([d / 2 + t, -w / 2 + cfg.width_fraction * w, z]), np.array([1.0, 0, 0])
+        if spec.hinge == "back_top":
+            return np.array([-d / 2 + cfg.width_fraction * d * 1.3, 0.0, z0 + h + t]), np.array([0, 0, 1.0])
+        raise ExpertFailure(f"unsupported_hinge:{spec.hinge}")
+
+    def plan(self) -> Plan:
+        cfg, env = self.hinge_config, self.env
+        spec = env.hinged_spec
+        hinge = env.hinge_frame()
+        jp_inv = spec.joint_pose().inv()
+        p_body, n_body = self._push_point(spec)
+        p_local = (jp_inv * sapien.Pose(p_body)).p
+        n_local = jp_inv.to_transformation_matrix()[:3, :3] @ n_body
+        h_mat = hinge.to_transformation_matrix()
+
+        lid = spec.hinge == "back_top"
+
+        def at(theta: float, off: float) -> tuple[np.ndarray, np.ndarray]:
+            """Push point offset ``off`` along the approach normal, and that normal, at ``theta``.
+
+            A lid's outer face turns away from the arm as it opens, so a lid is pressed from
+            straight above (normal = world up) instead of along its face normal."""
+            rx = Rotation.from_euler("x", theta).as_matrix()
+            n = np.array([0.0, 0.0, 1.0]) if lid else h_mat[:3, :3] @ rx @ n_local
+            p = h_mat[:3, :3] @ (rx @ p_local) + h_mat[:3, 3]
+            return p + n * off, n
+
+        q0 = env.agent.robot.get_qpos()[0].cpu().numpy().astype(np.float64)
+        theta0 = float(env.cabinet.get_qpos()[0, env.target_qidx])
+        tcp_q = env.agent.tcp.pose.sp.q
+        current = Rotation.from_quat([*tcp_q[1:], tcp_q[0]])
+        rows: list[np.ndarray] = []
+        phases: dict[str, int] = {}
+
+        def add(phase: str, qs: list[np.ndarray]) -> None:
+            phases.setdefault(phase, len(rows))
+            rows.extend(qs)
+
+        p_pre, n0 = at(theta0, cfg.pre_distance)
+        rot0 = _rot_facing(n0, current)
+        q_pre = self._ik(_pose(p_pre, rot0), q0, "pre_push")
+        add("pre_push", self._joint_move(q0, q_pre))
+        p_touch, _ = at(theta0, 0.0)
+        approach = self._line(p_pre, p_touch, rot0, q_pre, cfg.cartesian_step, "approach")
+        add("approach", approach)
+        q = approach[-1]
+        thetas = np.arange(theta0, -np.deg2rad(cfg.overshoot_deg), -np.deg2rad(cfg.arc_step_deg))
+        path, rot = [], rot0
+        for th in list(thetas[1:]) + [-np.deg2rad(cfg.overshoot_deg)]:
+            p, n = at(float(th), -cfg.press_depth)
+            rot = _rot_facing(n, rot)
+            q = self._ik(_pose(p, rot), q, "push")
+            path.append((q, p))
+        add("push", [x[0] for x in path])
+        p_end = path[-1][1]
+        _, n_end = at(0.0, 0.0)
+        back = self._line(p_end, p_end + n_end * cfg.retreat, rot, q, cfg.cartesian_step, "retreat")
+        add("retreat", back)
+        add("settle", [back[-1]] * cfg.settle_steps)
+        actions = np.array([np.concatenate([x[:7], [GRIPPER_CLOSED]]) for x in rows], dtype=np.float32)
+        w, x, y, z = _pose(p_pre, rot0).q
+        contact, _ = at(theta0, 0.0)
+        return Plan(
+            actions=actions, phases=phases,
+            keyframes={"pre_push": np.concatenate([p_pre, [w, x, y, z]]).astype(np.float32)},
+            contact_point=contact.astype(np.float32),
+            trajectory=np.array([p for _, p in path], dtype=np.float32),
+        )
