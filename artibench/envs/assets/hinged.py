@@ -84,8 +84,6 @@ class HingedSpec:
 
     def door_box(self) -> tuple[np.ndarray, np.ndarray]:
         """Centre (in the joint frame) and half size of the closed door/lid panel."""
-        d, w, h = self.size
-        t = self.thickness
         world_center, half = self._closed_door_in_body()
         jp = self.joint_pose()
         center = (jp.inv() * sapien.Pose(world_center)).p
