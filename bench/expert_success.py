@@ -16,7 +16,8 @@ import numpy as np
 from tqdm import tqdm
 
 from artibench.datasets.tasks import get_task
-from artibench.envs.experts.drawer_expert import DrawerExpert, ExpertFailure
+from artibench.envs.experts.drawer_expert import DrawerExpert
+from artibench.envs.experts.runner import run_expert
 from artibench.envs.factory import make_env
 
 
@@ -29,20 +30,12 @@ def main() -> None:
     expert, reasons, lengths, opened = DrawerExpert(), collections.Counter(), [], []
     start = time.time()
     for seed in tqdm(range(args.seeds), desc=f"expert drawer {args.drawer}"):
-        env.reset(seed=seed)
-        try:
-            expert.reset(env.unwrapped)
-        except ExpertFailure as exc:
-            reasons[exc.reason] += 1
-            continue
-        t, info = 0, None
-        while (a := expert.act(t, None)) is not None:
-            _, _, _, _, info = env.step(a)
-            t += 1
-        lengths.append(t)
-        opened.append(float(info["open_fraction"][0]))
-        if not bool(info["success"][0]):
-            reasons["predicate_false_at_end"] += 1
+        run = run_expert(env, expert, seed)
+        if run.failure_reason:
+            reasons[run.failure_reason] += 1
+        if run.steps:
+            lengths.append(run.steps)
+            opened.append(run.open_fraction)
     env.close()
     wins = args.seeds - sum(reasons.values())
     print(f"drawer {args.drawer}: success {wins}/{args.seeds} = {100 * wins / args.seeds:.1f} %")

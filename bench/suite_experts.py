@@ -17,7 +17,7 @@ from tqdm import tqdm
 
 from artibench.datasets.splits import build_manifest
 from artibench.datasets.suite import load_suite
-from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.runner import run_expert
 from artibench.envs.factory import make_env
 from artibench.envs.registry import EXPERTS
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
@@ -27,20 +27,10 @@ def run_variation(spec, seeds: list[int]) -> tuple[int, collections.Counter]:
     env = make_env(spec, obs_mode="state_dict")
     expert, reasons, wins = EXPERTS[spec.expert](), collections.Counter(), 0
     for seed in seeds:
-        env.reset(seed=seed)
-        try:
-            expert.reset(env.unwrapped)
-        except ExpertFailure as exc:
-            reasons[exc.reason] += 1
-            continue
-        t, info = 0, None
-        while (a := expert.act(t, None)) is not None:
-            _, _, _, _, info = env.step(a)
-            t += 1
-        if bool(info["success"][0]):
-            wins += 1
-        else:
-            reasons["predicate_false_at_end"] += 1
+        run = run_expert(env, expert, seed)
+        wins += run.success
+        if run.failure_reason:
+            reasons[run.failure_reason] += 1
     env.close()
     return wins, reasons
 

@@ -16,12 +16,12 @@ import csv
 import hashlib
 import io
 import json
-import os
 from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
 
+from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.suite import Suite
 
 TRAIN_SEEDS = (0, 2**30)
@@ -149,10 +149,5 @@ def write_manifest(manifest: Manifest, directory: Path, overwrite: bool = False)
     meta = {"suite": manifest.suite, "suite_sha256": manifest.suite_sha256, "seed": manifest.seed,
             "sha256": manifest.sha256, "rows": len(manifest.rows), "counts": counts}
     for path, payload in ((csv_path, data), (directory / "manifest.json", json.dumps(meta, indent=2).encode())):
-        tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-        with open(tmp, "wb") as f:
-            f.write(payload)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
+        write_bytes_atomic(path, payload)
     return csv_path

@@ -32,6 +32,7 @@ import time
 from dataclasses import dataclass, replace
 from pathlib import Path
 
+from artibench.datasets.atomic import fsync_dir, write_bytes_atomic
 from artibench.datasets.catalog import Catalog
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import Feature
@@ -62,21 +63,8 @@ def validate_name(name: str) -> str:
     return name
 
 
-def _fsync_dir(path: Path) -> None:
-    fd = os.open(path, os.O_RDONLY)
-    try:
-        os.fsync(fd)
-    finally:
-        os.close(fd)
-
-
 def _write_text_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    with open(tmp, "w") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    write_bytes_atomic(path, text.encode())
 
 
 @dataclass(frozen=True)
@@ -213,11 +201,11 @@ class DatasetStore:
         record = replace(record, sidecar_path=str(rel), sidecar_sha256=sha,
                          episode_index=0 if frames is not None else None)
         _write_text_atomic(tmp / "record.json", json.dumps(record.to_dict()))
-        _fsync_dir(tmp)
+        fsync_dir(tmp)
         final = self.staging / record.uid
         shutil.rmtree(final, ignore_errors=True)
         os.replace(tmp, final)
-        _fsync_dir(self.staging)
+        fsync_dir(self.staging)
         return record
 
     def commit(self, catalog: Catalog, overwrite: bool = False) -> CommitResult:
@@ -258,7 +246,7 @@ class DatasetStore:
             records.append(replace(rec, episode_index=index if stored else None))
             index += stored
         _write_text_atomic(tmp / MANIFEST, "".join(json.dumps(r.to_dict()) + "\n" for r in records))
-        _fsync_dir(tmp)
+        fsync_dir(tmp)
         os.replace(tmp, final)
 
         self.link.parent.mkdir(parents=True, exist_ok=True)
@@ -267,7 +255,7 @@ class DatasetStore:
             tmp_link.unlink()
         os.symlink(os.path.relpath(final, self.link.parent), tmp_link)
         os.replace(tmp_link, self.link)
-        _fsync_dir(self.link.parent)
+        fsync_dir(self.link.parent)
 
         catalog.sync_dataset(self.name, str(self.link.relative_to(self.root.path)), version, records)
         for d, _ in self.staged():

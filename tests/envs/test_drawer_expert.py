@@ -3,20 +3,17 @@ import numpy as np
 import pytest
 
 import artibench.envs.registry  # noqa: F401
+from artibench.envs.experts import runner
 from artibench.envs.experts.drawer_expert import DrawerExpert, ExpertFailure
+from artibench.envs.registry import EXPERTS
 
 
-def run_expert(seed: int, **env_kwargs) -> bool:
-    env = gym.make("ArtiOpenDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos", **env_kwargs)
-    env.reset(seed=seed)
-    expert = DrawerExpert()
-    expert.reset(env.unwrapped)
-    t, info = 0, None
-    while (a := expert.act(t, None)) is not None:
-        _, _, _, _, info = env.step(a)
-        t += 1
+def run_expert(seed: int, env_id: str = "ArtiOpenDrawer-v1", expert=None, **env_kwargs):
+    env = gym.make(env_id, obs_mode="state_dict", control_mode="pd_joint_pos", **env_kwargs)
+    expert = expert or DrawerExpert()
+    run = runner.run_expert(env, expert, seed)
     env.close()
-    return bool(info["success"][0])
+    return run.success
 
 
 @pytest.mark.parametrize("seed", [0, 1, 2])
@@ -60,34 +57,22 @@ def test_expert_success_rate_over_50_seeds():
 
 @pytest.mark.parametrize("seed", [0, 1])
 def test_close_expert_shuts_an_open_drawer(seed):
-    from artibench.envs.registry import EXPERTS
-
     env = gym.make("ArtiCloseDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos")
     env.reset(seed=seed)
     assert float(env.unwrapped.cabinet.get_qpos()[0, 0]) > 0.15  # it starts open
     expert = EXPERTS["drawer_close_ik@1"]()
-    expert.reset(env.unwrapped)
-    t, info = 0, None
-    while (a := expert.act(t, None)) is not None:
-        _, _, _, _, info = env.step(a)
-        t += 1
+    run = runner.run_expert(env, expert, seed)
     env.close()
-    assert bool(info["success"][0]) and "push" in expert.phases
+    assert run.success and "push" in expert.phases
 
 
 @pytest.mark.parametrize("hinge", ["left", "right"])
 def test_push_expert_shuts_a_side_hinged_door(hinge):
-    from artibench.envs.registry import EXPERTS
-
     env = gym.make("ArtiCloseHinged-v1", obs_mode="state_dict", control_mode="pd_joint_pos",
                    hinged={"size": [0.38, 0.5, 0.3], "hinge": hinge, "limit_deg": 100}, initial_open_fraction=0.4)
     env.reset(seed=3)
     assert float(env.unwrapped.cabinet.get_qpos()[0, 0]) > 0.5  # starts open (rad)
     expert = EXPERTS["hinge_push@1"]()
-    expert.reset(env.unwrapped)
-    t, info = 0, None
-    while (a := expert.act(t, None)) is not None:
-        _, _, _, _, info = env.step(a)
-        t += 1
+    run = runner.run_expert(env, expert, 3)
     env.close()
-    assert bool(info["success"][0]) and list(expert.phases)[:3] == ["pre_push", "approach", "push"]
+    assert run.success and list(expert.phases)[:3] == ["pre_push", "approach", "push"]
