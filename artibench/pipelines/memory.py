@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Literal
 
 import duckdb
 import tyro
@@ -29,6 +30,7 @@ class MemoryQueryConfig:
     exclude_object: bool = False  # skip entries of the query's own object instance (L2-style)
     exclude_category: bool = False  # skip entries of the query's own category (L3-style)
     same_task: bool = False  # only entries of the query's task
+    index: Literal["exact", "hnsw"] = "exact"  # hnsw: DuckDB vss, built in memory (artibench[hnsw])
     embedder: str = DEFAULT_EMBEDDER
     embedder_path: Path | None = None  # local weights, for embedders that need them
     home: Path | None = None
@@ -56,7 +58,7 @@ def query_memory(cfg: MemoryQueryConfig) -> str:
             task=record.task if cfg.same_task else None, exclude_uid=record.uid,
             exclude_variation=record.variation if cfg.exclude_variation else None,
             exclude_object=record.instance if cfg.exclude_object else None,
-            exclude_category=record.category if cfg.exclude_category else None,
+            exclude_category=record.category if cfg.exclude_category else None, index=cfg.index,
         )
     lines = [f"query {record.uid}  {record.variation}  bucket {record.articulation}  embedder "
              f"{embedder.name}@{embedder.version}", f"{'similarity':>10}  {'uid':16}  variation  (object.part)"]

@@ -55,6 +55,8 @@ def test_leave_one_out_retrieves_the_other_cabinet(two_cabinets):
     assert len(loo) == 1 and "(drawer2.top)" in loo[0]
     assert float(loo[0].split()[0]) > 0.5
     assert q.uid not in "\n".join(plain)  # the query never retrieves itself
+    hnsw = query_memory(MemoryQueryConfig(episode=q.uid, index="hnsw", home=two_cabinets)).splitlines()[2:]
+    assert [line.split()[1] for line in hnsw] == [line.split()[1] for line in plain]
 
 
 def test_sql_is_read_only(two_cabinets):
