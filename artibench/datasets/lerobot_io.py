@@ -5,6 +5,9 @@
 * ``aggregate``: many such datasets → one, with ``lerobot.datasets.aggregate.aggregate_datasets``.
 * ``load_dataset``: the stock ``LeRobotDataset(repo_id, root=...)``.
 
+LeRobot is imported inside these functions on purpose: importing it costs ~3 s (torchvision),
+which every ``artibench`` command would otherwise pay, ``--help`` and ``suite show`` included.
+
 Why single-episode datasets: LeRobot's parquet files are unreadable until their writer is closed
 by ``finalize()``, so a kill mid-recording loses or misaligns data (lerobot #2495, #3522). A
 finalized single-episode dataset is durable the moment it is renamed into place.

@@ -9,6 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from artibench.datasets.store import DataRoot, default_home
 from artibench.pipelines.generate import GenerateConfig, GenerateSummary, generate
 from artibench.pipelines.view import ViewConfig, view
 
@@ -40,8 +41,6 @@ class QuickstartSummary:
 def quickstart(cfg: QuickstartConfig) -> QuickstartSummary:
     gen = generate(GenerateConfig(task="open_drawer", dataset="quickstart/open_drawer",
                                   episodes=cfg.episodes, home=cfg.home, resume=True))
-    from artibench.datasets.store import DataRoot, default_home
-
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
     with root.catalog(read_only=True) as catalog:
         stored = [r for r in catalog.episodes("quickstart/open_drawer") if r.episode_index is not None]
