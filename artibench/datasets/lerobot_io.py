@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import logging
 import os
+import warnings
 from pathlib import Path
 
 import av
@@ -88,7 +89,10 @@ def write_episode_dataset(
             frame[TASK] = instruction
             ds.add_frame(frame)
         quiet_libav()
-        ds.save_episode()
+        with warnings.catch_warnings():
+            # LeRobot's stats cast our boolean next.success to uint8 for its histogram, and says so
+            warnings.filterwarnings("ignore", message="Converting input from bool", category=RuntimeWarning)
+            ds.save_episode()
     finally:
         ds.finalize()
         quiet_libav()

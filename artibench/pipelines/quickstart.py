@@ -33,8 +33,7 @@ class QuickstartSummary:
             "ArtiBench quickstart — done",
             self.generate.render(),
             f"recording {self.recording}   (open it: rerun {self.recording})",
-            f"query     duckdb {self.generate.catalog_path} "
-            "\"SELECT uid, seed, success, frames FROM episodes\"",
+            "query     artibench memory sql \"SELECT uid, seed, success, frames FROM episodes\"",
         ])
 
 
