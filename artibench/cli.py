@@ -20,8 +20,10 @@ from artibench.pipelines.memory import (
     sync_memory,
 )
 from artibench.pipelines.quickstart import QuickstartConfig, quickstart
+from artibench.pipelines.rollout import RolloutConfig, rollout
 from artibench.pipelines.splits import SplitsConfig, make_splits, show_suite
 from artibench.pipelines.stats import StatsConfig, stats
+from artibench.pipelines.train import TrainConfig, train
 from artibench.pipelines.view import ViewConfig, view
 
 #: flags without a ``--cfg.`` prefix
@@ -77,10 +79,21 @@ def stats_cmd(cfg: Annotated[StatsConfig, Flags]) -> None:
     print(stats(cfg))
 
 
+def train_cmd(cfg: Annotated[TrainConfig, Flags]) -> None:
+    """Train ArtiDiffusion (or the `dp` baseline) on a stored dataset; checkpoints under runs/<run_id>/."""
+    print(train(cfg).render())
+
+
+def rollout_cmd(cfg: Annotated[RolloutConfig, Flags]) -> None:
+    """Roll a trained policy out closed-loop on held-out seeds of a task and report its success rate."""
+    print(rollout(cfg).render())
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
-                "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd}
+                "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
+                "train": train_cmd, "rollout": rollout_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

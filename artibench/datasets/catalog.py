@@ -10,6 +10,7 @@ Schema changes are numbered migrations recorded in ``schema_version``.
 
 from __future__ import annotations
 
+import json
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -17,7 +18,7 @@ import duckdb
 
 from artibench.datasets.episode import COLUMNS, EpisodeRecord
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 
 # Each entry upgrades the schema from version i to i + 1. Never edit a released entry.
 MIGRATIONS: list[str] = [
@@ -112,6 +113,11 @@ MIGRATIONS: list[str] = [
                avg(success::INTEGER) AS yield, sum(CASE WHEN success THEN frames ELSE 0 END) AS stored_frames
         FROM episodes WHERE source = 'demo' GROUP BY dataset, run_id, variation;
     """,
+    # v3: where a run keeps its outputs and its headline metrics (training: final loss, steps, …)
+    """
+    ALTER TABLE runs ADD COLUMN path VARCHAR DEFAULT '';
+    ALTER TABLE runs ADD COLUMN metrics JSON DEFAULT '{}';
+    """,
 ]
 
 
@@ -184,14 +190,16 @@ class Catalog:
             raise CatalogError(f"cannot upgrade catalog {self.path} from version {current}: {exc}") from exc
 
     # ------------------------------------------------------------------ runs
-    def start_run(self, run_id: str, kind: str, config_json: str) -> None:
-        """Record a run as started (its config is stored as given)."""
-        self.con.execute("INSERT OR REPLACE INTO runs VALUES (?, ?, ?, 'running', now(), NULL)",
-                         [run_id, kind, config_json])
+    def start_run(self, run_id: str, kind: str, config_json: str, path: str = "") -> None:
+        """Record a run as started (its config is stored as given; ``path`` is its output folder)."""
+        self.con.execute("INSERT OR REPLACE INTO runs (run_id, kind, config, status, started_at, finished_at, path, "
+                         "metrics) VALUES (?, ?, ?, 'running', now(), NULL, ?, '{}')",
+                         [run_id, kind, config_json, path])
 
-    def finish_run(self, run_id: str, status: str) -> None:
-        """Mark a run finished with ``status`` (finished | failed)."""
-        self.con.execute("UPDATE runs SET status = ?, finished_at = now() WHERE run_id = ?", [status, run_id])
+    def finish_run(self, run_id: str, status: str, metrics: dict | None = None) -> None:
+        """Mark a run finished with ``status`` (finished | failed | killed) and its headline ``metrics``."""
+        self.con.execute("UPDATE runs SET status = ?, finished_at = now(), metrics = ? WHERE run_id = ?",
+                         [status, json.dumps(metrics or {}), run_id])
 
     # ------------------------------------------------------------------ episodes
     def sync_dataset(self, name: str, path: str, version: str, records: Iterable[EpisodeRecord]) -> int:

@@ -39,6 +39,10 @@ VARIATION = "variation"
 LEVEL = "level"
 SUCCESS = "next.success"
 TASK = "task"
+#: the affordance a policy is conditioned on; not a per-frame stream of the dataset but joined
+#: per episode from its sidecar (training) or from memory retrieval (evaluation)
+AFFORDANCE_CONTACT = "affordance.contact_point"  # (3,) world, m
+AFFORDANCE_TRAJECTORY = "affordance.trajectory"  # (L, 3) world, m
 
 LEVELS = ("L0", "L1", "L2", "L3", "L4")
 

@@ -322,3 +322,25 @@ def read_sidecar(path: Path) -> SidecarData:
                    if crop_msg is not None else None),
         part_cloud=np.array(cloud_msg["points"], dtype=np.float32).reshape(-1, 3) if cloud_msg else None,
     )
+
+
+def read_affordance(path: Path) -> dict:
+    """Only the ``/affordance`` message of a sidecar (contact point, trajectory, part), without decoding
+    the camera streams — what a policy's training loader joins per episode.
+
+    Raises:
+        FileNotFoundError: naming the missing path.
+        ValueError: the file is unreadable or holds no affordance.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"sidecar not found: {path}")
+    try:
+        with open(path, "rb") as f:
+            for _, _, message in make_reader(f).iter_messages(topics=["/affordance"]):
+                aff = json.loads(message.data)
+                if aff:
+                    return aff
+    except Exception as exc:  # mcap raises several exception types for corrupt files
+        raise ValueError(f"{path}: not a readable MCAP sidecar ({exc})") from exc
+    raise ValueError(f"{path}: the sidecar holds no /affordance message")

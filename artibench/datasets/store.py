@@ -44,6 +44,14 @@ MANIFEST = Path("artibench") / "episodes.jsonl"
 REPO_ORG = "artibench"
 
 
+def read_manifest(dataset_dir: Path) -> list[EpisodeRecord]:
+    """The episode records of the committed dataset at ``dataset_dir``, in dataset order ([] if none)."""
+    path = Path(dataset_dir) / MANIFEST
+    if not path.is_file():
+        return []
+    return [EpisodeRecord.from_dict(json.loads(line)) for line in path.read_text().splitlines() if line]
+
+
 class DatasetExistsError(RuntimeError):
     """The dataset already exists and neither resume nor overwrite was asked for."""
 
@@ -163,10 +171,7 @@ class DatasetStore:
 
     def manifest(self) -> list[EpisodeRecord]:
         """The committed episode records, in dataset order."""
-        path = self.link / MANIFEST
-        if not path.is_file():
-            return []
-        return [EpisodeRecord.from_dict(json.loads(line)) for line in path.read_text().splitlines() if line]
+        return read_manifest(self.link)
 
     def staged(self) -> list[tuple[Path, EpisodeRecord]]:
         """Finished but uncommitted episodes, ordered by seed."""

@@ -106,13 +106,23 @@ def _np(x) -> np.ndarray:
     return x.cpu().numpy() if isinstance(x, torch.Tensor) else np.asarray(x)
 
 
+def robot_state(obs: dict) -> np.ndarray:
+    """``observation.state`` of a frame: 9 Panda joint positions + TCP pose (7), float32 (16,)."""
+    return np.concatenate([_np(obs["agent"]["qpos"][0]), _np(obs["extra"]["tcp_pose"][0])]).astype(np.float32)
+
+
+def ground_ids(env) -> set[int]:
+    """Segmentation ids of the ground, which fused clouds leave out."""
+    return {i for i, n in env.object_names().items() if n == "ground"}
+
+
 class _EpisodeBuffer:
     """Per-frame lists, turned into arrays by ``finish``."""
 
     def __init__(self, env, cfg: RecorderConfig):
         self.u, self.cfg = env, cfg
         self.legend = env.object_names()
-        self.ground = {i for i, n in self.legend.items() if n == "ground"}
+        self.ground = ground_ids(env)
         self.joint_names = [j.name for j in env.agent.robot.active_joints] + [
             j.name for j in env.cabinet.active_joints]
         self.state, self.cloud, self.action, self.success = [], [], [], []
@@ -136,7 +146,7 @@ class _EpisodeBuffer:
             self.extr[cam].append(_np(obs["sensor_param"][CAMERAS[cam]]["extrinsic_cv"][0]))
         q = _np(obs["agent"]["qpos"][0])
         tcp_pose = _np(obs["extra"]["tcp_pose"][0])
-        self.state.append(np.concatenate([q, tcp_pose]).astype(np.float32))
+        self.state.append(robot_state(obs))
         self.cloud.append(fuse_pointcloud(obs, u, self.cfg, self.ground).ravel())
         self.action.append(np.asarray(action, dtype=np.float32))
         self.qpos.append(np.concatenate([q, _np(u.cabinet.get_qpos()[0])]))

@@ -1,0 +1,152 @@
+"""ArtiDiffusion's configuration: a typed dataclass, validated on construction.
+
+One config describes both policies of the paper's comparison:
+  * ``artidiffusion`` (``use_affordance=True``): PointNet(cloud) ‖ MLP(state) ‖ MLP(contact point)
+    ‖ Transformer(post-contact trajectory) → global condition of a FiLM 1-D temporal U-Net;
+  * ``dp`` (``use_affordance=False``): the same network without the two affordance encoders — the
+    diffusion-policy baseline the paper compares against.
+
+Presets (``PRESETS``): ``default`` trains to a useful policy on CPU within an hour on ArtiBench-S's
+training set; ``tiny`` is for tests (seconds per hundred steps).
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field, fields, replace
+
+from artibench.datasets.features import ACTION_NAMES, STATE_NAMES
+
+
+@dataclass(frozen=True)
+class ArtiDiffusionConfig:
+    """Model and sampling hyper-parameters (shapes below: B batch, To obs steps, H horizon)."""
+
+    # --- what the policy sees and does
+    use_affordance: bool = True  # False: the `dp` baseline (no contact / trajectory encoders)
+    n_obs_steps: int = 1  # To: observation frames in the condition (current frame and To-1 before)
+    horizon: int = 16  # H: predicted action-sequence length (a multiple of 2 ** (len(down_dims) - 1))
+    n_action_steps: int = 8  # actions executed from each predicted chunk before re-planning
+    state_dim: int = len(STATE_NAMES)  # observation.state width
+    action_dim: int = len(ACTION_NAMES)  # action width
+    n_points: int = 512  # points fed to PointNet, subsampled from the stored cloud
+    traj_len: int = 16  # post-contact trajectory waypoints, resampled by arc length
+
+    # --- encoders
+    pointnet_dims: tuple[int, ...] = (64, 128, 256)  # shared per-point MLP widths; max-pooled
+    state_dims: tuple[int, ...] = (64, 64)
+    contact_dims: tuple[int, ...] = (64, 64)
+    traj_dim: int = 64  # Transformer width
+    traj_layers: int = 2
+    traj_heads: int = 4
+
+    # --- denoiser (LeRobot's FiLM conditional U-Net)
+    down_dims: tuple[int, ...] = (128, 256)  # sized for DDIM-10 ≤ 50 ms on one CPU core (bench/policy_latency.py)
+    kernel_size: int = 3
+    n_groups: int = 8
+    diffusion_step_embed_dim: int = 128
+    use_film_scale_modulation: bool = True
+
+    # --- diffusion (diffusers schedulers)
+    num_train_timesteps: int = 100  # K of DDPM training (k ~ U(1, K))
+    num_inference_steps: int = 10  # DDIM steps at inference
+    beta_schedule: str = "squaredcos_cap_v2"
+    clip_sample: bool = True
+    clip_sample_range: float = 1.0
+
+    def __post_init__(self) -> None:
+        def need(ok: bool, what: str) -> None:
+            if not ok:
+                raise ValueError(f"ArtiDiffusionConfig.{what}")
+
+        for name in ("n_obs_steps", "horizon", "n_action_steps", "state_dim", "action_dim", "n_points",
+                     "traj_len", "traj_dim", "traj_layers", "traj_heads", "kernel_size", "n_groups",
+                     "diffusion_step_embed_dim", "num_train_timesteps", "num_inference_steps"):
+            need(getattr(self, name) >= 1, f"{name} must be >= 1, got {getattr(self, name)!r}")
+        for name in ("pointnet_dims", "state_dims", "contact_dims", "down_dims"):
+            dims = tuple(getattr(self, name))
+            need(len(dims) >= 1 and all(int(d) >= 1 for d in dims), f"{name} must be positive widths, got {dims!r}")
+            object.__setattr__(self, name, tuple(int(d) for d in dims))
+        need(self.n_action_steps <= self.horizon - self.n_obs_steps + 1,
+             f"n_action_steps={self.n_action_steps} must be <= horizon - n_obs_steps + 1 = "
+             f"{self.horizon - self.n_obs_steps + 1}")
+        stride = 2 ** (len(self.down_dims) - 1)
+        need(self.horizon % stride == 0,
+             f"horizon={self.horizon} must be a multiple of {stride} (the U-Net halves it {len(self.down_dims) - 1}x)")
+        need(all(d % self.n_groups == 0 for d in self.down_dims),
+             f"down_dims={self.down_dims} must be multiples of n_groups={self.n_groups}")
+        need(self.traj_dim % self.traj_heads == 0,
+             f"traj_dim={self.traj_dim} must be a multiple of traj_heads={self.traj_heads}")
+        need(self.num_inference_steps <= self.num_train_timesteps,
+             f"num_inference_steps={self.num_inference_steps} must be <= num_train_timesteps="
+             f"{self.num_train_timesteps}")
+        need(self.beta_schedule in BETA_SCHEDULES,
+             f"beta_schedule={self.beta_schedule!r} is not one of {sorted(BETA_SCHEDULES)}")
+        need(self.clip_sample_range > 0, f"clip_sample_range must be > 0, got {self.clip_sample_range!r}")
+
+    # ------------------------------------------------------------------ derived
+    @property
+    def policy_name(self) -> str:
+        return "artidiffusion" if self.use_affordance else "dp"
+
+    @property
+    def global_cond_dim(self) -> int:
+        """Width of the concatenated condition f_t."""
+        per_step = self.pointnet_dims[-1] + self.state_dims[-1]
+        extra = self.contact_dims[-1] + self.traj_dim if self.use_affordance else 0
+        return per_step * self.n_obs_steps + extra
+
+    # ------------------------------------------------------------------ (de)serialisation
+    def to_json(self) -> str:
+        return json.dumps(asdict(self), indent=2, sort_keys=True)
+
+    @classmethod
+    def from_dict(cls, data: dict) -> ArtiDiffusionConfig:
+        """Build from a stored dict; unknown keys are an error naming them."""
+        known = {f.name for f in fields(cls)}
+        unknown = sorted(set(data) - known)
+        if unknown:
+            raise ValueError(f"ArtiDiffusionConfig: unknown field(s) {unknown}")
+        return cls(**data)
+
+
+BETA_SCHEDULES = {"linear", "scaled_linear", "squaredcos_cap_v2"}
+
+#: named model sizes; ``policy`` (artidiffusion | dp) is applied on top with ``make_config``
+PRESETS: dict[str, ArtiDiffusionConfig] = {
+    "default": ArtiDiffusionConfig(),
+    "tiny": ArtiDiffusionConfig(
+        horizon=8, n_action_steps=4, n_points=128, traj_len=8, pointnet_dims=(32, 64), state_dims=(32,),
+        contact_dims=(32,), traj_dim=32, traj_layers=1, traj_heads=2, down_dims=(32, 64), kernel_size=3,
+        diffusion_step_embed_dim=32, num_train_timesteps=50, num_inference_steps=5),
+}
+
+#: policy name → whether it is conditioned on the affordance
+POLICIES: dict[str, bool] = {"artidiffusion": True, "dp": False}
+
+
+def make_config(policy: str, preset: str = "default", **overrides) -> ArtiDiffusionConfig:
+    """The config of ``policy`` (artidiffusion | dp) at size ``preset`` with ``overrides`` applied."""
+    if policy not in POLICIES:
+        raise ValueError(f"unknown policy {policy!r}; known: {sorted(POLICIES)}")
+    if preset not in PRESETS:
+        raise ValueError(f"unknown model preset {preset!r}; known: {sorted(PRESETS)}")
+    return replace(PRESETS[preset], use_affordance=POLICIES[policy], **overrides)
+
+
+@dataclass(frozen=True)
+class Normalization:
+    """Min/max of the streams normalised to [-1, 1] (state and action), stored in the checkpoint."""
+
+    state_min: list[float] = field(default_factory=list)
+    state_max: list[float] = field(default_factory=list)
+    action_min: list[float] = field(default_factory=list)
+    action_max: list[float] = field(default_factory=list)
+
+    def __post_init__(self) -> None:
+        for a, b in (("state_min", "state_max"), ("action_min", "action_max")):
+            lo, hi = getattr(self, a), getattr(self, b)
+            if len(lo) != len(hi):
+                raise ValueError(f"Normalization.{a} has {len(lo)} values but {b} has {len(hi)}")
+            if any(x > y for x, y in zip(lo, hi, strict=True)):
+                raise ValueError(f"Normalization.{a} exceeds {b} somewhere: {lo} vs {hi}")

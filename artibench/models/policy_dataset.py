@@ -1,0 +1,122 @@
+"""The training view of an ArtiBench LeRobot dataset: LeRobot's loader with its delta-timestamp windows,
+joined with each episode's affordance from its MCAP sidecar.
+
+One item (To = ``n_obs_steps``, H = ``horizon``, M stored points, L = ``traj_len``)::
+
+    observation.state        (To, Ds)     frames t-To+1 … t (LeRobot repeats the first frame at an episode start)
+    observation.pointcloud   (To, M * 6)
+    action                   (H, Da)      actions t-To+1 … t+H-To (the last one repeats past the episode end)
+    action_is_pad            (H,) bool    True where LeRobot padded past the episode's ends
+    episode_index            ()           the LeRobot episode index
+    affordance.contact_point (3,)         artidiffusion only: the demonstration's own contact point
+    affordance.trajectory    (L, 3)       artidiffusion only: its post-contact trajectory, arc-length resampled
+
+The affordance's single source of truth is the sidecar's ``/affordance`` message (the memory bank
+copies it; it is read here once per episode, not per frame).
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import torch
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
+from torch.utils.data import Dataset
+
+from artibench.datasets import features as F
+from artibench.datasets.lerobot_io import quiet_libav
+from artibench.datasets.sidecar import read_affordance
+from artibench.datasets.store import read_manifest
+from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
+from artibench.models.artidiffusion.processor import affordance_arrays
+
+# the streams a policy reads; LeRobot also returns index/timestamp/task bookkeeping we drop
+POLICY_KEYS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.ACTION, "action_is_pad", "episode_index")
+
+
+class _FramesOnly(LeRobotDataset):
+    """LeRobot's dataset without video decoding: ArtiDiffusion reads no camera, and decoding two
+    video frames per sample would cost more than the model step it feeds."""
+
+    def _query_videos(self, query_timestamps, ep_idx):  # noqa: D401 - LeRobot's hook
+        return {}
+
+
+def delta_timestamps(config: ArtiDiffusionConfig, fps: int) -> dict[str, list[float]]:
+    """LeRobot's ``delta_timestamps`` for the observation and action windows of ``config``."""
+    obs = [i / fps for i in range(1 - config.n_obs_steps, 1)]
+    act = [i / fps for i in range(1 - config.n_obs_steps, config.horizon - config.n_obs_steps + 1)]
+    return {F.OBS_STATE: obs, F.OBS_POINTCLOUD: obs, F.ACTION: act}
+
+
+class PolicyDataset(Dataset):
+    """Training samples for ArtiDiffusion / DP from a committed ArtiBench dataset.
+
+    Args:
+        dataset_dir: the dataset folder (``<data root>/datasets/<suite>/<split>``).
+        data_root: the data root its sidecar paths are relative to.
+        config: the model config (windows, trajectory length, whether the affordance is needed).
+    Raises:
+        FileNotFoundError: the folder holds no committed ArtiBench dataset.
+        ValueError: it holds no successful episode, or a sidecar lacks the affordance (named).
+    """
+
+    def __init__(self, dataset_dir: Path, data_root: Path, config: ArtiDiffusionConfig):
+        dataset_dir, data_root = Path(dataset_dir), Path(data_root)
+        records = read_manifest(dataset_dir)
+        if not records:
+            raise FileNotFoundError(f"{dataset_dir} holds no committed ArtiBench dataset (no episode manifest)")
+        kept = [r for r in records if r.episode_index is not None and r.success]
+        if not kept:
+            raise ValueError(f"{dataset_dir}: none of its {len(records)} episodes is a kept success to train on")
+        self.config, self.records = config, kept
+        self.affordance: dict[int, tuple[np.ndarray, np.ndarray]] = {}
+        if config.use_affordance:
+            for r in kept:
+                try:
+                    self.affordance[r.episode_index] = affordance_arrays(
+                        read_affordance(data_root / r.sidecar_path), config.traj_len)
+                except ValueError as exc:
+                    raise ValueError(f"episode {r.uid}: {exc}") from exc
+        quiet_libav()
+        probe = LeRobotDataset(f"artibench/{dataset_dir.name}", root=dataset_dir, episodes=[kept[0].episode_index])
+        self.fps = probe.fps
+        self.lerobot = _FramesOnly(f"artibench/{dataset_dir.name}", root=dataset_dir,
+                                   episodes=sorted(r.episode_index for r in kept),
+                                   delta_timestamps=delta_timestamps(config, self.fps))
+        self.features = self.lerobot.meta.features
+        for key, want in ((F.OBS_STATE, config.state_dim), (F.ACTION, config.action_dim)):
+            have = self.features[key]["shape"][0]
+            if have != want:
+                raise ValueError(f"{dataset_dir}: {key} has {have} dims; the model config expects {want}")
+        self.cloud_points = points = F.pointcloud_shape(self.features[F.OBS_POINTCLOUD])[0]
+        if points < config.n_points:
+            raise ValueError(f"{dataset_dir}: clouds hold {points} points; the model config asks n_points="
+                             f"{config.n_points}")
+
+    @property
+    def num_episodes(self) -> int:
+        return len(self.records)
+
+    def __len__(self) -> int:
+        return len(self.lerobot)
+
+    def __getitem__(self, idx: int) -> dict[str, torch.Tensor]:
+        item = self.lerobot[idx]
+        out = {k: item[k] for k in POLICY_KEYS}
+        if self.config.use_affordance:
+            contact, traj = self.affordance[int(item["episode_index"])]
+            out[F.AFFORDANCE_CONTACT] = torch.from_numpy(contact)
+            out[F.AFFORDANCE_TRAJECTORY] = torch.from_numpy(traj)
+        return out
+
+    def normalization(self) -> Normalization:
+        """Min/max of state and action over the dataset (LeRobot's stored statistics)."""
+        stats = self.lerobot.meta.stats
+
+        def vals(key: str, which: str) -> list[float]:
+            return [float(v) for v in np.asarray(stats[key][which], dtype=np.float64).ravel()]
+
+        return Normalization(vals(F.OBS_STATE, "min"), vals(F.OBS_STATE, "max"),
+                             vals(F.ACTION, "min"), vals(F.ACTION, "max"))

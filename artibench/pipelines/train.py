@@ -1,0 +1,278 @@
+"""`artibench train`: a LeRobot dataset → an ArtiDiffusion / DP checkpoint, tracked in W&B and the catalog.
+
+Writes under ``<data root>/runs/<run_id>/``::
+
+    train_config.json     the full training + model config of the run
+    metrics.jsonl         one line per logged step (step, loss, lr, samples_per_s) — DuckDB reads it
+    checkpoints/          see ``models/checkpoint.py`` (kill-safe; ``last`` names the newest)
+    wandb/                the W&B run (offline by default: ``wandb sync runs/<run_id>/wandb/offline-run-*``)
+
+Determinism and resume: the sample order is a per-epoch permutation seeded by (seed, epoch) and the
+diffusion noise of step s is seeded by (seed, s), so a run killed and resumed from a checkpoint
+continues exactly where the checkpoint stood: same batches, same noise, restored optimizer and
+LR-scheduler state. Steps after the last checkpoint are redone (at most ``save_every``).
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Literal
+
+import torch
+from diffusers.optimization import get_scheduler
+from torch.utils.data import DataLoader, Sampler
+from tqdm.auto import tqdm
+
+from artibench.datasets.atomic import write_bytes_atomic
+from artibench.datasets.store import DataRoot, default_home, validate_name
+from artibench.models.artidiffusion.configuration import POLICIES, PRESETS, ArtiDiffusionConfig, make_config
+from artibench.models.checkpoint import load_train_state, resolve_checkpoint, save_checkpoint
+from artibench.models.policy_dataset import PolicyDataset
+
+WANDB_MODES = ("offline", "online", "disabled")
+
+
+@dataclass
+class TrainConfig:
+    """Train a policy on a stored ArtiBench dataset."""
+
+    policy: Literal["artidiffusion", "dp"] = "artidiffusion"  # dp: the baseline without affordance conditioning
+    dataset: str = "quickstart/open_drawer"  # dataset name in the data root (<suite>/<split>)
+    preset: Literal["default", "tiny"] = "default"  # model size (tiny is for tests)
+    horizon: int | None = None  # model override: predicted chunk length (None keeps the preset's)
+    n_obs_steps: int | None = None  # model override: observation frames in the condition
+    n_action_steps: int | None = None  # model override: actions executed per chunk
+    num_inference_steps: int | None = None  # model override: DDIM steps at inference
+    n_points: int | None = None  # model override: points fed to PointNet
+    steps: int = 3000  # optimisation steps in all (a resumed run continues to this number)
+    batch_size: int = 64
+    lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
+    weight_decay: float = 1e-6
+    warmup_steps: int = 100
+    seed: int = 0  # seeds the weights, the sample order and the diffusion noise
+    save_every: int = 500  # steps between checkpoints (a kill loses at most this many)
+    log_every: int = 25
+    num_workers: int = 1  # DataLoader worker processes (0 loads in the training process)
+    run_id: str | None = None  # default: train-<policy>-<UTC time>
+    resume: bool = False  # continue run_id from its last checkpoint
+    wandb_mode: Literal["offline", "online", "disabled"] | None = None  # default: $WANDB_MODE, else offline
+    wandb_project: str = "artibench"
+    home: Path | None = None  # data root (default $ARTIBENCH_HOME or ~/.artibench)
+    device: str = "cpu"
+    progress: bool = True
+
+    def __post_init__(self) -> None:
+        validate_name(self.dataset)
+        if self.policy not in POLICIES:
+            raise ValueError(f"TrainConfig.policy={self.policy!r} is not one of {sorted(POLICIES)}")
+        if self.preset not in PRESETS:
+            raise ValueError(f"TrainConfig.preset={self.preset!r} is not one of {sorted(PRESETS)}")
+        for name in ("steps", "batch_size", "save_every", "log_every"):
+            if getattr(self, name) < 1:
+                raise ValueError(f"TrainConfig.{name} must be >= 1, got {getattr(self, name)!r}")
+        if self.warmup_steps < 0 or self.num_workers < 0:
+            raise ValueError("TrainConfig.warmup_steps and num_workers must be >= 0")
+        if not self.lr > 0:
+            raise ValueError(f"TrainConfig.lr must be > 0, got {self.lr!r}")
+        if self.weight_decay < 0:
+            raise ValueError(f"TrainConfig.weight_decay must be >= 0, got {self.weight_decay!r}")
+        if self.wandb_mode is not None and self.wandb_mode not in WANDB_MODES:
+            raise ValueError(f"TrainConfig.wandb_mode={self.wandb_mode!r} is not one of {list(WANDB_MODES)}")
+        if self.resume and not self.run_id:
+            raise ValueError("--resume needs --run-id (the run to continue)")
+        if self.run_id is not None:
+            validate_name(self.run_id.lower())
+        self.model_config()  # a bad override fails here, naming the field
+
+    def model_config(self) -> ArtiDiffusionConfig:
+        overrides = {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points")
+                     if (v := getattr(self, k)) is not None}
+        return make_config(self.policy, self.preset, **overrides)
+
+
+@dataclass
+class TrainSummary:
+    """What a training run wrote where."""
+
+    run_id: str
+    run_dir: Path
+    checkpoint: Path
+    policy: str
+    dataset: str
+    episodes: int
+    samples: int
+    start_step: int
+    steps: int
+    final_loss: float
+    seconds: float
+    samples_per_s: float
+    wandb_dir: Path | None
+    metrics: dict = field(default_factory=dict)
+
+    def render(self) -> str:
+        resumed = f" (resumed at step {self.start_step})" if self.start_step else ""
+        lines = [
+            f"run         {self.run_id}  ({self.policy} on {self.dataset}: {self.episodes} episodes, "
+            f"{self.samples} samples)",
+            f"steps       {self.steps}{resumed} in {self.seconds:.0f} s ({self.samples_per_s:.0f} samples/s)",
+            f"final loss  {self.final_loss:.4f}",
+            f"checkpoint  {self.checkpoint}",
+            f"metrics     {self.run_dir / 'metrics.jsonl'}",
+        ]
+        if self.wandb_dir is not None:
+            lines.append(f"wandb       {self.wandb_dir}   (upload: wandb sync {self.wandb_dir})")
+        lines.append(f"roll out    artibench rollout --checkpoint {self.run_dir}")
+        return "\n".join(lines)
+
+
+class EpochSampler(Sampler[int]):
+    """Sample indices forever: epoch e is ``randperm(n)`` seeded by (seed, e); starts at sample ``start``.
+
+    Deterministic in (n, seed, start), which is what lets a resumed run see the batches it would have seen.
+    """
+
+    def __init__(self, n: int, seed: int, start: int = 0):
+        self.n, self.seed, self.start = n, seed, start
+
+    def __iter__(self):
+        epoch, offset = divmod(self.start, self.n)
+        while True:
+            g = torch.Generator().manual_seed(self.seed * 1_000_003 + epoch)
+            perm = torch.randperm(self.n, generator=g).tolist()
+            yield from perm[offset:]
+            epoch, offset = epoch + 1, 0
+
+    def __len__(self) -> int:  # effectively infinite; DataLoader only needs a number
+        return 2**31 - 1
+
+
+def _to_device(batch: dict, device: str) -> dict:
+    return {k: v.to(device) if isinstance(v, torch.Tensor) else v for k, v in batch.items()}
+
+
+def _start_wandb(cfg: TrainConfig, run_id: str, run_dir: Path, full_config: dict):
+    mode = cfg.wandb_mode or os.environ.get("WANDB_MODE") or "offline"
+    if mode == "disabled":
+        return None
+    import wandb
+
+    # never let W&B reach for the network in offline mode, nor print its banner over the bar
+    os.environ.setdefault("WANDB_SILENT", "true")
+    return wandb.init(project=cfg.wandb_project, id=run_id, name=run_id, dir=str(run_dir), mode=mode,
+                      job_type="train", config=full_config, resume="allow")
+
+
+def _truncate_metrics(path: Path, after_step: int) -> None:
+    """Drop metric lines past ``after_step`` (a resumed run redoes them)."""
+    if not path.is_file():
+        return
+    keep = [ln for ln in path.read_text().splitlines() if ln and json.loads(ln)["step"] <= after_step]
+    write_bytes_atomic(path, ("".join(f"{ln}\n" for ln in keep)).encode())
+
+
+def train(cfg: TrainConfig) -> TrainSummary:
+    """Train ``cfg.policy`` on ``cfg.dataset``; see the module docstring for what is written."""
+    from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy  # heavy
+
+    home = Path(cfg.home) if cfg.home is not None else default_home()
+    root = DataRoot(home)
+    run_id = cfg.run_id or f"train-{cfg.policy}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
+    run_dir = root.runs_dir / run_id
+    ckpt_root = run_dir / "checkpoints"
+    if cfg.resume:
+        resolve_checkpoint(ckpt_root)  # FileNotFoundError naming what is missing
+    elif run_dir.exists():
+        raise FileExistsError(f"run {run_id!r} already exists at {run_dir}; pass --resume to continue it")
+    model_cfg = cfg.model_config()
+    dataset_dir = root.dataset_path(cfg.dataset)
+    data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
+    torch.manual_seed(cfg.seed)
+    policy = ArtiDiffusionPolicy(model_cfg, data.normalization()).to(cfg.device)
+    optimizer = torch.optim.AdamW(policy.parameters(), lr=cfg.lr, betas=(0.95, 0.999), eps=1e-8,
+                                  weight_decay=cfg.weight_decay)
+    lr_sched = get_scheduler("cosine", optimizer, num_warmup_steps=cfg.warmup_steps, num_training_steps=cfg.steps)
+    start = 0
+    if cfg.resume:
+        state = load_train_state(ckpt_root)
+        stored = json.loads((run_dir / "train_config.json").read_text())
+        if stored["train"]["policy"] != cfg.policy or stored["model"] != json.loads(model_cfg.to_json()):
+            raise ValueError(f"run {run_id!r} was trained with another policy/model config; resume it with the "
+                             f"same flags (stored in {run_dir / 'train_config.json'})")
+        from artibench.models.checkpoint import load_policy
+
+        policy.load_state_dict(load_policy(ckpt_root, cfg.device).state_dict())
+        optimizer.load_state_dict(state["optimizer"])
+        lr_sched.load_state_dict(state["lr_scheduler"])
+        start = int(state["step"])
+    full_config = {"train": json.loads(json.dumps(asdict(cfg), default=str)), "model": json.loads(model_cfg.to_json()),
+                   "dataset_dir": str(dataset_dir.resolve()), "episodes": data.num_episodes, "samples": len(data)}
+    run_dir.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomic(run_dir / "train_config.json", json.dumps(full_config, indent=2).encode())
+    metrics_path = run_dir / "metrics.jsonl"
+    _truncate_metrics(metrics_path, start)
+    with root.catalog() as catalog:
+        catalog.start_run(run_id, "train", json.dumps(full_config), str(run_dir.relative_to(home)))
+    wb = _start_wandb(cfg, run_id, run_dir, full_config)
+
+    loader = DataLoader(data, batch_size=cfg.batch_size, sampler=EpochSampler(len(data), cfg.seed,
+                        start * cfg.batch_size), num_workers=cfg.num_workers, drop_last=True,
+                        persistent_workers=cfg.num_workers > 0, prefetch_factor=4 if cfg.num_workers else None)
+    meta = {"run_id": run_id, "dataset": cfg.dataset, "dataset_dir": full_config["dataset_dir"],
+            "cloud_points": data.cloud_points}
+    policy.train()
+    started, loss_value, t_log, n_log = time.time(), float("nan"), time.time(), 0
+    step, status = start, "failed"
+    bar = tqdm(total=cfg.steps, initial=start, desc=f"train {cfg.policy}", unit="step", disable=not cfg.progress)
+    try:
+        batches = iter(loader)
+        with open(metrics_path, "a") as mf:
+            while step < cfg.steps:
+                batch = _to_device(next(batches), cfg.device)
+                gen = torch.Generator(device=cfg.device).manual_seed(cfg.seed * 1_000_003 + step)
+                loss = policy.compute_loss(batch, generator=gen)
+                optimizer.zero_grad(set_to_none=True)
+                loss.backward()
+                torch.nn.utils.clip_grad_norm_(policy.parameters(), 10.0)
+                optimizer.step()
+                lr_sched.step()
+                step += 1
+                n_log += cfg.batch_size
+                loss_value = float(loss.detach())
+                bar.update(1)
+                if step % cfg.log_every == 0 or step == cfg.steps:
+                    rate = n_log / max(time.time() - t_log, 1e-9)
+                    row = {"step": step, "loss": loss_value, "lr": lr_sched.get_last_lr()[0], "samples_per_s": rate}
+                    mf.write(json.dumps(row) + "\n")
+                    mf.flush()
+                    if wb is not None:
+                        wb.log({"train/loss": loss_value, "train/lr": row["lr"], "train/samples_per_s": rate},
+                               step=step)
+                    bar.set_postfix(loss=f"{loss_value:.4f}")
+                    t_log, n_log = time.time(), 0
+                if step % cfg.save_every == 0 or step == cfg.steps:
+                    train_state = {"optimizer": optimizer.state_dict(), "lr_scheduler": lr_sched.state_dict()}
+                    save_checkpoint(ckpt_root, policy, step, train_state, meta)
+        status = "finished"
+    finally:
+        bar.close()
+        seconds = time.time() - started
+        metrics = {"final_loss": loss_value, "steps": step, "start_step": start,
+                   "samples_per_s": (step - start) * cfg.batch_size / max(seconds, 1e-9)}
+        if wb is not None:
+            wb.summary.update({"final_loss": loss_value, "steps": step})
+            wb.finish(exit_code=0 if status == "finished" else 1)
+        with root.catalog() as catalog:
+            catalog.finish_run(run_id, status, metrics)
+    wandb_dir = None
+    if wb is not None:
+        runs = sorted((run_dir / "wandb").glob(f"*-{run_id}"), key=lambda p: p.stat().st_mtime)
+        wandb_dir = runs[-1] if runs else run_dir / "wandb"
+    return TrainSummary(run_id=run_id, run_dir=run_dir, checkpoint=resolve_checkpoint(ckpt_root), policy=cfg.policy,
+                        dataset=cfg.dataset, episodes=data.num_episodes, samples=len(data), start_step=start,
+                        steps=step, final_loss=loss_value, seconds=seconds, samples_per_s=metrics["samples_per_s"],
+                        wandb_dir=wandb_dir, metrics=metrics)
