@@ -1,0 +1,138 @@
+"""ArtiDiffusion's contracts: config validation, shapes, deterministic DDIM, the dp baseline."""
+
+import numpy as np
+import pytest
+import torch
+
+from artibench.datasets import features as F
+from artibench.models.artidiffusion import ArtiDiffusionConfig, Normalization, make_config
+from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy
+from artibench.models.artidiffusion.processor import first_points, resample_trajectory
+
+NORM = Normalization([-1.0] * 16, [1.0] * 16, [-2.0] * 8, [2.0] * 8)
+
+
+def _batch(cfg: ArtiDiffusionConfig, B: int = 3, points: int = 200, seed: int = 0) -> dict:
+    g = torch.Generator().manual_seed(seed)
+    return {F.OBS_STATE: torch.rand(B, cfg.n_obs_steps, 16, generator=g) * 2 - 1,
+            F.OBS_POINTCLOUD: torch.rand(B, cfg.n_obs_steps, points * 6, generator=g),
+            F.ACTION: torch.rand(B, cfg.horizon, 8, generator=g) * 4 - 2,
+            F.AFFORDANCE_CONTACT: torch.rand(B, 3, generator=g),
+            F.AFFORDANCE_TRAJECTORY: torch.rand(B, cfg.traj_len, 3, generator=g)}
+
+
+@pytest.mark.parametrize("field, value, needle", [
+    ("horizon", 7, "horizon=7 must be a multiple of 2"),
+    ("n_action_steps", 20, "n_action_steps=20 must be <= horizon"),
+    ("n_points", 0, "n_points must be >= 1"),
+    ("down_dims", (30, 64), "multiples of n_groups"),
+    ("num_inference_steps", 500, "num_inference_steps=500 must be <="),
+    ("beta_schedule", "cubic", "beta_schedule='cubic'"),
+])
+def test_bad_config_value_is_named(field, value, needle):
+    with pytest.raises(ValueError, match="ArtiDiffusionConfig") as info:
+        make_config("artidiffusion", "tiny", **{field: value})
+    assert needle in str(info.value)
+
+
+def test_unknown_policy_preset_and_field():
+    with pytest.raises(ValueError, match="unknown policy 'bc'"):
+        make_config("bc")
+    with pytest.raises(ValueError, match="unknown model preset 'huge'"):
+        make_config("dp", "huge")
+    with pytest.raises(ValueError, match=r"unknown field\(s\) \['depth'\]"):
+        ArtiDiffusionConfig.from_dict({"depth": 3})
+
+
+def test_normalization_rejects_inverted_range():
+    with pytest.raises(ValueError, match="action_min exceeds action_max"):
+        Normalization([0.0], [1.0], [2.0], [1.0])
+
+
+def test_loss_is_finite_and_trains_every_encoder():
+    cfg = make_config("artidiffusion", "tiny")
+    policy = ArtiDiffusionPolicy(cfg, NORM)
+    loss = policy.compute_loss(_batch(cfg), generator=torch.Generator().manual_seed(0))
+    assert torch.isfinite(loss) and loss.item() > 0
+    loss.backward()
+    for name in ("pointnet", "state_encoder", "contact_encoder", "trajectory_encoder", "unet"):
+        grads = [p.grad for p in getattr(policy, name).parameters()]
+        assert all(g is not None for g in grads) and any(g.abs().sum() > 0 for g in grads), name
+
+
+def test_padded_actions_leave_the_loss():
+    cfg = make_config("artidiffusion", "tiny")
+    policy = ArtiDiffusionPolicy(cfg, NORM)
+    batch = _batch(cfg)
+    plain = policy.compute_loss(batch, generator=torch.Generator().manual_seed(1))
+    batch["action_is_pad"] = torch.zeros(3, cfg.horizon, dtype=torch.bool)
+    assert torch.allclose(policy.compute_loss(batch, generator=torch.Generator().manual_seed(1)), plain)
+    batch["action_is_pad"][:, 4:] = True  # LeRobot pads past an episode's end: those steps do not count
+    masked = policy.compute_loss(batch, generator=torch.Generator().manual_seed(1))
+    assert torch.isfinite(masked) and not torch.allclose(masked, plain)
+
+
+@pytest.mark.parametrize("sampler", ["ddim", "ddpm"])
+def test_sampling_with_a_fixed_seed_is_deterministic(sampler):
+    cfg = make_config("artidiffusion", "tiny")
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    batch = _batch(cfg)
+    a = policy.sample_actions(batch, sampler, generator=torch.Generator().manual_seed(7))
+    b = policy.sample_actions(batch, sampler, generator=torch.Generator().manual_seed(7))
+    c = policy.sample_actions(batch, sampler, generator=torch.Generator().manual_seed(8))
+    assert a.shape == (3, cfg.horizon, 8)
+    assert torch.equal(a, b)
+    assert not torch.equal(a, c)
+    # unnormalised into the action range (clip_sample keeps samples in [-1, 1] before that)
+    assert a.min() >= -2.0 - 1e-5 and a.max() <= 2.0 + 1e-5
+
+
+def test_predict_action_contract_and_history():
+    cfg = make_config("artidiffusion", "tiny", n_obs_steps=2, horizon=8, n_action_steps=4)
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    obs = {F.OBS_STATE: np.zeros(16, np.float32), F.OBS_POINTCLOUD: np.random.rand(200, 6).astype(np.float32),
+           "affordance": {"contact_point": [0.1, 0.2, 0.3], "trajectory": [[0.1, 0.2, 0.3], [0.0, 0.2, 0.3]]}}
+    chunk = policy.predict_action(obs, seed=3)
+    assert chunk.shape == (4, 8) and chunk.dtype == np.float32
+    policy.reset()
+    assert np.array_equal(policy.predict_action(obs, seed=3), chunk)
+    with pytest.raises(ValueError, match="needs observation\\['affordance'\\]"):
+        policy.predict_action({k: v for k, v in obs.items() if k != "affordance"})
+
+
+def test_dp_baseline_has_no_affordance_encoders():
+    cfg = make_config("dp", "tiny")
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    assert not hasattr(policy, "contact_encoder") and not hasattr(policy, "trajectory_encoder")
+    assert cfg.global_cond_dim == cfg.pointnet_dims[-1] + cfg.state_dims[-1]
+    obs = {F.OBS_STATE: np.zeros(16, np.float32), F.OBS_POINTCLOUD: np.random.rand(200, 6).astype(np.float32)}
+    assert policy.predict_action(obs).shape == (cfg.n_action_steps, 8)
+
+
+def test_the_affordance_changes_the_actions():
+    cfg = make_config("artidiffusion", "tiny")
+    torch.manual_seed(0)
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    batch = _batch(cfg, B=1)
+    a = policy.sample_actions(batch, generator=torch.Generator().manual_seed(0))
+    batch[F.AFFORDANCE_CONTACT] = batch[F.AFFORDANCE_CONTACT] + 0.5
+    b = policy.sample_actions(batch, generator=torch.Generator().manual_seed(0))
+    assert not torch.allclose(a, b)
+
+
+def test_resample_trajectory_by_arc_length():
+    traj = np.array([[0, 0, 0], [1, 0, 0], [1, 3, 0]], dtype=np.float32)  # length 4
+    out = resample_trajectory(traj, 5)
+    assert out.shape == (5, 3)
+    np.testing.assert_allclose(out[0], traj[0])
+    np.testing.assert_allclose(out[-1], traj[-1])
+    np.testing.assert_allclose(np.linalg.norm(np.diff(out, axis=0), axis=1), 1.0, atol=1e-6)
+    with pytest.raises(ValueError, match="trajectory is empty"):
+        resample_trajectory(np.zeros((0, 3)), 4)
+
+
+def test_first_points_needs_enough_points():
+    cloud = torch.arange(10 * 6, dtype=torch.float32).reshape(1, 60)
+    assert torch.equal(first_points(cloud, 4), cloud.reshape(1, 10, 6)[:, :4])
+    with pytest.raises(ValueError, match="has 10 points; the model needs 20"):
+        first_points(cloud, 20)

@@ -1,0 +1,48 @@
+"""The training view reads LeRobot's windows and joins each episode's own affordance."""
+
+import numpy as np
+import pytest
+import torch
+
+from artibench.datasets import features as F
+from artibench.datasets.lerobot_io import load_dataset
+from artibench.datasets.sidecar import read_affordance
+from artibench.datasets.store import read_manifest
+from artibench.models.artidiffusion import make_config
+from artibench.models.artidiffusion.processor import resample_trajectory
+from artibench.models.policy_dataset import PolicyDataset
+
+
+def test_items_are_lerobot_windows_with_the_episode_affordance(generated):
+    home, summary = generated
+    cfg = make_config("artidiffusion", "tiny", n_obs_steps=2, horizon=8, n_action_steps=4)
+    data = PolicyDataset(summary.dataset_path, home, cfg)
+    raw = load_dataset(summary.dataset_path, "artibench/x")
+    assert len(data) == raw.num_frames and data.num_episodes == raw.num_episodes == 2
+    t = 5
+    item = data[t]
+    assert item[F.OBS_STATE].shape == (2, 16) and item[F.ACTION].shape == (8, 8)
+    assert torch.equal(item[F.OBS_STATE][1], raw[t][F.OBS_STATE])
+    assert torch.equal(item[F.OBS_STATE][0], raw[t - 1][F.OBS_STATE])
+    # the window starts at the oldest observation step: action index 1 is the action at frame t
+    assert torch.equal(item[F.ACTION][1], raw[t][F.ACTION])
+    assert torch.equal(item[F.ACTION][7], raw[t + 6][F.ACTION])
+    assert not item["action_is_pad"].any()
+    last = data[raw.meta.episodes["length"][0] - 1]
+    assert last["action_is_pad"][-1] and not last["action_is_pad"][1]
+    rec = next(r for r in read_manifest(summary.dataset_path) if r.episode_index == 0)
+    aff = read_affordance(home / rec.sidecar_path)
+    np.testing.assert_allclose(item[F.AFFORDANCE_CONTACT].numpy(), aff["contact_point"], rtol=1e-6)
+    np.testing.assert_allclose(item[F.AFFORDANCE_TRAJECTORY].numpy(), resample_trajectory(aff["trajectory"], 8))
+    norm = data.normalization()
+    np.testing.assert_allclose(norm.action_max, raw.meta.stats[F.ACTION]["max"], rtol=1e-6)
+
+
+def test_dp_needs_no_affordance_and_bad_inputs_are_named(generated, tmp_path):
+    home, summary = generated
+    data = PolicyDataset(summary.dataset_path, home, make_config("dp", "tiny"))
+    assert F.AFFORDANCE_CONTACT not in data[0]
+    with pytest.raises(FileNotFoundError, match="holds no committed ArtiBench dataset"):
+        PolicyDataset(tmp_path, home, make_config("dp", "tiny"))
+    with pytest.raises(ValueError, match="clouds hold 256 points; the model config asks n_points=512"):
+        PolicyDataset(summary.dataset_path, home, make_config("dp", "default"))

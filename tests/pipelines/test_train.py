@@ -1,0 +1,125 @@
+"""`artibench train` on a real tiny dataset: it learns, checkpoints, resumes after SIGKILL, logs to W&B."""
+
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+from safetensors.torch import load_file
+
+from artibench.cli import main
+from artibench.datasets.catalog import Catalog
+from artibench.models.checkpoint import load_train_state, resolve_checkpoint
+from artibench.pipelines.train import TrainConfig, train
+from tests.conftest import tree_digest
+
+#: the overfitting bound: the noise-prediction MSE starts at ~1 (predicting zero noise)
+OVERFIT_LOSS = 0.5
+
+
+@pytest.fixture(scope="module")
+def home(generated, tmp_path_factory) -> Path:
+    src, _ = generated
+    dst = tmp_path_factory.mktemp("train") / "home"
+    shutil.copytree(src, dst, symlinks=True)
+    return dst
+
+
+def _wandb_records(run_dir: Path) -> dict[str, list]:
+    """The records of the offline W&B run, read with wandb's own datastore reader."""
+    from wandb.proto import wandb_internal_pb2
+    from wandb.sdk.internal import datastore
+
+    (path,) = run_dir.glob("wandb/offline-run-*/run-*.wandb")
+    ds = datastore.DataStore()
+    ds.open_for_scan(str(path))
+    out: dict[str, list] = {}
+    while (data := ds.scan_data()) is not None:
+        rec = wandb_internal_pb2.Record()
+        rec.ParseFromString(data)
+        out.setdefault(rec.WhichOneof("record_type"), []).append(rec)
+    return out
+
+
+def test_tiny_model_overfits_and_is_tracked(home):
+    s = train(TrainConfig(preset="tiny", steps=300, batch_size=32, lr=1e-3, warmup_steps=20, log_every=25,
+                          save_every=150, run_id="overfit", num_workers=0, home=home, progress=False,
+                          wandb_mode="offline"))
+    rows = [json.loads(ln) for ln in (s.run_dir / "metrics.jsonl").read_text().splitlines()]
+    assert [r["step"] for r in rows] == list(range(25, 301, 25))
+    first, last3 = rows[0]["loss"], sum(r["loss"] for r in rows[-3:]) / 3
+    assert last3 < OVERFIT_LOSS < first, (first, last3)
+    assert s.checkpoint == resolve_checkpoint(s.run_dir) and s.checkpoint.name == "step-00000300"
+    # W&B offline run: config and metrics are in its run file
+    recs = _wandb_records(s.run_dir)
+    config_keys = {item.key for item in recs["run"][0].run.config.update}
+    assert {"train", "model", "dataset_dir"} <= config_keys
+    logged = [json.loads(i.value_json) for r in recs["history"] for i in r.history.item
+              if (i.key or "/".join(i.nested_key)) == "train/loss"]
+    assert len(logged) == len(rows) and abs(logged[-1] - rows[-1]["loss"]) < 1e-6
+    with Catalog(home / "catalog.duckdb", read_only=True) as cat:
+        status, metrics, path = cat.query("SELECT status, metrics, path FROM runs WHERE run_id = 'overfit'")[0]
+    assert status == "finished" and path == "runs/overfit"
+    assert json.loads(metrics)["steps"] == 300
+
+
+def _cli(home: Path, *args: str) -> list[str]:
+    return [sys.executable, "-m", "artibench.cli", "train", "--preset", "tiny", "--batch-size", "8",
+            "--num-workers", "0", "--no-progress", "--wandb-mode", "disabled", "--home", str(home), *args]
+
+
+def test_resume_after_sigkill_continues_exactly(home):
+    common = ["--steps", "40", "--save-every", "10", "--log-every", "5"]
+    straight = subprocess.run(_cli(home, *common, "--run-id", "straight"), capture_output=True, text=True)
+    assert straight.returncode == 0, straight.stderr[-2000:]
+
+    proc = subprocess.Popen(_cli(home, *common, "--run-id", "killed"), stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL)
+    last = home / "runs" / "killed" / "checkpoints" / "last"
+    deadline = time.time() + 240
+    while time.time() < deadline and not (last.is_file() and last.read_text().strip() >= "step-00000020"):
+        time.sleep(0.05)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    stopped_at = load_train_state(home / "runs" / "killed")["step"]
+    assert 20 <= stopped_at < 40, "the run finished before it could be killed; make it longer"
+
+    resumed = subprocess.run(_cli(home, *common, "--run-id", "killed", "--resume"), capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr[-2000:]
+    assert f"resumed at step {stopped_at}" in resumed.stdout
+    assert load_train_state(home / "runs" / "killed")["step"] == 40
+    a = load_file(str(resolve_checkpoint(home / "runs" / "straight") / "model.safetensors"))
+    b = load_file(str(resolve_checkpoint(home / "runs" / "killed") / "model.safetensors"))
+    assert a.keys() == b.keys() and all((a[k] == b[k]).all() for k in a), "resumed weights differ"
+    steps = [json.loads(ln)["step"] for ln in (home / "runs" / "killed" / "metrics.jsonl").read_text().splitlines()]
+    assert steps == list(range(5, 41, 5))  # no duplicate or missing line across the kill
+
+
+def test_dp_baseline_trains(home):
+    s = train(TrainConfig(policy="dp", preset="tiny", steps=5, batch_size=4, run_id="dp", num_workers=0,
+                          home=home, progress=False, wandb_mode="disabled"))
+    assert s.policy == "dp" and s.steps == 5
+    doc = json.loads((s.checkpoint / "config.json").read_text())
+    assert doc["policy"] == "dp" and doc["model"]["use_affordance"] is False
+
+
+def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
+    with pytest.raises(ValueError, match="TrainConfig.steps must be >= 1"):
+        TrainConfig(steps=0)
+    with pytest.raises(ValueError, match="ArtiDiffusionConfig.horizon=7"):
+        TrainConfig(preset="tiny", horizon=7)
+    with pytest.raises(ValueError, match="--resume needs --run-id"):
+        TrainConfig(resume=True)
+    before = tree_digest(home)
+    assert main(["train", "--dataset", "quickstart/nope", "--home", str(home), "--wandb-mode", "disabled"]) == 2
+    assert "holds no committed ArtiBench dataset" in capsys.readouterr().err
+    assert main(["train", "--run-id", "ghost", "--resume", "--home", str(home)]) == 2
+    assert "no checkpoint at" in capsys.readouterr().err
+    assert main(["train", "--run-id", "dp", "--home", str(home), "--preset", "tiny"]) == 2
+    assert "already exists" in capsys.readouterr().err
+    assert tree_digest(home) == before
