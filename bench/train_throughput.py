@@ -1,0 +1,79 @@
+"""Training throughput and input stall of ArtiDiffusion on a stored dataset.
+
+    python bench/train_throughput.py --home H [--dataset quickstart/open_drawer] [--preset default]
+                                     [--batch-size 64] [--steps 20] [--num-workers 1] [--threads 1]
+
+Measures the optimisation step (forward, backward, AdamW) two ways over the same number of steps:
+with batches from the real loader (LeRobot's dataset + delta windows + the affordance join, in a
+DataLoader) and with one cached batch reused. Prints samples/s for both and the input stall
+(real ÷ cached step time; goal ≤ 1.1).
+"""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import torch
+from torch.utils.data import DataLoader
+
+from artibench.datasets.store import DataRoot
+from artibench.models.artidiffusion import make_config
+from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy
+from artibench.models.policy_dataset import PolicyDataset
+from artibench.pipelines.train import EpochSampler
+
+
+def steps_time(policy, opt, batches, steps: int) -> float:
+    start = time.perf_counter()
+    for i in range(steps):
+        batch = next(batches)
+        loss = policy.compute_loss(batch, generator=torch.Generator().manual_seed(i))
+        opt.zero_grad(set_to_none=True)
+        loss.backward()
+        opt.step()
+    return (time.perf_counter() - start) / steps
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--home", type=Path, required=True)
+    ap.add_argument("--dataset", default="quickstart/open_drawer")
+    ap.add_argument("--preset", default="default")
+    ap.add_argument("--policy", default="artidiffusion")
+    ap.add_argument("--batch-size", type=int, default=64)
+    ap.add_argument("--steps", type=int, default=20)
+    ap.add_argument("--num-workers", type=int, default=1)
+    ap.add_argument("--threads", type=int, default=1)
+    args = ap.parse_args()
+    torch.set_num_threads(args.threads)
+    cfg = make_config(args.policy, args.preset)
+    root = DataRoot(args.home)
+    data = PolicyDataset(root.dataset_path(args.dataset), args.home, cfg)
+    policy = ArtiDiffusionPolicy(cfg, data.normalization())
+    opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
+    loader = DataLoader(data, batch_size=args.batch_size, sampler=EpochSampler(len(data), 0),
+                        num_workers=args.num_workers, drop_last=True, persistent_workers=args.num_workers > 0,
+                        prefetch_factor=4 if args.num_workers else None)
+    real = iter(loader)
+    cached_batch = next(real)
+    t0 = time.perf_counter()
+    for _ in range(3):
+        next(real)
+    load_ms = (time.perf_counter() - t0) / 3 * 1000
+    steps_time(policy, opt, iter(lambda: cached_batch, None), 3)  # warm-up
+    cached = steps_time(policy, opt, iter(lambda: cached_batch, None), args.steps)
+    loaded = steps_time(policy, opt, real, args.steps)
+    b = args.batch_size
+    print(f"{cfg.policy_name} {args.preset} on {args.dataset}: {len(data)} samples, batch {b}, "
+          f"{args.num_workers} loader worker(s), {args.threads} training thread(s)")
+    print(f"  loader alone (first batches)  {load_ms:8.1f} ms per batch")
+    print(f"  step, cached batch            {cached * 1000:8.1f} ms   {b / cached:7.1f} samples/s")
+    print(f"  step, real loader             {loaded * 1000:8.1f} ms   {b / loaded:7.1f} samples/s")
+    stall = loaded / cached
+    print(f"  input stall = {stall:.2f}   goal <= 1.1 ({'met' if stall <= 1.1 else 'NOT met'})")
+
+
+if __name__ == "__main__":
+    main()
