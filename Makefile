@@ -12,3 +12,4 @@ test: setup
 
 bench: setup
 	.venv/bin/python bench/expert_success.py
+	.venv/bin/python bench/policy_latency.py
