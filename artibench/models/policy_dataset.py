@@ -36,8 +36,26 @@ POLICY_KEYS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.ACTION, "action_is_pad", "episod
 
 
 class _FramesOnly(LeRobotDataset):
-    """LeRobot's dataset without video decoding: ArtiDiffusion reads no camera, and decoding two
-    video frames per sample would cost more than the model step it feeds."""
+    """LeRobot's dataset, its windows and padding unchanged, with two input-speed changes:
+
+    * no video decoding: ArtiDiffusion reads no camera, and decoding two video frames per sample
+      would cost more than the model step it feeds;
+    * Arrow → torch through ``datasets``' own torch formatter instead of LeRobot's per-row
+      ``torch.tensor(python list)`` transform: a 1024-point cloud is 6144 floats per frame, and the
+      list path was measured at ~22 ms per sample (the loader, not the model, bounded training).
+    """
+
+    def load_hf_dataset(self):
+        hf = super().load_hf_dataset()
+        hf.reset_format()
+        hf.set_format("torch")
+        return hf
+
+    def _query_hf_dataset(self, query_indices: dict[str, list[int]]) -> dict:
+        # LeRobot's version, minus its torch.stack: the torch formatter already returns (len(q), …)
+        rel = self._absolute_to_relative_idx
+        return {key: self.hf_dataset[key][q if rel is None else [rel[i] for i in q]]
+                for key, q in query_indices.items() if key not in self.meta.video_keys}
 
     def _query_videos(self, query_timestamps, ep_idx):  # noqa: D401 - LeRobot's hook
         return {}
