@@ -16,18 +16,22 @@ import numpy as np
 from tqdm import tqdm
 
 from artibench.datasets.tasks import get_task
-from artibench.envs.experts.drawer_expert import DrawerExpert
 from artibench.envs.experts.runner import run_expert
 from artibench.envs.factory import make_env
+from artibench.envs.registry import EXPERTS
 
 
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--seeds", type=int, default=50)
     ap.add_argument("--drawer", type=int, default=0, help="drawer index, 0 = top")
+    ap.add_argument("--expert", default=None, help="expert id (default: the open_drawer task's, e.g. drawer_ik@2)")
     args = ap.parse_args()
-    env = make_env(get_task("open_drawer"), obs_mode="state_dict", drawer_index=args.drawer)
-    expert, reasons, lengths, opened = DrawerExpert(), collections.Counter(), [], []
+    spec = get_task("open_drawer")
+    env = make_env(spec, obs_mode="state_dict", drawer_index=args.drawer)
+    expert_id = args.expert or spec.expert
+    print(f"expert {expert_id}")
+    expert, reasons, lengths, opened = EXPERTS[expert_id](), collections.Counter(), [], []
     start = time.time()
     for seed in tqdm(range(args.seeds), desc=f"expert drawer {args.drawer}"):
         run = run_expert(env, expert, seed)

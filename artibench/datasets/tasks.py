@@ -65,7 +65,7 @@ BUILTIN_TASKS: dict[str, TaskSpec] = {
         env_id="ArtiOpenDrawer-v1",
         env_kwargs={"drawer_index": 0, "cabinet": {"n_drawers": 3}},
         instructions=("open the top drawer", "pull the top drawer open", "slide out the top drawer"),
-        expert="drawer_ik@1",
+        expert="drawer_ik@2",
         # the default cabinet is ArtiBench-S's "drawer" instance (same parameters)
         instance="drawer", part="top", category="drawer_cabinet",
     ),

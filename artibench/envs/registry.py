@@ -15,6 +15,9 @@ from artibench.envs.experts.hinge_expert import HingePushExpert  # noqa: E402
 #: expert id (name@version, stored with every demo) → controller factory
 EXPERTS = {
     "drawer_ik@1": DrawerExpert,
+    # the finger axis fixed (TCP y down): every demo in the same wrist mode, which a policy can
+    # learn; @1 splits demos between two wrist modes by the random initial pose (docs/TRAINING.md)
+    "drawer_ik@2": partial(DrawerExpert, DrawerExpertConfig(finger_axis=-1.0)),
     # pushes 2 % past home so the drawer seats against its limit; approaches 30° downward, which keeps
     # joint 6 inside its range for handles near the base (bench/suite_experts.py: 0° 74–86 %,
     # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)

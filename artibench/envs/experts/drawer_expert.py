@@ -54,6 +54,8 @@ class DrawerExpertConfig:
     # approach tilted down by this angle (the fingers still close across a horizontal bar); a
     # level hand needs the Panda's joint 6 at its limit for low or near handles
     approach_pitch_deg: float = 0.0
+    # +1 / -1: fixed finger-axis sign (one wrist mode in every demo); 0: nearest the current hand
+    finger_axis: float = 0.0
 
     def __post_init__(self) -> None:
         if not -0.1 <= self.target_fraction <= 1:
@@ -79,12 +81,16 @@ class Plan:
     trajectory: np.ndarray | None = None  # (K, 3) world TCP positions after contact
 
 
-def grasp_rotation(pull_dir: np.ndarray, current: Rotation, pitch_deg: float = 0.0) -> Rotation:
+def grasp_rotation(pull_dir: np.ndarray, current: Rotation, pitch_deg: float = 0.0,
+                   finger_axis: float = 0.0) -> Rotation:
     """Hand orientation for a horizontal bar: approach (TCP z) into the cabinet, fingers
     closing vertically (TCP y = ±world z), so they close across the bar.
 
-    The gripper is symmetric, so of the two finger-axis signs we take the one nearer the hand's
-    ``current`` orientation: it keeps the wrist away from its joint limits."""
+    The gripper is symmetric, so either finger-axis sign grasps. ``finger_axis`` = +1 or -1 fixes
+    the sign (TCP y along +z or -z); 0 takes the one nearer the hand's ``current`` orientation. The
+    nearer sign depends on the random initial arm pose, and the two signs put the Panda's wrist in
+    opposite modes (joint 5 ≈ +2.5 or -2.5 rad), so demonstrations of one task are split between
+    two joint-space solutions; a fixed sign gives every demonstration the same one."""
     z = -pull_dir / np.linalg.norm(pull_dir)
     if pitch_deg:
         z = z * np.cos(np.deg2rad(pitch_deg)) - np.array([0.0, 0.0, 1.0]) * np.sin(np.deg2rad(pitch_deg))
@@ -95,6 +101,8 @@ def grasp_rotation(pull_dir: np.ndarray, current: Rotation, pitch_deg: float = 0
         y = y - z * (y @ z)
         y /= np.linalg.norm(y)
         candidates.append(Rotation.from_matrix(np.stack([np.cross(y, z), y, z], axis=1)))
+    if finger_axis:
+        return candidates[0] if finger_axis > 0 else candidates[1]
     return min(candidates, key=lambda r: (r * current.inv()).magnitude())
 
 
@@ -197,7 +205,8 @@ class DrawerExpert:
         handle = env.handle_pose().p.astype(np.float64)
         pull = env.pull_direction().astype(np.float64)
         tcp_q = env.agent.tcp.pose.sp.q  # w, x, y, z
-        rot = grasp_rotation(pull, Rotation.from_quat([*tcp_q[1:], tcp_q[0]]), cfg.approach_pitch_deg)
+        rot = grasp_rotation(pull, Rotation.from_quat([*tcp_q[1:], tcp_q[0]]), cfg.approach_pitch_deg,
+                             cfg.finger_axis)
         pre = handle + pull * cfg.pre_grasp_distance
         limit = env.cabinet_spec.joint_limit
         q_now = float(env.cabinet.get_qpos()[0, env.target_qidx])
