@@ -19,6 +19,23 @@ def run_expert(seed: int, env_id: str = "ArtiOpenDrawer-v1", expert=None, **env_
 @pytest.mark.parametrize("seed", [0, 1, 2])
 def test_expert_opens_the_top_drawer(seed):
     assert run_expert(seed)
+    assert run_expert(seed, expert=EXPERTS["drawer_ik@2"]())  # the quickstart task's expert
+
+
+def test_fixed_finger_axis_keeps_one_wrist_mode():
+    """drawer_ik@1 splits demos between the two wrist modes; @2 keeps joint 5 on one side."""
+    env = gym.make("ArtiOpenDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos")
+    signs = {}
+    for key in ("drawer_ik@1", "drawer_ik@2"):
+        expert = EXPERTS[key]()
+        signs[key] = set()
+        for seed in range(6):
+            env.reset(seed=seed)
+            expert.reset(env.unwrapped)
+            signs[key].add(bool(expert.current_plan.actions[expert.phases["grasp"], 4] > 0))
+    env.close()
+    assert signs["drawer_ik@1"] == {True, False}
+    assert signs["drawer_ik@2"] == {True}
 
 
 def test_expert_opens_other_drawers():
@@ -50,7 +67,8 @@ def test_plan_summary_holds_the_affordance():
 
 @pytest.mark.slow
 def test_expert_success_rate_over_50_seeds():
-    wins = sum(run_expert(seed) for seed in range(50))
+    # the quickstart task's expert (bench/expert_success.py: @2 49/50, @1 50/50 on the top drawer)
+    wins = sum(run_expert(seed, expert=EXPERTS["drawer_ik@2"]()) for seed in range(50))
     print(f"drawer expert: {wins}/50 = {2 * wins} %")
     assert wins >= 48  # >= 95 %
 
