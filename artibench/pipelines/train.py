@@ -4,6 +4,7 @@ Writes under ``<data root>/runs/<run_id>/``::
 
     train_config.json     the full training + model config of the run
     metrics.jsonl         one line per logged step (step, loss, lr, samples_per_s) — DuckDB reads it
+    loss.png              the loss curve
     checkpoints/          see ``models/checkpoint.py`` (kill-safe; ``last`` names the newest)
     wandb/                the W&B run (offline by default: ``wandb sync runs/<run_id>/wandb/offline-run-*``)
 
@@ -49,8 +50,8 @@ class TrainConfig:
     n_action_steps: int | None = None  # model override: actions executed per chunk
     num_inference_steps: int | None = None  # model override: DDIM steps at inference
     n_points: int | None = None  # model override: points fed to PointNet
-    steps: int = 3000  # optimisation steps in all (a resumed run continues to this number)
-    batch_size: int = 64
+    steps: int = 2000  # optimisation steps in all (a resumed run continues to this number)
+    batch_size: int = 48
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
     weight_decay: float = 1e-6
     warmup_steps: int = 100
@@ -122,7 +123,7 @@ class TrainSummary:
             f"steps       {self.steps}{resumed} in {self.seconds:.0f} s ({self.samples_per_s:.0f} samples/s)",
             f"final loss  {self.final_loss:.4f}",
             f"checkpoint  {self.checkpoint}",
-            f"metrics     {self.run_dir / 'metrics.jsonl'}",
+            f"metrics     {self.run_dir / 'metrics.jsonl'}  (plot: {self.run_dir / 'loss.png'})",
         ]
         if self.wandb_dir is not None:
             lines.append(f"wandb       {self.wandb_dir}   (upload: wandb sync {self.wandb_dir})")
@@ -173,6 +174,29 @@ def _truncate_metrics(path: Path, after_step: int) -> None:
         return
     keep = [ln for ln in path.read_text().splitlines() if ln and json.loads(ln)["step"] <= after_step]
     write_bytes_atomic(path, ("".join(f"{ln}\n" for ln in keep)).encode())
+
+
+def plot_loss(metrics_path: Path, out: Path, title: str) -> Path | None:
+    """Loss (log scale) against step from ``metrics.jsonl``, as a PNG; None when nothing was logged."""
+    rows = [json.loads(ln) for ln in metrics_path.read_text().splitlines() if ln] if metrics_path.is_file() else []
+    if not rows:
+        return None
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 3.5), dpi=100)
+    ax.plot([r["step"] for r in rows], [r["loss"] for r in rows])
+    ax.set_yscale("log")
+    ax.set_xlabel("step")
+    ax.set_ylabel("noise-prediction MSE")
+    ax.set_title(title)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(out)
+    plt.close(fig)
+    return out
 
 
 def train(cfg: TrainConfig) -> TrainSummary:
@@ -268,6 +292,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
             wb.finish(exit_code=0 if status == "finished" else 1)
         with root.catalog() as catalog:
             catalog.finish_run(run_id, status, metrics)
+    plot_loss(metrics_path, run_dir / "loss.png", f"{run_id} ({cfg.policy} on {cfg.dataset})")
     wandb_dir = None
     if wb is not None:
         runs = sorted((run_dir / "wandb").glob(f"*-{run_id}"), key=lambda p: p.stat().st_mtime)

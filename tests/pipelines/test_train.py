@@ -55,6 +55,7 @@ def test_tiny_model_overfits_and_is_tracked(home):
     first, last3 = rows[0]["loss"], sum(r["loss"] for r in rows[-3:]) / 3
     assert last3 < OVERFIT_LOSS < first, (first, last3)
     assert s.checkpoint == resolve_checkpoint(s.run_dir) and s.checkpoint.name == "step-00000300"
+    assert (s.run_dir / "loss.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     # W&B offline run: config and metrics are in its run file
     recs = _wandb_records(s.run_dir)
     config_keys = {item.key for item in recs["run"][0].run.config.update}
