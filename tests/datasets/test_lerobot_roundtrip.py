@@ -9,8 +9,8 @@ from artibench.datasets import features as F
 from artibench.datasets.sidecar import read_sidecar
 from artibench.datasets.store import DataRoot
 from artibench.datasets.tasks import get_task
-from artibench.envs.experts.drawer_expert import DrawerExpert
 from artibench.envs.factory import make_env
+from artibench.envs.registry import EXPERTS
 from tests.conftest import N_POINTS
 
 
@@ -72,9 +72,10 @@ def test_actions_and_first_frame_reproduce_from_the_seed(loaded):
     _, records, ds = loaded
     rec = records[1]
     frames = _episode(ds, rec.episode_index)
-    env = make_env(get_task("open_drawer"))
+    spec = get_task("open_drawer")
+    env = make_env(spec)
     obs, _ = env.reset(seed=rec.seed)
-    expert = DrawerExpert()
+    expert = EXPERTS[spec.expert]()
     expert.reset(env.unwrapped)
     fresh = obs["sensor_data"]["front_camera"]["rgb"][0].numpy().astype(np.float32)
     env.close()

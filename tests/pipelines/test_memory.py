@@ -6,7 +6,7 @@ import duckdb
 import numpy as np
 import pytest
 
-from artibench.datasets.catalog import MIGRATIONS, Catalog
+from artibench.datasets.catalog import MIGRATIONS, SCHEMA_VERSION, Catalog
 from artibench.datasets.store import DataRoot
 from artibench.memory_store.bank import MemoryBank
 from artibench.pipelines.generate import GenerateConfig, generate
@@ -109,6 +109,6 @@ def test_a_v1_catalog_is_upgraded_in_place(tmp_path):
     con.execute("INSERT INTO runs VALUES ('r', 'generate', '{}', 'finished', now(), now())")
     con.close()
     with Catalog(path) as c:
-        assert c.schema_version() == 2
-        assert c.query("SELECT run_id FROM runs") == [("r",)]
+        assert c.schema_version() == SCHEMA_VERSION == 3
+        assert c.query("SELECT run_id, path, metrics FROM runs") == [("r", "", "{}")]  # v3 columns, defaults
         assert c.query("SELECT count(*) FROM affordance_memory") == [(0,)]
