@@ -1,0 +1,53 @@
+"""Open-loop fit of a trained policy: how far its first action chunk is from the demonstration's.
+
+    python bench/policy_fit.py --home H --checkpoint RUN [RUN ...] [--dataset quickstart/open_drawer] [--every 97]
+
+For every ``--every``-th training sample, samples one chunk (DDIM, seed 0) from the stored
+observation and affordance and prints the mean absolute joint-target error over the executed
+``n_action_steps`` (radians, 7 arm joints). A policy that cannot reproduce its own training frames
+open-loop will not succeed closed-loop; this separates "does not fit" from "does not generalise".
+"""
+
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from artibench.datasets import features as F
+from artibench.datasets.store import DataRoot
+from artibench.models.checkpoint import load_policy, resolve_checkpoint
+from artibench.models.policy_dataset import PolicyDataset
+
+INPUTS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.AFFORDANCE_CONTACT, F.AFFORDANCE_TRAJECTORY)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--home", type=Path, required=True)
+    ap.add_argument("--checkpoint", nargs="+", required=True)
+    ap.add_argument("--dataset", default="quickstart/open_drawer")
+    ap.add_argument("--every", type=int, default=97)
+    args = ap.parse_args()
+    torch.set_num_threads(1)
+    root = DataRoot(args.home)
+    for ck in args.checkpoint:
+        policy = load_policy(ck)
+        cfg = policy.config
+        data = PolicyDataset(root.dataset_path(args.dataset), args.home, cfg)
+        errs = []
+        for t in range(0, len(data), args.every):
+            item = data[t]
+            batch = {k: v[None] for k, v in item.items() if k in INPUTS}
+            chunk = policy.sample_actions(batch, generator=torch.Generator().manual_seed(0))[0]
+            start = cfg.n_obs_steps - 1
+            sl = slice(start, start + cfg.n_action_steps)
+            errs.append((chunk[sl, :7] - item[F.ACTION][sl, :7]).abs().mean().item())
+        print(f"{resolve_checkpoint(ck)}: mean |joint error| {np.mean(errs):.4f} rad, p90 {np.percentile(errs, 90):.4f}"
+              f" over {len(errs)} training samples")
+
+
+if __name__ == "__main__":
+    main()
