@@ -50,7 +50,7 @@ class TrainConfig:
     n_action_steps: int | None = None  # model override: actions executed per chunk
     num_inference_steps: int | None = None  # model override: DDIM steps at inference
     n_points: int | None = None  # model override: points fed to PointNet
-    steps: int = 2000  # optimisation steps in all (a resumed run continues to this number)
+    steps: int = 6000  # optimisation steps in all (a resumed run continues to this number)
     batch_size: int = 48
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
     weight_decay: float = 1e-6
