@@ -239,17 +239,9 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
                 expert = EXPERTS[spec.expert]()
             ep = record_episode(env, expert, seed, spec.variation, spec.level, rec_cfg)
             fps = env.unwrapped.control_freq
-            ep.sidecar.metadata = _sidecar_metadata(spec, seed, fps, run_id)
-            record = EpisodeRecord(
-                uid=episode_uid(spec.env_id, spec.variation, seed, "demo"), dataset=cfg.dataset,
-                task=spec.task, instruction=spec.instruction_for(seed), variation=spec.variation,
-                level=spec.level, seed=seed, env_id=spec.env_id, env_kwargs=json.dumps(spec.env_kwargs),
-                source="demo", run_id=run_id, success=ep.success, failure_reason=ep.failure_reason,
-                failed_step=ep.failed_step, predicate=env.unwrapped.predicate.key, frames=ep.num_frames,
-                fps=fps, sidecar_path="", sidecar_sha256="",
-                created_at=datetime.now(UTC).isoformat(), instance=spec.instance, part=spec.part,
-                category=spec.category, articulation=spec.articulation,
-            )
+            record = make_record(spec, seed, ep, dataset=cfg.dataset, source="demo", run_id=run_id,
+                                 fps=fps, predicate=env.unwrapped.predicate.key)
+            ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, spec.expert)
             keep = ep.num_frames > 0 and (ep.success or cfg.keep_failures)
             store.stage(record, ep.frames if keep else None, ep.sidecar)
             succeeded += ep.success
@@ -278,10 +270,31 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
     )
 
 
-def _sidecar_metadata(spec, seed: int, fps: int, run_id: str) -> dict[str, str]:
+def make_record(spec: TaskSpec, seed: int, ep, *, dataset: str, source: str, run_id: str, fps: int,
+                predicate: str) -> EpisodeRecord:
+    """The catalog/manifest record of one recorded episode (``ep``: ``envs.recorder.RecordedEpisode``).
+
+    Demos and rollouts share it, so both are stored, indexed and viewed the same way; a rollout's
+    uid includes its run id (the same seed under two methods is two episodes).
+    """
+    uid = episode_uid(spec.env_id, spec.variation, seed, source, "" if source == "demo" else run_id)
+    return EpisodeRecord(
+        uid=uid, dataset=dataset, task=spec.task, instruction=spec.instruction_for(seed),
+        variation=spec.variation, level=spec.level, seed=seed, env_id=spec.env_id,
+        env_kwargs=json.dumps(spec.env_kwargs), source=source, run_id=run_id, success=ep.success,
+        failure_reason=ep.failure_reason, failed_step=ep.failed_step, predicate=predicate,
+        frames=ep.num_frames, fps=fps, sidecar_path="", sidecar_sha256="",
+        created_at=datetime.now(UTC).isoformat(), instance=spec.instance, part=spec.part,
+        category=spec.category, articulation=spec.articulation,
+    )
+
+
+def sidecar_metadata(spec, seed: int, fps: int, run_id: str, uid: str, controller: str) -> dict[str, str]:
+    """The sidecar's ``episode`` metadata record: the episode's identity, readable without the catalog."""
     return {
-        "uid": episode_uid(spec.env_id, spec.variation, seed, "demo"), "task": spec.task,
+        "uid": uid, "task": spec.task,
         "variation": spec.variation, "level": spec.level, "seed": str(seed), "env_id": spec.env_id,
-        "env_kwargs": json.dumps(spec.env_kwargs), "expert": spec.expert, "fps": str(fps),
+        "env_kwargs": json.dumps(spec.env_kwargs), "expert": spec.expert, "controller": controller,
+        "fps": str(fps),
         "run_id": run_id, "instruction": spec.instruction_for(seed),
     }

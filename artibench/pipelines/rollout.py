@@ -10,7 +10,12 @@ scripted expert's plan for the episode's scene (its contact point and post-conta
 computed from simulator state): it isolates the policy's quality from retrieval and transfer. The
 agent (ArtiBrain) supplies retrieved-and-transferred affordances through the same observation key.
 
-Writes ``<run dir>/rollouts/<task>-<seed range>.jsonl`` (one line per episode) and returns a summary.
+Every episode is stored exactly like a demonstration, failures included (their frames are what
+failure inspection looks at): dataset ``rollouts/<run id>`` (LeRobot v3 + one MCAP sidecar per
+episode, whose plan says which controller ran), a catalog row per episode (``source = 'rollout'``,
+success, failure reason, failed step) and a catalog run (kind ``rollout``, metrics = success rate).
+``artibench failures --run <run id>`` and ``artibench view`` read them back. A results summary also
+goes to ``<train run dir>/rollouts/<task>-<seed range>.jsonl`` (one line per episode).
 """
 
 from __future__ import annotations
@@ -18,7 +23,8 @@ from __future__ import annotations
 import json
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
+from datetime import UTC, datetime
 from pathlib import Path
 
 import numpy as np
@@ -26,12 +32,15 @@ from tqdm.auto import tqdm
 
 from artibench.datasets import features as F
 from artibench.datasets.atomic import write_bytes_atomic
+from artibench.datasets.episode import episode_uid
+from artibench.datasets.features import episode_features
+from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.tasks import get_task
-from artibench.envs.experts.drawer_expert import ExpertFailure
-from artibench.envs.factory import make_env
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
 from artibench.envs.recorder import RecorderConfig, fuse_pointcloud, ground_ids, record_episode, robot_state
 from artibench.envs.registry import EXPERTS
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
+from artibench.pipelines.generate import make_record, sidecar_metadata
 
 #: held-out seeds start here by default: generation uses seeds 0 … episodes-1
 HELD_OUT_SEED = 100_000
@@ -63,14 +72,16 @@ class PolicyController:
     """
 
     def __init__(self, policy, affordance: Callable | None, recorder: RecorderConfig, max_steps: int,
-                 sampler: str = "ddim", num_steps: int | None = None):
+                 sampler: str = "ddim", num_steps: int | None = None, name: str = "policy"):
         self.policy, self.affordance_source, self.recorder = policy, affordance, recorder
-        self.max_steps, self.sampler, self.num_steps = max_steps, sampler, num_steps
+        self.max_steps, self.sampler, self.num_steps, self.name = max_steps, sampler, num_steps, name
         self.chunk_ms: list[float] = []
+        self.affordance: dict | None = None
 
     def reset(self, env) -> None:
         self.env, self.ground, self.queue = env, ground_ids(env), []
         self.policy.reset()
+        self.affordance = None  # an oracle that cannot plan this scene raises: the episode records why
         self.affordance = self.affordance_source(env) if self.affordance_source else None
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
@@ -86,6 +97,12 @@ class PolicyController:
             self.chunk_ms.append((time.perf_counter() - start) * 1000)
         return self.queue.pop(0)
 
+    def summary(self) -> dict:
+        """The sidecar's plan (one policy step over the whole episode) and the affordance it was given."""
+        plan = {"phases": {f"{self.name} ({self.sampler})": 0}, "controller": self.name, "sampler": self.sampler,
+                "chunk_ms": [round(x, 2) for x in self.chunk_ms]}
+        return {"plan": plan, "affordance": dict(self.affordance or {})}
+
 
 @dataclass
 class RolloutConfig:
@@ -99,11 +116,20 @@ class RolloutConfig:
     affordance: str = "oracle"  # where an artidiffusion policy's affordance comes from
     sampler: str = "ddim"
     num_steps: int | None = None  # denoising steps (default: the checkpoint's num_inference_steps)
+    run_id: str | None = None  # default: rollout-<train run>-<UTC time>; the dataset is rollouts/<run_id>
+    resume: bool = False  # add the missing seeds to an existing rollout run
+    home: Path | None = None  # data root; default: the one holding the checkpoint, else $ARTIBENCH_HOME
     progress: bool = True
 
     def __post_init__(self) -> None:
         if self.episodes < 1 or self.max_steps < 1:
             raise ValueError("RolloutConfig.episodes and max_steps must be >= 1")
+        if self.seed_start < 0:
+            raise ValueError(f"RolloutConfig.seed_start must be >= 0, got {self.seed_start}")
+        if self.resume and not self.run_id:
+            raise ValueError("RolloutConfig.resume needs the run_id of the rollout run to continue")
+        if self.run_id is not None:
+            validate_name(f"rollouts/{self.run_id.lower()}")
         if self.affordance not in AFFORDANCE_SOURCES:
             raise ValueError(f"RolloutConfig.affordance={self.affordance!r} is not one of {sorted(AFFORDANCE_SOURCES)}")
         get_task(self.task)  # KeyError naming the task
@@ -116,6 +142,10 @@ class RolloutSummary:
     episodes: list[dict] = field(default_factory=list)
     results_path: Path | None = None
     chunk_ms: float = float("nan")
+    run_id: str = ""
+    dataset: str = ""
+    dataset_path: Path | None = None
+    catalog_path: Path | None = None
 
     @property
     def success_rate(self) -> float:
@@ -133,38 +163,74 @@ class RolloutSummary:
             f"success     {sum(e['success'] for e in self.episodes)}/{len(self.episodes)} "
             f"({100 * self.success_rate:.0f} %)" + (f"; failures {reasons}" if reasons else ""),
             f"policy      {self.chunk_ms:.1f} ms per action chunk (mean)",
+            f"run         {self.run_id}  (inspect: artibench failures --run {self.run_id})",
+            f"dataset     {self.dataset}  →  {self.dataset_path}",
+            f"catalog     {self.catalog_path}",
             f"results     {self.results_path}",
         ])
 
 
+def _home_of(ckpt: Path, cfg: RolloutConfig) -> Path:
+    """The data root: as given, else the one whose ``runs/`` holds the checkpoint, else the default."""
+    if cfg.home is not None:
+        return Path(cfg.home)
+    run_dir = ckpt.parent.parent
+    return run_dir.parent.parent if run_dir.parent.name == "runs" else default_home()
+
+
 def rollout(cfg: RolloutConfig) -> RolloutSummary:
-    """Run ``cfg.episodes`` closed-loop episodes and write one result line per episode."""
+    """Run ``cfg.episodes`` closed-loop episodes, store each one, and write one result line per episode."""
     ckpt = resolve_checkpoint(cfg.checkpoint)
     doc = read_checkpoint_config(ckpt)
-    policy = load_policy(ckpt)
+    home = _home_of(ckpt, cfg)
+    root = DataRoot(home)
+    train_run = str(doc["meta"].get("run_id", ckpt.parent.parent.name))
+    run_id = cfg.run_id or f"rollout-{train_run}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
+    dataset = validate_name(f"rollouts/{run_id.lower()}")
     spec = get_task(cfg.task)
     recorder = RecorderConfig(n_points=int(doc["meta"].get("cloud_points", 1024)))
+    store = DatasetStore(root, dataset, episode_features(list(recorder.cameras), CAMERA_SIZE, recorder.n_points),
+                         fps=CONTROL_FREQ)
+    if store.exists() and not cfg.resume:
+        raise DatasetExistsError(f"rollout run {run_id!r} already exists at {store.link}; pass --resume to add "
+                                 "missing seeds, or another --run-id")
+    policy = load_policy(ckpt)
     source = AFFORDANCE_SOURCES[cfg.affordance](spec) if policy.config.use_affordance else None
-    controller = PolicyController(policy, source, recorder, cfg.max_steps, cfg.sampler, cfg.num_steps)
-    env = make_env(spec)
-    rows = []
-    try:
-        for seed in tqdm(range(cfg.seed_start, cfg.seed_start + cfg.episodes), desc=f"rollout {cfg.task}",
-                         unit="ep", disable=not cfg.progress):
-            try:
-                ep = record_episode(env, controller, seed, spec.variation, spec.level, recorder)
-                row = {"seed": seed, "success": ep.success, "failure_reason": ep.failure_reason,
-                       "failed_step": ep.failed_step, "frames": ep.num_frames}
-            except ExpertFailure as exc:  # the oracle could not plan this scene: no affordance to give
-                row = {"seed": seed, "success": False, "failure_reason": f"no_affordance:{exc.reason}",
-                       "failed_step": 0, "frames": 0}
-            rows.append(row)
-    finally:
-        env.close()
-    run_dir = ckpt.parent.parent
-    out = run_dir / "rollouts" / f"{cfg.task}-{cfg.seed_start}-{cfg.seed_start + cfg.episodes - 1}.jsonl"
-    out.parent.mkdir(parents=True, exist_ok=True)
+    name = policy.config.policy_name
+    controller = PolicyController(policy, source, recorder, cfg.max_steps, cfg.sampler, cfg.num_steps, name)
+    seeds = range(cfg.seed_start, cfg.seed_start + cfg.episodes)
     meta = {"checkpoint": str(ckpt), "affordance": cfg.affordance, "sampler": cfg.sampler}
-    write_bytes_atomic(out, "".join(json.dumps({**r, **meta}) + "\n" for r in rows).encode())
-    return RolloutSummary(ckpt, cfg.task, rows, out, float(np.mean(controller.chunk_ms)) if controller.chunk_ms
-                          else float("nan"))
+    rows = []
+    with store, root.catalog() as catalog:
+        catalog.start_run(run_id, "rollout", json.dumps({**asdict(cfg), **meta, "train_run": train_run}, default=str),
+                          str(store.link.relative_to(home)))
+        known = store.known_uids()
+        env = make_env(spec)
+        status = "failed"
+        try:
+            for seed in tqdm(seeds, desc=f"rollout {cfg.task}", unit="ep", disable=not cfg.progress):
+                if episode_uid(spec.env_id, spec.variation, seed, "rollout", run_id) in known:
+                    continue
+                ep = record_episode(env, controller, seed, spec.variation, spec.level, recorder)
+                if ep.failure_reason and ep.num_frames == 0 and source is not None and not controller.affordance:
+                    ep.failure_reason = f"no_affordance:{ep.failure_reason}"  # the oracle could not plan it
+                fps = env.unwrapped.control_freq
+                record = make_record(spec, seed, ep, dataset=dataset, source="rollout", run_id=run_id, fps=fps,
+                                     predicate=env.unwrapped.predicate.key)
+                ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, f"{name}:{ckpt}")
+                store.stage(record, ep.frames if ep.num_frames else None, ep.sidecar)
+            status = "finished"
+        finally:
+            env.close()
+            if store.staged():  # what finished is kept, even when a later episode crashed
+                store.commit(catalog)
+            records = [r for r in store.manifest() if r.seed in seeds]
+            rows = [{"seed": r.seed, "success": r.success, "failure_reason": r.failure_reason,
+                     "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid} for r in records]
+            catalog.finish_run(run_id, status, {"episodes": len(rows), "successes": sum(r["success"] for r in rows),
+                                                "success_rate": sum(r["success"] for r in rows) / max(len(rows), 1)})
+    out = ckpt.parent.parent / "rollouts" / f"{cfg.task}-{seeds[0]}-{seeds[-1]}.jsonl"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    write_bytes_atomic(out, "".join(json.dumps({**r, **meta, "run_id": run_id}) + "\n" for r in rows).encode())
+    chunk = float(np.mean(controller.chunk_ms)) if controller.chunk_ms else float("nan")
+    return RolloutSummary(ckpt, cfg.task, rows, out, chunk, run_id, dataset, store.link, root.catalog_path)
