@@ -8,6 +8,7 @@ from typing import Annotated, Literal
 
 import tyro
 
+from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.generate import GenerateConfig, generate
 from artibench.pipelines.memory import (
     MemoryQueryConfig,
@@ -44,9 +45,14 @@ def generate_cmd(cfg: Annotated[GenerateConfig, Flags]) -> None:
 
 
 def view_cmd(cfg: Annotated[ViewConfig, Flags]) -> None:
-    """Write a Rerun recording (.rrd) of a stored episode."""
+    """Write a Rerun recording (.rrd) of a stored episode, or of two side by side (--compare)."""
     out: Path = view(cfg)
     print(f"recording {out}   (open it: rerun {out})")
+
+
+def failures_cmd(cfg: Annotated[FailuresConfig, Flags]) -> None:
+    """List a run's failed episodes and write one recording each, opening on the failing frame."""
+    print(failures(cfg).render())
 
 
 def suite_cmd(action: tyro.conf.Positional[Literal["show"]], name: tyro.conf.Positional[str] = "artibench-s") -> None:
@@ -93,7 +99,7 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
                 "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
-                "train": train_cmd, "rollout": rollout_cmd}
+                "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

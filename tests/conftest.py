@@ -24,6 +24,32 @@ def generated(tmp_path_factory) -> tuple[Path, GenerateSummary]:
     return home, summary
 
 
+@pytest.fixture(scope="session")
+def trained(generated, tmp_path_factory) -> Path:
+    """A copy of the generated root holding a tiny policy trained for 3 steps (run ``r``); returns its run dir."""
+    import shutil
+
+    from artibench.pipelines.train import TrainConfig, train
+
+    src, _ = generated
+    home = tmp_path_factory.mktemp("trained") / "home"
+    shutil.copytree(src, home, symlinks=True)
+    s = train(TrainConfig(preset="tiny", steps=3, batch_size=4, run_id="r", num_workers=0, home=home,
+                          progress=False, wandb_mode="disabled"))
+    return s.run_dir
+
+
+@pytest.fixture(scope="session")
+def rolled_out(trained):
+    """One stored rollout of the tiny policy on seed 0 (the seed of the first demo), run ``ro``: 8 frames,
+    a known failure (``predicate_false_at_end`` at frame 7). Returns (home, summary)."""
+    from artibench.pipelines.rollout import RolloutConfig, rollout
+
+    s = rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=0, max_steps=8, run_id="ro",
+                              progress=False))
+    return trained.parent.parent, s
+
+
 def tree_digest(root: Path) -> str:
     """A digest of every path, symlink target and file content under ``root``."""
     h = hashlib.sha256()

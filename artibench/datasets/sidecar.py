@@ -324,23 +324,35 @@ def read_sidecar(path: Path) -> SidecarData:
     )
 
 
-def read_affordance(path: Path) -> dict:
-    """Only the ``/affordance`` message of a sidecar (contact point, trajectory, part), without decoding
-    the camera streams — what a policy's training loader joins per episode.
+def read_json_topic(path: Path, topic: str) -> dict:
+    """The first message of one JSON topic of a sidecar (``/plan``, ``/affordance``), without decoding
+    the camera streams; ``{}`` when the topic is absent.
 
     Raises:
         FileNotFoundError: naming the missing path.
-        ValueError: the file is unreadable or holds no affordance.
+        ValueError: the file is unreadable.
     """
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"sidecar not found: {path}")
     try:
         with open(path, "rb") as f:
-            for _, _, message in make_reader(f).iter_messages(topics=["/affordance"]):
-                aff = json.loads(message.data)
-                if aff:
-                    return aff
+            for _, _, message in make_reader(f).iter_messages(topics=[topic]):
+                return json.loads(message.data)
     except Exception as exc:  # mcap raises several exception types for corrupt files
         raise ValueError(f"{path}: not a readable MCAP sidecar ({exc})") from exc
-    raise ValueError(f"{path}: the sidecar holds no /affordance message")
+    return {}
+
+
+def read_affordance(path: Path) -> dict:
+    """Only the ``/affordance`` message of a sidecar (contact point, trajectory, part) — what a
+    policy's training loader joins per episode.
+
+    Raises:
+        FileNotFoundError: naming the missing path.
+        ValueError: the file is unreadable or holds no affordance.
+    """
+    aff = read_json_topic(path, "/affordance")
+    if not aff:
+        raise ValueError(f"{path}: the sidecar holds no /affordance message")
+    return aff

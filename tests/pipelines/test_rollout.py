@@ -1,36 +1,52 @@
-"""A trained checkpoint drives the simulator closed-loop through `predict_action`."""
+"""A trained checkpoint drives the simulator closed-loop through `predict_action`; rollouts are stored."""
 
 import json
 
 import numpy as np
 import pytest
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
+from artibench.datasets.store import DataRoot, DatasetExistsError
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
 from artibench.pipelines.rollout import RolloutConfig, oracle_affordance, rollout
-from artibench.pipelines.train import TrainConfig, train
+from tests.conftest import tree_digest
 
 
-@pytest.fixture(scope="module")
-def checkpoint(generated, tmp_path_factory):
-    import shutil
-
-    src, _ = generated
-    home = tmp_path_factory.mktemp("rollout") / "home"
-    shutil.copytree(src, home, symlinks=True)
-    s = train(TrainConfig(preset="tiny", steps=3, batch_size=4, run_id="r", num_workers=0, home=home,
-                          progress=False, wandb_mode="disabled"))
-    return s.run_dir
-
-
-def test_rollout_runs_the_policy_closed_loop(checkpoint):
-    s = rollout(RolloutConfig(checkpoint=checkpoint, episodes=1, max_steps=8, progress=False))
+def test_rollout_runs_the_policy_closed_loop(trained):
+    s = rollout(RolloutConfig(checkpoint=trained, episodes=1, max_steps=8, progress=False))
     (row,) = s.episodes
     assert row["seed"] == 100_000 and row["frames"] == 8  # 8 actions: two chunks of n_action_steps = 4
     assert row["success"] is False and row["failure_reason"] == "predicate_false_at_end"
     lines = [json.loads(ln) for ln in s.results_path.read_text().splitlines()]
     assert lines[0]["seed"] == 100_000 and lines[0]["affordance"] == "oracle"
-    assert "0/1" in s.render()
+    assert "0/1" in s.render() and s.run_id in s.render()
+
+
+def test_rollouts_are_stored_like_demonstrations(rolled_out):
+    home, s = rolled_out
+    root = DataRoot(home)
+    with root.catalog(read_only=True) as c:
+        (rec,) = c.episodes("rollouts/ro")
+        (run,) = c.query("SELECT kind, status, metrics FROM runs WHERE run_id = 'ro'")
+    assert rec.source == "rollout" and rec.run_id == "ro" and rec.seed == 0 and rec.episode_index == 0
+    assert (rec.success, rec.failure_reason, rec.failed_step, rec.frames) == (False, "predicate_false_at_end", 7, 8)
+    assert run[0] == "rollout" and run[1] == "finished" and json.loads(run[2])["episodes"] == 1
+    ds = LeRobotDataset("artibench/rollouts__ro", root=s.dataset_path)  # the stock loader reads the failure
+    assert ds.num_episodes == 1 and ds.num_frames == 8
+    assert (home / rec.sidecar_path).is_file()
+
+
+def test_an_existing_rollout_run_is_refused_and_resume_repeats_nothing(rolled_out, trained):
+    home, _ = rolled_out
+    before = tree_digest(home / "datasets")
+    with pytest.raises(DatasetExistsError, match="rollout run 'ro' already exists"):
+        rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=0, max_steps=8, run_id="ro", progress=False))
+    assert tree_digest(home / "datasets") == before
+    s = rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=0, max_steps=8, run_id="ro", resume=True,
+                              progress=False))
+    assert [e["seed"] for e in s.episodes] == [0]
+    assert tree_digest(home / "datasets") == before  # nothing re-run, nothing rewritten
 
 
 def test_oracle_affordance_is_the_experts_plan_for_the_scene():
@@ -52,3 +68,7 @@ def test_bad_rollout_config_is_named():
         RolloutConfig(checkpoint=".", affordance="memory")
     with pytest.raises(ValueError, match="unknown task .nope."):
         RolloutConfig(checkpoint=".", task="nope")
+    with pytest.raises(ValueError, match="resume needs the run_id"):
+        RolloutConfig(checkpoint=".", resume=True)
+    with pytest.raises(ValueError, match="invalid dataset name"):
+        RolloutConfig(checkpoint=".", run_id="has space")

@@ -1,17 +1,51 @@
+"""Recordings built from stored data: entities, frames, the plan/predicate timeline, the blueprint cursor."""
+
+import re
 import shutil
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
 
 import pytest
 import rerun.dataframe as rd
 
 from artibench.datasets.store import DataRoot
 from artibench.pipelines.view import ViewConfig, view
+from artibench.viewer.recording import write_recording
 
 EXPECTED = [
     "/world/cameras/front/rgb", "/world/cameras/wrist/rgb", "/world/cameras/front/depth",
     "/world/cameras/wrist/segmentation", "/world/pointcloud", "/world/ee_path", "/world/tcp",
-    "/joints/panda_joint1/position", "/joints/panda_joint1/target", "/gripper/target",
-    "/predicate/success", "/events", "/world/affordance/contact", "/world/affordance/trajectory",
+    "/joints/panda_joint1/position", "/joints/panda_joint1/target", "/gripper/target", "/gripper/width",
+    "/articulation/drawer_0_joint", "/predicate/success", "/events", "/world/affordance/contact",
+    "/world/affordance/trajectory", "/plan/step", "/plan/log", "/plan/table", "/episode",
 ]
+
+
+def entities(path: Path) -> set[str]:
+    return {c.entity_path for c in rd.load_recording(str(path)).schema().component_columns()}
+
+
+def properties(path: Path, name: str = "episode") -> dict:
+    table = rd.load_recording(str(path)).view(index=None, contents="/__properties/**").select_static().read_all()
+    prefix = f"property:{name}:"
+    return {k[len(prefix):]: v[0] if len(v) == 1 else v for k, v in table.to_pylist()[0].items() if k.startswith(prefix)}
+
+
+def blueprint_cursor(path: Path) -> int:
+    """The time cursor of the blueprint shipped in ``path``, as the installed ``rerun`` CLI prints it."""
+    exe = Path(sys.executable).parent / "rerun"
+    out = subprocess.run([str(exe), "rrd", "print", "-vvv", str(path)], capture_output=True, text=True,
+                         check=True).stdout
+    chunk = out[out.index("TimePanelBlueprint:time "):]
+    return int(re.search(r"row_\w+\s+┆\s+\[(\d+)\]", chunk).group(1))
+
+
+def column_values(path: Path, entity: str, suffix: str) -> list:
+    table = rd.load_recording(str(path)).view(index="frame", contents=entity).select().read_all()
+    col = [c for c in table.column_names if c.startswith(f"{entity}:") and c.endswith(suffix)][0]
+    return [v[0] if v else None for v in table.column(col).to_pylist()]
 
 
 @pytest.fixture(scope="module")
@@ -25,22 +59,57 @@ def recording(generated, tmp_path_factory):
 
 def test_recording_has_every_entity_and_frame(recording):
     rec, out = recording
-    r = rd.load_recording(str(out))
-    entities = {c.entity_path for c in r.schema().component_columns()}
-    missing = [e for e in EXPECTED if e not in entities]
+    missing = [e for e in EXPECTED if e not in entities(out)]
     assert not missing, f"missing entities {missing}"
-    table = r.view(index="frame", contents="/world/cameras/front/rgb").select().read_all()
+    table = rd.load_recording(str(out)).view(index="frame", contents="/world/cameras/front/rgb").select().read_all()
     assert table.num_rows == rec.frames
     frames = table.column("frame").to_pylist()
     assert frames[0] == 0 and frames[-1] == rec.frames - 1
 
 
-def test_events_are_on_the_timeline(recording):
+def test_plan_and_predicate_are_on_the_timeline(recording):
     rec, out = recording
-    table = rd.load_recording(str(out)).view(index="frame", contents="/events").select().read_all()
-    text_col = [c for c in table.column_names if c.startswith("/events:") and c.endswith("text")][0]
-    texts = [t[0] for t in table.column(text_col).to_pylist() if t]
+    step = column_values(out, "/plan/step", "scalars")
+    assert len(step) == rec.frames and step[0] == 1 and step[-1] > 1  # the expert's steps advance
+    assert step == sorted(step)
+    log = [t for t in column_values(out, "/plan/log", "text") if t]
+    assert log[0].startswith("step 1/") and log[-1].endswith("succeeded")
+    predicate = column_values(out, "/predicate/success", "scalars")
+    assert predicate[0] == 0 and predicate[-1] == 1
+
+
+def test_events_are_on_the_timeline(recording):
+    _, out = recording
+    texts = [t for t in column_values(out, "/events", "text") if t]
     assert any(t.startswith("grasp") for t in texts) and any(t.startswith("success") for t in texts)
+
+
+def test_a_demo_opens_on_frame_zero_and_frame_moves_the_cursor(recording, generated, tmp_path):
+    rec, out = recording
+    assert properties(out)["start_frame"] == 0 and properties(out)["layout"] == "demo"
+    assert blueprint_cursor(out) == 0
+    home, _ = generated
+    at = view(ViewConfig(episode=rec.uid, frame=40, out=tmp_path / "f.rrd", home=home))
+    assert blueprint_cursor(at) == 40 and properties(at)["start_frame"] == 40
+    with pytest.raises(ValueError, match=f"frame {rec.frames} is outside episode {rec.uid}"):
+        view(ViewConfig(episode=rec.uid, frame=rec.frames, out=tmp_path / "g.rrd", home=home))
+    assert not (tmp_path / "g.rrd").exists()
+
+
+def test_a_failure_without_stored_frames_is_recorded_from_its_sidecar(generated, tmp_path):
+    home, _ = generated
+    root = DataRoot(home)
+    with root.catalog(read_only=True) as c:
+        rec = c.episodes("quickstart/open_drawer")[0]
+    # the shape of a failed demonstration whose frames were not kept: only its sidecar is stored
+    failed = replace(rec, success=False, failure_reason="grasp_lost", failed_step=55, episode_index=None)
+    out = write_recording(root, failed, tmp_path / "s.rrd")
+    got = entities(out)
+    assert {"/world/cameras/front/depth", "/joints/panda_joint1/position", "/plan/step", "/events"} <= got
+    assert "/world/cameras/front/rgb" not in got and "/predicate/success" not in got
+    assert properties(out)["start_frame"] == 55 and blueprint_cursor(out) == 55
+    verdicts = [t for t in column_values(out, "/plan/log", "text") if t]
+    assert any(t.endswith("failed") for t in verdicts) and any(t.endswith("not reached") for t in verdicts)
 
 
 def test_unknown_uid_and_missing_sidecar_are_named(generated, tmp_path):
@@ -55,3 +124,12 @@ def test_unknown_uid_and_missing_sidecar_are_named(generated, tmp_path):
     with pytest.raises(FileNotFoundError, match=rec.uid):
         view(ViewConfig(episode=rec.uid, out=tmp_path / "x.rrd", home=copy))
     assert not (tmp_path / "x.rrd").exists()
+
+
+def test_bad_view_arguments_are_named():
+    with pytest.raises(ValueError, match="exactly one of --episode"):
+        ViewConfig()
+    with pytest.raises(ValueError, match="at least two uids"):
+        ViewConfig(compare=("abcdef",))
+    with pytest.raises(ValueError, match="--layout 'grid' is not one of"):
+        ViewConfig(episode="abcdef", layout="grid")
