@@ -30,7 +30,8 @@ def entities(path: Path) -> set[str]:
 def properties(path: Path, name: str = "episode") -> dict:
     table = rd.load_recording(str(path)).view(index=None, contents="/__properties/**").select_static().read_all()
     prefix = f"property:{name}:"
-    return {k[len(prefix):]: v[0] if len(v) == 1 else v for k, v in table.to_pylist()[0].items() if k.startswith(prefix)}
+    row = table.to_pylist()[0]
+    return {k[len(prefix):]: v[0] if len(v) == 1 else v for k, v in row.items() if k.startswith(prefix)}
 
 
 def blueprint_cursor(path: Path) -> int:
