@@ -7,6 +7,11 @@ action is not stored.
 Outputs of ``record_episode``: the LeRobot streams (``features.episode_features`` keys), the MCAP
 sidecar content (depth, segmentation, calibration, full simulator state, joints, events, plan,
 affordance) and the outcome (success, failure reason, failed step).
+
+Events (frame, name): ``phase`` (a controller step starts), ``contact`` (a finger starts touching
+the target part, ≥ 0.5 N), ``grasp`` / ``release`` (ManiSkill's ``is_grasping`` changes), ``slip``
+(the grasp is lost before the task succeeded: the episode fails with ``grasp_lost``), ``success``
+(the predicate first holds) and ``failure`` (with its reason).
 """
 
 from __future__ import annotations
@@ -109,6 +114,17 @@ def _np(x) -> np.ndarray:
 def robot_state(obs: dict) -> np.ndarray:
     """``observation.state`` of a frame: 9 Panda joint positions + TCP pose (7), float32 (16,)."""
     return np.concatenate([_np(obs["agent"]["qpos"][0]), _np(obs["extra"]["tcp_pose"][0])]).astype(np.float32)
+
+
+#: newtons of finger–part contact force that count as touching (ManiSkill's own grasp threshold)
+CONTACT_FORCE_N = 0.5
+
+
+def finger_contact_force(env) -> float:
+    """The larger finger–target-part contact force (N) after the last step: the ``contact`` cue."""
+    agent, link = env.agent, env.target_link
+    forces = [env.scene.get_pairwise_contact_forces(f, link) for f in (agent.finger1_link, agent.finger2_link)]
+    return float(max(torch.linalg.norm(f, axis=1)[0] for f in forces))
 
 
 def ground_ids(env) -> set[int]:
@@ -219,7 +235,7 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
         return buf.finish(variation, level, summary(), False, reason, 0)
     phase_at = {v: k for k, v in (getattr(controller, "phases", None) or {}).items()}
 
-    grasping = success_seen = success = False
+    grasping = touching = success_seen = success = False
     failure_reason: str | None = None
     failed_step: int | None = None
     t = 0
@@ -230,12 +246,18 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
         obs, _, _, _, info = env.step(action)
         success = bool(info["success"][0])
         buf.success.append(success)
+        force = finger_contact_force(u)
+        if (force >= CONTACT_FORCE_N) != touching:  # fingers start or stop touching the target part
+            touching = not touching
+            if touching:
+                buf.events.append(SidecarEvent(t, "contact", {"link": u.target_link.name, "force_n": round(force, 2)}))
         now_grasping = bool(u.agent.is_grasping(u.target_link)[0])
         if now_grasping != grasping:
             buf.events.append(SidecarEvent(t, "grasp" if now_grasping else "release",
                                            {"link": u.target_link.name}))
             if grasping and not success and failure_reason is None:
                 failure_reason, failed_step = "grasp_lost", t  # slipped before the part was open
+                buf.events.append(SidecarEvent(t, "slip", {"link": u.target_link.name}, level="WARNING"))
         grasping = now_grasping
         if success and not success_seen:
             buf.events.append(SidecarEvent(t, "success", {"open_fraction": float(info["open_fraction"][0])}))

@@ -109,7 +109,7 @@ def compare_blueprint(prefixes: list[str], cameras: list[str], start_frame: int 
         rrb.TimeSeriesView(name="success predicate", origin="/", contents=[f"/{p}/predicate/**" for p in prefixes]),
         rrb.TimeSeriesView(name="joints (actual)", origin="/",
                            contents=[f"/{p}/joints/*/position" for p in prefixes]),
-        rrb.TextLogView(name="events", origin="/", contents=[f"/{p}/events" for p in prefixes]),
+        rrb.TextLogView(name="events", origin="/", contents=[f"/{p}/events/**" for p in prefixes]),
     )
     return rrb.Blueprint(rrb.Vertical(rrb.Horizontal(*columns), shared, row_shares=[3, 1]),
                          _time_panel(start_frame), collapse_panels=False)

@@ -20,7 +20,8 @@ joints/<joint>/position|target       Scalars (actual, from the sidecar, vs comma
 gripper/target|width                 Scalars (commanded, and finger opening in metres)
 articulation/<joint>                 Scalars (the manipulated object's joints)
 predicate/success                    Scalars (0/1 per frame)
-events                               TextLog (phase, grasp, release, success, failure)
+events/<kind>                        TextLog: phase, contact, grasp, release, slip, success, failure
+                                     (one entity per kind: events of one frame never hide each other)
 ==================================== ===================================================
 
 A failed demonstration whose frames were not kept still has its sidecar: its recording has
@@ -46,6 +47,8 @@ from artibench.viewer.blueprints import BLUEPRINTS, compare_blueprint
 from artibench.viewer.timeline import failed_plan_step, plan_markdown, plan_steps
 
 APP_ID = "artibench"
+#: sidecar (Foxglove) log levels → Rerun's TextLog levels
+_LEVELS = {"WARNING": "WARN", "FATAL": "CRITICAL", "UNKNOWN": "INFO"}
 
 
 @dataclass
@@ -191,11 +194,12 @@ def log_episode(rec: rr.RecordingStream, ep: StoredEpisode, prefix: str = "") ->
             rec.log(P("predicate/success"), rr.Scalars(float(frames[F.SUCCESS][t])))
         for ev in events_at.get(t, []):
             detail = ", ".join(f"{k}={v}" for k, v in ev.data.items())
-            rec.log(P("events"), rr.TextLog(f"{ev.name}: {detail}" if detail else ev.name, level=ev.level))
+            rec.log(P(f"events/{ev.name}"), rr.TextLog(f"{ev.name}: {detail}" if detail else ev.name,
+                                            level=_LEVELS.get(ev.level, ev.level)))
     if n == 0:  # failed before its first action: the events still go on the time line
         rec.set_time("frame", sequence=0)
         for ev in sidecar.events:
-            rec.log(P("events"), rr.TextLog(f"{ev.name}: {ev.data}", level=ev.level))
+            rec.log(P(f"events/{ev.name}"), rr.TextLog(f"{ev.name}: {ev.data}", level=_LEVELS.get(ev.level, ev.level)))
 
 
 def _properties(record: EpisodeRecord, start_frame: int, layout: str) -> rr.AnyValues:

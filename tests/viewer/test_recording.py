@@ -18,7 +18,8 @@ EXPECTED = [
     "/world/cameras/front/rgb", "/world/cameras/wrist/rgb", "/world/cameras/front/depth",
     "/world/cameras/wrist/segmentation", "/world/pointcloud", "/world/ee_path", "/world/tcp",
     "/joints/panda_joint1/position", "/joints/panda_joint1/target", "/gripper/target", "/gripper/width",
-    "/articulation/drawer_0_joint", "/predicate/success", "/events", "/world/affordance/contact",
+    "/articulation/drawer_0_joint", "/predicate/success", "/events/contact", "/events/grasp", "/events/success",
+    "/world/affordance/contact",
     "/world/affordance/trajectory", "/plan/step", "/plan/log", "/plan/table", "/episode",
 ]
 
@@ -79,10 +80,16 @@ def test_plan_and_predicate_are_on_the_timeline(recording):
     assert predicate[0] == 0 and predicate[-1] == 1
 
 
+def event_frames(path: Path, kind: str) -> list[int]:
+    table = rd.load_recording(str(path)).view(index="frame", contents=f"/events/{kind}").select().read_all()
+    return table.column("frame").to_pylist()
+
+
 def test_events_are_on_the_timeline(recording):
     _, out = recording
-    texts = [t for t in column_values(out, "/events", "text") if t]
-    assert any(t.startswith("grasp") for t in texts) and any(t.startswith("success") for t in texts)
+    contact, grasp, success = (event_frames(out, k) for k in ("contact", "grasp", "success"))
+    assert contact and grasp and len(success) == 1
+    assert contact[0] <= grasp[0] < success[0]  # touch, then hold, then the drawer is open
 
 
 def test_a_demo_opens_on_frame_zero_and_frame_moves_the_cursor(recording, generated, tmp_path):
@@ -106,7 +113,7 @@ def test_a_failure_without_stored_frames_is_recorded_from_its_sidecar(generated,
     failed = replace(rec, success=False, failure_reason="grasp_lost", failed_step=55, episode_index=None)
     out = write_recording(root, failed, tmp_path / "s.rrd")
     got = entities(out)
-    assert {"/world/cameras/front/depth", "/joints/panda_joint1/position", "/plan/step", "/events"} <= got
+    assert {"/world/cameras/front/depth", "/joints/panda_joint1/position", "/plan/step", "/events/grasp"} <= got
     assert "/world/cameras/front/rgb" not in got and "/predicate/success" not in got
     assert properties(out)["start_frame"] == 55 and blueprint_cursor(out) == 55
     verdicts = [t for t in column_values(out, "/plan/log", "text") if t]
