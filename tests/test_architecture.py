@@ -1,4 +1,4 @@
-"""The rooms import one way: cli → pipelines → {models, envs, memory_store, viewer} → datasets."""
+"""The rooms import one way: cli → pipelines → agent → {models, envs, memory_store, viewer} → datasets."""
 
 import subprocess
 import sys

@@ -47,6 +47,7 @@ class Category:
     asset: str  # procedural builder name
     articulation: str
     domain: str
+    nouns: tuple[str, ...] = ()  # what instructions call it ("trash can"); default: the id, spaced
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,7 @@ class Part:
     joint: str
     articulation: str
     axis: tuple[float, float, float]
+    words: tuple[str, ...] = ()  # other words for it ("lowest" for bottom), besides the id, spaced
 
 
 @dataclass(frozen=True)
@@ -63,6 +65,7 @@ class Instance:
     category: str
     params: dict
     parts: tuple[Part, ...]
+    words: tuple[str, ...] = ()  # what tells it from its category's other instances ("grey", "small")
 
     def part(self, part_id: str) -> Part:
         return next(p for p in self.parts if p.id == part_id)
@@ -154,6 +157,15 @@ class _Ctx:
         return value
 
 
+def _words(ctx: _Ctx, d: dict, key: str, kind: str, entry: str) -> tuple[str, ...]:
+    """An optional list of lowercase words/phrases (the reasoner's vocabulary)."""
+    words = ctx.get(d, key, kind, entry, list, default=[])
+    bad = [w for w in words if not isinstance(w, str) or not w.strip() or w != w.lower()]
+    if bad:
+        raise ctx.fail(kind, entry, key, f"expected lowercase words, got {bad!r}")
+    return tuple(w.strip() for w in words)
+
+
 def _unique(ctx: _Ctx, kind: str, entries: list) -> None:
     dup = [k for k, n in Counter(e.get("id") if isinstance(e, dict) else None for e in entries).items() if n > 1]
     if dup:
@@ -205,7 +217,8 @@ def load_suite(name_or_path: str | Path) -> Suite:
         cid = ctx.get(c, "id", "category", None, str)
         categories[cid] = Category(cid, ctx.get(c, "asset", "category", cid, str),
                                    ctx.get(c, "articulation", "category", cid, str, ARTICULATIONS),
-                                   ctx.get(c, "domain", "category", cid, str, default=""))
+                                   ctx.get(c, "domain", "category", cid, str, default=""),
+                                   _words(ctx, c, "nouns", "category", cid) or (cid.replace("_", " "),))
 
     raw_inst = ctx.get(doc, "instances", "suite", None, list)
     _unique(ctx, "instance", raw_inst)
@@ -224,9 +237,9 @@ def load_suite(name_or_path: str | Path) -> Suite:
                                f"{art!r} differs from its category's {categories[cat].articulation!r}")
             axis = ctx.get(p, "axis", "part", f"{iid}.{pid}", list)
             parts.append(Part(pid, ctx.get(p, "joint", "part", f"{iid}.{pid}", str), art,
-                              tuple(float(a) for a in axis)))
+                              tuple(float(a) for a in axis), _words(ctx, p, "words", "part", f"{iid}.{pid}")))
         instances[iid] = Instance(iid, cat, dict(ctx.get(i, "params", "instance", iid, dict, default={})),
-                                  tuple(parts))
+                                  tuple(parts), _words(ctx, i, "words", "instance", iid))
 
     raw_tasks = ctx.get(doc, "tasks", "suite", None, list)
     _unique(ctx, "task", raw_tasks)

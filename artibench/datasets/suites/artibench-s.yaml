@@ -4,6 +4,9 @@
 #
 # Every asset is procedural: `asset` names a builder in artibench/envs/assets and `params` are its
 # arguments. Parts name the joint they move; drawers are numbered from the top.
+# Vocabulary of the offline task reasoner (artibench/agent/reasoner.py): a category's `nouns`
+# (default: its id), an instance's `words` (what tells it from others of its category) and a
+# part's `words` (besides its id).
 suite: artibench-s
 version: 1
 
@@ -13,14 +16,14 @@ placements:
   novel: {xy: [0.06, 0.12], yaw_deg: 20, distractors: 2}
 
 categories:
-  - {id: drawer_cabinet, asset: drawer_cabinet, articulation: prismatic, domain: storage}
+  - {id: drawer_cabinet, asset: drawer_cabinet, articulation: prismatic, domain: storage, nouns: [cabinet, drawer]}
   - {id: oven, asset: hinged_box, articulation: revolute, domain: kitchen}
   - {id: box, asset: hinged_box, articulation: revolute, domain: storage}
   - {id: laptop, asset: hinged_box, articulation: revolute, domain: office}
   - {id: microwave, asset: hinged_box, articulation: revolute, domain: kitchen}
   - {id: fridge, asset: hinged_box, articulation: revolute, domain: kitchen}
-  - {id: door_cabinet, asset: hinged_box, articulation: revolute, domain: storage}
-  - {id: trashcan, asset: hinged_box, articulation: revolute, domain: storage}
+  - {id: door_cabinet, asset: hinged_box, articulation: revolute, domain: storage, nouns: [cabinet]}
+  - {id: trashcan, asset: hinged_box, articulation: revolute, domain: storage, nouns: [trash can]}
   - {id: toilet, asset: hinged_box, articulation: revolute, domain: storage}
   - {id: toolbox, asset: hinged_box, articulation: revolute, domain: tool}
   - {id: bin, asset: hinged_box, articulation: revolute, domain: storage}
@@ -38,19 +41,22 @@ instances:
     parts: &three_drawers
       - {id: top, joint: drawer_0_joint, articulation: prismatic, axis: [1, 0, 0]}
       - {id: middle, joint: drawer_1_joint, articulation: prismatic, axis: [1, 0, 0]}
-      - {id: bottom, joint: drawer_2_joint, articulation: prismatic, axis: [1, 0, 0]}
+      - {id: bottom, joint: drawer_2_joint, articulation: prismatic, axis: [1, 0, 0], words: [lowest]}
   - id: drawer2
     category: drawer_cabinet
+    words: [grey]
     params: {n_drawers: 3, width: 0.60, depth: 0.38, drawer_height: 0.14, handle_shape: bar, handle_length: 0.16,
              body_color: [0.35, 0.40, 0.45, 1.0], drawer_color: [0.90, 0.90, 0.92, 1.0]}
     parts: *three_drawers
   - id: drawer_small
     category: drawer_cabinet
+    words: [small]
     params: {n_drawers: 3, width: 0.36, depth: 0.30, drawer_height: 0.10, joint_limit: 0.22, handle_shape: knob,
              handle_length: 0.04}
     parts: *three_drawers
   - id: drawer_long
     category: drawer_cabinet
+    words: [long, wide]
     params: {n_drawers: 3, width: 0.80, depth: 0.42, drawer_height: 0.13, handle_shape: bar, handle_length: 0.24}
     parts: *three_drawers
   - id: drawer4
@@ -60,7 +66,7 @@ instances:
       - {id: top, joint: drawer_0_joint, articulation: prismatic, axis: [1, 0, 0]}
       - {id: upper_middle, joint: drawer_1_joint, articulation: prismatic, axis: [1, 0, 0]}
       - {id: lower_middle, joint: drawer_2_joint, articulation: prismatic, axis: [1, 0, 0]}
-      - {id: bottom, joint: drawer_3_joint, articulation: prismatic, axis: [1, 0, 0]}
+      - {id: bottom, joint: drawer_3_joint, articulation: prismatic, axis: [1, 0, 0], words: [lowest]}
   # --- hinged objects (revolute); hinge: where the axis lies on the opening
   - id: oven3
     category: oven
@@ -80,6 +86,7 @@ instances:
     parts: [{id: door, joint: door_joint, articulation: revolute, axis: [0, 0, 1]}]
   - id: microwave2
     category: microwave
+    words: [large, big]
     params: {size: [0.42, 0.58, 0.34], hinge: left, limit_deg: 100, handle_shape: knob}
     parts: [{id: door, joint: door_joint, articulation: revolute, axis: [0, 0, 1]}]
   - id: fridge
@@ -92,6 +99,7 @@ instances:
     parts: [{id: door, joint: door_joint, articulation: revolute, axis: [0, 0, 1]}]
   - id: cabinet5
     category: door_cabinet
+    words: [tall]
     params: {size: [0.45, 0.70, 0.85], hinge: right, limit_deg: 110, handle_shape: knob}
     parts: [{id: door, joint: door_joint, articulation: revolute, axis: [0, 0, 1]}]
   - id: trashcan

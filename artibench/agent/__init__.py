@@ -1,0 +1,1 @@
+"""ArtiBrain: task reasoner, verifier and controllers, above models, envs and the memory bank."""
