@@ -8,6 +8,7 @@ from typing import Annotated, Literal
 
 import tyro
 
+from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.generate import GenerateConfig, generate
 from artibench.pipelines.memory import (
@@ -21,6 +22,7 @@ from artibench.pipelines.memory import (
     sync_memory,
 )
 from artibench.pipelines.quickstart import QuickstartConfig, quickstart
+from artibench.pipelines.results import ResultsConfig, results
 from artibench.pipelines.rollout import RolloutConfig, rollout
 from artibench.pipelines.splits import SplitsConfig, make_splits, show_suite
 from artibench.pipelines.stats import StatsConfig, stats
@@ -95,11 +97,22 @@ def rollout_cmd(cfg: Annotated[RolloutConfig, Flags]) -> None:
     print(rollout(cfg).render())
 
 
+def eval_cmd(cfg: Annotated[EvalConfig, Flags]) -> None:
+    """Evaluate an agent over a suite's test levels on paired seeds; rollouts stored, results table written."""
+    print(evaluate(cfg).render())
+
+
+def results_cmd(cfg: Annotated[ResultsConfig, Flags]) -> None:
+    """Merge evaluation runs from the catalog into one level × method table (--out docs/RESULTS.md)."""
+    print(results(cfg))
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
                 "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
-                "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd}
+                "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd,
+                "eval": eval_cmd, "results": results_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

@@ -1,7 +1,8 @@
 """`artibench rollout`: a trained policy closed-loop in the simulator, on held-out seeds of a task.
 
 This measures what the loss cannot: whether the policy opens the drawer. Each episode is the
-recorder's loop (``envs/recorder.record_episode``) driven by a ``PolicyController``, which calls the
+recorder's loop (``envs/recorder.record_episode``) driven by a ``PolicyController``
+(``agent/controllers.py``), which calls the
 policy's one evaluation contract, ``predict_action(observation) -> (n_action_steps, Da)``, every
 ``n_action_steps`` frames on the same streams the dataset stores (state, fused point cloud).
 
@@ -21,8 +22,6 @@ goes to ``<train run dir>/rollouts/<task>-<seed range>.jsonl`` (one line per epi
 from __future__ import annotations
 
 import json
-import time
-from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
@@ -30,78 +29,19 @@ from pathlib import Path
 import numpy as np
 from tqdm.auto import tqdm
 
-from artibench.datasets import features as F
+from artibench.agent.controllers import AFFORDANCE_SOURCES, PolicyController
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
-from artibench.envs.recorder import RecorderConfig, fuse_pointcloud, ground_ids, record_episode, robot_state
-from artibench.envs.registry import EXPERTS
+from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
 from artibench.pipelines.generate import make_record, sidecar_metadata
 
 #: held-out seeds start here by default: generation uses seeds 0 … episodes-1
 HELD_OUT_SEED = 100_000
-
-
-def oracle_affordance(spec) -> Callable:
-    """The scripted expert's affordance for the current scene of ``env`` (see the module docstring)."""
-    expert = EXPERTS[spec.expert]()
-
-    def source(env) -> dict:
-        expert.reset(env)
-        return dict(expert.summary()["affordance"])
-
-    return source
-
-
-AFFORDANCE_SOURCES: dict[str, Callable] = {"oracle": oracle_affordance}
-
-
-class PolicyController:
-    """Drives an env with a policy; the ``Controller`` protocol of ``record_episode``.
-
-    Args:
-        policy: an ``ArtiDiffusionPolicy`` in eval mode.
-        affordance: env → affordance dict, or ``None`` for a policy without affordance conditioning.
-        recorder: the cloud settings (the same as the training dataset's, so inputs match).
-        max_steps: frames before the controller gives up.
-        sampler / num_steps: the denoising schedule of ``predict_action``.
-    """
-
-    def __init__(self, policy, affordance: Callable | None, recorder: RecorderConfig, max_steps: int,
-                 sampler: str = "ddim", num_steps: int | None = None, name: str = "policy"):
-        self.policy, self.affordance_source, self.recorder = policy, affordance, recorder
-        self.max_steps, self.sampler, self.num_steps, self.name = max_steps, sampler, num_steps, name
-        self.chunk_ms: list[float] = []
-        self.affordance: dict | None = None
-
-    def reset(self, env) -> None:
-        self.env, self.ground, self.queue = env, ground_ids(env), []
-        self.policy.reset()
-        self.affordance = None  # an oracle that cannot plan this scene raises: the episode records why
-        self.affordance = self.affordance_source(env) if self.affordance_source else None
-
-    def act(self, t: int, obs: dict) -> np.ndarray | None:
-        if t >= self.max_steps or (t > 0 and bool(self.env.evaluate()["success"][0])):
-            return None  # stop once the task's predicate holds, like ManiSkill's evaluation
-        if not self.queue:
-            observation = {F.OBS_STATE: robot_state(obs),
-                           F.OBS_POINTCLOUD: fuse_pointcloud(obs, self.env, self.recorder, self.ground)}
-            if self.affordance is not None:
-                observation["affordance"] = self.affordance
-            start = time.perf_counter()
-            self.queue = list(self.policy.predict_action(observation, self.sampler, self.num_steps, seed=t))
-            self.chunk_ms.append((time.perf_counter() - start) * 1000)
-        return self.queue.pop(0)
-
-    def summary(self) -> dict:
-        """The sidecar's plan (one policy step over the whole episode) and the affordance it was given."""
-        plan = {"phases": {f"{self.name} ({self.sampler})": 0}, "controller": self.name, "sampler": self.sampler,
-                "chunk_ms": [round(x, 2) for x in self.chunk_ms]}
-        return {"plan": plan, "affordance": dict(self.affordance or {})}
 
 
 @dataclass

@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
+from artibench.agent.controllers import oracle_affordance
 from artibench.datasets.store import DataRoot, DatasetExistsError
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
-from artibench.pipelines.rollout import RolloutConfig, oracle_affordance, rollout
+from artibench.pipelines.rollout import RolloutConfig, rollout
 from tests.conftest import tree_digest
 
 

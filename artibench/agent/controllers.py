@@ -1,0 +1,77 @@
+"""Controllers the recorder drives (``envs.recorder.Controller``): the scripted expert and a trained policy.
+
+``record_episode`` calls ``reset(env)`` once, then ``act(t, obs)`` until it returns ``None``; an
+optional ``summary()`` becomes the sidecar's plan (its ``phases`` are the steps of the viewer's
+plan timeline) and affordance. ArtiBrain (``agent/artibrain.py``) is a third controller of the
+same shape.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+
+import numpy as np
+
+from artibench.datasets import features as F
+from artibench.envs.recorder import RecorderConfig, fuse_pointcloud, ground_ids, robot_state
+from artibench.envs.registry import EXPERTS
+
+
+def oracle_affordance(spec) -> Callable:
+    """The scripted expert's affordance (contact point + post-contact trajectory) for the current scene:
+    computed from simulator state, it isolates a policy's quality from retrieval and transfer."""
+    expert = EXPERTS[spec.expert]()
+
+    def source(env) -> dict:
+        expert.reset(env)
+        return dict(expert.summary()["affordance"])
+
+    return source
+
+
+AFFORDANCE_SOURCES: dict[str, Callable] = {"oracle": oracle_affordance}
+
+
+class PolicyController:
+    """Drives an env with a policy; the ``Controller`` protocol of ``record_episode``.
+
+    Args:
+        policy: an ``ArtiDiffusionPolicy`` in eval mode.
+        affordance: env → affordance dict, or ``None`` for a policy without affordance conditioning.
+        recorder: the cloud settings (the same as the training dataset's, so inputs match).
+        max_steps: frames before the controller gives up.
+        sampler / num_steps: the denoising schedule of ``predict_action``.
+    """
+
+    def __init__(self, policy, affordance: Callable | None, recorder: RecorderConfig, max_steps: int,
+                 sampler: str = "ddim", num_steps: int | None = None, name: str = "policy"):
+        self.policy, self.affordance_source, self.recorder = policy, affordance, recorder
+        self.max_steps, self.sampler, self.num_steps, self.name = max_steps, sampler, num_steps, name
+        self.chunk_ms: list[float] = []
+        self.affordance: dict | None = None
+
+    def reset(self, env) -> None:
+        self.env, self.ground, self.queue = env, ground_ids(env), []
+        self.policy.reset()
+        self.affordance = None  # an oracle that cannot plan this scene raises: the episode records why
+        self.affordance = self.affordance_source(env) if self.affordance_source else None
+
+    def act(self, t: int, obs: dict) -> np.ndarray | None:
+        if t >= self.max_steps or (t > 0 and bool(self.env.evaluate()["success"][0])):
+            return None  # stop once the task's predicate holds, like ManiSkill's evaluation
+        if not self.queue:
+            observation = {F.OBS_STATE: robot_state(obs),
+                           F.OBS_POINTCLOUD: fuse_pointcloud(obs, self.env, self.recorder, self.ground)}
+            if self.affordance is not None:
+                observation["affordance"] = self.affordance
+            start = time.perf_counter()
+            self.queue = list(self.policy.predict_action(observation, self.sampler, self.num_steps, seed=t))
+            self.chunk_ms.append((time.perf_counter() - start) * 1000)
+        return self.queue.pop(0)
+
+    def summary(self) -> dict:
+        """The sidecar's plan (one policy step over the whole episode) and the affordance it was given."""
+        plan = {"phases": {f"{self.name} ({self.sampler})": 0}, "controller": self.name, "sampler": self.sampler,
+                "chunk_ms": [round(x, 2) for x in self.chunk_ms]}
+        return {"plan": plan, "affordance": dict(self.affordance or {})}

@@ -1,0 +1,68 @@
+"""Agents by name: what ``artibench eval --agent NAME`` builds for each task variation.
+
+An agent factory takes an ``AgentContext`` (what the evaluation knows: the suite, the data root's
+open catalog, the checkpoint, the recorder settings) and a variation's ``TaskSpec`` and returns a
+controller for ``envs.recorder.record_episode``. Every method is evaluated through the same loop
+on the same paired episode seeds, so their numbers compare.
+
+* ``expert``: the variation's scripted expert (the upper reference; it plans from simulator state).
+* ``policy``: a trained checkpoint alone. An affordance-conditioned checkpoint gets the expert's
+  (oracle) affordance; a ``dp`` checkpoint needs none.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from artibench.agent.controllers import AFFORDANCE_SOURCES, PolicyController
+from artibench.datasets.tasks import TaskSpec
+from artibench.envs.recorder import RecorderConfig
+from artibench.envs.registry import EXPERTS
+
+
+@dataclass
+class AgentContext:
+    """What an agent factory may use; ``cache`` keeps loaded models across variations."""
+
+    checkpoint: Path | None = None
+    recorder: RecorderConfig = field(default_factory=RecorderConfig)
+    max_steps: int = 200
+    affordance: str = "oracle"
+    extras: dict = field(default_factory=dict)  # agent-specific inputs (suite, catalog, root, …)
+    cache: dict = field(default_factory=dict)
+
+    def policy(self):
+        """The checkpoint's policy, loaded once."""
+        if self.checkpoint is None:
+            raise ValueError("this agent needs --checkpoint <run dir or checkpoint dir>")
+        if "policy" not in self.cache:
+            from artibench.models.checkpoint import load_policy  # torch: only when a policy is used
+
+            self.cache["policy"] = load_policy(self.checkpoint)
+        return self.cache["policy"]
+
+
+def _expert(ctx: AgentContext, spec: TaskSpec):
+    return EXPERTS[spec.expert]()
+
+
+def _policy(ctx: AgentContext, spec: TaskSpec):
+    policy = ctx.policy()
+    source = AFFORDANCE_SOURCES[ctx.affordance](spec) if policy.config.use_affordance else None
+    return PolicyController(policy, source, ctx.recorder, ctx.max_steps, name=policy.config.policy_name)
+
+
+#: agent name → factory(context, spec) → controller
+AGENTS: dict[str, Callable[[AgentContext, TaskSpec], object]] = {"expert": _expert, "policy": _policy}
+
+#: agents that need a checkpoint
+NEEDS_CHECKPOINT = {"policy"}
+
+
+def make_agent(name: str, ctx: AgentContext, spec: TaskSpec):
+    """A controller of agent ``name`` for ``spec``; an unknown name lists the known ones."""
+    if name not in AGENTS:
+        raise ValueError(f"unknown agent {name!r}; known: {sorted(AGENTS)}")
+    return AGENTS[name](ctx, spec)

@@ -1,0 +1,216 @@
+"""`artibench eval`: an agent over the test variations of a suite's levels, on paired episode seeds.
+
+Episodes come from the split manifest (``<home>/splits/<suite>/seed-<k>/``): each test variation
+has ``seeds × episodes`` episode seeds, and evaluation seed ``k`` takes the ``k``-th block of
+``episodes`` of them. Every method evaluated with the same suite, split seed, ``seeds`` and
+``episodes`` runs the very same scenes, so their numbers pair up.
+
+Every episode is stored exactly like a demonstration: dataset ``eval/<run_id>`` (LeRobot v3 + one
+MCAP sidecar each, failures included), a catalog row (success, failure reason, failing frame) and
+a catalog run (kind ``eval``). A killed run continues with ``--resume``: finished episodes are
+staged durably and never re-run. Results (``pipelines/results.py``) are computed from the catalog
+and written to ``runs/<run_id>/results.{md,csv,png}``; the run is tracked in W&B (offline by
+default) with per-level metrics.
+
+Variations that cannot be simulated yet are listed, not silently dropped.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict, dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+
+from tqdm.auto import tqdm
+
+from artibench.agent.registry import AGENTS, NEEDS_CHECKPOINT, AgentContext, make_agent
+from artibench.datasets.episode import episode_uid
+from artibench.datasets.features import LEVELS, episode_features
+from artibench.datasets.splits import build_manifest, write_manifest
+from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
+from artibench.datasets.suite import load_suite
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.physics_gate import PhysicsGateError, require_gate
+from artibench.envs.recorder import RecorderConfig, record_episode
+from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
+from artibench.pipelines.generate import make_record, sidecar_metadata
+from artibench.pipelines.results import ResultsTable, results_for_run, write_results
+
+
+@dataclass
+class EvalConfig:
+    """One evaluation run: an agent, a suite's levels, paired seeds."""
+
+    agent: str = "expert"  # expert | policy (see artibench.agent.registry)
+    suite: str = "artibench-s"
+    levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
+    seeds: int = 3  # evaluation seeds: the confidence interval is over these
+    episodes: int = 2  # episodes per variation and evaluation seed
+    split_seed: int = 0  # the split manifest's seed
+    only: tuple[str, ...] = ()  # restrict to these variation ids
+    checkpoint: Path | None = None  # for --agent policy: a run or checkpoint directory
+    affordance: str = "oracle"  # where a policy-alone run's affordance comes from
+    max_steps: int = 200  # frames before an episode counts as failed
+    n_points: int | None = None  # fused cloud size; default the checkpoint's, else 1024
+    run_id: str | None = None  # default: eval-<agent>-<UTC time>
+    resume: bool = False  # continue run_id: finished episodes are not re-run
+    home: Path | None = None
+    wandb_mode: str = "offline"  # offline | online | disabled
+    wandb_project: str = "artibench"
+    progress: bool = True
+
+    def __post_init__(self) -> None:
+        if self.agent not in AGENTS:
+            raise ValueError(f"EvalConfig.agent={self.agent!r} is not one of {sorted(AGENTS)}")
+        if self.agent in NEEDS_CHECKPOINT and self.checkpoint is None:
+            raise ValueError(f"--agent {self.agent} needs --checkpoint <run dir or checkpoint dir>")
+        bad = [lv for lv in self.levels if lv not in LEVELS]
+        if bad or not self.levels:
+            raise ValueError(f"EvalConfig.levels: {bad or 'none'} not in {list(LEVELS)}")
+        if self.seeds < 1 or self.episodes < 1 or self.max_steps < 1:
+            raise ValueError("EvalConfig.seeds, episodes and max_steps must be >= 1")
+        if self.resume and not self.run_id:
+            raise ValueError("--resume needs the --run-id of the evaluation to continue")
+        if self.wandb_mode not in ("offline", "online", "disabled"):
+            raise ValueError(f"EvalConfig.wandb_mode={self.wandb_mode!r} is not offline | online | disabled")
+        if self.run_id is not None:
+            validate_name(f"eval/{self.run_id.lower()}")
+        load_suite(self.suite)  # names the file and field of a bad suite before anything is written
+
+
+@dataclass
+class EvalSummary:
+    run_id: str
+    run_dir: Path
+    dataset_path: Path
+    table: ResultsTable
+    episodes: int
+    new_episodes: int
+    unsupported: list[str] = field(default_factory=list)
+    memory_added: int = 0
+
+    def render(self) -> str:
+        lines = [f"eval {self.run_id}: {self.episodes} episodes ({self.new_episodes} run now)", self.table.markdown()]
+        if self.unsupported:
+            lines.append(f"not simulated yet ({len(self.unsupported)}): " + ", ".join(self.unsupported))
+        lines += [f"dataset   {self.dataset_path}", f"results   {self.run_dir}/results.md, results.csv, results.png",
+                  f"failures  artibench failures --run {self.run_id}"]
+        return "\n".join(lines)
+
+
+def eval_manifest(suite, split_seed: int, seeds: int, episodes: int):
+    """The split manifest an evaluation draws from: the standard one (25 test episodes per variation)
+    unless ``seeds × episodes`` needs more."""
+    return build_manifest(suite, split_seed, test_episodes=max(25, seeds * episodes))
+
+
+def plan_episodes(cfg: EvalConfig, home: Path):
+    """The (spec, eval seed index, episode seed) jobs, the unsupported variation ids and the manifest path."""
+    suite = load_suite(cfg.suite)
+    manifest = eval_manifest(suite, cfg.split_seed, cfg.seeds, cfg.episodes)
+    name = f"seed-{cfg.split_seed}" if len(manifest.rows_of("test")) == 25 * len(suite.variations_of("test")) \
+        else f"seed-{cfg.split_seed}-test{cfg.seeds * cfg.episodes}"
+    path = write_manifest(manifest, home / "splits" / suite.name / name)
+    rows = [r for r in manifest.rows_of("test") if r.level in cfg.levels and (not cfg.only or r.variation in cfg.only)]
+    if cfg.only and not rows:
+        raise ValueError(f"--only {list(cfg.only)} matches no test variation of levels {list(cfg.levels)}")
+    by_var: dict[str, list[int]] = {}
+    for r in rows:
+        by_var.setdefault(r.variation, []).append(r.episode_seed)
+    jobs, unsupported = [], []
+    for vid, seeds in by_var.items():
+        try:
+            spec = task_spec_for(suite, suite.variations[vid])
+        except UnsupportedVariation:
+            unsupported.append(vid)
+            continue
+        for k in range(cfg.seeds):
+            jobs += [(spec, k, s) for s in seeds[k * cfg.episodes:(k + 1) * cfg.episodes]]
+    return jobs, unsupported, path, manifest
+
+
+def _start_wandb(cfg: EvalConfig, run_id: str, run_dir: Path):
+    if cfg.wandb_mode == "disabled":
+        return None
+    import wandb
+
+    os.environ.setdefault("WANDB_SILENT", "true")
+    return wandb.init(project=cfg.wandb_project, id=run_id, name=run_id, dir=str(run_dir), mode=cfg.wandb_mode,
+                      job_type="eval", config=json.loads(json.dumps(asdict(cfg), default=str)), resume="allow")
+
+
+def evaluate(cfg: EvalConfig) -> EvalSummary:
+    """Run every missing episode, store it, commit, then write the results and log them."""
+    home = Path(cfg.home) if cfg.home is not None else default_home()
+    root = DataRoot(home)
+    run_id = cfg.run_id or f"eval-{cfg.agent}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
+    run_dir = root.runs_dir / run_id
+    dataset = validate_name(f"eval/{run_id.lower()}")
+    jobs, unsupported, manifest_path, manifest = plan_episodes(cfg, home)
+    n_points = cfg.n_points
+    if n_points is None and cfg.checkpoint is not None:
+        from artibench.models.checkpoint import read_checkpoint_config
+
+        n_points = int(read_checkpoint_config(cfg.checkpoint)["meta"].get("cloud_points", 1024))
+    recorder = RecorderConfig(n_points=n_points or 1024)
+    ctx = AgentContext(checkpoint=cfg.checkpoint, recorder=recorder, max_steps=cfg.max_steps,
+                       affordance=cfg.affordance)
+    store = DatasetStore(root, dataset, episode_features(list(recorder.cameras), CAMERA_SIZE, recorder.n_points),
+                         fps=CONTROL_FREQ)
+    if store.exists() and not cfg.resume:
+        raise DatasetExistsError(f"evaluation {run_id!r} already exists at {store.link}; pass --resume to "
+                                 "continue it, or another --run-id")
+    run_dir.mkdir(parents=True, exist_ok=True)
+    config = {**json.loads(json.dumps(asdict(cfg), default=str)), "run_id": run_id, "dataset": dataset,
+              "manifest": str(manifest_path), "manifest_sha256": manifest.sha256,
+              "suite_sha256": manifest.suite_sha256, "unsupported": unsupported}
+    (run_dir / "eval_config.json").write_text(json.dumps(config, indent=2))
+    wb = _start_wandb(cfg, run_id, run_dir)
+    new = 0
+    with store, root.catalog() as catalog:
+        catalog.start_run(run_id, "eval", json.dumps(config), str(run_dir.relative_to(home)))
+        ctx.extras.update(suite=load_suite(cfg.suite), catalog=catalog, root=root)
+        known = store.known_uids()
+        todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
+        env, env_key, gated, refused, status = None, None, set(), set(), "failed"
+        try:
+            for spec, _k, seed in tqdm(todo, desc=f"eval {cfg.agent}", unit="ep", disable=not cfg.progress):
+                if spec.variation in refused:
+                    continue
+                if env_key != spec.variation:
+                    if spec.variation not in gated:
+                        try:
+                            require_gate(spec, seed)
+                        except PhysicsGateError:
+                            refused.add(spec.variation)
+                            unsupported.append(spec.variation)
+                            continue
+                        gated.add(spec.variation)
+                    if env is not None:
+                        env.close()
+                    env, env_key = make_env(spec), spec.variation
+                    agent = make_agent(cfg.agent, ctx, spec)
+                ep = record_episode(env, agent, seed, spec.variation, spec.level, recorder)
+                fps = env.unwrapped.control_freq
+                record = make_record(spec, seed, ep, dataset=dataset, source="rollout", run_id=run_id, fps=fps,
+                                     predicate=env.unwrapped.predicate.key)
+                ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, cfg.agent)
+                store.stage(record, ep.frames if ep.num_frames else None, ep.sidecar)
+                new += 1
+            status = "finished"
+        finally:
+            if env is not None:
+                env.close()
+            if store.staged():  # what finished is kept, even when a later episode crashed
+                store.commit(catalog)
+            records = store.manifest()
+            table = results_for_run(records, manifest, cfg.seeds, cfg.episodes, label=cfg.agent, levels=cfg.levels)
+            catalog.finish_run(run_id, status, table.metrics())
+    write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
+    if wb is not None:
+        wb.log(table.metrics())
+        wb.summary.update(table.metrics())
+        wb.finish()
+    return EvalSummary(run_id, run_dir, store.link, table, len(records), new, sorted(set(unsupported)))
