@@ -1,0 +1,122 @@
+"""`artibench eval` and `artibench results`: stored rollouts, paired seeds, resume after a kill, the table."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from datetime import datetime
+
+import numpy as np
+import pytest
+
+from artibench.datasets.store import DataRoot, DatasetExistsError
+from artibench.pipelines.evaluate import EvalConfig, evaluate
+from artibench.pipelines.failures import FailuresConfig, failures
+from artibench.pipelines.results import LevelResult, ResultsConfig, results
+from tests.conftest import tree_digest
+
+VARIATION = "close_drawer/drawer/middle"  # L1, simulated, the quickest expert episodes
+
+
+def test_confidence_interval_is_students_t_over_seeds():
+    r = LevelResult("L0", "m", [0.5, 1.0, 0.75], 12, 9)
+    assert r.mean == pytest.approx(0.75)
+    assert r.ci95 == pytest.approx(4.302653 * 0.25 / np.sqrt(3), rel=1e-5)
+    assert np.isnan(LevelResult("L0", "m", [1.0], 2, 2).ci95)
+
+
+@pytest.fixture(scope="module")
+def expert_eval(tmp_path_factory):
+    home = tmp_path_factory.mktemp("eval") / "home"
+    s = evaluate(EvalConfig(agent="expert", levels=("L1", "L3"), seeds=2, episodes=1, only=(VARIATION,),
+                            run_id="ev", home=home, progress=False))
+    return home, s
+
+
+def test_an_evaluation_stores_rollouts_and_writes_results(expert_eval):
+    home, s = expert_eval
+    with DataRoot(home).catalog(read_only=True) as c:
+        rows = c.episodes("eval/ev")
+        (run,) = c.query("SELECT kind, status, metrics FROM runs WHERE run_id = 'ev'")
+    assert len(rows) == 2 and {r.source for r in rows} == {"rollout"} and {r.run_id for r in rows} == {"ev"}
+    assert all(r.episode_index is not None and (home / r.sidecar_path).is_file() for r in rows)
+    assert run[:2] == ("eval", "finished")
+    cell = s.table.cell("L1", "expert")
+    assert cell.episodes == 2 and cell.successes == sum(r.success for r in rows)
+    assert json.loads(run[2])["success/L1"] == pytest.approx(cell.mean)
+    assert s.table.cell("L3", "expert").episodes == 0  # requested, nothing simulated there yet
+    assert "| L3 | not run |" in (s.run_dir / "results.md").read_text()
+    assert (s.run_dir / "results.csv").read_text().startswith("level,method,mean,ci95")
+    assert (s.run_dir / "results.png").read_bytes()[:4] == b"\x89PNG"
+    assert list((s.run_dir / "wandb").glob("offline-run-*")), "no offline W&B run"
+
+
+def test_results_regenerates_the_table_from_the_catalog_with_provenance(expert_eval, tmp_path):
+    home, s = expert_eval
+    text = results(ResultsConfig(run=("ev",), out=tmp_path / "RESULTS.md", home=home))
+    assert text == s.table.markdown()
+    doc = (tmp_path / "RESULTS.md").read_text()
+    assert "artibench eval --agent expert" in doc and "prismatic_closed@1" in doc and "--run-id ev" in doc
+    assert (tmp_path / "RESULTS.csv").is_file() and (tmp_path / "RESULTS.png").is_file()
+    with pytest.raises(KeyError, match="no evaluation run 'nope'"):
+        results(ResultsConfig(run=("nope",), home=home))
+
+
+def test_an_existing_evaluation_is_refused_unchanged(expert_eval):
+    home, _ = expert_eval
+    before = tree_digest(home / "datasets")
+    with pytest.raises(DatasetExistsError, match="evaluation 'ev' already exists"):
+        evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=2, episodes=1, only=(VARIATION,), run_id="ev",
+                            home=home, progress=False))
+    assert tree_digest(home / "datasets") == before
+
+
+def test_a_killed_evaluation_resumes_without_repeating_or_dropping(tmp_path):
+    home = tmp_path / "home"
+    args = [sys.executable, "-m", "artibench.cli", "eval", "--agent", "expert", "--levels", "L1", "--seeds", "3",
+            "--episodes", "1", "--only", VARIATION, "--run-id", "k", "--home", str(home), "--wandb-mode", "disabled",
+            "--no-progress"]
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env={**os.environ, "OMP_NUM_THREADS": "1"})
+    staging = home / "staging" / "eval" / "k"
+    deadline = time.time() + 600
+    while time.time() < deadline and not list(staging.glob("*/record.json")):
+        time.sleep(0.5)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    staged = {p.parent.name: json.loads(p.read_text())["created_at"] for p in staging.glob("*/record.json")}
+    assert 1 <= len(staged) < 3, f"kill came too late or too early: {len(staged)} staged"
+    s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=3, episodes=1, only=(VARIATION,), run_id="k",
+                            resume=True, home=home, wandb_mode="disabled", progress=False))
+    with DataRoot(home).catalog(read_only=True) as c:
+        rows = c.episodes("eval/k")
+    assert len(rows) == 3 and len({r.uid for r in rows}) == 3 and len({r.seed for r in rows}) == 3
+    assert s.new_episodes == 3 - len(staged)
+    for r in rows:  # the episodes finished before the kill are kept, not re-simulated
+        if r.uid in staged:  # (the catalog's TIMESTAMP drops the UTC offset the record carries)
+            stamp = datetime.fromisoformat(staged[r.uid]).replace(tzinfo=None)
+            assert datetime.fromisoformat(r.created_at) == stamp
+
+
+def test_a_policy_evaluation_stores_its_failures_for_inspection(trained, tmp_path):
+    home = trained.parent.parent
+    s = evaluate(EvalConfig(agent="policy", checkpoint=trained, levels=("L1",), seeds=1, episodes=1,
+                            only=("open_drawer/drawer/middle",), max_steps=8, run_id="evp", home=home,
+                            wandb_mode="disabled", progress=False))
+    assert s.table.cell("L1", "policy").episodes == 1 and s.table.cell("L1", "policy").successes == 0
+    f = failures(FailuresConfig(run="evp", out=tmp_path / "rrd", home=home, progress=False))
+    (one,) = f.failures
+    assert one.level == "L1" and one.failed_step == 7 and one.recording.is_file()
+
+
+def test_bad_evaluation_configs_are_named():
+    with pytest.raises(ValueError, match="agent='oracle' is not one of"):
+        EvalConfig(agent="oracle")
+    with pytest.raises(ValueError, match="--agent policy needs --checkpoint"):
+        EvalConfig(agent="policy")
+    with pytest.raises(ValueError, match="levels: \\['L7'\\] not in"):
+        EvalConfig(levels=("L7",))
+    with pytest.raises(ValueError, match="--resume needs the --run-id"):
+        EvalConfig(resume=True)
