@@ -98,8 +98,13 @@ class Plan:
 
 def scene_from_variation(suite: Suite, variation: Variation) -> list[SceneObject]:
     """The objects a variation's scene holds: its articulated instance and its items."""
+    return scene_of(suite, variation.instance, variation.items)
+
+
+def scene_of(suite: Suite, instance: str, items: tuple[str, ...] = ()) -> list[SceneObject]:
+    """Scene objects for an articulated ``instance`` of ``suite`` and rigid ``items``."""
     out = []
-    for iid in (variation.instance, *variation.items):
+    for iid in (instance, *items):
         inst = suite.instances[iid]
         cat = suite.categories[inst.category]
         parts = {p.id: (p.id.replace("_", " "), *p.words) for p in inst.parts}

@@ -8,6 +8,9 @@ on the same paired episode seeds, so their numbers compare.
 * ``expert``: the variation's scripted expert (the upper reference; it plans from simulator state).
 * ``policy``: a trained checkpoint alone. An affordance-conditioned checkpoint gets the expert's
   (oracle) affordance; a ``dp`` checkpoint needs none.
+* ``artibrain``: the agent (``agent/artibrain.py``): reasoner, part segmentation, memory retrieval,
+  part-aware transfer, ArtiDiffusion and the verifier; ``extras["ablate"]`` switches off the
+  reasoner and/or the part segmentation.
 """
 
 from __future__ import annotations
@@ -54,11 +57,36 @@ def _policy(ctx: AgentContext, spec: TaskSpec):
     return PolicyController(policy, source, ctx.recorder, ctx.max_steps, name=policy.config.policy_name)
 
 
+def _artibrain(ctx: AgentContext, spec: TaskSpec):
+    from artibench.agent.artibrain import ArtiBrainConfig, ArtiBrainController
+    from artibench.agent.reasoner import scene_of
+    from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+
+    policy = ctx.policy()
+    if not policy.config.use_affordance:
+        raise ValueError("--agent artibrain needs an affordance-conditioned checkpoint (policy artidiffusion), "
+                         f"{ctx.checkpoint} is {policy.config.policy_name}")
+    suite = ctx.extras["suite"]
+    if spec.instance not in suite.instances:
+        raise ValueError(f"task {spec.task!r}: instance {spec.instance!r} is not in suite {suite.name!r}")
+    if "embedder" not in ctx.cache:
+        ctx.cache["embedder"] = make_embedder(ctx.extras.get("embedder", DEFAULT_EMBEDDER))
+    inst = suite.instances[spec.instance]
+    cfg = ArtiBrainConfig(ablate=tuple(ctx.extras.get("ablate", ())), retries=int(ctx.extras.get("retries", 1)),
+                          k=max(3, int(ctx.extras.get("retries", 1)) + 1))
+    return ArtiBrainController(policy, cfg, suite, scene_of(suite, spec.instance), {p.id: p.joint for p in inst.parts},
+                               spec.articulation, ctx.extras["catalog"], ctx.extras["root"], ctx.cache["embedder"],
+                               ctx.recorder, ctx.max_steps)
+
+
 #: agent name → factory(context, spec) → controller
-AGENTS: dict[str, Callable[[AgentContext, TaskSpec], object]] = {"expert": _expert, "policy": _policy}
+AGENTS: dict[str, Callable[[AgentContext, TaskSpec], object]] = {"expert": _expert, "policy": _policy,
+                                                                 "artibrain": _artibrain}
 
 #: agents that need a checkpoint
-NEEDS_CHECKPOINT = {"policy"}
+NEEDS_CHECKPOINT = {"policy", "artibrain"}
+#: agents whose verified successes are appended to the memory bank during evaluation (as in the paper)
+GROWS_MEMORY = {"artibrain"}
 
 
 def make_agent(name: str, ctx: AgentContext, spec: TaskSpec):

@@ -25,25 +25,48 @@ def _np(x) -> np.ndarray:
 
 def part_segmentation_id(env) -> int:
     """Segmentation id of the env's target link."""
-    name = env.target_link.name
-    ids = [i for i, n in env.object_names().items() if n == name]
+    return link_segmentation_id(env, env.target_link.name)
+
+
+def link_segmentation_id(env, link_name: str) -> int:
+    """Segmentation id of the link named ``link_name`` (the simulator's per-link segmentation)."""
+    ids = [i for i, n in env.object_names().items() if n == link_name]
     if len(ids) != 1:
-        raise RuntimeError(f"target link {name!r} has {len(ids)} segmentation ids")
+        raise RuntimeError(f"link {link_name!r} has {len(ids)} segmentation ids")
     return ids[0]
 
 
-def capture_part(obs: dict, env, camera: str = "front") -> dict:
-    """Crop, cloud, id and pose of the target part in observation ``obs``.
+def part_link_of_joint(env, joint_name: str):
+    """The link a joint of the scene's articulated object moves (a part, named by its joint)."""
+    joints = env.cabinet.joints_map
+    if joint_name not in joints:
+        raise KeyError(f"the scene's object has no joint {joint_name!r}; joints: {sorted(joints)}")
+    return joints[joint_name].child_link
+
+
+def object_segmentation_ids(env) -> set[int]:
+    """Segmentation ids of every link of the scene's articulated object (the whole object, no part mask)."""
+    names = {link.name for link in env.cabinet.links}
+    return {i for i, n in env.object_names().items() if n in names}
+
+
+def visible_pixels(obs: dict, seg_ids: set[int]) -> dict[str, int]:
+    """Pixels of ``seg_ids`` per camera (what the reasoner's view choice looks at)."""
+    return {cam: int(np.isin(_np(obs["sensor_data"][uid]["segmentation"][0, ..., 0]), list(seg_ids)).sum())
+            for cam, uid in CAMERAS.items() if uid in obs["sensor_data"]}
+
+
+def capture_region(obs: dict, env, seg_ids: set[int], camera: str = "front") -> dict:
+    """Crop (from ``camera``) and cloud (every camera) of the pixels whose segmentation is in ``seg_ids``.
 
     Returns:
-        ``crop`` (CROP_SIZE, CROP_SIZE, 3) uint8 from ``camera`` (zeros if the part is not
-        visible), ``cloud`` (PART_POINTS, 3) float32 world points of the part from every camera,
-        ``segmentation_id``, ``link`` and ``pose`` (7: x y z qw qx qy qz, world).
+        ``crop`` (CROP_SIZE, CROP_SIZE, 3) uint8 (zeros if not visible) and ``cloud`` (PART_POINTS, 3)
+        float32 world points (zeros if not visible).
     """
-    seg_id = part_segmentation_id(env)
+    ids = list(seg_ids)
     data = obs["sensor_data"][CAMERAS[camera]]
     rgb = _np(data["rgb"][0])
-    mask = _np(data["segmentation"][0, ..., 0]) == seg_id
+    mask = np.isin(_np(data["segmentation"][0, ..., 0]), ids)
     crop = np.zeros((CROP_SIZE, CROP_SIZE, 3), dtype=np.uint8)
     if mask.any():
         rows, cols = np.where(mask)
@@ -55,7 +78,7 @@ def capture_part(obs: dict, env, camera: str = "front") -> dict:
     view = {"sensor_data": {k: dict(v) for k, v in obs["sensor_data"].items()}, "sensor_param": obs["sensor_param"]}
     pcd = sensor_data_to_pointcloud(view, sensors)["pointcloud"]
     xyz = _np(pcd["xyzw"][0])[:, :3]
-    sel = _np(pcd["segmentation"][0, :, 0]) == seg_id
+    sel = np.isin(_np(pcd["segmentation"][0, :, 0]), ids)
     pts = xyz[sel].astype(np.float64)
     cloud = np.zeros((PART_POINTS, 3), dtype=np.float32)
     if len(pts):
@@ -64,6 +87,20 @@ def capture_part(obs: dict, env, camera: str = "front") -> dict:
             pc = pc.farthest_point_down_sample(PART_POINTS)
         p = np.asarray(pc.points)
         cloud = p[np.arange(PART_POINTS) % len(p)].astype(np.float32)
-    pose = env.target_link.pose.sp
-    return {"crop": crop, "cloud": cloud, "segmentation_id": int(seg_id), "link": env.target_link.name,
+    return {"crop": crop, "cloud": cloud}
+
+
+def capture_part(obs: dict, env, camera: str = "front", link=None) -> dict:
+    """Crop, cloud, id and pose of a part (default: the env's target link) in observation ``obs``.
+
+    Returns:
+        ``crop`` (CROP_SIZE, CROP_SIZE, 3) uint8 from ``camera`` (zeros if the part is not
+        visible), ``cloud`` (PART_POINTS, 3) float32 world points of the part from every camera,
+        ``segmentation_id``, ``link`` and ``pose`` (7: x y z qw qx qy qz, world).
+    """
+    link = link if link is not None else env.target_link
+    seg_id = link_segmentation_id(env, link.name)
+    out = capture_region(obs, env, {seg_id}, camera)
+    pose = link.pose.sp
+    return {**out, "segmentation_id": int(seg_id), "link": link.name,
             "pose": np.concatenate([pose.p, pose.q]).astype(np.float32)}

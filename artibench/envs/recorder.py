@@ -11,7 +11,8 @@ affordance) and the outcome (success, failure reason, failed step).
 Events (frame, name): ``phase`` (a controller step starts), ``contact`` (a finger starts touching
 the target part, ≥ 0.5 N), ``grasp`` / ``release`` (ManiSkill's ``is_grasping`` changes), ``slip``
 (the grasp is lost before the task succeeded: the episode fails with ``grasp_lost``), ``success``
-(the predicate first holds) and ``failure`` (with its reason).
+(the predicate first holds) and ``failure`` (with its reason); a controller may add its own
+(the agent's ``verify`` and ``retry``).
 """
 
 from __future__ import annotations
@@ -216,7 +217,8 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
         env: a ``gym.make``'d ArtiBench env with ``obs_mode="rgb+depth+segmentation+position"``
             and ``control_mode="pd_joint_pos"``.
         controller: see ``Controller``; an optional ``phases`` attribute (name → first frame)
-            becomes ``phase`` events, an optional ``summary()`` the sidecar's plan and affordance.
+            becomes ``phase`` events, an optional ``summary()`` the sidecar's plan and affordance,
+            an optional ``events`` list (``SidecarEvent``) is added to the episode's events.
         seed: the episode seed.
         variation: variation id, stored per frame.
         level: generalization level, stored per frame.
@@ -264,6 +266,11 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
             success_seen = True
         t += 1
 
+    # events the controller itself reports (an agent's verifier verdicts and retries)
+    last = max(t - 1, 0)  # a verdict taken after the last action belongs to the last stored frame
+    buf.events.extend(SidecarEvent(min(e.frame, last), e.name, e.data, e.level)
+                      for e in getattr(controller, "events", None) or [])
+    buf.events.sort(key=lambda e: e.frame)
     if success:
         failure_reason, failed_step = None, None
     elif failure_reason is None:

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from artibench.agent.registry import AGENTS, NEEDS_CHECKPOINT, AgentContext, make_agent
+from artibench.agent.registry import AGENTS, GROWS_MEMORY, NEEDS_CHECKPOINT, AgentContext, make_agent
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS, episode_features
 from artibench.datasets.splits import build_manifest, write_manifest
@@ -35,6 +35,8 @@ from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
 from artibench.envs.physics_gate import PhysicsGateError, require_gate
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
+from artibench.memory_store.bank import ingest
+from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.generate import make_record, sidecar_metadata
 from artibench.pipelines.results import ResultsTable, results_for_run, write_results
 
@@ -43,7 +45,9 @@ from artibench.pipelines.results import ResultsTable, results_for_run, write_res
 class EvalConfig:
     """One evaluation run: an agent, a suite's levels, paired seeds."""
 
-    agent: str = "expert"  # expert | policy (see artibench.agent.registry)
+    agent: str = "expert"  # expert | policy | artibrain (see artibench.agent.registry)
+    ablate: tuple[str, ...] = ()  # artibrain ablations: reasoner, segmentation
+    retries: int = 1  # artibrain: verifier-triggered retries per articulated step
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -73,6 +77,13 @@ class EvalConfig:
             raise ValueError("EvalConfig.seeds, episodes and max_steps must be >= 1")
         if self.resume and not self.run_id:
             raise ValueError("--resume needs the --run-id of the evaluation to continue")
+        if self.ablate and self.agent != "artibrain":
+            raise ValueError(f"--ablate applies to --agent artibrain, not {self.agent!r}")
+        from artibench.agent.artibrain import ABLATIONS
+
+        bad = [a for a in self.ablate if a not in ABLATIONS]
+        if bad:
+            raise ValueError(f"--ablate {bad} not in {list(ABLATIONS)}")
         if self.wandb_mode not in ("offline", "online", "disabled"):
             raise ValueError(f"EvalConfig.wandb_mode={self.wandb_mode!r} is not offline | online | disabled")
         if self.run_id is not None:
@@ -93,6 +104,8 @@ class EvalSummary:
 
     def render(self) -> str:
         lines = [f"eval {self.run_id}: {self.episodes} episodes ({self.new_episodes} run now)", self.table.markdown()]
+        if self.memory_added:
+            lines.append(f"memory    +{self.memory_added} verified successes appended (table affordance_memory)")
         if self.unsupported:
             lines.append(f"not simulated yet ({len(self.unsupported)}): " + ", ".join(self.unsupported))
         lines += [f"dataset   {self.dataset_path}", f"results   {self.run_dir}/results.md, results.csv, results.png",
@@ -168,10 +181,11 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
               "suite_sha256": manifest.suite_sha256, "unsupported": unsupported}
     (run_dir / "eval_config.json").write_text(json.dumps(config, indent=2))
     wb = _start_wandb(cfg, run_id, run_dir)
-    new = 0
+    new, memory_added = 0, 0
     with store, root.catalog() as catalog:
         catalog.start_run(run_id, "eval", json.dumps(config), str(run_dir.relative_to(home)))
-        ctx.extras.update(suite=load_suite(cfg.suite), catalog=catalog, root=root)
+        ctx.extras.update(suite=load_suite(cfg.suite), catalog=catalog, root=root, ablate=cfg.ablate,
+                          retries=cfg.retries)
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
         env, env_key, gated, refused, status = None, None, set(), set(), "failed"
@@ -192,6 +206,8 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                         env.close()
                     env, env_key = make_env(spec), spec.variation
                     agent = make_agent(cfg.agent, ctx, spec)
+                if hasattr(agent, "set_episode"):  # an agent that reads the instruction
+                    agent.set_episode(seed, spec.instruction_for(seed))
                 ep = record_episode(env, agent, seed, spec.variation, spec.level, recorder)
                 fps = env.unwrapped.control_freq
                 record = make_record(spec, seed, ep, dataset=dataset, source="rollout", run_id=run_id, fps=fps,
@@ -206,6 +222,9 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
             if store.staged():  # what finished is kept, even when a later episode crashed
                 store.commit(catalog)
             records = store.manifest()
+            if cfg.agent in GROWS_MEMORY:  # verified articulated successes join the memory (idempotent)
+                memory_added = len(ingest(catalog, root, records, ctx.cache.get("embedder")
+                                          or make_embedder(DEFAULT_EMBEDDER)))
             table = results_for_run(records, manifest, cfg.seeds, cfg.episodes, label=cfg.agent, levels=cfg.levels)
             catalog.finish_run(run_id, status, table.metrics())
     write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
@@ -213,4 +232,4 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         wb.log(table.metrics())
         wb.summary.update(table.metrics())
         wb.finish()
-    return EvalSummary(run_id, run_dir, store.link, table, len(records), new, sorted(set(unsupported)))
+    return EvalSummary(run_id, run_dir, store.link, table, len(records), new, sorted(set(unsupported)), memory_added)

@@ -1,0 +1,87 @@
+"""The Verifier: is a plan step's success condition met, from observations and simulator cues?
+
+``PREDICATES`` maps a step's success predicate to a check ``(env, step) -> (met, evidence)``:
+
+* ``part_open`` / ``part_closed``: the step's part's joint displacement as a fraction of its range,
+  judged by the scene's versioned success predicate (the one episodes are scored by) applied to
+  that joint — so a plan that grounds the wrong part is caught on the part it actually moved;
+* ``item_grasped``: ManiSkill's ``is_grasping`` on the item; ``item_inside``: the item's centre
+  inside the container's bounding box (both for the long-horizon chains, not simulated yet).
+
+The agent asks after each attempt; an unmet condition is refined (the next memory entry) and
+retried a bounded number of times, then recorded with its evidence as the failure reason.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+
+
+class VerifierError(RuntimeError):
+    """The check cannot be made in this scene; ``reason`` names what is missing."""
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class Verdict:
+    met: bool
+    predicate: str
+    evidence: dict = field(default_factory=dict)
+
+
+def _part_state(env, joint: str) -> dict:
+    """The task's versioned predicate applied to ``joint`` (the step's part) of the scene's object."""
+    import torch
+
+    names = [j.name for j in env.cabinet.active_joints]
+    if joint not in names:
+        raise VerifierError(f"the scene's object has no joint {joint!r} (joints: {names})")
+    idx = names.index(joint)
+    q = env.cabinet.get_qpos()[:, idx]
+    q_max = env.cabinet.get_qlimits()[:, idx, 1]
+    result = env.predicate(q, q_max.to(q.dtype))
+    return {"met": bool(torch.as_tensor(result["success"])[0]),
+            "open_fraction": round(float(torch.as_tensor(result["open_fraction"])[0]), 4)}
+
+
+def _part_check(name: str) -> Callable:
+    def check(env, step, joint: str) -> Verdict:
+        state = _part_state(env, joint)
+        return Verdict(state.pop("met"), name, {"joint": joint, **state, "predicate_version": env.predicate.key})
+
+    return check
+
+
+def _not_simulated(name: str) -> Callable:
+    def check(env, step, joint: str | None) -> Verdict:
+        raise VerifierError(f"{name}: rigid pick/place is not simulated yet, so it cannot be verified")
+
+    return check
+
+
+PREDICATES: dict[str, Callable] = {
+    "part_open": _part_check("part_open"),
+    "part_closed": _part_check("part_closed"),
+    "item_grasped": _not_simulated("item_grasped"),
+    "item_inside": _not_simulated("item_inside"),
+}
+
+
+class Verifier:
+    """Checks steps of a plan; every verdict is kept (``history``) for the rollout's sidecar."""
+
+    def __init__(self):
+        self.history: list[dict] = []
+
+    def check(self, env, step, joint: str | None, frame: int) -> Verdict:
+        """Verdict on ``step`` (a ``reasoner.PlanStep``) whose part moves ``joint``, at ``frame``."""
+        predicate = step.success["predicate"]
+        if predicate not in PREDICATES:
+            raise VerifierError(f"unknown success predicate {predicate!r}; known: {sorted(PREDICATES)}")
+        verdict = PREDICATES[predicate](env, step, joint)
+        self.history.append({"frame": frame, "predicate": predicate, "met": verdict.met, **verdict.evidence})
+        return verdict

@@ -1,0 +1,77 @@
+"""ArtiBrain closed-loop through `artibench eval`: every intermediate lands in the rollout's sidecar."""
+
+import pytest
+
+from artibench.agent.artibrain import ArtiBrainConfig
+from artibench.datasets.sidecar import read_sidecar
+from artibench.datasets.store import DataRoot
+from artibench.memory_store.bank import MemoryBank, ingest
+from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+from artibench.pipelines.evaluate import EvalConfig, evaluate
+
+VARIATION = "open_drawer/drawer/middle"  # L1: a part no demonstration used
+
+
+def run(trained, run_id, **kw):
+    home = trained.parent.parent
+    s = evaluate(EvalConfig(agent="artibrain", checkpoint=trained, levels=("L1",), seeds=1, episodes=1,
+                            only=(VARIATION,), max_steps=16, run_id=run_id, home=home, wandb_mode="disabled",
+                            progress=False, **kw))
+    root = DataRoot(home)
+    with root.catalog(read_only=True) as c:
+        (rec,) = c.episodes(f"eval/{run_id}")
+        memory = MemoryBank(c).count()
+    return s, rec, read_sidecar(home / rec.sidecar_path), memory
+
+
+@pytest.fixture(scope="module")
+def full(trained):
+    return run(trained, "ab")
+
+
+def test_the_plan_retrieval_transfer_and_verdicts_are_logged(full):
+    _, rec, side, _ = full
+    plan = side.plan
+    assert plan["controller"] == "artibrain"
+    assert plan["reasoner"]["steps"][0] == {"primitive": "open", "target": "drawer", "part": "middle", "item": None,
+                                            "success": {"predicate": "part_open", "part": "middle"}}
+    assert plan["step"]["link"] == "drawer_1" and plan["view"] in ("front", "wrist")
+    assert len(plan["retrieval"]) == 2 and plan["retrieval"][0]["similarity"] >= plan["retrieval"][1]["similarity"]
+    assert [t["rank"] for t in plan["transfer"]] == [0, 1] and all(t["fitness"] > 0 for t in plan["transfer"])
+    assert [v["met"] for v in plan["verifier"]] == [False, False]  # a 3-step policy does not open it
+    assert {"reason_ms", "retrieve_ms", "transfer_ms", "policy_ms"} <= set(plan["timing"])
+    names = [e.name for e in side.events]
+    assert names.count("verify") == 2 and names.count("retry") == 1
+    assert side.affordance["source_entry"] == plan["retrieval"][1]["entry"]  # the retry used the next entry
+    assert not rec.success and rec.failure_reason == "predicate_false_at_end"
+
+
+def test_a_failed_episode_does_not_grow_the_memory(full, trained):
+    s, _, _, memory = full
+    assert s.memory_added == 0 and memory == 2  # the two demonstrations only
+
+
+def test_ablations_change_what_the_agent_sees(trained):
+    _, _, side, _ = run(trained, "ab-seg", ablate=("segmentation",))
+    assert len(side.plan["segmentation_ids"]) > 1 and side.plan["ablate"] == ["segmentation"]
+    _, _, side, _ = run(trained, "ab-rsn", ablate=("reasoner",))
+    assert "reasoner" not in side.plan and side.plan["step"]["part"] in ("top", "middle", "bottom")
+    with pytest.raises(ValueError, match="--ablate applies to --agent artibrain"):
+        EvalConfig(agent="expert", ablate=("reasoner",))
+    with pytest.raises(ValueError, match="retries < k"):
+        ArtiBrainConfig(k=1, retries=1)
+
+
+def test_verified_rollout_successes_join_the_memory_as_rollouts(tmp_path):
+    home = tmp_path / "home"
+    s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=1, episodes=1, only=("close_drawer/drawer/middle",),
+                            run_id="exp", home=home, wandb_mode="disabled", progress=False))
+    root = DataRoot(home)
+    with root.catalog() as c:
+        records = c.episodes("eval/exp")
+        added = ingest(c, root, records, make_embedder(DEFAULT_EMBEDDER))
+        assert added == [r.uid for r in records if r.success]
+        rows = c.query("SELECT origin, source_run FROM affordance_memory")
+        assert ingest(c, root, records, make_embedder(DEFAULT_EMBEDDER)) == []  # never twice
+    assert s.table.cell("L1", "expert").successes == len(added)
+    assert rows == [("rollout", "exp")] * len(added)
