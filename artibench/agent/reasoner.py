@@ -277,8 +277,14 @@ def choose_view(target_pixels: dict[str, int]) -> str:
     return max(target_pixels, key=lambda cam: (target_pixels[cam], -list(target_pixels).index(cam)))
 
 
+def _chat(suite: Suite):
+    from artibench.agent.chat_reasoner import ChatReasoner  # httpx: only when asked for
+
+    return ChatReasoner.for_suite(suite)
+
+
 #: reasoner name → factory(suite) → an object with ``plan(instruction, scene) -> Plan``
-REASONERS: dict[str, Callable[[Suite], RuleReasoner]] = {"rules": RuleReasoner.for_suite}
+REASONERS: dict[str, Callable[[Suite], object]] = {"rules": RuleReasoner.for_suite, "openai": _chat}
 
 
 def make_reasoner(name: str, suite: Suite):

@@ -72,7 +72,8 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
     if "embedder" not in ctx.cache:
         ctx.cache["embedder"] = make_embedder(ctx.extras.get("embedder", DEFAULT_EMBEDDER))
     inst = suite.instances[spec.instance]
-    cfg = ArtiBrainConfig(ablate=tuple(ctx.extras.get("ablate", ())), retries=int(ctx.extras.get("retries", 1)),
+    cfg = ArtiBrainConfig(reasoner=ctx.extras.get("reasoner", "rules"), ablate=tuple(ctx.extras.get("ablate", ())),
+                          retries=int(ctx.extras.get("retries", 1)),
                           k=max(3, int(ctx.extras.get("retries", 1)) + 1))
     return ArtiBrainController(policy, cfg, suite, scene_of(suite, spec.instance), {p.id: p.joint for p in inst.parts},
                                spec.articulation, ctx.extras["catalog"], ctx.extras["root"], ctx.cache["embedder"],

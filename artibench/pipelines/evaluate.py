@@ -48,6 +48,7 @@ class EvalConfig:
     agent: str = "expert"  # expert | policy | artibrain (see artibench.agent.registry)
     ablate: tuple[str, ...] = ()  # artibrain ablations: reasoner, segmentation
     retries: int = 1  # artibrain: verifier-triggered retries per articulated step
+    reasoner: str = "rules"  # artibrain: rules (offline) | openai (ARTIBENCH_LLM_* environment, docs/EVALUATION.md)
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -84,6 +85,10 @@ class EvalConfig:
         bad = [a for a in self.ablate if a not in ABLATIONS]
         if bad:
             raise ValueError(f"--ablate {bad} not in {list(ABLATIONS)}")
+        from artibench.agent.reasoner import REASONERS
+
+        if self.reasoner not in REASONERS:
+            raise ValueError(f"--reasoner {self.reasoner!r} is not one of {sorted(REASONERS)}")
         if self.wandb_mode not in ("offline", "online", "disabled"):
             raise ValueError(f"EvalConfig.wandb_mode={self.wandb_mode!r} is not offline | online | disabled")
         if self.run_id is not None:
@@ -185,7 +190,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     with store, root.catalog() as catalog:
         catalog.start_run(run_id, "eval", json.dumps(config), str(run_dir.relative_to(home)))
         ctx.extras.update(suite=load_suite(cfg.suite), catalog=catalog, root=root, ablate=cfg.ablate,
-                          retries=cfg.retries)
+                          retries=cfg.retries, reasoner=cfg.reasoner)
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
         env, env_key, gated, refused, status = None, None, set(), set(), "failed"
