@@ -75,10 +75,10 @@ class FailuresSummary:
     def render(self) -> str:
         lines = [f"run {self.run}: {len(self.failures)} failed of {self.episodes} episodes"]
         if self.failures:
-            lines.append(f"{'uid':16s}  {'level':5s}  {'task':14s}  {'seed':>7s}  {'frame':>5s}  {'step':18s}  reason")
+            lines.append(f"{'uid':16s}  {'level':5s}  {'task':14s}  {'seed':>7s}  {'frame':>5s}  {'step':28s}  reason")
         for f in self.failures:
             step = "-" if f.failed_step is None else str(f.failed_step)
-            lines.append(f"{f.uid:16s}  {f.level:5s}  {f.task:14s}  {f.seed:7d}  {step:>5s}  {f.plan_step:18s}  "
+            lines.append(f"{f.uid:16s}  {f.level:5s}  {f.task:14s}  {f.seed:7d}  {step:>5s}  {f.plan_step[:28]:28s}  "
                          f"{f.reason}" + ("" if f.stored else "  (frames not kept: sidecar only)"))
         written = [f.recording for f in self.failures if f.recording]
         if written:
