@@ -21,7 +21,7 @@ from pathlib import Path
 
 import numpy as np
 import torch
-from lerobot.datasets.lerobot_dataset import LeRobotDataset
+from lerobot.datasets.lerobot_dataset import LeRobotDataset, LeRobotDatasetMetadata
 from torch.utils.data import Dataset
 
 from artibench.datasets import features as F
@@ -98,8 +98,8 @@ class PolicyDataset(Dataset):
                 except ValueError as exc:
                     raise ValueError(f"episode {r.uid}: {exc}") from exc
         quiet_libav()
-        probe = LeRobotDataset(f"artibench/{dataset_dir.name}", root=dataset_dir, episodes=[kept[0].episode_index])
-        self.fps = probe.fps
+        # the frame rate fixes the delta_timestamps windows: read it from the metadata alone
+        self.fps = int(LeRobotDatasetMetadata(f"artibench/{dataset_dir.name}", root=dataset_dir).fps)
         self.lerobot = _FramesOnly(f"artibench/{dataset_dir.name}", root=dataset_dir,
                                    episodes=sorted(r.episode_index for r in kept),
                                    delta_timestamps=delta_timestamps(config, self.fps))
