@@ -112,7 +112,7 @@ class EvalSummary:
         if self.memory_added:
             lines.append(f"memory    +{self.memory_added} verified successes appended (table affordance_memory)")
         if self.unsupported:
-            lines.append(f"not simulated yet ({len(self.unsupported)}): " + ", ".join(self.unsupported))
+            lines.append(f"not simulated ({len(self.unsupported)}): " + ", ".join(self.unsupported))
         lines += [f"dataset   {self.dataset_path}", f"results   {self.run_dir}/results.md, results.csv, results.png",
                   f"failures  artibench failures --run {self.run_id}"]
         return "\n".join(lines)
@@ -204,7 +204,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                             require_gate(spec, seed)
                         except PhysicsGateError:
                             refused.add(spec.variation)
-                            unsupported.append(spec.variation)
+                            unsupported.append(f"{spec.variation} (physics gate)")
                             continue
                         gated.add(spec.variation)
                     if env is not None:
@@ -231,7 +231,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 memory_added = len(ingest(catalog, root, records, ctx.cache.get("embedder")
                                           or make_embedder(DEFAULT_EMBEDDER)))
             table = results_for_run(records, manifest, cfg.seeds, cfg.episodes, label=cfg.agent, levels=cfg.levels)
-            catalog.finish_run(run_id, status, table.metrics())
+            catalog.finish_run(run_id, status, {**table.metrics(), "not_simulated": sorted(set(unsupported))})
     write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
     if wb is not None:
         wb.log(table.metrics())

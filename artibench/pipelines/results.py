@@ -200,10 +200,14 @@ def results(cfg: ResultsConfig) -> str:
     with root.catalog(read_only=True) as catalog:
         confs = {}
         for run_id in cfg.run:
-            rows = catalog.query("SELECT config, status FROM runs WHERE run_id = ? AND kind = 'eval'", [run_id])
+            rows = catalog.query("SELECT config, status, metrics FROM runs WHERE run_id = ? AND kind = 'eval'",
+                                 [run_id])
             if not rows:
                 raise KeyError(f"no evaluation run {run_id!r} in catalog {root.catalog_path}")
-            confs[run_id] = (json.loads(rows[0][0]), rows[0][1])
+            conf = json.loads(rows[0][0])
+            conf["unsupported"] = sorted(set(conf.get("unsupported", []))
+                                         | set(json.loads(rows[0][2] or "{}").get("not_simulated", [])))
+            confs[run_id] = (conf, rows[0][1])
         agents = [conf["agent"] for conf, _ in confs.values()]
         for run_id, (conf, status) in confs.items():
             suite = load_suite(conf["suite"])
@@ -234,7 +238,8 @@ def results(cfg: ResultsConfig) -> str:
                          f"{status} |")
         unsupported = sorted({v for _, conf, *_ in provenance for v in conf.get("unsupported", [])})
         if unsupported:
-            lines += ["", f"Not simulated yet, so not in the table ({len(unsupported)}): " + ", ".join(unsupported)]
+            lines += ["", f"Not simulated (yet, or refused by the physics gate), so not in the table "
+                          f"({len(unsupported)}): " + ", ".join(unsupported)]
         write_bytes_atomic(out, ("\n".join(lines) + "\n").encode())
         write_bytes_atomic(out.with_suffix(".csv"), table.csv().encode())
         table.plot(out.with_suffix(".png"), "ArtiBench results: " + ", ".join(table.methods))
