@@ -223,7 +223,7 @@ def results(cfg: ResultsConfig) -> str:
     text = table.markdown()
     if cfg.out is not None:
         out = Path(cfg.out)
-        lines = ["# Results", "", "Regenerate: `artibench results " + " ".join(f"--run {r}" for r in cfg.run)
+        lines = ["# Results", "", "Regenerate: `artibench results --run " + " ".join(cfg.run)
                  + f" --out {out}` (from the catalog; code {_code_version()}).", "", text, "",
                  "Cells: success rate in %, mean ± 95 % CI (Student's t) over evaluation seeds, "
                  "(successes/episodes).", "", "| run | agent | command | seeds × episodes | suite sha256 | "
@@ -232,6 +232,8 @@ def results(cfg: ResultsConfig) -> str:
             cmd = (f"artibench eval --agent {conf['agent']} --suite {conf['suite']} --levels {' '.join(conf['levels'])}"
                    f" --seeds {conf['seeds']} --episodes {conf['episodes']} --split-seed {conf['split_seed']}"
                    + (f" --checkpoint {conf['checkpoint']}" if conf.get("checkpoint") else "")
+                   + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
+                   + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
                    + f" --run-id {run_id}")
             lines.append(f"| {run_id} | {conf['agent']} | `{cmd}` | {conf['seeds']} × {conf['episodes']} | "
                          f"{conf['suite_sha256'][:12]} | {conf['split_seed']} / {msha[:12]} | {', '.join(preds)} | "
