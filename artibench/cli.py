@@ -21,6 +21,7 @@ from artibench.pipelines.memory import (
     reembed_memory,
     sync_memory,
 )
+from artibench.pipelines.publish import PublishConfig, publish
 from artibench.pipelines.quickstart import QuickstartConfig, quickstart
 from artibench.pipelines.results import ResultsConfig, results
 from artibench.pipelines.rollout import RolloutConfig, rollout
@@ -107,12 +108,17 @@ def results_cmd(cfg: Annotated[ResultsConfig, Flags]) -> None:
     print(results(cfg))
 
 
+def publish_cmd(cfg: Annotated[PublishConfig, Flags]) -> None:
+    """Validate a dataset (or an evaluation's results), stage it with its card, upload it to the Hub."""
+    print(publish(cfg).render())
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
                 "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
                 "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd,
-                "eval": eval_cmd, "results": results_cmd}
+                "eval": eval_cmd, "results": results_cmd, "publish": publish_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

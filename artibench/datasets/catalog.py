@@ -18,7 +18,7 @@ import duckdb
 
 from artibench.datasets.episode import COLUMNS, EpisodeRecord
 
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 
 # Each entry upgrades the schema from version i to i + 1. Never edit a released entry.
 MIGRATIONS: list[str] = [
@@ -118,6 +118,24 @@ MIGRATIONS: list[str] = [
     ALTER TABLE runs ADD COLUMN path VARCHAR DEFAULT '';
     ALTER TABLE runs ADD COLUMN metrics JSON DEFAULT '{}';
     """,
+    # v4: what was published where (``artibench publish``); never a token
+    """
+    CREATE TABLE publications (
+        repo_id VARCHAR NOT NULL,
+        endpoint VARCHAR NOT NULL,
+        kind VARCHAR NOT NULL CHECK (kind IN ('dataset', 'results')),
+        source VARCHAR NOT NULL,
+        source_version VARCHAR NOT NULL,
+        commit_oid VARCHAR NOT NULL,
+        tag VARCHAR,
+        files INTEGER NOT NULL,
+        bytes BIGINT NOT NULL,
+        card_sha256 VARCHAR NOT NULL,
+        code_version VARCHAR NOT NULL,
+        published_at TIMESTAMP NOT NULL,
+        PRIMARY KEY (repo_id, endpoint)
+    );
+    """,
 ]
 
 
@@ -200,6 +218,22 @@ class Catalog:
         """Mark a run finished with ``status`` (finished | failed | killed) and its headline ``metrics``."""
         self.con.execute("UPDATE runs SET status = ?, finished_at = now(), metrics = ? WHERE run_id = ?",
                          [status, json.dumps(metrics or {}), run_id])
+
+    # ------------------------------------------------------------------ publications
+    def record_publication(self, row: dict) -> None:
+        """Record (or replace) where ``row['source']`` was published: keys are the table's columns
+        except ``published_at``."""
+        cols = ["repo_id", "endpoint", "kind", "source", "source_version", "commit_oid", "tag", "files", "bytes",
+                "card_sha256", "code_version"]
+        self.con.execute(f"INSERT OR REPLACE INTO publications ({', '.join(cols)}, published_at) "
+                         f"VALUES ({', '.join('?' for _ in cols)}, now())", [row[c] for c in cols])
+
+    def publications(self, source: str | None = None) -> list[dict]:
+        """Publications (newest first), optionally of one source (a dataset name or ``results/<run>``)."""
+        sql = "SELECT * FROM publications" + (" WHERE source = ?" if source else "") + " ORDER BY published_at DESC"
+        cur = self.con.execute(sql, [source] if source else [])
+        names = [d[0] for d in cur.description]
+        return [dict(zip(names, row, strict=True)) for row in cur.fetchall()]
 
     # ------------------------------------------------------------------ episodes
     def sync_dataset(self, name: str, path: str, version: str, records: Iterable[EpisodeRecord]) -> int:
