@@ -307,7 +307,7 @@ def _training_dataset_of(root: DataRoot, eval_cfg: dict) -> str | None:
     if not ckpt:
         return None
     for run_id, cfg, _ in _runs_of(root, "train"):
-        if f"runs/{run_id}" in str(ckpt) or Path(ckpt).resolve().is_relative_to((root.runs_dir / run_id).resolve()):
+        if Path(ckpt).resolve().is_relative_to((root.runs_dir / run_id).resolve()):
             return (cfg.get("train") or {}).get("dataset")
     return None
 

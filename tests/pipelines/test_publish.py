@@ -1,0 +1,185 @@
+"""`artibench publish`: the dry run stages exactly the upload and a card that validates; the upload
+goes to a Hub-compatible server on loopback (``tests/hub_server.py``, not the public Hub) through the
+real CLI and ``huggingface_hub``; a download from it loads with the stock LeRobot loader."""
+
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pyarrow.parquet as pq
+import pytest
+from huggingface_hub import DatasetCard, constants
+
+from artibench.datasets.card import check_card
+from artibench.datasets.store import DataRoot, read_manifest
+from artibench.pipelines.hub import HubError
+from artibench.pipelines.publish import PublishConfig, publish
+from tests.hub_server import LoopbackHub
+
+NAME = "quickstart/open_drawer"
+TOKEN = "hf_loopbackSECRETtoken0123456789"
+
+
+@pytest.fixture
+def home(generated, tmp_path):
+    src, _ = generated
+    shutil.copytree(src, tmp_path / "home", symlinks=True)
+    return tmp_path / "home"
+
+
+def _env(hub: LoopbackHub, tmp: Path, token: str | None = TOKEN) -> dict:
+    env = {k: v for k, v in os.environ.items() if not k.startswith("HF_")}
+    env.update(HF_ENDPOINT=hub.endpoint, HF_HUB_OFFLINE="0", HF_HOME=str(tmp / "hf-home"),
+               HF_HUB_DISABLE_PROGRESS_BARS="1")
+    if token:
+        env["HF_TOKEN"] = token
+    return env
+
+
+def _publish_cli(env: dict, home: Path, *args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "artibench.cli", "publish", *args, "--home", str(home),
+                           "--retry-wait", "0.01", "--no-progress"], env=env, capture_output=True, text=True,
+                          timeout=300)
+
+
+def _files_under(folder: Path) -> set[str]:
+    return {p.relative_to(folder).as_posix() for p in folder.rglob("*")
+            if p.is_file() and ".cache" not in p.relative_to(folder).parts}
+
+
+def _assert_token_nowhere(token: str, *places) -> None:
+    needle = token.encode()
+    for place in places:
+        if isinstance(place, str):
+            assert token not in place
+            continue
+        for p in Path(place).rglob("*"):
+            if p.is_file():
+                assert needle not in p.read_bytes(), f"the token leaked into {p}"
+
+
+def test_dry_run_stages_exactly_the_upload_with_a_valid_card(home):
+    s = publish(PublishConfig(NAME, repo_id="org/drawers", dry_run=True, sidecars_per_chunk=1, home=home,
+                              progress=False))
+    src = DataRoot(home).dataset_path(NAME).resolve()
+    records = read_manifest(src)
+    lerobot = {f for f in _files_under(src) if not f.startswith(("sidecars/", "artibench/"))}
+    chunks = {f"sidecars/chunk-{i:03d}/{r.uid}.mcap" for i, r in enumerate(records)}
+    assert _files_under(s.staged) == lerobot | chunks | {
+        "README.md", "artibench/episodes.jsonl", "artibench/provenance.json"}
+    assert s.staged == home / "publish" / "org__drawers" and s.dry_run and s.files == len(_files_under(s.staged))
+    staged = read_manifest(s.staged)
+    for r in staged:  # the sidecar paths point into the chunks and the bytes are the catalog's
+        assert hashlib.sha256((s.staged / r.sidecar_path).read_bytes()).hexdigest() == r.sidecar_sha256
+    text = (s.staged / "README.md").read_text()
+    assert check_card(text) == []
+    card = DatasetCard(text)
+    meta = card.data.to_dict()
+    assert "LeRobot" in meta["tags"] and meta["task_categories"] == ["robotics"]
+    assert meta["license"] == "apache-2.0"
+    assert meta["configs"][0]["data_files"] == "data/*/*.parquet"
+    assert meta["artibench"]["levels"]["L0"]["episodes"] == len(records)
+    assert meta["artibench"]["predicates"] == ["prismatic_open@1"]
+    assert meta["artibench"]["code_version"].startswith("0.1.0")
+    assert "artibench generate --task open_drawer --episodes 2" in card.text
+    assert 'LeRobotDataset("org/drawers")' in card.text
+    with DataRoot(home).catalog(read_only=True) as c:
+        assert c.publications() == []  # a dry run publishes nothing
+
+
+def test_publish_uploads_retries_tags_and_the_download_loads(home, tmp_path):
+    with LoopbackHub(TOKEN) as hub:
+        bad = _publish_cli(_env(hub, tmp_path, token="hf_wrong"), home, NAME, "--repo-id", "org/drawers")
+        assert bad.returncode == 2 and "refused the token (HTTP 401)" in bad.stderr
+        assert "hf_wrong" not in bad.stdout + bad.stderr
+
+        hub.state.fail("commit", 429)  # the Hub's rate limit, once
+        env = _env(hub, tmp_path)
+        ok = _publish_cli(env, home, NAME, "--repo-id", "org/drawers", "--sidecars-per-chunk", "1")
+        assert ok.returncode == 0, ok.stderr
+        assert "tag v3.0" in ok.stdout and "1 retries" in ok.stdout
+        assert [s for m, p, s in hub.state.requests if "/commit/" in p] == [429, 200]
+        repo = hub.state.repos["org/drawers"]
+        assert repo.tags["v3.0"] == repo.branches["main"]
+        staged = home / "publish" / "org__drawers"
+        remote = hub.state.files("org/drawers")
+        assert set(remote) == _files_under(staged)
+        assert remote["README.md"] == (staged / "README.md").read_bytes()
+        with DataRoot(home).catalog(read_only=True) as c:
+            (pub,) = c.publications(NAME)
+            (run,) = c.query("SELECT status FROM runs WHERE kind = 'publish' ORDER BY started_at DESC LIMIT 1")
+        assert (pub["repo_id"], pub["endpoint"], pub["tag"]) == ("org/drawers", hub.endpoint, "v3.0")
+        assert pub["commit_oid"] == repo.branches["main"] and run == ("finished",)
+
+        again = _publish_cli(env, home, NAME, "--repo-id", "org/drawers", "--sidecars-per-chunk", "1")
+        assert again.returncode == 0 and repo.branches["main"] == pub["commit_oid"]  # nothing changed: no commit
+
+        dl = tmp_path / "download"
+        code = ("import json, sys\nfrom lerobot.datasets.lerobot_dataset import LeRobotDataset\n"
+                f"ds = LeRobotDataset('org/drawers', root={str(dl)!r})\n"
+                "x = ds[len(ds) - 1]\n"
+                "print(json.dumps({'frames': len(ds), 'episodes': ds.num_episodes, 'revision': ds.revision,"
+                " 'image': list(x['observation.images.front'].shape)}))")
+        got = subprocess.run([sys.executable, "-c", code], env=env, capture_output=True, text=True, timeout=300)
+        assert got.returncode == 0, got.stderr
+        _assert_token_nowhere(TOKEN, ok.stdout + ok.stderr + again.stdout + again.stderr, home)
+    loaded = json.loads(got.stdout.strip().splitlines()[-1])
+    records = read_manifest(dl)
+    stored = [r for r in records if r.episode_index is not None]
+    assert loaded == {"frames": sum(r.frames for r in stored), "episodes": len(stored), "revision": "v3.0",
+                      "image": [3, 128, 128]}
+    for r in records:  # the sidecars came along, intact
+        assert hashlib.sha256((dl / r.sidecar_path).read_bytes()).hexdigest() == r.sidecar_sha256
+    assert check_card((dl / "README.md").read_text()) == []
+
+
+def test_results_are_published_and_linked_from_the_cards(trained, tmp_path):
+    from artibench.pipelines.evaluate import EvalConfig, evaluate
+
+    home = tmp_path / "home"
+    shutil.copytree(trained.parent.parent, home, symlinks=True)
+    evaluate(EvalConfig(agent="policy", checkpoint=home / "runs" / "r", levels=("L1",), seeds=1, episodes=1,
+                        only=("open_drawer/drawer/middle",), max_steps=8, run_id="evr", home=home,
+                        wandb_mode="disabled", progress=False))
+    with LoopbackHub(TOKEN) as hub:
+        env = _env(hub, tmp_path)
+        first = _publish_cli(env, home, NAME, "--repo-id", "org/demos")
+        assert first.returncode == 0, first.stderr
+        res = _publish_cli(env, home, "--results", "evr", "--repo-id", "org/evr", "--large-folder", "always")
+        assert res.returncode == 0, res.stderr
+        assert "via upload_large_folder" in res.stdout
+        files = hub.state.files("org/evr")
+        card = DatasetCard(files["README.md"].decode())
+        assert f"{hub.endpoint}/datasets/org/demos" in card.text  # the training dataset, published before
+        assert card.data.to_dict()["configs"][0]["data_files"] == "results/episodes.parquet"
+        (tmp_path / "ep.parquet").write_bytes(files["results/episodes.parquet"])
+        rows = pq.read_table(tmp_path / "ep.parquet").to_pylist()
+        assert [(r["level"], r["success"], r["agent"], r["failed_step"]) for r in rows] == [("L1", False, "policy", 7)]
+        assert "| L1 |" in files["results/results.md"].decode()
+
+        linked = _publish_cli(env, home, NAME, "--repo-id", "org/demos", "--results", "evr")
+        assert linked.returncode == 0, linked.stderr
+        text = hub.state.files("org/demos")["README.md"].decode()
+        assert "#### Run `evr`" in text and f"{hub.endpoint}/datasets/org/evr" in text
+
+
+def test_a_missing_token_stops_before_anything_is_written(home, tmp_path, monkeypatch):
+    monkeypatch.delenv("HF_TOKEN", raising=False)
+    monkeypatch.setattr(constants, "HF_TOKEN_PATH", str(tmp_path / "no-token"))
+    monkeypatch.setattr(constants, "HF_STORED_TOKENS_PATH", str(tmp_path / "no-tokens"))
+    with pytest.raises(HubError, match="no Hugging Face token: set HF_TOKEN"):
+        publish(PublishConfig(NAME, repo_id="org/drawers", home=home, progress=False))
+    assert not (home / "publish").exists()
+
+
+def test_results_of_an_unknown_run_are_refused(home):
+    with pytest.raises(KeyError, match="not an evaluation run"):
+        publish(PublishConfig(results=("nope",), repo_id="org/r", dry_run=True, home=home, progress=False))
+    with pytest.raises(FileNotFoundError, match="no dataset 'none/such'"):
+        publish(PublishConfig("none/such", repo_id="org/r", dry_run=True, home=home, progress=False))
+    with pytest.raises(ValueError, match="exactly one --results"):
+        PublishConfig(repo_id="org/r")
