@@ -14,7 +14,6 @@ from __future__ import annotations
 import csv
 import io
 import json
-import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -22,6 +21,7 @@ import numpy as np
 from scipy import stats as st
 
 from artibench.datasets.atomic import write_bytes_atomic
+from artibench.datasets.card import code_version
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import LEVELS
 from artibench.datasets.splits import Manifest
@@ -178,14 +178,6 @@ class ResultsConfig:
     home: Path | None = None
 
 
-def _code_version() -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True,
-                              cwd=Path(__file__).parent, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
 def results(cfg: ResultsConfig) -> str:
     """The merged table as Markdown (and written to ``cfg.out`` with its provenance, if given).
 
@@ -224,7 +216,7 @@ def results(cfg: ResultsConfig) -> str:
     if cfg.out is not None:
         out = Path(cfg.out)
         lines = ["# Results", "", "Regenerate: `artibench results --run " + " ".join(cfg.run)
-                 + f" --out {out}` (from the catalog; code {_code_version()}).", "", text, "",
+                 + f" --out {out}` (from the catalog; code {code_version()}).", "", text, "",
                  "Cells: success rate in %, mean ± 95 % CI (Student's t) over evaluation seeds, "
                  "(successes/episodes).", "", "| run | agent | command | seeds × episodes | suite sha256 | "
                  "split seed / manifest sha256 | predicates | status |", "|---|---|---|---|---|---|---|---|"]
