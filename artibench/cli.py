@@ -25,6 +25,8 @@ from artibench.pipelines.publish import PublishConfig, publish
 from artibench.pipelines.quickstart import QuickstartConfig, quickstart
 from artibench.pipelines.results import ResultsConfig, results
 from artibench.pipelines.rollout import RolloutConfig, rollout
+from artibench.pipelines.runner import RunConfig, run_pipeline
+from artibench.pipelines.runs import RunsConfig, runs
 from artibench.pipelines.splits import SplitsConfig, make_splits, show_suite
 from artibench.pipelines.stats import StatsConfig, stats
 from artibench.pipelines.train import TrainConfig, train
@@ -113,12 +115,24 @@ def publish_cmd(cfg: Annotated[PublishConfig, Flags]) -> None:
     print(publish(cfg).render())
 
 
+def run_cmd(cfg: Annotated[RunConfig, Flags]) -> None:
+    """Run an experiment file's pipeline (splits → demos → memory → policy → evaluation → results), reusing
+    every stage whose inputs did not change."""
+    print(run_pipeline(cfg).render())
+
+
+def runs_cmd(cfg: Annotated[RunsConfig, Flags]) -> None:
+    """Past pipeline runs (`artibench runs`), or one in full (`artibench runs show <id>`)."""
+    print(runs(cfg))
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
                 "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
                 "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd,
-                "eval": eval_cmd, "results": results_cmd, "publish": publish_cmd}
+                "eval": eval_cmd, "results": results_cmd, "publish": publish_cmd,
+                "run": run_cmd, "runs": runs_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

@@ -10,36 +10,13 @@ program reads them without parsing prose. ``check_card`` re-reads a card the way
 
 from __future__ import annotations
 
-import subprocess
 from dataclasses import dataclass, field
-from importlib.metadata import PackageNotFoundError, version
-from pathlib import Path
 
 from huggingface_hub import DatasetCard, DatasetCardData
 
 #: metadata every ArtiBench card carries (checked before upload)
 REQUIRED_METADATA = ("license", "task_categories", "tags", "artibench")
 PAPER = "ArtiBench / ArtiBrain: generalizable articulated-object manipulation (benchmark L0–L4)"
-
-
-def package_version() -> str:
-    try:
-        return version("artibench")
-    except PackageNotFoundError:
-        return "0+unknown"
-
-
-def code_version() -> str:
-    """``<package version>+g<git short sha>`` (``.dirty`` when the tree has changes), or the package version."""
-    here = Path(__file__).parent
-    try:
-        sha = subprocess.run(["git", "rev-parse", "--short", "HEAD"], capture_output=True, text=True, cwd=here,
-                             check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                               text=True, cwd=here, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return package_version()
-    return f"{package_version()}+g{sha}" + (".dirty" if dirty else "")
 
 
 @dataclass(frozen=True)

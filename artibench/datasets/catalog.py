@@ -18,7 +18,7 @@ import duckdb
 
 from artibench.datasets.episode import COLUMNS, EpisodeRecord
 
-SCHEMA_VERSION = 4
+SCHEMA_VERSION = 5
 
 # Each entry upgrades the schema from version i to i + 1. Never edit a released entry.
 MIGRATIONS: list[str] = [
@@ -134,6 +134,36 @@ MIGRATIONS: list[str] = [
         code_version VARCHAR NOT NULL,
         published_at TIMESTAMP NOT NULL,
         PRIMARY KEY (repo_id, endpoint)
+    );
+    """,
+    # v5: tracked pipelines (``artibench run``): one row per pipeline run, one per stage of it
+    """
+    CREATE TABLE pipeline_runs (
+        run_id VARCHAR PRIMARY KEY,
+        name VARCHAR NOT NULL,
+        experiment_path VARCHAR NOT NULL,
+        experiment_sha256 VARCHAR NOT NULL,
+        source_hash VARCHAR NOT NULL,
+        code_version VARCHAR NOT NULL,
+        status VARCHAR NOT NULL,
+        started_at TIMESTAMP NOT NULL,
+        finished_at TIMESTAMP
+    );
+    CREATE TABLE pipeline_stages (
+        run_id VARCHAR NOT NULL,
+        stage VARCHAR NOT NULL,
+        position INTEGER NOT NULL,
+        key VARCHAR NOT NULL,
+        inputs JSON NOT NULL,
+        status VARCHAR NOT NULL CHECK (status IN ('running', 'finished', 'failed', 'cached')),
+        output_ref VARCHAR,
+        output_hash VARCHAR,
+        outputs JSON,
+        metrics JSON,
+        started_at TIMESTAMP NOT NULL,
+        finished_at TIMESTAMP,
+        seconds DOUBLE,
+        PRIMARY KEY (run_id, stage)
     );
     """,
 ]

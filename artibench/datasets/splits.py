@@ -124,6 +124,13 @@ def check_leakage(suite: Suite, manifest: Manifest) -> None:
         raise LeakageError(f"{len(shared)} episode seeds are in both splits, e.g. {min(shared)}")
 
 
+def manifest_dirname(split_seed: int, episodes_per_variation: int | None) -> str:
+    """``seed-<k>`` for the standard manifest (50 train / 25 test episodes per variation), ``seed-<k>-n<n>``
+    for one drawn with another count (its seeds are the first ``n`` of the standard draw, but the file
+    differs, and the standard one must stay where evaluations expect it)."""
+    return f"seed-{split_seed}" + (f"-n{episodes_per_variation}" if episodes_per_variation else "")
+
+
 def write_manifest(manifest: Manifest, directory: Path, overwrite: bool = False) -> Path:
     """Write ``manifest.csv`` and ``manifest.json`` (suite, hashes, counts) atomically.
 

@@ -23,7 +23,7 @@ from tqdm import tqdm
 
 from artibench.datasets.episode import EpisodeRecord, episode_uid
 from artibench.datasets.features import episode_features
-from artibench.datasets.splits import build_manifest, write_manifest
+from artibench.datasets.splits import build_manifest, manifest_dirname, write_manifest
 from artibench.datasets.store import (
     DataRoot,
     DatasetExistsError,
@@ -179,7 +179,7 @@ def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int
         )
     path = None
     if specs:
-        path = write_manifest(manifest, home / "splits" / suite.name / f"seed-{cfg.split_seed}")
+        path = write_manifest(manifest, home / "splits" / suite.name / manifest_dirname(cfg.split_seed, n))
     jobs = [(specs[r.variation], r.episode_seed) for r in rows if r.variation in specs]
     return jobs, unsupported, path
 

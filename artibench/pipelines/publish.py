@@ -33,9 +33,10 @@ import tyro
 from huggingface_hub.utils import HFValidationError, validate_repo_id
 from tqdm.auto import tqdm
 
-from artibench.datasets.card import CardInfo, CountRow, check_card, code_version, dataset_card, results_card
+from artibench.datasets.card import CardInfo, CountRow, check_card, dataset_card, results_card
+from artibench.datasets.provenance import code_version
 from artibench.datasets.sidecar import sha256_file
-from artibench.datasets.splits import build_manifest
+from artibench.datasets.splits import build_manifest, manifest_dirname
 from artibench.datasets.store import MANIFEST, DataRoot, default_home, read_manifest, validate_name
 from artibench.datasets.suite import load_suite
 from artibench.datasets.validation import validate_dataset
@@ -171,7 +172,7 @@ def provenance_of(root: DataRoot, name: str, records: list) -> Provenance:
         cfg = gens[-1][1]
         n = cfg.get("episodes_per_variation")
         rebuilt = build_manifest(load_suite(suite_name), seed, train_episodes=n or 50, test_episodes=n or 25)
-        on_disk = root.path / "splits" / suite_name / f"seed-{seed}" / "manifest.csv"
+        on_disk = root.path / "splits" / suite_name / manifest_dirname(seed, n) / "manifest.csv"
         if on_disk.is_file() and on_disk.read_bytes() != rebuilt.to_csv():
             raise ValueError(f"{on_disk} no longer matches suite {suite_name!r}: the suite file changed since "
                              "the dataset was generated, so its split manifest cannot be reproduced")

@@ -21,9 +21,9 @@ import numpy as np
 from scipy import stats as st
 
 from artibench.datasets.atomic import write_bytes_atomic
-from artibench.datasets.card import code_version
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import LEVELS
+from artibench.datasets.provenance import code_version
 from artibench.datasets.splits import Manifest
 from artibench.datasets.store import DataRoot, default_home
 from artibench.datasets.suite import load_suite

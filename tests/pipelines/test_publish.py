@@ -183,3 +183,23 @@ def test_results_of_an_unknown_run_are_refused(home):
         publish(PublishConfig("none/such", repo_id="org/r", dry_run=True, home=home, progress=False))
     with pytest.raises(ValueError, match="exactly one --results"):
         PublishConfig(repo_id="org/r")
+
+
+def test_a_suite_split_carries_its_manifest_and_a_changed_manifest_is_named(tmp_path):
+    from artibench.pipelines.generate import GenerateConfig, generate
+    from tests.conftest import N_POINTS
+
+    home = tmp_path / "home"
+    generate(GenerateConfig(suite="artibench-s", split="train", episodes_per_variation=1,
+                            only=("close_drawer/drawer/top",), home=home, n_points=N_POINTS, progress=False))
+    s = publish(PublishConfig("artibench-s/train", repo_id="org/s-train", dry_run=True, home=home, progress=False))
+    on_disk = home / "splits" / "artibench-s" / "seed-0-n1" / "manifest.csv"
+    assert (s.staged / "artibench" / "splits" / "manifest.csv").read_bytes() == on_disk.read_bytes()
+    meta = DatasetCard((s.staged / "README.md").read_text()).data.to_dict()["artibench"]
+    assert meta["manifest_sha256"] == hashlib.sha256(on_disk.read_bytes()).hexdigest()
+    assert (meta["suite"], meta["role"], meta["split_seed"]) == ("artibench-s", "train", 0)
+    on_disk.write_bytes(on_disk.read_bytes().replace(b"close_drawer/drawer/top", b"close_drawer/drawer/tops", 1))
+    shutil.rmtree(home / "publish")
+    with pytest.raises(ValueError, match="no longer matches suite 'artibench-s'"):
+        publish(PublishConfig("artibench-s/train", repo_id="org/s-train", dry_run=True, home=home, progress=False))
+    assert not (home / "publish").exists()

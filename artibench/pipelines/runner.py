@@ -1,0 +1,318 @@
+"""`artibench run <experiment>`: the whole experiment as one tracked pipeline that recomputes only
+what changed.
+
+Stages (plain functions over typed configs, each calling the pipeline that does the work):
+
+    splits ─┬─ generate ─┬─ memory ───────────────┐
+            │            └─ train ─┐               │
+            └──────────────────────┴─ eval:<method> (needs train: policy, artibrain; memory: artibrain)
+                                                   └─ results
+
+Each stage is keyed by the sha256 of its inputs: its own config (the experiment's section, with
+defaults left to the stage), the output hashes of the stages it depends on, and the source hash of
+the code (``datasets/provenance.py``). A stage whose key has a finished row in the catalog
+(``pipeline_stages``) and whose outputs still exist is reused, not rerun; otherwise it runs. So a
+second run with nothing changed does nothing, a new policy config retrains and re-evaluates the
+methods that use the policy, and a new suite or generation config regenerates what depends on it.
+
+Artifacts are named by their key (dataset ``<name>/train-<key10>``, runs ``<name>-<stage>-<key10>``),
+so a killed stage is continued by the next run under the same name: generation and evaluation
+resume their finished episodes, training resumes from its last checkpoint. Every stage's inputs,
+key, output hash, duration, outputs (paths, W&B run, recordings of failed rollouts) and metrics are
+recorded; the results document ends with this lineage.
+
+The runner resolves dependencies, checks keys and records lineage; it schedules nothing itself and
+runs the stages one after another in this process.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+import shutil
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+
+import tyro
+
+from artibench.agent.registry import GROWS_MEMORY, NEEDS_CHECKPOINT
+from artibench.datasets.provenance import code_version, source_hash
+from artibench.datasets.splits import build_manifest, write_manifest
+from artibench.datasets.store import DataRoot, default_home
+from artibench.memory_store.embedders import DEFAULT_EMBEDDER
+from artibench.models.checkpoint import resolve_checkpoint
+from artibench.pipelines.evaluate import EvalConfig, evaluate
+from artibench.pipelines.experiment import Experiment, load_experiment
+from artibench.pipelines.failures import FailuresConfig, failures
+from artibench.pipelines.generate import GenerateConfig, check_writable, generate
+from artibench.pipelines.memory import MemorySyncConfig, sync_memory
+from artibench.pipelines.results import ResultsConfig, results
+from artibench.pipelines.train import TrainConfig, train
+
+ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner")
+
+
+@dataclass(frozen=True)
+class Stage:
+    name: str
+    kind: str  # a key of STAGES
+    deps: tuple[str, ...]
+    config: dict  # the stage's own inputs (JSON-able)
+
+
+@dataclass
+class StageResult:
+    ref: str  # what the stage produced: a dataset name, a run id, a path under the data root
+    hash: str  # content hash of that output
+    outputs: dict = field(default_factory=dict)  # paths relative to the data root, W&B dirs, recordings
+    metrics: dict = field(default_factory=dict)
+
+
+@dataclass
+class StageContext:
+    exp: Experiment
+    root: DataRoot
+    stage: Stage
+    key: str
+    done: dict[str, StageResult]  # every stage finished so far in this pipeline run
+    progress: bool
+
+    @property
+    def tag(self) -> str:
+        return self.key[:10]
+
+    def rel(self, path: Path) -> str:
+        return str(Path(path).resolve().relative_to(self.root.path.resolve()))
+
+
+def _sha_file(path: Path) -> str:
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()
+
+
+def _sha_tree(folder: Path) -> str:
+    h = hashlib.sha256()
+    for p in sorted(Path(folder).rglob("*")):
+        if p.is_file():
+            h.update(p.relative_to(folder).as_posix().encode() + b"\0" + p.read_bytes())
+    return h.hexdigest()
+
+
+# ---------------------------------------------------------------------- the stages
+def run_splits(ctx: StageContext) -> StageResult:
+    """The suite's standard split manifest (what evaluation draws its seeds from)."""
+    manifest = build_manifest(ctx.exp.suite, ctx.exp.split_seed)
+    path = write_manifest(manifest, ctx.root.path / "splits" / ctx.exp.suite_name / f"seed-{ctx.exp.split_seed}")
+    return StageResult(ctx.rel(path), manifest.sha256, {"manifest": ctx.rel(path)}, {"rows": len(manifest.rows)})
+
+
+def run_generate(ctx: StageContext) -> StageResult:
+    dataset = f"{ctx.exp.name}/train-{ctx.tag}"
+    s = generate(GenerateConfig(**ctx.exp.generate, suite=ctx.exp.suite_name, split="train",
+                                split_seed=ctx.exp.split_seed, dataset=dataset, home=ctx.root.path, resume=True,
+                                progress=ctx.progress))
+    manifest = ctx.root.dataset_path(dataset).resolve() / "artibench" / "episodes.jsonl"
+    return StageResult(dataset, _sha_file(manifest), {"dataset": f"datasets/{dataset}"},
+                       {"attempted_now": s.attempted, "succeeded_now": s.succeeded,
+                        "stored_episodes": s.stored_episodes, "frames": s.frames})
+
+
+def run_memory(ctx: StageContext) -> StageResult:
+    """The memory bank holds the dataset's successful demos; the snapshot hash covers exactly those entries."""
+    dataset = ctx.done["generate"].ref
+    sync_memory(MemorySyncConfig(embedder=ctx.stage.config["embedder"], home=ctx.root.path))
+    with ctx.root.catalog(read_only=True) as c:
+        rows = c.query("SELECT uid, embedder, embedder_version, embedding FROM affordance_memory "
+                       "WHERE dataset = ? AND origin = 'demo' ORDER BY uid", [dataset])
+    digest = hashlib.sha256(json.dumps([list(r[:3]) + [list(r[3])] for r in rows]).encode()).hexdigest()
+    return StageResult(f"affordance_memory:{dataset}", digest, {}, {"entries": len(rows)})
+
+
+def run_train(ctx: StageContext) -> StageResult:
+    run_id = f"{ctx.exp.name}-train-{ctx.tag}"
+    run_dir = ctx.root.runs_dir / run_id
+    try:
+        resolve_checkpoint(run_dir)
+        resume = True
+    except FileNotFoundError:
+        resume = False
+    if run_dir.exists() and not resume:
+        shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to continue from
+    s = train(TrainConfig(**ctx.exp.train, dataset=ctx.done["generate"].ref, run_id=run_id, resume=resume,
+                          home=ctx.root.path, progress=ctx.progress))
+    return StageResult(run_id, _sha_tree(s.checkpoint),
+                       {"run_dir": ctx.rel(s.run_dir), "checkpoint": ctx.rel(s.checkpoint),
+                        "wandb": ctx.rel(s.wandb_dir) if s.wandb_dir else None},
+                       {"final_loss": s.final_loss, "steps": s.steps, "resumed_at": s.start_step})
+
+
+def run_eval(ctx: StageContext) -> StageResult:
+    agent = ctx.stage.config["agent"]
+    run_id = f"{ctx.exp.name}-{agent}-{ctx.tag}"
+    ckpt = ctx.root.path / ctx.done["train"].outputs["run_dir"] if agent in NEEDS_CHECKPOINT else None
+    s = evaluate(EvalConfig(**ctx.stage.config["evaluate"], agent=agent, suite=ctx.exp.suite_name,
+                            split_seed=ctx.exp.split_seed, checkpoint=ckpt, run_id=run_id, resume=True,
+                            home=ctx.root.path, progress=ctx.progress))
+    f = failures(FailuresConfig(run=run_id, home=ctx.root.path, progress=ctx.progress))
+    metrics = {}
+    for lv in s.table.levels:
+        cell = s.table.cell(lv, agent)
+        if cell is not None and cell.episodes:
+            metrics[f"success/{lv}"] = cell.mean
+            metrics[f"episodes/{lv}"] = cell.episodes
+    wandb = s.run_dir / "wandb"
+    return StageResult(run_id, _sha_file(s.run_dir / "results.csv"),
+                       {"run_dir": ctx.rel(s.run_dir), "dataset": f"datasets/eval/{run_id}",
+                        "wandb": ctx.rel(wandb) if wandb.exists() else None,
+                        "recordings": [ctx.rel(x.recording) for x in f.failures if x.recording]}, metrics)
+
+
+def lineage_markdown(done: dict[str, StageResult], keys: dict[str, str]) -> str:
+    lines = ["## Lineage", "", "| stage | key | output | output sha256 |", "|---|---|---|---|"]
+    lines += [f"| {name} | `{keys[name][:12]}` | `{r.ref}` | `{r.hash[:16]}` |" for name, r in done.items()]
+    return "\n".join(lines)
+
+
+def run_results(ctx: StageContext) -> StageResult:
+    runs = tuple(ctx.done[d].ref for d in ctx.stage.deps)
+    out = ctx.root.runs_dir / f"{ctx.exp.name}-results-{ctx.tag}" / "results.md"
+    out.parent.mkdir(parents=True, exist_ok=True)
+    results(ResultsConfig(run=runs, out=out, home=ctx.root.path))
+    keys = ctx.stage.config["keys"]
+    out.write_text(out.read_text().rstrip() + "\n\n" + lineage_markdown(ctx.done, keys) + "\n")
+    metrics = {f"{d.split(':', 1)[1]}/{k}": v for d in ctx.stage.deps for k, v in ctx.done[d].metrics.items()
+               if k.startswith("success/")}
+    return StageResult(ctx.rel(out), _sha_file(out), {"results": ctx.rel(out), "runs": list(runs)}, metrics)
+
+
+STAGES: dict[str, Callable[[StageContext], StageResult]] = {
+    "splits": run_splits, "generate": run_generate, "memory": run_memory, "train": run_train, "eval": run_eval,
+    "results": run_results}
+
+
+def plan(exp: Experiment) -> list[Stage]:
+    """The stages an experiment names, in dependency order."""
+    stages = [Stage("splits", "splits", (), {"suite_sha256": exp.suite.sha256, "split_seed": exp.split_seed}),
+              Stage("generate", "generate", ("splits",), {"generate": exp.generate}),
+              Stage("memory", "memory", ("generate",), {"embedder": exp.generate.get("embedder", DEFAULT_EMBEDDER)})]
+    if exp.train is not None:
+        stages.append(Stage("train", "train", ("generate",), {"train": exp.train}))
+    for m in exp.methods:
+        deps = ("splits",) + (("train",) if m in NEEDS_CHECKPOINT else ()) + (("memory",) if m in GROWS_MEMORY else ())
+        ev = {k: v for k, v in (exp.evaluate or {}).items() if m == "artibrain" or k not in ARTIBRAIN_ONLY}
+        stages.append(Stage(f"eval:{m}", "eval", deps, {"agent": m, "evaluate": ev}))
+    if exp.methods:
+        stages.append(Stage("results", "results", tuple(f"eval:{m}" for m in exp.methods), {}))
+    return stages
+
+
+def stage_key(exp: Experiment, stage: Stage, done: dict[str, StageResult]) -> str:
+    """sha256 of what determines a stage's output: its config, its inputs' hashes, the code."""
+    payload = {"stage": stage.name, "experiment": exp.name, "suite": exp.suite.sha256, "split_seed": exp.split_seed,
+               "config": stage.config, "inputs": {d: done[d].hash for d in stage.deps}, "code": source_hash()}
+    return hashlib.sha256(json.dumps(payload, sort_keys=True, default=str).encode()).hexdigest()
+
+
+@dataclass
+class RunConfig:
+    """Run an experiment file's stages, reusing every stage whose inputs did not change."""
+
+    experiment: tyro.conf.Positional[Path]  # a .toml or .yaml experiment file (see pipelines/experiment.py)
+    home: Path | None = None
+    progress: bool = True
+
+
+@dataclass
+class RunSummary:
+    run_id: str
+    stages: list[tuple[str, str, str, str, float]]  # name, status (ran | cached), key, output ref, seconds
+    results: Path | None
+
+    @property
+    def executed(self) -> list[str]:
+        return [s[0] for s in self.stages if s[1] == "ran"]
+
+    def render(self) -> str:
+        if not self.executed:
+            head = f"pipeline {self.run_id}: nothing to do, all {len(self.stages)} stages are up to date"
+        else:
+            head = f"pipeline {self.run_id}: ran {len(self.executed)} of {len(self.stages)} stages"
+        rows = [f"  {n:<16} {st:<7} {k[:12]}  {ref}" + (f"  ({sec:.0f} s)" if st == "ran" else "")
+                for n, st, k, ref, sec in self.stages]
+        tail = [f"results   {self.results}"] if self.results else []
+        return "\n".join([head, *rows, *tail, f"details   artibench runs show {self.run_id}"])
+
+
+def _cached(root: DataRoot, key: str) -> StageResult | None:
+    with root.catalog(read_only=True) as c:
+        rows = c.query("SELECT output_ref, output_hash, outputs, metrics FROM pipeline_stages WHERE key = ? AND "
+                       "status = 'finished' ORDER BY finished_at DESC LIMIT 1", [key])
+    if not rows:
+        return None
+    ref, digest, outputs, metrics = rows[0]
+    outputs = json.loads(outputs or "{}")
+    paths = [v for k, v in outputs.items() if k in ("manifest", "dataset", "checkpoint", "results", "run_dir")]
+    if not all((root.path / p).exists() for p in paths):
+        return None  # its outputs were deleted since: recompute
+    return StageResult(ref, digest, outputs, json.loads(metrics or "{}"))
+
+
+def run_pipeline(cfg: RunConfig) -> RunSummary:
+    """Load and check the experiment (before any work), then run or reuse each stage in order."""
+    exp = load_experiment(cfg.experiment)
+    home = Path(cfg.home) if cfg.home is not None else default_home()
+    check_writable(home)
+    root = DataRoot(home)
+    run_id = f"{exp.name}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{time.time_ns() % 10**6:06d}"
+    with root.catalog() as c:
+        c.con.execute("INSERT INTO pipeline_runs VALUES (?, ?, ?, ?, ?, ?, 'running', now(), NULL)",
+                      [run_id, exp.name, str(Path(cfg.experiment).resolve()), _sha_file(cfg.experiment),
+                       source_hash(), code_version()])
+    done: dict[str, StageResult] = {}
+    keys: dict[str, str] = {}
+    report = []
+    for pos, stage in enumerate(plan(exp)):
+        key = keys[stage.name] = stage_key(exp, stage, done)
+        inputs = json.dumps({"config": stage.config, "deps": {d: done[d].hash for d in stage.deps}}, default=str)
+        hit = _cached(root, key)
+        if stage.name == "results":
+            stage = Stage(stage.name, stage.kind, stage.deps, {**stage.config, "keys": dict(keys)})
+        if hit is not None:
+            _record(root, run_id, stage.name, pos, key, inputs, "cached", hit, 0.0)
+            done[stage.name] = hit
+            report.append((stage.name, "cached", key, hit.ref, 0.0))
+            continue
+        _record(root, run_id, stage.name, pos, key, inputs, "running", None, None)
+        t0 = time.perf_counter()
+        try:
+            res = STAGES[stage.kind](StageContext(exp, root, stage, key, done, cfg.progress))
+        except BaseException:
+            _record(root, run_id, stage.name, pos, key, inputs, "failed", None, time.perf_counter() - t0)
+            _finish(root, run_id, "failed")
+            raise
+        sec = time.perf_counter() - t0
+        _record(root, run_id, stage.name, pos, key, inputs, "finished", res, sec)
+        done[stage.name] = res
+        report.append((stage.name, "ran", key, res.ref, sec))
+    _finish(root, run_id, "finished")
+    out = done.get("results")
+    return RunSummary(run_id, report, root.path / out.ref if out else None)
+
+
+def _record(root: DataRoot, run_id: str, stage: str, pos: int, key: str, inputs: str, status: str,
+            res: StageResult | None, seconds: float | None) -> None:
+    with root.catalog() as c:
+        c.con.execute(
+            "INSERT OR REPLACE INTO pipeline_stages VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
+            "coalesce((SELECT started_at FROM pipeline_stages WHERE run_id = ? AND stage = ?), now()), "
+            "CASE WHEN ? = 'running' THEN NULL ELSE now() END, ?)",
+            [run_id, stage, pos, key, inputs, status, res.ref if res else None, res.hash if res else None,
+             json.dumps(res.outputs) if res else None, json.dumps(res.metrics) if res else None, run_id, stage,
+             status, seconds])
+
+
+def _finish(root: DataRoot, run_id: str, status: str) -> None:
+    with root.catalog() as c:
+        c.con.execute("UPDATE pipeline_runs SET status = ?, finished_at = now() WHERE run_id = ?", [status, run_id])

@@ -1,0 +1,86 @@
+"""`artibench runs`: past pipeline runs from the catalog (`runs`, `runs show <id>`)."""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+import tyro
+
+from artibench.datasets.store import DataRoot, default_home
+
+
+@dataclass
+class RunsConfig:
+    """List pipeline runs, or show one in full."""
+
+    action: tyro.conf.Positional[Literal["list", "show"]] = "list"
+    run_id: tyro.conf.Positional[str | None] = None  # for `show`: a pipeline run id (a unique prefix works)
+    limit: int = 20
+    home: Path | None = None
+
+    def __post_init__(self) -> None:
+        if self.action == "show" and not self.run_id:
+            raise ValueError("`artibench runs show` needs a pipeline run id (see `artibench runs`)")
+
+
+def _root(cfg: RunsConfig) -> DataRoot:
+    root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
+    if not root.catalog_path.is_file():
+        raise FileNotFoundError(f"no catalog at {root.catalog_path}: no pipeline has run under {root.path}")
+    return root
+
+
+def _headline(metrics: dict) -> str:
+    return ", ".join(f"{k} {100 * v:.0f}%" for k, v in sorted(metrics.items()) if "success/" in k) or "—"
+
+
+def list_runs(cfg: RunsConfig) -> str:
+    with _root(cfg).catalog(read_only=True) as c:
+        runs = c.query("SELECT run_id, name, status, started_at, finished_at FROM pipeline_runs "
+                       "ORDER BY started_at DESC LIMIT ?", [cfg.limit])
+        lines = [f"{'run':<36} {'status':<9} {'ran':>3} {'cached':>6} {'seconds':>8}  headline"]
+        for run_id, _name, status, started, finished in runs:
+            rows = c.query("SELECT stage, status, seconds, metrics FROM pipeline_stages WHERE run_id = ?", [run_id])
+            ran = sum(s in ("finished", "failed", "running") for _, s, _, _ in rows)
+            cached = sum(s == "cached" for _, s, _, _ in rows)
+            took = (finished - started).total_seconds() if finished else float("nan")
+            results = next((json.loads(m or "{}") for st, _, _, m in rows if st == "results"), {})
+            lines.append(f"{run_id:<36} {status:<9} {ran:>3} {cached:>6} {took:>8.0f}  {_headline(results)}")
+    if not runs:
+        return "no pipeline runs yet: `artibench run <experiment.toml>`"
+    return "\n".join(lines)
+
+
+def show_run(cfg: RunsConfig) -> str:
+    with _root(cfg).catalog(read_only=True) as c:
+        hits = c.query("SELECT run_id, name, experiment_path, experiment_sha256, source_hash, code_version, status, "
+                       "started_at, finished_at FROM pipeline_runs WHERE run_id LIKE ? || '%'", [cfg.run_id])
+        if len(hits) != 1:
+            known = [r for (r,) in c.query("SELECT run_id FROM pipeline_runs ORDER BY started_at DESC LIMIT 10")]
+            raise KeyError(f"{'no' if not hits else len(hits)} pipeline run(s) match {cfg.run_id!r}; recent: {known}")
+        run_id, name, path, exp_sha, src, code, status, started, finished = hits[0]
+        stages = c.query("SELECT stage, key, inputs, status, output_ref, output_hash, outputs, metrics, seconds "
+                         "FROM pipeline_stages WHERE run_id = ? ORDER BY position", [run_id])
+    out = [f"pipeline run {run_id} ({name}): {status}", f"experiment  {path}  (sha256 {exp_sha[:16]})",
+           f"code        {code}  (source sha256 {src[:16]})", f"started     {started}  finished {finished or '—'}", ""]
+    for stage, key, inputs, st, ref, digest, outputs, metrics, sec in stages:
+        deps = json.loads(inputs).get("deps", {})
+        out.append(f"{stage}  [{st}]  key {key[:16]}" + (f"  {sec:.1f} s" if sec else ""))
+        out.append("  inputs   " + (", ".join(f"{d} {h[:12]}" for d, h in deps.items()) or "config only"))
+        if ref:
+            out.append(f"  output   {ref}  (sha256 {digest[:16]})")
+        for k, v in json.loads(outputs or "{}").items():
+            if v:
+                out.append(f"  {k:<8} " + (", ".join(v) if isinstance(v, list) else str(v)))
+        m = json.loads(metrics or "{}")
+        if m:
+            out.append("  metrics  " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
+                                                 for k, v in m.items()))
+    return "\n".join(out)
+
+
+def runs(cfg: RunsConfig) -> str:
+    return show_run(cfg) if cfg.action == "show" else list_runs(cfg)

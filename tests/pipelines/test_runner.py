@@ -1,0 +1,203 @@
+"""`artibench run`: a tiny experiment end to end, a second run that does nothing, a changed field
+that re-runs exactly its dependents, a killed run finished by the next, malformed experiment files."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from artibench.datasets.store import DataRoot, read_manifest
+from artibench.pipelines.experiment import ExperimentError, load_experiment
+from artibench.pipelines.runner import RunConfig, StageResult, plan, run_pipeline, stage_key
+from artibench.pipelines.runs import RunsConfig, runs
+from tests.conftest import N_POINTS
+
+SUITE_FILE = Path(__file__).resolve().parents[2] / "artibench" / "datasets" / "suites" / "artibench-s.yaml"
+
+TINY = f"""
+name = "tiny"
+suite = "artibench-s"
+
+[generate]
+episodes_per_variation = 2
+only = ["close_drawer/drawer/top"]
+n_points = {N_POINTS}
+
+[train]
+preset = "tiny"
+steps = 3
+batch_size = 4
+num_workers = 0
+wandb_mode = "offline"
+
+[evaluate]
+methods = ["expert", "policy"]
+levels = ["L1"]
+only = ["close_drawer/drawer/middle"]
+seeds = 1
+episodes = 1
+max_steps = 8
+"""
+
+
+def _write(tmp_path: Path, text: str, name: str = "exp.toml") -> Path:
+    path = tmp_path / name
+    path.write_text(text)
+    return path
+
+
+def _stages(home: Path, run_id: str) -> dict[str, tuple[str, dict]]:
+    with DataRoot(home).catalog(read_only=True) as c:
+        rows = c.query("SELECT stage, status, metrics FROM pipeline_stages WHERE run_id = ? ORDER BY position",
+                       [run_id])
+    return {s: (st, json.loads(m or "{}")) for s, st, m in rows}
+
+
+def test_a_tiny_experiment_runs_then_does_nothing_then_reruns_only_what_changed(tmp_path):
+    home = tmp_path / "home"
+    exp = _write(tmp_path, TINY)
+    first = run_pipeline(RunConfig(exp, home=home, progress=False))
+    assert first.executed == ["splits", "generate", "memory", "train", "eval:expert", "eval:policy", "results"]
+    text = first.results.read_text()
+    assert "| L1 | 100.0" in text and "## Lineage" in text and "| train |" in text
+    stages = _stages(home, first.run_id)
+    assert stages["generate"][1]["stored_episodes"] == 2 and stages["train"][1]["steps"] == 3
+    with DataRoot(home).catalog(read_only=True) as c:
+        outputs = dict(c.query("SELECT stage, outputs FROM pipeline_stages WHERE run_id = ?", [first.run_id]))
+    train_out, policy_out = json.loads(outputs["train"]), json.loads(outputs["eval:policy"])
+    assert (home / train_out["wandb"]).is_dir() and (home / policy_out["wandb"]).is_dir()  # W&B offline runs
+    (rec,) = policy_out["recordings"]  # the 8-step policy fails: its recording is there to inspect
+    assert (home / rec).is_file()
+
+    second = run_pipeline(RunConfig(exp, home=home, progress=False))
+    assert second.executed == [] and "nothing to do" in second.render()
+    assert {st for st, _ in _stages(home, second.run_id).values()} == {"cached"}
+    assert second.results == first.results
+
+    exp2 = _write(tmp_path, TINY.replace("steps = 3", "steps = 4"), "exp2.toml")
+    third = run_pipeline(RunConfig(exp2, home=home, progress=False))
+    assert third.executed == ["train", "eval:policy", "results"]
+    assert _stages(home, third.run_id)["train"][1]["steps"] == 4
+
+    listing = runs(RunsConfig(home=home))
+    assert all(r.run_id in listing for r in (first, second, third))
+    shown = runs(RunsConfig("show", third.run_id, home=home))
+    assert "train  [finished]" in shown and "generate  [cached]" in shown and "inputs   generate" in shown
+
+
+def _keys(exp) -> dict[str, str]:
+    """Stage keys with each output hash standing in for the stage's key (what changes when inputs change)."""
+    done, keys = {}, {}
+    for st in plan(exp):
+        keys[st.name] = stage_key(exp, st, done)
+        done[st.name] = StageResult(st.name, keys[st.name])
+    return keys
+
+
+def test_keys_change_exactly_for_the_dependents_of_what_changed(tmp_path):
+    base = _keys(load_experiment(_write(tmp_path, TINY.replace('methods = ["expert", "policy"]',
+                                                               'methods = ["expert", "policy", "artibrain"]'))))
+    changed = {
+        "train config": (TINY.replace("steps = 3", "steps = 5"), {"train", "eval:policy", "eval:artibrain", "results"}),
+        "eval config": (TINY.replace("max_steps = 8", "max_steps = 9"),
+                        {"eval:expert", "eval:policy", "eval:artibrain", "results"}),
+        "generation": (TINY.replace("episodes_per_variation = 2", "episodes_per_variation = 3"),
+                       {"generate", "memory", "train", "eval:policy", "eval:artibrain", "results"}),
+    }
+    for what, (text, expected) in changed.items():
+        text = text.replace('methods = ["expert", "policy"]', 'methods = ["expert", "policy", "artibrain"]')
+        keys = _keys(load_experiment(_write(tmp_path, text, "changed.toml")))
+        assert {s for s in base if keys[s] != base[s]} == expected, what
+    suite = tmp_path / "my-suite.yaml"  # the same suite with one more paraphrase: a different suite file
+    edited = SUITE_FILE.read_text().replace("slide out the top drawer]", "slide out the top drawer, tug it]", 1)
+    assert edited != SUITE_FILE.read_text()
+    suite.write_text(edited)
+    text = TINY.replace('suite = "artibench-s"', f'suite = "{suite}"').replace(
+        'methods = ["expert", "policy"]', 'methods = ["expert", "policy", "artibrain"]')
+    keys = _keys(load_experiment(_write(tmp_path, text, "suite.toml")))
+    assert all(keys[s] != base[s] for s in base)
+
+
+GEN_ONLY = f"""
+name = "killed"
+suite = "artibench-s"
+
+[generate]
+episodes_per_variation = 3
+only = ["close_drawer/drawer/top"]
+n_points = {N_POINTS}
+"""
+
+
+def test_a_killed_run_is_finished_by_the_next_without_repeating_episodes(tmp_path):
+    home = tmp_path / "home"
+    exp = _write(tmp_path, GEN_ONLY)
+    proc = subprocess.Popen([sys.executable, "-m", "artibench.cli", "run", str(exp), "--home", str(home),
+                             "--no-progress"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                            env={**os.environ, "OMP_NUM_THREADS": "1"})
+    staging = home / "staging" / "killed"
+    deadline = time.time() + 240
+    while time.time() < deadline and not any(p.name[0] != "." for p in staging.glob("*/*")):
+        time.sleep(0.2)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    staged = [p for p in staging.glob("*/*") if p.name[0] != "."]
+    assert staged, "the run was killed before it staged an episode"
+    summary = run_pipeline(RunConfig(exp, home=home, progress=False))
+    assert "splits" not in summary.executed  # finished before the kill, reused
+    gen = _stages(home, summary.run_id)["generate"][1]
+    assert gen["attempted_now"] == 3 - len(staged) and gen["stored_episodes"] == 3
+    dataset = DataRoot(home).dataset_path(summary.stages[1][3]).resolve()
+    uids = [r.uid for r in read_manifest(dataset)]
+    assert len(uids) == len(set(uids)) == 3
+    with DataRoot(home).catalog(read_only=True) as c:
+        assert c.query("SELECT status FROM pipeline_runs ORDER BY started_at") == [("running",), ("finished",)]
+
+
+BAD = {
+    "unknown top field": ('name = "x"\nsuite = "artibench-s"\nsuit_seed = 1\n[generate]\n',
+                          "'suit_seed' is not a field"),
+    "unknown section field": (TINY.replace("steps = 3", "stepz = 3"), "[train].stepz is not a field"),
+    "managed field": (TINY.replace("steps = 3", 'dataset = "mine/x"'), "[train].dataset is set by the pipeline"),
+    "missing suite": (TINY.replace('suite = "artibench-s"', ""), "suite is missing"),
+    "suite that does not load": (TINY.replace('suite = "artibench-s"', 'suite = "no-such-suite"'),
+                                 "suite 'no-such-suite' does not load"),
+    "unknown level": (TINY.replace('levels = ["L1"]', 'levels = ["L1", "L7"]'),
+                      "[evaluate]: EvalConfig.levels: ['L7']"),
+    "level with nothing selected": (TINY.replace('levels = ["L1"]', 'levels = ["L1", "L2"]'),
+                                    "names L2, but no L2 test variation"),
+    "only outside the levels": (TINY.replace('levels = ["L1"]', 'levels = ["L2"]'),
+                                "selects level(s) ['L1'], which [evaluate].levels ['L2'] leaves out"),
+    "unknown method": (TINY.replace('"expert", "policy"', '"expert", "oracle"'), "'oracle' is not one of"),
+    "policy without training": (TINY.replace("[train]", "[trainx]"), "'trainx' is not a field"),
+    "bad value": (TINY.replace("steps = 3", "steps = 0"), "[train]: TrainConfig.steps must be >= 1"),
+    "generation selects nothing": (TINY.replace('only = ["close_drawer/drawer/top"]', 'only = ["nope/*"]'),
+                                   "[generate].only pattern 'nope/*' matches no train variation"),
+    "generation not simulated": (TINY.replace('only = ["close_drawer/drawer/top"]', 'only = ["open_oven/*"]'),
+                                 "cannot be simulated yet"),
+    "not TOML": ("name = [", "not valid TOML"),
+}
+
+
+@pytest.mark.parametrize("case", list(BAD))
+def test_malformed_experiment_files_fail_before_any_work(tmp_path, case):
+    text, message = BAD[case]
+    home = tmp_path / "home"
+    with pytest.raises(ExperimentError) as err:
+        run_pipeline(RunConfig(_write(tmp_path, text), home=home, progress=False))
+    assert message in str(err.value) and str(tmp_path / "exp.toml") in str(err.value)
+    assert not home.exists()
+
+
+def test_a_policy_method_needs_a_train_section(tmp_path):
+    text = TINY[:TINY.index("[train]")] + TINY[TINY.index("[evaluate]"):]
+    with pytest.raises(ExperimentError, match="'policy' needs a policy, but there is no \\[train\\]"):
+        load_experiment(_write(tmp_path, text))
+    yaml_exp = tmp_path / "exp.yaml"
+    yaml_exp.write_text("name: y\nsuite: artibench-s\ngenerate:\n  only: [close_drawer/drawer/top]\n")
+    assert load_experiment(yaml_exp).generate == {"only": ("close_drawer/drawer/top",)}
