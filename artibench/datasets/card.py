@@ -50,6 +50,7 @@ class CardInfo:
     sidecars_per_chunk: int
     results: tuple[str, ...] = ()
     links: dict[str, str] = field(default_factory=dict)  # label → URL (results datasets, source datasets)
+    lineage: tuple[str, ...] = ()  # "what: hash" lines of the pipeline stage that produced it (artibench run)
 
 
 def _counts_table(rows: tuple[CountRow, ...]) -> str:
@@ -76,6 +77,7 @@ def _description(info: CardInfo) -> str:
     commands = "\n".join(info.commands) or "(not recorded)"
     links = "".join(f"- {label}: {url}\n" for label, url in info.links.items())
     results = "\n\n".join(info.results) or "No evaluation results were attached to this card."
+    lineage = "".join(f"- {line}\n" for line in info.lineage) or "- not produced by `artibench run`\n"
     return f"""ArtiBench dataset `{info.dataset}` ({info.role} data): manipulation of articulated objects
 (drawers, doors, lids, ovens, laptops, toilets and bins) simulated in ManiSkill3/SAPIEN with
 procedural assets and a scripted expert, stored as a LeRobot {info.lerobot_info.get("codebase_version", "v3.0")}
@@ -101,6 +103,9 @@ dataset with one MCAP sidecar per episode.
 - `artibench/splits/`: the split manifest the episodes were drawn from (when from a suite split).
 - `artibench/provenance.json`: the dataset version, the runs that generated it and their configs.
 
+### Lineage
+
+{lineage}
 ### How it was generated
 
 ```bash

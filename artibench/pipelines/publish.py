@@ -239,6 +239,19 @@ def _results_sections(root: DataRoot, runs: tuple[str, ...]) -> tuple[tuple[str,
     return tuple(sections), links
 
 
+def pipeline_lineage(root: DataRoot, name: str) -> dict:
+    """The pipeline stage that produced dataset ``name`` (``artibench run``): its key and inputs' hashes."""
+    with root.catalog(read_only=True) as c:
+        rows = c.query("SELECT run_id, stage, key, inputs, output_hash FROM pipeline_stages WHERE output_ref = ? "
+                       "AND status = 'finished' ORDER BY finished_at DESC LIMIT 1", [name])
+    if not rows:
+        return {}
+    run_id, stage, key, inputs, digest = rows[0]
+    deps = json.loads(inputs).get("deps", {})
+    return {"pipeline run": run_id, "stage": stage, "stage key": key, "output sha256": digest,
+            **{f"input {d} sha256": h for d, h in deps.items()}}
+
+
 def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:
     """Validate ``cfg.dataset`` and stage it; returns (staged folder, dataset version, role)."""
     name = cfg.dataset
@@ -252,6 +265,7 @@ def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:
     with root.catalog(read_only=True) as c:
         catalog_sha = {r.uid: r.sidecar_sha256 for r in c.episodes(name)}
     prov = provenance_of(root, name, records)
+    lineage = pipeline_lineage(root, name)
     suite = load_suite(prov.suite_name or cfg.suite)
     sidecar_of = {r.uid: src / "sidecars" / f"{r.uid}.mcap" for r in records}
     validate_dataset(name, src, records, sidecar_of, catalog_sha, prov.role, suite, cfg.repo_id)
@@ -281,6 +295,7 @@ def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:
         "dataset": name, "dataset_version": version, "role": prov.role, "suite": suite.name,
         "suite_sha256": suite.sha256, "split_seed": prov.split_seed, "manifest_sha256": manifest_sha,
         "code_version": code_version(), "generated_by": list(prov.runs), "results": list(cfg.results),
+        "pipeline": lineage,
     }, indent=2, default=str))
     card = dataset_card(CardInfo(
         repo_id=cfg.repo_id, dataset=name, role=prov.role, license=cfg.license,
@@ -288,7 +303,8 @@ def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:
         suite_sha256=suite.sha256 if prov.suite_name else None, split_seed=prov.split_seed,
         manifest_sha256=manifest_sha, counts=_counts(records),
         predicates=tuple(sorted({r.predicate for r in records})), commands=prov.commands, lerobot_info=info,
-        code_version=code_version(), sidecars_per_chunk=cfg.sidecars_per_chunk, results=results, links=links))
+        code_version=code_version(), sidecars_per_chunk=cfg.sidecars_per_chunk, results=results, links=links,
+        lineage=tuple(f"{k}: {v}" for k, v in lineage.items())))
     (tmp / "README.md").write_text(str(card))
     _check_staged(tmp)
     _finish_staging(tmp, final)

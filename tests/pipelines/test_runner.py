@@ -73,6 +73,11 @@ def test_a_tiny_experiment_runs_then_does_nothing_then_reruns_only_what_changed(
     assert (home / train_out["wandb"]).is_dir() and (home / policy_out["wandb"]).is_dir()  # W&B offline runs
     (rec,) = policy_out["recordings"]  # the 8-step policy fails: its recording is there to inspect
     assert (home / rec).is_file()
+    from artibench.pipelines.publish import PublishConfig, publish
+
+    gen_key = next(k for n, st, k, ref, _ in first.stages if n == "generate")
+    card = publish(PublishConfig(first.stages[1][3], repo_id="org/tiny", dry_run=True, home=home, progress=False))
+    assert f"stage key: {gen_key}" in (card.staged / "README.md").read_text()  # the card prints its lineage
 
     second = run_pipeline(RunConfig(exp, home=home, progress=False))
     assert second.executed == [] and "nothing to do" in second.render()
@@ -201,3 +206,10 @@ def test_a_policy_method_needs_a_train_section(tmp_path):
     yaml_exp = tmp_path / "exp.yaml"
     yaml_exp.write_text("name: y\nsuite: artibench-s\ngenerate:\n  only: [close_drawer/drawer/top]\n")
     assert load_experiment(yaml_exp).generate == {"only": ("close_drawer/drawer/top",)}
+
+
+@pytest.mark.parametrize("path", sorted((Path(__file__).resolve().parents[2] / "experiments").glob("*.toml")),
+                         ids=lambda p: p.name)
+def test_the_shipped_experiment_files_are_valid(path):
+    exp = load_experiment(path)
+    assert exp.methods and [s.name for s in plan(exp)][-1] == "results"
