@@ -163,7 +163,9 @@ def run_eval(ctx: StageContext) -> StageResult:
             metrics[f"success/{lv}"] = cell.mean
             metrics[f"episodes/{lv}"] = cell.episodes
     wandb = s.run_dir / "wandb"
-    return StageResult(run_id, _sha_file(s.run_dir / "results.csv"),
+    # the table and the config it came from (agent, checkpoint, seeds): equal tables of different runs differ
+    digest = hashlib.sha256((s.run_dir / "results.csv").read_bytes() + (s.run_dir / "eval_config.json").read_bytes())
+    return StageResult(run_id, digest.hexdigest(),
                        {"run_dir": ctx.rel(s.run_dir), "dataset": f"datasets/eval/{run_id}",
                         "wandb": ctx.rel(wandb) if wandb.exists() else None,
                         "recordings": [ctx.rel(x.recording) for x in f.failures if x.recording]}, metrics)
