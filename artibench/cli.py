@@ -8,6 +8,7 @@ from typing import Annotated, Literal
 
 import tyro
 
+from artibench.pipelines.doctor import DoctorConfig, doctor
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.generate import GenerateConfig, generate
@@ -126,13 +127,19 @@ def runs_cmd(cfg: Annotated[RunsConfig, Flags]) -> None:
     print(runs(cfg))
 
 
+def doctor_cmd(cfg: Annotated[DoctorConfig, Flags]) -> None:
+    """Check a dataset (loader, indices, frame counts, sidecar checksums, catalog); --repair keeps the verified
+    episodes."""
+    print(doctor(cfg).render())
+
+
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code."""
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
                 "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
                 "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd,
                 "eval": eval_cmd, "results": results_cmd, "publish": publish_cmd,
-                "run": run_cmd, "runs": runs_cmd}
+                "run": run_cmd, "runs": runs_cmd, "doctor": doctor_cmd}
     try:
         tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
     except USER_ERRORS as exc:

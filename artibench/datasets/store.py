@@ -174,13 +174,14 @@ class DatasetStore:
         return read_manifest(self.link)
 
     def staged(self) -> list[tuple[Path, EpisodeRecord]]:
-        """Finished but uncommitted episodes, ordered by seed."""
+        """Finished but uncommitted episodes, ordered by (seed, variation, uid): the commit order, which
+        therefore does not depend on which worker staged an episode first."""
         out = []
         for d in self.staging.iterdir() if self.staging.is_dir() else []:
             rec = d / "record.json"
             if d.is_dir() and not d.name.startswith(".") and rec.is_file():
                 out.append((d, EpisodeRecord.from_dict(json.loads(rec.read_text()))))
-        return sorted(out, key=lambda x: x[1].seed)
+        return sorted(out, key=lambda x: (x[1].seed, x[1].variation, x[1].uid))
 
     def known_uids(self) -> set[str]:
         return {r.uid for r in self.manifest()} | {r.uid for _, r in self.staged()}
@@ -223,11 +224,7 @@ class DatasetStore:
         base = [] if overwrite else self.manifest()
         staged = [(d, r) for d, r in self.staged() if r.uid not in {b.uid for b in base}]
         current = self.link.resolve() if self.link.is_symlink() else None
-        flat = self.name.replace("/", "__")
-        version = f"{flat}-{time.strftime('%Y%m%dT%H%M%S')}-{time.time_ns() % 10**9:09d}"
-        final = self.root.versions_dir / version
-        tmp = self.root.versions_dir / f".tmp-{version}"
-        self.root.versions_dir.mkdir(parents=True, exist_ok=True)
+        tmp, final, version = self.new_version_dirs()
 
         sources = []
         if current is not None and any(r.episode_index is not None for r in base):
@@ -250,19 +247,7 @@ class DatasetStore:
             stored = rec.episode_index is not None
             records.append(replace(rec, episode_index=index if stored else None))
             index += stored
-        _write_text_atomic(tmp / MANIFEST, "".join(json.dumps(r.to_dict()) + "\n" for r in records))
-        fsync_dir(tmp)
-        os.replace(tmp, final)
-
-        self.link.parent.mkdir(parents=True, exist_ok=True)
-        tmp_link = self.link.with_name(f".{self.link.name}.tmp-{os.getpid()}")
-        if tmp_link.is_symlink():
-            tmp_link.unlink()
-        os.symlink(os.path.relpath(final, self.link.parent), tmp_link)
-        os.replace(tmp_link, self.link)
-        fsync_dir(self.link.parent)
-
-        catalog.sync_dataset(self.name, str(self.link.relative_to(self.root.path)), version, records)
+        self._install(tmp, final, version, records, catalog)
         for d, _ in self.staged():
             shutil.rmtree(d, ignore_errors=True)
         if current is not None and current != final:
@@ -270,6 +255,37 @@ class DatasetStore:
         stored = [r for r in records if r.episode_index is not None]
         return CommitResult(self.link, version, len(stored), len(records),
                             sum(r.frames for r in stored), len(staged))
+
+    def new_version_dirs(self) -> tuple[Path, Path, str]:
+        """(temporary dir, final dir, version name) for a new version of this dataset."""
+        flat = self.name.replace("/", "__")
+        version = f"{flat}-{time.strftime('%Y%m%dT%H%M%S')}-{time.time_ns() % 10**9:09d}"
+        self.root.versions_dir.mkdir(parents=True, exist_ok=True)
+        return self.root.versions_dir / f".tmp-{version}", self.root.versions_dir / version, version
+
+    def _install(self, tmp: Path, final: Path, version: str, records: list[EpisodeRecord], catalog: Catalog) -> None:
+        """Write the manifest into ``tmp``, rename it to ``final``, swap the link, sync the catalog."""
+        _write_text_atomic(tmp / MANIFEST, "".join(json.dumps(r.to_dict()) + "\n" for r in records))
+        fsync_dir(tmp)
+        os.replace(tmp, final)
+        self.link.parent.mkdir(parents=True, exist_ok=True)
+        tmp_link = self.link.with_name(f".{self.link.name}.tmp-{os.getpid()}")
+        if tmp_link.is_symlink():
+            tmp_link.unlink()
+        os.symlink(os.path.relpath(final, self.link.parent), tmp_link)
+        os.replace(tmp_link, self.link)
+        fsync_dir(self.link.parent)
+        catalog.sync_dataset(self.name, str(self.link.relative_to(self.root.path)), version, records)
+
+    def replace_version(self, tmp: Path, final: Path, version: str, records: list[EpisodeRecord],
+                        catalog: Catalog) -> None:
+        """Install a version built in ``tmp`` (LeRobot files + ``sidecars/``) holding ``records``, then
+        remove the old version (``doctor --repair``). Same protocol as ``commit``."""
+        (tmp / MANIFEST).parent.mkdir(parents=True, exist_ok=True)
+        current = self.link.resolve() if self.link.is_symlink() else None
+        self._install(tmp, final, version, records, catalog)
+        if current is not None and current != final:
+            shutil.rmtree(current, ignore_errors=True)
 
     def discard_staged(self) -> None:
         """Remove staged episodes (used by ``--overwrite`` before regenerating)."""

@@ -35,9 +35,10 @@ ROLES = ("train", "test", "rollout")
 
 @dataclass(frozen=True)
 class Problem:
-    check: str  # loader | sidecars | frames | leakage | …
+    check: str  # loader | sidecars | frames | index | catalog | leakage
     where: str  # the file, episode or field at fault
     message: str
+    uid: str | None = None  # the episode at fault, when one is
 
     def __str__(self) -> str:
         return f"[{self.check}] {self.where}: {self.message}"
@@ -91,17 +92,18 @@ def check_sidecars(records: list[EpisodeRecord], sidecar_of: dict[str, Path],
     for r in records:
         path = sidecar_of.get(r.uid)
         if path is None or not path.is_file():
-            out.append(Problem("sidecars", f"episode {r.uid}", f"sidecar missing ({path})"))
-            continue
-        if r.uid not in catalog_sha:
-            out.append(Problem("sidecars", f"episode {r.uid}", "no row in the catalog"))
+            out.append(Problem("sidecars", f"episode {r.uid}", f"sidecar missing ({path})", r.uid))
             continue
         sha = sha256_file(path)
-        if sha != catalog_sha[r.uid]:
+        if r.uid not in catalog_sha:  # the catalog is at fault, not the episode: checked against the manifest
+            out.append(Problem("catalog", f"episode {r.uid}", "in the dataset manifest but not in the catalog"))
+            if sha != r.sidecar_sha256:
+                out.append(Problem("sidecars", str(path), "sha256 differs from the dataset manifest's", r.uid))
+        elif sha != catalog_sha[r.uid]:
             out.append(Problem("sidecars", str(path), f"sha256 {sha[:12]}… differs from the catalog's "
-                               f"{catalog_sha[r.uid][:12]}… (the file changed after it was written)"))
+                               f"{catalog_sha[r.uid][:12]}… (the file changed after it was written)", r.uid))
         elif sha != r.sidecar_sha256:
-            out.append(Problem("sidecars", str(path), "sha256 differs from the dataset manifest's"))
+            out.append(Problem("sidecars", str(path), "sha256 differs from the dataset manifest's", r.uid))
     return out
 
 
@@ -121,6 +123,7 @@ def check_frames(dataset_dir: Path, records: list[EpisodeRecord], sidecar_of: di
     for path in sorted((dataset_dir / "data").glob("*/*.parquet")):
         rows.update(pq.read_table(path, columns=["episode_index"]).column("episode_index").to_pylist())
     per_video: dict[Path, int] = Counter()
+    in_video: dict[Path, list[EpisodeRecord]] = {}
     lengths = {int(e["episode_index"]): int(e["length"]) for e in meta.episodes}
     for idx in sorted(set(lengths) | set(stored) | set(rows)):
         rec, length = stored.get(idx), lengths.get(idx)
@@ -134,21 +137,64 @@ def check_frames(dataset_dir: Path, records: list[EpisodeRecord], sidecar_of: di
             try:
                 counts["sidecar /joint_states"] = sidecar_frame_count(sidecar)
             except Exception as exc:
-                out.append(Problem("frames", str(sidecar), f"sidecar unreadable: {exc}"))
+                out.append(Problem("frames", str(sidecar), f"sidecar unreadable: {exc}", rec.uid))
         if len(set(counts.values())) > 1:
             out.append(Problem("frames", where, "frame counts disagree: "
-                               + ", ".join(f"{k} {v}" for k, v in counts.items())))
+                               + ", ".join(f"{k} {v}" for k, v in counts.items()), rec.uid))
         if length is not None:
             for key in meta.video_keys:
-                per_video[dataset_dir / meta.get_video_file_path(idx, key)] += length
+                path = dataset_dir / meta.get_video_file_path(idx, key)
+                per_video[path] += length
+                in_video.setdefault(path, []).append(rec)
     for path, expected in sorted(per_video.items()):
         try:
             n = video_frame_count(path)
         except Exception as exc:
             out.append(Problem("frames", str(path), f"video unreadable: {exc}"))
             continue
-        if n != expected:
-            out.append(Problem("frames", str(path), f"{n} video frames, the episodes stored in it have {expected}"))
+        if n != expected:  # the first episode whose frames are not all in the file is at fault
+            covered, first_bad = 0, None
+            for rec in in_video[path]:
+                covered += rec.frames
+                if covered > n:
+                    first_bad = rec
+                    break
+            out.append(Problem("frames", str(path), f"{n} video frames, the episodes stored in it have {expected}",
+                               first_bad.uid if first_bad else None))
+    return out
+
+
+def check_index(dataset_dir: Path, records: list[EpisodeRecord]) -> list[Problem]:
+    """Episode indices are 0..n-1 in manifest order, and the data's global ``index`` is 0..N-1."""
+    out = []
+    stored = [r.episode_index for r in records if r.episode_index is not None]
+    if stored != list(range(len(stored))):
+        out.append(Problem("index", str(dataset_dir / "artibench" / "episodes.jsonl"),
+                           f"episode indices are not 0..{len(stored) - 1} in order: {stored[:10]}"))
+    idx: list[int] = []
+    for path in sorted((dataset_dir / "data").glob("*/*.parquet")):
+        try:
+            idx += pq.read_table(path, columns=["index"]).column("index").to_pylist()
+        except Exception as exc:
+            out.append(Problem("index", str(path), f"unreadable parquet: {exc}"))
+    if idx and sorted(idx) != list(range(len(idx))):
+        out.append(Problem("index", str(dataset_dir / "data"), f"the frame index is not contiguous 0..{len(idx) - 1}"))
+    return out
+
+
+def check_catalog(records: list[EpisodeRecord], catalog_records: list[EpisodeRecord]) -> list[Problem]:
+    """The catalog's rows for the dataset are exactly its manifest's records (the manifest is the truth)."""
+    mine = {r.uid: r for r in records}
+    theirs = {r.uid: r for r in catalog_records}
+    out = [Problem("catalog", f"episode {u}", "in the catalog but not in the dataset manifest") for u in
+           sorted(set(theirs) - set(mine))]
+    out += [Problem("catalog", f"episode {u}", "in the dataset manifest but not in the catalog") for u in
+            sorted(set(mine) - set(theirs))]
+    for u in sorted(set(mine) & set(theirs)):
+        a, b = mine[u], theirs[u]
+        if (a.episode_index, a.sidecar_sha256, a.frames, a.success) != (b.episode_index, b.sidecar_sha256, b.frames,
+                                                                       b.success):
+            out.append(Problem("catalog", f"episode {u}", "the catalog row differs from the manifest record"))
     return out
 
 

@@ -37,7 +37,7 @@ from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
-from artibench.pipelines.generate import make_record, sidecar_metadata
+from artibench.pipelines.episodes import make_record, sidecar_metadata
 from artibench.pipelines.results import ResultsTable, results_for_run, write_results
 
 

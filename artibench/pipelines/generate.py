@@ -21,7 +21,7 @@ from pathlib import Path
 
 from tqdm import tqdm
 
-from artibench.datasets.episode import EpisodeRecord, episode_uid
+from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import episode_features
 from artibench.datasets.splits import build_manifest, manifest_dirname, write_manifest
 from artibench.datasets.store import (
@@ -33,13 +33,17 @@ from artibench.datasets.store import (
 )
 from artibench.datasets.suite import SPLITS, load_suite
 from artibench.datasets.tasks import TaskSpec, get_task
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
 from artibench.envs.physics_gate import PhysicsGateError, require_gate
-from artibench.envs.recorder import RecorderConfig, record_episode
-from artibench.envs.registry import EXPERTS
+from artibench.envs.recorder import RecorderConfig
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+from artibench.pipelines.episodes import Chunk, close_scene, simulate_chunk
+from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
+
+#: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
+CHUNK_EPISODES = 2
 
 
 @dataclass
@@ -69,8 +73,15 @@ class GenerateConfig:
     n_points: int = 1024  # fused point-cloud size per frame
     progress: bool = True  # show a progress bar
     embedder: str = DEFAULT_EMBEDDER  # memory-bank embedder for the successful articulated demos
+    # --- scale
+    workers: int = 1  # parallel simulation workers (0: one per core); the dataset is the same for any number
+    executor: str = "local"  # where the workers run (see artibench.pipelines.executor)
 
     def __post_init__(self) -> None:
+        if self.workers < 0:
+            raise ValueError(f"workers must be >= 0 (0: one per core), got {self.workers}")
+        if self.executor not in EXECUTORS:
+            raise ValueError(f"executor {self.executor!r} is not one of {sorted(EXECUTORS)}")
         if self.episodes < 1:
             raise ValueError(f"episodes must be >= 1, got {self.episodes}")
         if self.seed_start < 0:
@@ -184,6 +195,25 @@ def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int
     return jobs, unsupported, path
 
 
+def _gate(todo: list[tuple[TaskSpec, int]], skip_unsupported: bool, unsupported: list[str]):
+    """Pass each variation's scene through the physics gate once, before any worker simulates it:
+    an asset enters a dataset only through the gate. Refused variations are dropped (listed in
+    ``unsupported``) with skip_unsupported, else the refusal is raised."""
+    refused: set[str] = set()
+    firsts: dict[str, tuple[TaskSpec, int]] = {}
+    for j in todo:
+        firsts.setdefault(j[0].variation, j)
+    for spec, seed in firsts.values():
+        try:
+            require_gate(spec, seed)
+        except PhysicsGateError as exc:
+            if not skip_unsupported:
+                raise
+            refused.add(spec.variation)
+            unsupported.append(f"{spec.variation} ({exc})")
+    return [j for j in todo if j[0].variation not in refused]
+
+
 def generate(cfg: GenerateConfig) -> GenerateSummary:
     """Run the expert on every missing episode, stage each one, then commit the dataset."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
@@ -193,7 +223,6 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
     jobs, unsupported, manifest_path = plan_jobs(cfg, home)
     if not jobs:
         raise UnsupportedVariation(f"nothing to generate: no variation of split {cfg.split!r} can be simulated yet")
-    gated: set[str] = set()
     cams = list(rec_cfg.cameras)
     store = DatasetStore(root, cfg.dataset, episode_features(cams, CAMERA_SIZE, cfg.n_points),
                          fps=CONTROL_FREQ)
@@ -215,43 +244,24 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             store.discard_staged()
         known = set() if cfg.overwrite else store.known_uids()
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
+        todo = _gate(todo, cfg.skip_unsupported, unsupported)
         succeeded, failures, per_var = 0, {}, {}
-        env, env_key = None, None
-        bar = tqdm(todo, desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
-        refused: set[str] = set()
-        for spec, seed in bar:
-            if spec.variation in refused:
-                continue
-            if env_key != spec.variation:  # one scene per variation, rebuilt when it changes
-                if spec.variation not in gated:  # an asset enters a dataset only through the gate
-                    try:
-                        require_gate(spec, seed)
-                    except PhysicsGateError as exc:
-                        if not cfg.skip_unsupported:
-                            raise
-                        refused.add(spec.variation)
-                        unsupported.append(f"{spec.variation} ({exc})")
-                        continue
-                    gated.add(spec.variation)
-                if env is not None:
-                    env.close()
-                env, env_key = make_env(spec), spec.variation
-                expert = EXPERTS[spec.expert]()
-            ep = record_episode(env, expert, seed, spec.variation, spec.level, rec_cfg)
-            fps = env.unwrapped.control_freq
-            record = make_record(spec, seed, ep, dataset=cfg.dataset, source="demo", run_id=run_id,
-                                 fps=fps, predicate=env.unwrapped.predicate.key)
-            ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, spec.expert)
-            keep = ep.num_frames > 0 and (ep.success or cfg.keep_failures)
-            store.stage(record, ep.frames if keep else None, ep.sidecar)
-            succeeded += ep.success
-            n, ok = per_var.get(spec.variation, (0, 0))
-            per_var[spec.variation] = (n + 1, ok + ep.success)
-            if not ep.success:
-                failures[ep.failure_reason] = failures.get(ep.failure_reason, 0) + 1
-            bar.set_postfix(success=f"{succeeded}/{bar.n + 1}")
-        if env is not None:
-            env.close()
+        chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c))
+                  for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
+        bar = tqdm(total=len(todo), desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
+        try:
+            for _, outcomes in EXECUTORS[cfg.executor](simulate_chunk, chunks, cfg.workers or default_workers()):
+                for o in outcomes:
+                    succeeded += o.success
+                    n, ok = per_var.get(o.variation, (0, 0))
+                    per_var[o.variation] = (n + 1, ok + o.success)
+                    if not o.success:
+                        failures[o.failure_reason] = failures.get(o.failure_reason, 0) + 1
+                bar.update(len(outcomes))
+                bar.set_postfix(success=f"{succeeded}/{bar.n}")
+        finally:
+            close_scene()
+            bar.close()
         if todo or store.staged() or cfg.overwrite:
             result = store.commit(catalog, overwrite=cfg.overwrite)
             stored, frames = result.stored_episodes, result.frames
@@ -268,33 +278,3 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         stored_episodes=stored, frames=frames, seconds=time.time() - started, failures=failures,
         per_variation=per_var, unsupported=unsupported, manifest_path=manifest_path, memory_added=len(added),
     )
-
-
-def make_record(spec: TaskSpec, seed: int, ep, *, dataset: str, source: str, run_id: str, fps: int,
-                predicate: str) -> EpisodeRecord:
-    """The catalog/manifest record of one recorded episode (``ep``: ``envs.recorder.RecordedEpisode``).
-
-    Demos and rollouts share it, so both are stored, indexed and viewed the same way; a rollout's
-    uid includes its run id (the same seed under two methods is two episodes).
-    """
-    uid = episode_uid(spec.env_id, spec.variation, seed, source, "" if source == "demo" else run_id)
-    return EpisodeRecord(
-        uid=uid, dataset=dataset, task=spec.task, instruction=spec.instruction_for(seed),
-        variation=spec.variation, level=spec.level, seed=seed, env_id=spec.env_id,
-        env_kwargs=json.dumps(spec.env_kwargs), source=source, run_id=run_id, success=ep.success,
-        failure_reason=ep.failure_reason, failed_step=ep.failed_step, predicate=predicate,
-        frames=ep.num_frames, fps=fps, sidecar_path="", sidecar_sha256="",
-        created_at=datetime.now(UTC).isoformat(), instance=spec.instance, part=spec.part,
-        category=spec.category, articulation=spec.articulation,
-    )
-
-
-def sidecar_metadata(spec, seed: int, fps: int, run_id: str, uid: str, controller: str) -> dict[str, str]:
-    """The sidecar's ``episode`` metadata record: the episode's identity, readable without the catalog."""
-    return {
-        "uid": uid, "task": spec.task,
-        "variation": spec.variation, "level": spec.level, "seed": str(seed), "env_id": spec.env_id,
-        "env_kwargs": json.dumps(spec.env_kwargs), "expert": spec.expert, "controller": controller,
-        "fps": str(fps),
-        "run_id": run_id, "instruction": spec.instruction_for(seed),
-    }

@@ -38,7 +38,7 @@ from artibench.datasets.tasks import get_task
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
-from artibench.pipelines.generate import make_record, sidecar_metadata
+from artibench.pipelines.episodes import make_record, sidecar_metadata
 
 #: held-out seeds start here by default: generation uses seeds 0 … episodes-1
 HELD_OUT_SEED = 100_000

@@ -197,7 +197,8 @@ STAGES: dict[str, Callable[[StageContext], StageResult]] = {
 def plan(exp: Experiment) -> list[Stage]:
     """The stages an experiment names, in dependency order."""
     stages = [Stage("splits", "splits", (), {"suite_sha256": exp.suite.sha256, "split_seed": exp.split_seed}),
-              Stage("generate", "generate", ("splits",), {"generate": exp.generate}),
+              Stage("generate", "generate", ("splits",),  # the dataset is the same for any number of workers
+                    {"generate": {k: v for k, v in exp.generate.items() if k not in ("workers", "executor")}}),
               Stage("memory", "memory", ("generate",), {"embedder": exp.generate.get("embedder", DEFAULT_EMBEDDER)})]
     if exp.train is not None:
         stages.append(Stage("train", "train", ("generate",), {"train": exp.train}))

@@ -1,0 +1,110 @@
+"""One demonstration episode, as generation runs it in a worker: simulate, record, stage.
+
+``simulate_chunk`` is what a generation worker runs (in this process or a spawned one, see
+``pipelines/executor.py``): each episode of its chunk is simulated by the scripted expert and staged
+atomically under its own uid (``DatasetStore.stage``); nothing else is written, so workers never
+contend. The scene of a variation is kept between chunks of the same variation in one worker.
+``make_record`` and ``sidecar_metadata`` are shared with rollouts and evaluation, so demos and
+rollouts are stored, indexed and viewed the same way.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import dataclass
+from datetime import UTC, datetime
+from pathlib import Path
+
+from artibench.datasets.episode import EpisodeRecord, episode_uid
+from artibench.datasets.features import episode_features
+from artibench.datasets.store import DataRoot, DatasetStore
+from artibench.datasets.tasks import TaskSpec
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.recorder import RecorderConfig, record_episode
+from artibench.envs.registry import EXPERTS
+
+
+@dataclass(frozen=True)
+class Chunk:
+    """Episodes for one worker call: consecutive seeds of one variation (picklable)."""
+
+    home: str
+    dataset: str
+    n_points: int
+    keep_failures: bool
+    run_id: str
+    jobs: tuple[tuple[TaskSpec, int], ...]
+
+
+@dataclass(frozen=True)
+class Outcome:
+    variation: str
+    seed: int
+    success: bool
+    failure_reason: str | None
+
+
+_SCENE: dict = {}  # this worker's open scene: variation → (env, expert)
+
+
+def close_scene() -> None:
+    """Close the scene this process keeps open (call after the last chunk)."""
+    for env, _ in _SCENE.values():
+        env.close()
+    _SCENE.clear()
+
+
+def _scene(spec: TaskSpec):
+    if spec.variation not in _SCENE:
+        close_scene()
+        _SCENE[spec.variation] = (make_env(spec), EXPERTS[spec.expert]())
+    return _SCENE[spec.variation]
+
+
+def simulate_chunk(chunk: Chunk) -> list[Outcome]:
+    """Simulate and stage every episode of ``chunk``; returns their outcomes in order."""
+    rec_cfg = RecorderConfig(n_points=chunk.n_points)
+    store = DatasetStore(DataRoot(Path(chunk.home)), chunk.dataset,
+                         episode_features(list(rec_cfg.cameras), CAMERA_SIZE, chunk.n_points), fps=CONTROL_FREQ)
+    out = []
+    for spec, seed in chunk.jobs:
+        env, expert = _scene(spec)
+        ep = record_episode(env, expert, seed, spec.variation, spec.level, rec_cfg)
+        fps = env.unwrapped.control_freq
+        record = make_record(spec, seed, ep, dataset=chunk.dataset, source="demo", run_id=chunk.run_id, fps=fps,
+                             predicate=env.unwrapped.predicate.key)
+        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, chunk.run_id, record.uid, spec.expert)
+        keep = ep.num_frames > 0 and (ep.success or chunk.keep_failures)
+        store.stage(record, ep.frames if keep else None, ep.sidecar)
+        out.append(Outcome(spec.variation, seed, bool(ep.success), ep.failure_reason))
+    return out
+
+
+def make_record(spec: TaskSpec, seed: int, ep, *, dataset: str, source: str, run_id: str, fps: int,
+                predicate: str) -> EpisodeRecord:
+    """The catalog/manifest record of one recorded episode (``ep``: ``envs.recorder.RecordedEpisode``).
+
+    Demos and rollouts share it, so both are stored, indexed and viewed the same way; a rollout's
+    uid includes its run id (the same seed under two methods is two episodes).
+    """
+    uid = episode_uid(spec.env_id, spec.variation, seed, source, "" if source == "demo" else run_id)
+    return EpisodeRecord(
+        uid=uid, dataset=dataset, task=spec.task, instruction=spec.instruction_for(seed),
+        variation=spec.variation, level=spec.level, seed=seed, env_id=spec.env_id,
+        env_kwargs=json.dumps(spec.env_kwargs), source=source, run_id=run_id, success=ep.success,
+        failure_reason=ep.failure_reason, failed_step=ep.failed_step, predicate=predicate,
+        frames=ep.num_frames, fps=fps, sidecar_path="", sidecar_sha256="",
+        created_at=datetime.now(UTC).isoformat(), instance=spec.instance, part=spec.part,
+        category=spec.category, articulation=spec.articulation,
+    )
+
+
+def sidecar_metadata(spec, seed: int, fps: int, run_id: str, uid: str, controller: str) -> dict[str, str]:
+    """The sidecar's ``episode`` metadata record: the episode's identity, readable without the catalog."""
+    return {
+        "uid": uid, "task": spec.task,
+        "variation": spec.variation, "level": spec.level, "seed": str(seed), "env_id": spec.env_id,
+        "env_kwargs": json.dumps(spec.env_kwargs), "expert": spec.expert, "controller": controller,
+        "fps": str(fps),
+        "run_id": run_id, "instruction": spec.instruction_for(seed),
+    }

@@ -1,0 +1,45 @@
+"""`generate --workers N`: shards simulated in spawned worker processes, merged into the same dataset."""
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from artibench.datasets.store import DataRoot, read_manifest
+from artibench.pipelines.executor import chunked
+from artibench.pipelines.generate import GenerateConfig, generate
+from tests.conftest import N_POINTS
+
+NAME = "quickstart/open_drawer"
+
+
+def _data(home):
+    d = DataRoot(home).dataset_path(NAME).resolve()
+    table = pq.read_table(next((d / "data").rglob("*.parquet"))).to_pydict()
+    return read_manifest(d), table
+
+
+def test_two_workers_write_the_same_dataset_as_one(tmp_path):
+    one = generate(GenerateConfig(episodes=3, home=tmp_path / "one", n_points=N_POINTS, progress=False))
+    two = generate(GenerateConfig(episodes=3, workers=2, home=tmp_path / "two", n_points=N_POINTS, progress=False))
+    assert (one.attempted, one.stored_episodes, one.frames) == (two.attempted, two.stored_episodes, two.frames)
+    (ra, ta), (rb, tb) = _data(tmp_path / "one"), _data(tmp_path / "two")
+    assert [(r.uid, r.episode_index, r.frames, r.success, r.sidecar_sha256 != "") for r in ra] == \
+           [(r.uid, r.episode_index, r.frames, r.success, r.sidecar_sha256 != "") for r in rb]
+    assert ta.keys() == tb.keys()
+    for key in ("episode_index", "frame_index", "index", "observation.state", "action", "next.success"):
+        np.testing.assert_allclose(np.asarray(ta[key], dtype=float), np.asarray(tb[key], dtype=float), err_msg=key)
+    for home in (tmp_path / "one", tmp_path / "two"):
+        with DataRoot(home).catalog(read_only=True) as c:
+            assert [r.uid for r in c.episodes(NAME)] == [r.uid for r in ra]
+
+
+def test_chunks_are_consecutive_runs_of_one_variation():
+    jobs = [("a", 1), ("a", 2), ("a", 3), ("b", 4), ("a", 5)]
+    assert chunked(jobs, key=lambda j: j[0], size=2) == [[("a", 1), ("a", 2)], [("a", 3)], [("b", 4)], [("a", 5)]]
+
+
+def test_bad_worker_settings_are_named():
+    with pytest.raises(ValueError, match="workers must be >= 0"):
+        GenerateConfig(workers=-1)
+    with pytest.raises(ValueError, match="executor 'ray' is not one of"):
+        GenerateConfig(executor="ray")
