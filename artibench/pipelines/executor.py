@@ -8,7 +8,8 @@ how many workers ran or which finished first.
 
 ``local`` (the default): one worker runs the chunks in this process; more run in a pool of
 ``spawn``-ed processes (SAPIEN, Vulkan and torch are not fork-safe), each limited to one CPU thread
-so that N workers share N cores instead of oversubscribing them.
+so that N workers share N cores instead of oversubscribing them. ``ray``: the chunks are Ray tasks,
+on a private local Ray (the default) or on a cluster (``--ray-address``); Ray is an optional extra.
 """
 
 from __future__ import annotations
@@ -61,8 +62,46 @@ def run_local(fn: Callable[[T], R], chunks: Iterable[T], workers: int) -> Iterat
                     pending[pool.submit(fn, nxt)] = nxt
 
 
-#: executor name → runner; Ray (``--executor ray``) is not provided yet
-EXECUTORS: dict[str, Callable] = {"local": run_local}
+def run_ray(fn: Callable[[T], R], chunks: Iterable[T], workers: int, address: str | None = None
+            ) -> Iterator[tuple[T, R]]:
+    """Run ``fn`` over ``chunks`` as Ray tasks (one CPU and one native thread each), at most ``workers``
+    in flight; yield (chunk, result) as each finishes.
+
+    ``address``: a running cluster (``ray start --head`` prints it; ``auto`` finds a local one); None
+    starts a private local Ray with ``workers`` CPUs and stops it afterwards. Needs the optional extra
+    ``pip install 'artibench[ray]'``.
+    """
+    try:
+        import ray
+    except ImportError:
+        raise RuntimeError("--executor ray needs the ray package: pip install 'artibench[ray]'") from None
+    started = not ray.is_initialized()
+    if started:
+        env = {"env_vars": {v: "1" for v in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "LP_NUM_THREADS")}}
+        kwargs = {"address": address} if address else {"num_cpus": max(workers, 1), "include_dashboard": False}
+        ray.init(runtime_env=env, log_to_driver=False, configure_logging=False, **kwargs)
+    try:
+        remote = ray.remote(num_cpus=1, max_retries=0)(fn)
+        queue, pending = iter(list(chunks)), {}
+        for c in queue:
+            pending[remote.remote(c)] = c
+            if len(pending) >= max(workers, 1):
+                break
+        while pending:
+            (ref,), _ = ray.wait(list(pending), num_returns=1)
+            c = pending.pop(ref)
+            yield c, ray.get(ref)
+            nxt = next(queue, None)
+            if nxt is not None:
+                pending[remote.remote(nxt)] = nxt
+    finally:
+        if started:
+            ray.shutdown()
+
+
+#: executor name → runner(fn, chunks, workers, address=None)
+EXECUTORS: dict[str, Callable] = {"local": lambda fn, chunks, workers, address=None: run_local(fn, chunks, workers),
+                                  "ray": run_ray}
 
 
 def default_workers() -> int:

@@ -75,7 +75,8 @@ class GenerateConfig:
     embedder: str = DEFAULT_EMBEDDER  # memory-bank embedder for the successful articulated demos
     # --- scale
     workers: int = 1  # parallel simulation workers (0: one per core); the dataset is the same for any number
-    executor: str = "local"  # where the workers run (see artibench.pipelines.executor)
+    executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
+    ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
 
     def __post_init__(self) -> None:
         if self.workers < 0:
@@ -250,7 +251,8 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
                   for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
         bar = tqdm(total=len(todo), desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
         try:
-            for _, outcomes in EXECUTORS[cfg.executor](simulate_chunk, chunks, cfg.workers or default_workers()):
+            for _, outcomes in EXECUTORS[cfg.executor](simulate_chunk, chunks, cfg.workers or default_workers(),
+                                                                 address=cfg.ray_address):
                 for o in outcomes:
                     succeeded += o.success
                     n, ok = per_var.get(o.variation, (0, 0))

@@ -39,6 +39,7 @@ from pathlib import Path
 import tyro
 
 from artibench.agent.registry import GROWS_MEMORY, NEEDS_CHECKPOINT
+from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.provenance import code_version, source_hash
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import DataRoot, default_home
@@ -53,6 +54,7 @@ from artibench.pipelines.results import ResultsConfig, results
 from artibench.pipelines.train import TrainConfig, train
 
 ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner")
+SCALE_FIELDS = ("workers", "executor", "ray_address")  # how generation runs, not what it produces
 
 
 @dataclass(frozen=True)
@@ -198,7 +200,7 @@ def plan(exp: Experiment) -> list[Stage]:
     """The stages an experiment names, in dependency order."""
     stages = [Stage("splits", "splits", (), {"suite_sha256": exp.suite.sha256, "split_seed": exp.split_seed}),
               Stage("generate", "generate", ("splits",),  # the dataset is the same for any number of workers
-                    {"generate": {k: v for k, v in exp.generate.items() if k not in ("workers", "executor")}}),
+                    {"generate": {k: v for k, v in exp.generate.items() if k not in SCALE_FIELDS}}),
               Stage("memory", "memory", ("generate",), {"embedder": exp.generate.get("embedder", DEFAULT_EMBEDDER)})]
     if exp.train is not None:
         stages.append(Stage("train", "train", ("generate",), {"train": exp.train}))
@@ -296,6 +298,11 @@ def run_pipeline(cfg: RunConfig) -> RunSummary:
             _finish(root, run_id, "failed")
             raise
         sec = time.perf_counter() - t0
+        if res.outputs.get("run_dir"):  # the run (checkpoint, evaluation) carries what produced it
+            write_bytes_atomic(root.path / res.outputs["run_dir"] / "lineage.json", json.dumps({
+                "pipeline_run": run_id, "stage": stage.name, "key": key, "output_sha256": res.hash,
+                "inputs": {d: done[d].hash for d in stage.deps}, "source_hash": source_hash(),
+                "code_version": code_version()}, indent=2).encode())
         _record(root, run_id, stage.name, pos, key, inputs, "finished", res, sec)
         done[stage.name] = res
         report.append((stage.name, "ran", key, res.ref, sec))

@@ -41,5 +41,16 @@ def test_chunks_are_consecutive_runs_of_one_variation():
 def test_bad_worker_settings_are_named():
     with pytest.raises(ValueError, match="workers must be >= 0"):
         GenerateConfig(workers=-1)
-    with pytest.raises(ValueError, match="executor 'ray' is not one of"):
-        GenerateConfig(executor="ray")
+    with pytest.raises(ValueError, match="executor 'dask' is not one of"):
+        GenerateConfig(executor="dask")
+
+
+def test_the_ray_executor_writes_the_same_dataset(tmp_path):
+    """Ray in local mode with 2 workers (a private Ray started and stopped by the run)."""
+    one = generate(GenerateConfig(episodes=2, home=tmp_path / "one", n_points=N_POINTS, progress=False))
+    ray = generate(GenerateConfig(episodes=2, workers=2, executor="ray", home=tmp_path / "ray", n_points=N_POINTS,
+                                  progress=False))
+    assert (one.stored_episodes, one.frames) == (ray.stored_episodes, ray.frames)
+    (ra, ta), (rb, tb) = _data(tmp_path / "one"), _data(tmp_path / "ray")
+    assert [(r.uid, r.episode_index, r.frames) for r in ra] == [(r.uid, r.episode_index, r.frames) for r in rb]
+    np.testing.assert_allclose(np.asarray(ta["action"]), np.asarray(tb["action"]))

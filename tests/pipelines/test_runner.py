@@ -58,6 +58,11 @@ def _stages(home: Path, run_id: str) -> dict[str, tuple[str, dict]]:
     return {s: (st, json.loads(m or "{}")) for s, st, m in rows}
 
 
+def stages_hash(home: Path, run_id: str, stage: str = "generate") -> str:
+    with DataRoot(home).catalog(read_only=True) as c:
+        return c.query("SELECT output_hash FROM pipeline_stages WHERE run_id = ? AND stage = ?", [run_id, stage])[0][0]
+
+
 def test_a_tiny_experiment_runs_then_does_nothing_then_reruns_only_what_changed(tmp_path):
     home = tmp_path / "home"
     exp = _write(tmp_path, TINY)
@@ -71,6 +76,8 @@ def test_a_tiny_experiment_runs_then_does_nothing_then_reruns_only_what_changed(
         outputs = dict(c.query("SELECT stage, outputs FROM pipeline_stages WHERE run_id = ?", [first.run_id]))
     train_out, policy_out = json.loads(outputs["train"]), json.loads(outputs["eval:policy"])
     assert (home / train_out["wandb"]).is_dir() and (home / policy_out["wandb"]).is_dir()  # W&B offline runs
+    lineage = json.loads((home / train_out["run_dir"] / "lineage.json").read_text())
+    assert lineage["stage"] == "train" and lineage["inputs"] == {"generate": stages_hash(home, first.run_id)}
     (rec,) = policy_out["recordings"]  # the 8-step policy fails: its recording is there to inspect
     assert (home / rec).is_file()
     from artibench.pipelines.publish import PublishConfig, publish
