@@ -93,6 +93,10 @@ def _keep(records: list, problems: list[Problem]) -> list:
 
 def doctor(cfg: DoctorConfig) -> DoctorReport:
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
+    if not root.catalog_path.is_file():
+        raise FileNotFoundError(f"no catalog at {root.catalog_path}: nothing has been generated under {root.path}")
+    with root.catalog():  # upgrades an older catalog's schema; reads only otherwise
+        pass
     src, records, problems = diagnose(root, cfg.dataset)
     stored = [r for r in records if r.episode_index is not None]
     report = DoctorReport(cfg.dataset, len(stored), sum(r.frames for r in stored), problems, [], False)

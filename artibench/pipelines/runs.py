@@ -30,6 +30,8 @@ def _root(cfg: RunsConfig) -> DataRoot:
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
     if not root.catalog_path.is_file():
         raise FileNotFoundError(f"no catalog at {root.catalog_path}: no pipeline has run under {root.path}")
+    with root.catalog():  # upgrades an older catalog's schema (the pipeline tables) before reading
+        pass
     return root
 
 
