@@ -121,7 +121,10 @@ def check_frames(dataset_dir: Path, records: list[EpisodeRecord], sidecar_of: di
         return [Problem("frames", str(dataset_dir / "meta"), f"episode metadata unreadable: {exc}")]
     rows: Counter[int] = Counter()
     for path in sorted((dataset_dir / "data").glob("*/*.parquet")):
-        rows.update(pq.read_table(path, columns=["episode_index"]).column("episode_index").to_pylist())
+        try:
+            rows.update(pq.read_table(path, columns=["episode_index"]).column("episode_index").to_pylist())
+        except Exception as exc:  # pyarrow raises ArrowInvalid/OSError for a cut or foreign file
+            return out + [Problem("frames", str(path), f"unreadable parquet: {exc}")]
     per_video: dict[Path, int] = Counter()
     in_video: dict[Path, list[EpisodeRecord]] = {}
     lengths = {int(e["episode_index"]): int(e["length"]) for e in meta.episodes}

@@ -72,3 +72,14 @@ def test_what_cannot_be_repaired_is_named_and_left_alone(home):
     assert tree_digest(home / "datasets") == before
     with pytest.raises(FileNotFoundError, match="no dataset 'none/such'"):
         doctor(DoctorConfig("none/such", home=home))
+
+
+def test_a_corrupted_parquet_is_named_and_left_alone(home):
+    path = next((_dir(home) / "data").rglob("*.parquet"))
+    path.write_bytes(path.read_bytes()[:100])  # cut: no footer
+    before = tree_digest(home / "datasets")
+    report = doctor(DoctorConfig(NAME, home=home))
+    assert any(p.check == "index" and str(path) in p.where for p in report.problems), report.render()
+    with pytest.raises(RuntimeError, match="cannot repair automatically"):
+        doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert tree_digest(home / "datasets") == before
