@@ -24,6 +24,7 @@ import json
 import os
 import shutil
 from dataclasses import asdict, dataclass, replace
+from datetime import UTC, datetime
 from pathlib import Path
 from typing import Literal
 
@@ -391,7 +392,7 @@ def publish(cfg: PublishConfig) -> PublishSummary:
     from lerobot.datasets.lerobot_dataset import CODEBASE_VERSION
 
     large = cfg.large_folder == "always" or (cfg.large_folder == "auto" and n_files > LARGE_FOLDER_FILES)
-    run_id = f"publish-{cfg.repo_id.replace('/', '__')}"
+    run_id = f"publish-{cfg.repo_id.replace('/', '__')}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
     with root.catalog() as c:
         c.start_run(run_id, "publish", json.dumps(asdict(cfg), default=str), str(staged.relative_to(root.path)))
     try:
