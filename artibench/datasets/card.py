@@ -12,6 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import yaml
 from huggingface_hub import DatasetCard, DatasetCardData
 
 #: metadata every ArtiBench card carries (checked before upload)
@@ -142,7 +143,7 @@ def dataset_card(info: CardInfo) -> DatasetCard:
         "suite_sha256": info.suite_sha256, "split_seed": info.split_seed, "manifest_sha256": info.manifest_sha256,
         "levels": _levels(info.counts), "predicates": list(info.predicates), "code_version": info.code_version,
     }
-    return DatasetCard(card.content)  # re-parsed: what the Hub will read
+    return _stable(card)
 
 
 RESULTS_TEMPLATE = """---
@@ -191,7 +192,15 @@ def results_card(repo_id: str, run_id: str, config: dict, table_md: str, links: 
                                      agent=config.get("agent", "?"), suite=config.get("suite", "?"),
                                      levels=", ".join(config.get("levels", [])), seeds=config.get("seeds", "?"),
                                      links=link_md, table=table_md, code_version=code_version)
-    return DatasetCard(card.content)
+    return _stable(card)
+
+
+def _stable(card: DatasetCard) -> DatasetCard:
+    """The card with its YAML metadata in sorted key order: huggingface_hub's ordering of the metadata
+    keys varies between processes (hash-seeded), and a card must be byte-identical for identical
+    data, or re-publishing an unchanged dataset would make a commit. Re-parsed: what the Hub reads."""
+    meta = yaml.safe_dump(card.data.to_dict(), sort_keys=True, allow_unicode=True)
+    return DatasetCard(f"---\n{meta}---\n{card.text}")
 
 
 def check_card(text: str) -> list[str]:

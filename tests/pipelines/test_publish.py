@@ -203,3 +203,14 @@ def test_a_suite_split_carries_its_manifest_and_a_changed_manifest_is_named(tmp_
     with pytest.raises(ValueError, match="no longer matches suite 'artibench-s'"):
         publish(PublishConfig("artibench-s/train", repo_id="org/s-train", dry_run=True, home=home, progress=False))
     assert not (home / "publish").exists()
+
+
+def test_the_card_is_byte_identical_across_processes(home):
+    """Identical data gives an identical card whatever the hash seed (else re-publishing would commit)."""
+    code = ("import sys\nfrom artibench.pipelines.publish import PublishConfig, publish\n"
+            "s = publish(PublishConfig('quickstart/open_drawer', repo_id='org/c', dry_run=True, home=sys.argv[1],"
+            " progress=False))\nsys.stdout.write((s.staged / 'README.md').read_text())")
+    cards = [subprocess.run([sys.executable, "-c", code, str(home)], capture_output=True, text=True, timeout=300,
+                            env={**os.environ, "PYTHONHASHSEED": seed}) for seed in ("1", "2", "3")]
+    assert all(c.returncode == 0 for c in cards), cards[0].stderr
+    assert len({c.stdout for c in cards}) == 1 and cards[0].stdout.startswith("---\n")
