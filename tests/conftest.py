@@ -24,6 +24,16 @@ def generated(tmp_path_factory) -> tuple[Path, GenerateSummary]:
     return home, summary
 
 
+@pytest.fixture
+def home(generated, tmp_path) -> Path:
+    """A private copy of the generated data root (2 stored episodes), for a test that changes it."""
+    import shutil
+
+    src, _ = generated
+    shutil.copytree(src, tmp_path / "home", symlinks=True)
+    return tmp_path / "home"
+
+
 @pytest.fixture(scope="session")
 def trained(generated, tmp_path_factory) -> Path:
     """A copy of the generated root holding a tiny policy trained for 3 steps (run ``r``); returns its run dir."""

@@ -10,6 +10,7 @@ Schema changes are numbered migrations recorded in ``schema_version``.
 
 from __future__ import annotations
 
+import itertools
 import json
 from collections.abc import Iterable
 from pathlib import Path
@@ -18,7 +19,7 @@ import duckdb
 
 from artibench.datasets.episode import COLUMNS, EpisodeRecord
 
-SCHEMA_VERSION = 5
+SCHEMA_VERSION = 6
 
 # Each entry upgrades the schema from version i to i + 1. Never edit a released entry.
 MIGRATIONS: list[str] = [
@@ -166,7 +167,21 @@ MIGRATIONS: list[str] = [
         PRIMARY KEY (run_id, stage)
     );
     """,
+    # v6: a token replaced in the same transaction as every change to ``affordance_memory``, so a
+    # reader holding a snapshot of the memory knows with one point read whether it is still current
+    """
+    CREATE TABLE memory_revision (token VARCHAR NOT NULL, changed_at TIMESTAMP NOT NULL);
+    INSERT INTO memory_revision VALUES (uuid()::VARCHAR, now());
+    """,
 ]
+
+
+# In-process changes to each catalog's memory (by resolved path), and a number per opened handle.
+# DuckDB lets one process write a file, or several read it, never both: while a handle is open
+# the memory can change only through this process, so (handle, generation) unchanged since a
+# snapshot was verified means the snapshot is current without asking the database.
+_MEMORY_GENERATION: dict[str, int] = {}
+_HANDLES = itertools.count()
 
 
 class CatalogError(RuntimeError):
@@ -183,6 +198,8 @@ class Catalog:
 
     def __init__(self, path: Path, read_only: bool = False):
         self.path = Path(path)
+        self.key = str(self.path.resolve())
+        self.handle = next(_HANDLES)
         if read_only and not self.path.exists():
             raise CatalogError(f"catalog not found: {self.path}")
         try:
@@ -236,6 +253,20 @@ class Catalog:
         except duckdb.Error as exc:
             self.con.execute("ROLLBACK")
             raise CatalogError(f"cannot upgrade catalog {self.path} from version {current}: {exc}") from exc
+
+    # ------------------------------------------------------------------ memory revision
+    def memory_revision(self) -> str:
+        """The token of the memory's current state (changes with every write to ``affordance_memory``)."""
+        return self.con.execute("SELECT token FROM memory_revision").fetchone()[0]
+
+    def touch_memory(self) -> None:
+        """Mark ``affordance_memory`` changed. Call inside the transaction that changes it."""
+        self.con.execute("UPDATE memory_revision SET token = uuid()::VARCHAR, changed_at = now()")
+        _MEMORY_GENERATION[self.key] = _MEMORY_GENERATION.get(self.key, 0) + 1
+
+    def memory_generation(self) -> tuple[int, int]:
+        """(this handle, in-process changes to this file's memory): equal values mean an unchanged memory."""
+        return self.handle, _MEMORY_GENERATION.get(self.key, 0)
 
     # ------------------------------------------------------------------ runs
     def start_run(self, run_id: str, kind: str, config_json: str, path: str = "") -> None:

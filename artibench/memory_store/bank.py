@@ -7,8 +7,12 @@ the episode's sidecar (not copied per row), and an embedding of that view.
 
 * Appending is one transaction per entry; a uid already present is refused (``DuplicateEntry``),
   so re-running an ingest never inserts twice.
-* Retrieval is exact cosine similarity in DuckDB (``list_cosine_similarity``), within one bucket
-  and one embedder (name and version), with task/category filters and leave-one-out exclusions.
+* Retrieval is exact cosine similarity within one bucket and one embedder (name and version), with
+  task/category filters and leave-one-out exclusions. ``index="exact"`` (default) ranks a resident
+  snapshot of the rows that is reloaded whenever the memory changed (``resident.py``);
+  ``index="sql"`` ranks in DuckDB (``list_cosine_similarity``), the same result, 8-14× slower;
+  ``index="hnsw"`` is approximate (``hnsw.py``).
+* Every change to the table replaces the catalog's memory revision token in its transaction.
 """
 
 from __future__ import annotations
@@ -24,8 +28,10 @@ from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.sidecar import read_sidecar
 from artibench.datasets.store import DataRoot
 from artibench.memory_store.embedders import Embedder
+from artibench.memory_store.resident import snapshot
 
 BUCKETS = ("prismatic", "revolute")
+INDEXES = ("exact", "sql", "hnsw")
 COLUMNS = ["uid", "source_episode", "dataset", "task", "variation", "object", "category", "part", "articulation",
            "contact_point_world", "contact_point_part", "trajectory", "crop_ref", "cloud_ref", "embedding",
            "embedding_dim", "embedder", "embedder_version", "inserted_at", "source_run", "origin"]
@@ -137,6 +143,7 @@ class MemoryBank:
         self.con.execute("BEGIN TRANSACTION")
         try:
             self.con.execute(sql, values)
+            self.catalog.touch_memory()
             self.con.execute("COMMIT")
         except duckdb.ConstraintException:
             self.con.execute("ROLLBACK")
@@ -160,24 +167,29 @@ class MemoryBank:
     def query(self, embedding, embedder: str, embedder_version: str, bucket: str, k: int = 5, *,
               task: str | None = None, category: str | None = None, exclude_uid: str | None = None,
               exclude_variation: str | None = None, exclude_object: str | None = None,
-              exclude_category: str | None = None, index: str = "exact", overfetch: int = 8) -> list[Hit]:
+              exclude_category: str | None = None, index: str = "exact", overfetch: int = 40) -> list[Hit]:
         """Top-``k`` entries of ``bucket`` by cosine similarity, most similar first (ties by uid).
 
-        Only rows embedded by the same embedder name and version are compared. ``index="hnsw"``
-        ranks ``overfetch × k`` approximate candidates instead of every row (see ``hnsw.py``);
-        the index is built on first use and kept for this bank's connection.
+        Only rows embedded by the same embedder name and version are compared. ``index``: ``exact``
+        (a resident snapshot, see ``resident.py``), ``sql`` (ranked by DuckDB; same result) or
+        ``hnsw`` (ranks ``overfetch × k`` approximate candidates, see ``hnsw.py``; the index is
+        built on first use and kept for this bank's connection; overfetch 40 gave recall@5 0.93 on
+        random and 1.00 on clustered vectors at 100 000 rows, 8 gave 0.57 and 0.86).
         """
-        if index not in ("exact", "hnsw"):
-            raise ValueError(f"index must be 'exact' or 'hnsw', got {index!r}")
+        if index not in INDEXES:
+            raise ValueError(f"index must be one of {INDEXES}, got {index!r}")
         if bucket not in BUCKETS:
             raise ValueError(f"bucket must be one of {BUCKETS}, got {bucket!r}")
-        filters, fargs = [], []
-        for col, value, op in (("task", task, "="), ("category", category, "="), ("uid", exclude_uid, "<>"),
-                               ("variation", exclude_variation, "<>"), ("object", exclude_object, "<>"),
-                               ("category", exclude_category, "<>")):
-            if value is not None:
-                filters.append(f"{col} {op} ?")
-                fargs.append(value)
+        filters = [(col, op, value) for col, op, value in (
+            ("task", "=", task), ("category", "=", category), ("uid", "<>", exclude_uid),
+            ("variation", "<>", exclude_variation), ("object", "<>", exclude_object),
+            ("category", "<>", exclude_category)) if value is not None]
+        if index == "exact":
+            snap = snapshot(self.catalog, COLUMNS, embedder, embedder_version, bucket)
+            ranked = snap.search(np.asarray(embedding, dtype=np.float32), int(k), filters)
+            rows = snap.rows([i for i, _ in ranked])
+            return [Hit(sim, _entry(tuple(r[c] for c in COLUMNS))) for (_, sim), r in zip(ranked, rows, strict=True)]
+        where, fargs = [f"{col} {op} ?" for col, op, _ in filters], [value for *_, value in filters]
         query = np.asarray(embedding, dtype=np.float32).tolist()
         if index == "hnsw":
             from artibench.memory_store.hnsw import HnswIndex
@@ -185,7 +197,7 @@ class MemoryBank:
             key = (embedder, embedder_version, bucket)
             if key not in self._hnsw:
                 self._hnsw[key] = HnswIndex(self.con, *key)
-            ranked = self._hnsw[key].search(query, k, overfetch, filters, fargs)
+            ranked = self._hnsw[key].search(query, k, overfetch, where, fargs)
             if not ranked:
                 return []
             sims = dict(ranked)
@@ -193,7 +205,7 @@ class MemoryBank:
                                     f"({', '.join('?' for _ in sims)})", list(sims)).fetchall()
             hits = [Hit(sims[r[0]], _entry(r)) for r in rows]
             return sorted(hits, key=lambda h: (-h.similarity, h.entry.uid))
-        where = ["embedder = ?", "embedder_version = ?", "articulation = ?", *filters]
+        where = ["embedder = ?", "embedder_version = ?", "articulation = ?", *where]
         args = [embedder, embedder_version, bucket, *fargs]
         # rank on (uid, similarity) only, then fetch the k winners' rows: carrying all columns
         # through the top-k made the query 2-3x slower (bench/memory_retrieval.py)
@@ -215,6 +227,7 @@ class MemoryBank:
         try:
             self.con.executemany("UPDATE affordance_memory SET embedding = ?, embedding_dim = ?, embedder = ?, "
                                  "embedder_version = ? WHERE uid = ?", updates)
+            self.catalog.touch_memory()
             self.con.execute("COMMIT")
         except BaseException:
             self.con.execute("ROLLBACK")

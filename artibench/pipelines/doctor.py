@@ -111,8 +111,11 @@ def doctor(cfg: DoctorConfig) -> DoctorReport:
     with store, root.catalog() as catalog:
         if removed:
             _rebuild(store, src, records, keep, catalog)
+            catalog.con.execute("BEGIN TRANSACTION")
             catalog.con.execute(f"DELETE FROM affordance_memory WHERE source_episode IN "
                                 f"({', '.join('?' for _ in removed)})", removed)
+            catalog.touch_memory()
+            catalog.con.execute("COMMIT")
         else:  # only the catalog disagreed: the manifest is the truth
             catalog.sync_dataset(cfg.dataset, str(store.link.relative_to(root.path)), src.name, records)
     kept_stored = [r for r in keep if r.episode_index is not None]

@@ -30,7 +30,8 @@ class MemoryQueryConfig:
     exclude_object: bool = False  # skip entries of the query's own object instance (L2-style)
     exclude_category: bool = False  # skip entries of the query's own category (L3-style)
     same_task: bool = False  # only entries of the query's task
-    index: Literal["exact", "hnsw"] = "exact"  # hnsw: DuckDB vss, built in memory (artibench[hnsw])
+    # exact: resident snapshot (default); sql: ranked by DuckDB (same hits); hnsw: DuckDB vss (artibench[hnsw])
+    index: Literal["exact", "sql", "hnsw"] = "exact"
     embedder: str = DEFAULT_EMBEDDER
     embedder_path: Path | None = None  # local weights, for embedders that need them
     home: Path | None = None

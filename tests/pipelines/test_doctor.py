@@ -1,22 +1,15 @@
 """`artibench doctor`: a healthy dataset passes; a cut sidecar is reported, and --repair keeps the
 verified episodes; a catalog that disagrees is re-synced; what cannot be repaired changes nothing."""
 
-import shutil
 
 import pytest
 
 from artibench.datasets.store import DataRoot, read_manifest
+from artibench.memory_store.bank import MemoryBank
 from artibench.pipelines.doctor import DoctorConfig, doctor
 from tests.conftest import tree_digest
 
 NAME = "quickstart/open_drawer"
-
-
-@pytest.fixture
-def home(generated, tmp_path):
-    src, _ = generated
-    shutil.copytree(src, tmp_path / "home", symlinks=True)
-    return tmp_path / "home"
 
 
 def _dir(home):
@@ -32,6 +25,11 @@ def test_a_cut_sidecar_is_reported_then_repaired_to_the_verified_prefix(home):
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
     first, last = read_manifest(_dir(home))
+    with DataRoot(home).catalog(read_only=True) as c:  # a memory snapshot of this process, before the repair
+        bank = MemoryBank(c)
+        probe = bank.get(last.uid)
+        assert last.uid in [h.entry.uid for h in bank.query(probe.embedding, probe.embedder, probe.embedder_version,
+                                                            probe.articulation, k=5)]
     path = _dir(home) / "sidecars" / f"{last.uid}.mcap"
     path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])  # cut mid-write
     before = tree_digest(home / "datasets")
@@ -49,6 +47,8 @@ def test_a_cut_sidecar_is_reported_then_repaired_to_the_verified_prefix(home):
     with DataRoot(home).catalog(read_only=True) as c:
         assert [r.uid for r in c.episodes(NAME)] == [first.uid]
         assert c.query("SELECT count(*) FROM affordance_memory WHERE source_episode = ?", [last.uid]) == [(0,)]
+        hits = MemoryBank(c).query(probe.embedding, probe.embedder, probe.embedder_version, probe.articulation, k=5)
+        assert last.uid not in [h.entry.uid for h in hits]  # the repair replaced the revision: no stale snapshot
     assert doctor(DoctorConfig(NAME, home=home)).problems == []
 
 

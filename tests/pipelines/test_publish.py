@@ -24,13 +24,6 @@ NAME = "quickstart/open_drawer"
 TOKEN = "hf_loopbackSECRETtoken0123456789"
 
 
-@pytest.fixture
-def home(generated, tmp_path):
-    src, _ = generated
-    shutil.copytree(src, tmp_path / "home", symlinks=True)
-    return tmp_path / "home"
-
-
 def _env(hub: LoopbackHub, tmp: Path, token: str | None = TOKEN) -> dict:
     env = {k: v for k, v in os.environ.items() if not k.startswith("HF_")}
     env.update(HF_ENDPOINT=hub.endpoint, HF_HUB_OFFLINE="0", HF_HOME=str(tmp / "hf-home"),

@@ -2,7 +2,6 @@
 stops the publication before anything is written."""
 
 import json
-import shutil
 from dataclasses import replace
 
 import av
@@ -14,15 +13,6 @@ from artibench.pipelines.publish import PublishConfig, publish
 from tests.conftest import tree_digest
 
 NAME = "quickstart/open_drawer"
-
-
-@pytest.fixture
-def home(generated, tmp_path):
-    """A private copy of the generated data root (2 stored episodes)."""
-    src, _ = generated
-    dst = tmp_path / "home"
-    shutil.copytree(src, dst, symlinks=True)
-    return dst
 
 
 def _dataset_dir(home):
