@@ -101,10 +101,9 @@ class ArtiBrainController:
     joint name of the scene's articulated object; ``articulation``: the part's memory bucket."""
 
     def __init__(self, policy, cfg: ArtiBrainConfig, suite, scene: list[SceneObject], joints: dict[str, str],
-                 articulation: str, catalog, root, embedder, recorder, max_steps: int):
+                 articulation: str, root, embedder, recorder, max_steps: int):
         self.policy, self.cfg, self.scene, self.joints = policy, cfg, scene, joints
         self.articulation, self.root, self.embedder = articulation, root, embedder
-        self.bank = MemoryBank(catalog)
         self.reasoner = make_reasoner(cfg.reasoner, suite)
         self.budget = max(1, max_steps // (cfg.retries + 1))
         self.max_steps = self.budget * (cfg.retries + 1)
@@ -161,8 +160,12 @@ class ArtiBrainController:
         self.timing["reason_ms"] = (time.perf_counter() - t0) * 1000
         self.view = SEGMENTERS[self.cfg.segmenter](obs, env, self.link, view, "segmentation" in self.cfg.ablate)
         t = time.perf_counter()
-        self.hits = self.bank.query(self.embedder.embed(self.view["crop"], self.view["cloud"]), self.embedder.name,
-                                    self.embedder.version, self.articulation, self.cfg.k)
+        # the catalog is opened per retrieval, read-only: the run holds no lock while it simulates, and
+        # the resident snapshot outlives the handle (it reloads only if the memory changed)
+        with self.root.catalog(read_only=True) as catalog:
+            self.hits = MemoryBank(catalog).query(self.embedder.embed(self.view["crop"], self.view["cloud"]),
+                                                  self.embedder.name, self.embedder.version, self.articulation,
+                                                  self.cfg.k)
         self.timing["retrieve_ms"] = (time.perf_counter() - t) * 1000
         self.log.update(step={"primitive": self.step.primitive, "part": self.step.part, "link": self.link.name},
                         view=view, pixels=pixels, segmentation_ids=self.view["segmentation_ids"],

@@ -1,7 +1,7 @@
 """Agents by name: what ``artibench eval --agent NAME`` builds for each task variation.
 
-An agent factory takes an ``AgentContext`` (what the evaluation knows: the suite, the data root's
-open catalog, the checkpoint, the recorder settings) and a variation's ``TaskSpec`` and returns a
+An agent factory takes an ``AgentContext`` (what the evaluation knows: the suite, the data root,
+the checkpoint, the recorder settings) and a variation's ``TaskSpec`` and returns a
 controller for ``envs.recorder.record_episode``. Every method is evaluated through the same loop
 on the same paired episode seeds, so their numbers compare.
 
@@ -33,7 +33,7 @@ class AgentContext:
     recorder: RecorderConfig = field(default_factory=RecorderConfig)
     max_steps: int = 200
     affordance: str = "oracle"
-    extras: dict = field(default_factory=dict)  # agent-specific inputs (suite, catalog, root, …)
+    extras: dict = field(default_factory=dict)  # agent-specific inputs (suite, root, …)
     cache: dict = field(default_factory=dict)
 
     def policy(self):
@@ -76,7 +76,7 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
                           retries=int(ctx.extras.get("retries", 1)),
                           k=max(3, int(ctx.extras.get("retries", 1)) + 1))
     return ArtiBrainController(policy, cfg, suite, scene_of(suite, spec.instance), {p.id: p.joint for p in inst.parts},
-                               spec.articulation, ctx.extras["catalog"], ctx.extras["root"], ctx.cache["embedder"],
+                               spec.articulation, ctx.extras["root"], ctx.cache["embedder"],
                                ctx.recorder, ctx.max_steps)
 
 

@@ -4,7 +4,11 @@ The catalog is an index, not the only copy: each dataset's manifest is the sourc
 its episodes, and ``sync_dataset`` replaces a dataset's rows from its manifest in one transaction
 (idempotent, so a run killed between writing a dataset and indexing it is healed by the next).
 
-DuckDB allows one read-write process at a time; readers open it ``read_only``.
+DuckDB lets one process open the file read-write, or several read-only, never both at once. So
+jobs hold the catalog only around their short transactions (a run's start, its commit, its
+memory appends), never while they simulate, and opening waits (``wait_s``, default
+``ARTIBENCH_CATALOG_WAIT`` or 60 s) while another process holds the lock: a reader in another
+terminal sees the catalog as of the last commit, never a half-written one.
 Schema changes are numbered migrations recorded in ``schema_version``.
 """
 
@@ -12,6 +16,8 @@ from __future__ import annotations
 
 import itertools
 import json
+import os
+import time
 from collections.abc import Iterable
 from pathlib import Path
 
@@ -184,6 +190,19 @@ _MEMORY_GENERATION: dict[str, int] = {}
 _HANDLES = itertools.count()
 
 
+def _wait_seconds(wait_s: float | None) -> float:
+    if wait_s is not None:
+        return float(wait_s)
+    raw = os.environ.get("ARTIBENCH_CATALOG_WAIT", "60")
+    try:
+        value = float(raw)
+    except ValueError:
+        raise CatalogError(f"ARTIBENCH_CATALOG_WAIT must be a number of seconds, got {raw!r}") from None
+    if value < 0:
+        raise CatalogError(f"ARTIBENCH_CATALOG_WAIT must be >= 0, got {raw!r}")
+    return value
+
+
 class CatalogError(RuntimeError):
     """The catalog cannot be opened or upgraded; the message names the file."""
 
@@ -194,18 +213,17 @@ class Catalog:
     Args:
         path: the DuckDB file (created, with the current schema, if missing and not read-only).
         read_only: open without write access (many readers may do so at once).
+        wait_s: how long to wait while another process holds the file's lock (None: the
+            ``ARTIBENCH_CATALOG_WAIT`` environment variable, else 60 s).
     """
 
-    def __init__(self, path: Path, read_only: bool = False):
+    def __init__(self, path: Path, read_only: bool = False, wait_s: float | None = None):
         self.path = Path(path)
         self.key = str(self.path.resolve())
         self.handle = next(_HANDLES)
         if read_only and not self.path.exists():
             raise CatalogError(f"catalog not found: {self.path}")
-        try:
-            self.con = duckdb.connect(str(self.path), read_only=read_only)
-        except duckdb.Error as exc:
-            raise CatalogError(f"cannot open catalog {self.path}: {exc}") from exc
+        self.con = self._connect(read_only, _wait_seconds(wait_s))
         if not read_only:
             self._migrate()
         elif self.schema_version() != SCHEMA_VERSION:
@@ -213,6 +231,22 @@ class Catalog:
                 f"catalog {self.path} has schema version {self.schema_version()}, this code expects "
                 f"{SCHEMA_VERSION}: open it once read-write to upgrade it"
             )
+
+    def _connect(self, read_only: bool, wait_s: float) -> duckdb.DuckDBPyConnection:
+        deadline, pause = time.monotonic() + wait_s, 0.02
+        while True:
+            try:
+                return duckdb.connect(str(self.path), read_only=read_only)
+            except duckdb.IOException as exc:
+                if "Could not set lock" not in str(exc):
+                    raise CatalogError(f"cannot open catalog {self.path}: {exc}") from exc
+                if time.monotonic() >= deadline:
+                    raise CatalogError(f"cannot open catalog {self.path}: another process held it for more than "
+                                       f"{wait_s:g} s (ARTIBENCH_CATALOG_WAIT): {exc}") from exc
+                time.sleep(pause)
+                pause = min(pause * 2, 0.25)
+            except duckdb.Error as exc:
+                raise CatalogError(f"cannot open catalog {self.path}: {exc}") from exc
 
     def __enter__(self) -> Catalog:
         return self

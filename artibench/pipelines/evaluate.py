@@ -25,20 +25,23 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from artibench.agent.registry import AGENTS, GROWS_MEMORY, NEEDS_CHECKPOINT, AgentContext, make_agent
+from artibench.agent.registry import AGENTS, GROWS_MEMORY, NEEDS_CHECKPOINT
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS, episode_features
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.suite import load_suite
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
 from artibench.envs.physics_gate import PhysicsGateError, require_gate
-from artibench.envs.recorder import RecorderConfig, record_episode
+from artibench.envs.recorder import RecorderConfig
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
-from artibench.pipelines.episodes import make_record, sidecar_metadata
+from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
+from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 from artibench.pipelines.results import ResultsTable, results_for_run, write_results
+
+CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
 @dataclass
@@ -62,6 +65,9 @@ class EvalConfig:
     run_id: str | None = None  # default: eval-<agent>-<UTC time>
     resume: bool = False  # continue run_id: finished episodes are not re-run
     home: Path | None = None
+    workers: int = 1  # parallel evaluation workers (0: one per core); the stored run is the same for any number
+    executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
+    ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
     wandb_mode: str = "offline"  # offline | online | disabled
     wandb_project: str = "artibench"
     progress: bool = True
@@ -74,6 +80,10 @@ class EvalConfig:
         bad = [lv for lv in self.levels if lv not in LEVELS]
         if bad or not self.levels:
             raise ValueError(f"EvalConfig.levels: {bad or 'none'} not in {list(LEVELS)}")
+        if self.workers < 0:
+            raise ValueError(f"EvalConfig.workers must be >= 0 (0: one per core), got {self.workers}")
+        if self.executor not in EXECUTORS:
+            raise ValueError(f"EvalConfig.executor={self.executor!r} is not one of {sorted(EXECUTORS)}")
         if self.seeds < 1 or self.episodes < 1 or self.max_steps < 1:
             raise ValueError("EvalConfig.seeds, episodes and max_steps must be >= 1")
         if self.resume and not self.run_id:
@@ -159,6 +169,23 @@ def _start_wandb(cfg: EvalConfig, run_id: str, run_dir: Path):
                       job_type="eval", config=json.loads(json.dumps(asdict(cfg), default=str)), resume="allow")
 
 
+def _gate(todo: list, unsupported: list[str]) -> list:
+    """``todo`` without the variations the physics gate refuses (each gated once, on its first seed,
+    here and not in the workers, so the verdict cannot depend on how the episodes were sharded);
+    the refused ones are appended to ``unsupported``: named, not dropped silently."""
+    passed, refused = set(), set()
+    for spec, _k, seed in todo:
+        if spec.variation in passed or spec.variation in refused:
+            continue
+        try:
+            require_gate(spec, seed)
+            passed.add(spec.variation)
+        except PhysicsGateError:
+            refused.add(spec.variation)
+            unsupported.append(f"{spec.variation} (physics gate)")
+    return [j for j in todo if j[0].variation not in refused]
+
+
 def evaluate(cfg: EvalConfig) -> EvalSummary:
     """Run every missing episode, store it, commit, then write the results and log them."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
@@ -173,8 +200,6 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
 
         n_points = int(read_checkpoint_config(cfg.checkpoint)["meta"].get("cloud_points", 1024))
     recorder = RecorderConfig(n_points=n_points or 1024)
-    ctx = AgentContext(checkpoint=cfg.checkpoint, recorder=recorder, max_steps=cfg.max_steps,
-                       affordance=cfg.affordance)
     store = DatasetStore(root, dataset, episode_features(list(recorder.cameras), CAMERA_SIZE, recorder.n_points),
                          fps=CONTROL_FREQ)
     if store.exists() and not cfg.resume:
@@ -186,52 +211,40 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
               "suite_sha256": manifest.suite_sha256, "unsupported": unsupported}
     (run_dir / "eval_config.json").write_text(json.dumps(config, indent=2))
     wb = _start_wandb(cfg, run_id, run_dir)
-    new, memory_added = 0, 0
-    with store, root.catalog() as catalog:
-        catalog.start_run(run_id, "eval", json.dumps(config), str(run_dir.relative_to(home)))
-        ctx.extras.update(suite=load_suite(cfg.suite), catalog=catalog, root=root, ablate=cfg.ablate,
-                          retries=cfg.retries, reasoner=cfg.reasoner)
+    setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
+                       str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
+                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner)
+    new, wins, memory_added = 0, 0, 0
+    with store:
+        with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile
+            catalog.start_run(run_id, "eval", json.dumps(config), str(run_dir.relative_to(home)))
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
-        env, env_key, gated, refused, status = None, None, set(), set(), "failed"
+        todo = _gate(todo, unsupported)
+        chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c))
+                  for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
+        status = "failed"
+        bar = tqdm(total=len(todo), desc=f"eval {cfg.agent}", unit="ep", disable=not cfg.progress)
         try:
-            for spec, _k, seed in tqdm(todo, desc=f"eval {cfg.agent}", unit="ep", disable=not cfg.progress):
-                if spec.variation in refused:
-                    continue
-                if env_key != spec.variation:
-                    if spec.variation not in gated:
-                        try:
-                            require_gate(spec, seed)
-                        except PhysicsGateError:
-                            refused.add(spec.variation)
-                            unsupported.append(f"{spec.variation} (physics gate)")
-                            continue
-                        gated.add(spec.variation)
-                    if env is not None:
-                        env.close()
-                    env, env_key = make_env(spec), spec.variation
-                    agent = make_agent(cfg.agent, ctx, spec)
-                if hasattr(agent, "set_episode"):  # an agent that reads the instruction
-                    agent.set_episode(seed, spec.instruction_for(seed))
-                ep = record_episode(env, agent, seed, spec.variation, spec.level, recorder)
-                fps = env.unwrapped.control_freq
-                record = make_record(spec, seed, ep, dataset=dataset, source="rollout", run_id=run_id, fps=fps,
-                                     predicate=env.unwrapped.predicate.key)
-                ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, cfg.agent)
-                store.stage(record, ep.frames if ep.num_frames else None, ep.sidecar)
-                new += 1
+            for _, outcomes in EXECUTORS[cfg.executor](evaluate_chunk, chunks, cfg.workers or default_workers(),
+                                                       address=cfg.ray_address):
+                new += len(outcomes)
+                wins += sum(o.success for o in outcomes)
+                bar.update(len(outcomes))
+                bar.set_postfix(success=f"{wins}/{new}")
             status = "finished"
         finally:
-            if env is not None:
-                env.close()
-            if store.staged():  # what finished is kept, even when a later episode crashed
-                store.commit(catalog)
-            records = store.manifest()
-            if cfg.agent in GROWS_MEMORY:  # verified articulated successes join the memory (idempotent)
-                memory_added = len(ingest(catalog, root, records, ctx.cache.get("embedder")
-                                          or make_embedder(DEFAULT_EMBEDDER)))
-            table = results_for_run(records, manifest, cfg.seeds, cfg.episodes, label=cfg.agent, levels=cfg.levels)
-            catalog.finish_run(run_id, status, {**table.metrics(), "not_simulated": sorted(set(unsupported))})
+            close_eval_scene()
+            bar.close()
+            with root.catalog() as catalog:
+                if store.staged():  # what finished is kept, even when a later episode crashed
+                    store.commit(catalog)
+                records = store.manifest()
+                if cfg.agent in GROWS_MEMORY:  # verified articulated successes join the memory (idempotent)
+                    memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
+                table = results_for_run(records, manifest, cfg.seeds, cfg.episodes, label=cfg.agent,
+                                        levels=cfg.levels)
+                catalog.finish_run(run_id, status, {**table.metrics(), "not_simulated": sorted(set(unsupported))})
     write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
     if wb is not None:
         wb.log(table.metrics())

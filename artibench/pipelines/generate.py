@@ -236,11 +236,12 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
 
     started = time.time()
     run_id = f"generate-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
-    with store, root.catalog() as catalog:
-        catalog.start_run(run_id, "generate", json.dumps(asdict(cfg), default=str))
-        if store.link.is_symlink():  # heal a run killed between its swap and its catalog sync
-            catalog.sync_dataset(cfg.dataset, str(store.link.relative_to(home)), store.link.resolve().name,
-                                 store.manifest())
+    with store:
+        with root.catalog() as catalog:  # held only around writes: readers elsewhere may open it meanwhile
+            catalog.start_run(run_id, "generate", json.dumps(asdict(cfg), default=str))
+            if store.link.is_symlink():  # heal a run killed between its swap and its catalog sync
+                catalog.sync_dataset(cfg.dataset, str(store.link.relative_to(home)), store.link.resolve().name,
+                                     store.manifest())
         if cfg.overwrite:
             store.discard_staged()
         known = set() if cfg.overwrite else store.known_uids()
@@ -264,16 +265,17 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         finally:
             close_scene()
             bar.close()
-        if todo or store.staged() or cfg.overwrite:
-            result = store.commit(catalog, overwrite=cfg.overwrite)
-            stored, frames = result.stored_episodes, result.frames
-        else:
-            committed = [r for r in store.manifest() if r.episode_index is not None]
-            stored, frames = len(committed), sum(r.frames for r in committed)
-        # after the commit, so memory only ever points at committed episodes; idempotent, so a
-        # run killed before this line is healed by the next one
-        added = ingest(catalog, root, store.manifest(), make_embedder(cfg.embedder))
-        catalog.finish_run(run_id, "finished")
+        with root.catalog() as catalog:
+            if todo or store.staged() or cfg.overwrite:
+                result = store.commit(catalog, overwrite=cfg.overwrite)
+                stored, frames = result.stored_episodes, result.frames
+            else:
+                committed = [r for r in store.manifest() if r.episode_index is not None]
+                stored, frames = len(committed), sum(r.frames for r in committed)
+            # after the commit, so memory only ever points at committed episodes; idempotent, so a
+            # run killed before this line is healed by the next one
+            added = ingest(catalog, root, store.manifest(), make_embedder(cfg.embedder))
+            catalog.finish_run(run_id, "finished")
     return GenerateSummary(
         dataset=cfg.dataset, dataset_path=store.link, catalog_path=root.catalog_path,
         attempted=sum(n for n, _ in per_var.values()), succeeded=succeeded, skipped=len(jobs) - len(todo),

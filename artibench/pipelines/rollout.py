@@ -141,9 +141,10 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
     seeds = range(cfg.seed_start, cfg.seed_start + cfg.episodes)
     meta = {"checkpoint": str(ckpt), "affordance": cfg.affordance, "sampler": cfg.sampler}
     rows = []
-    with store, root.catalog() as catalog:
-        catalog.start_run(run_id, "rollout", json.dumps({**asdict(cfg), **meta, "train_run": train_run}, default=str),
-                          str(store.link.relative_to(home)))
+    with store:
+        with root.catalog() as catalog:  # held only around writes, not while the policy runs
+            catalog.start_run(run_id, "rollout", json.dumps({**asdict(cfg), **meta, "train_run": train_run},
+                                                            default=str), str(store.link.relative_to(home)))
         known = store.known_uids()
         env = make_env(spec)
         status = "failed"
@@ -162,13 +163,15 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
             status = "finished"
         finally:
             env.close()
-            if store.staged():  # what finished is kept, even when a later episode crashed
-                store.commit(catalog)
-            records = [r for r in store.manifest() if r.seed in seeds]
-            rows = [{"seed": r.seed, "success": r.success, "failure_reason": r.failure_reason,
-                     "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid} for r in records]
-            catalog.finish_run(run_id, status, {"episodes": len(rows), "successes": sum(r["success"] for r in rows),
-                                                "success_rate": sum(r["success"] for r in rows) / max(len(rows), 1)})
+            with root.catalog() as catalog:
+                if store.staged():  # what finished is kept, even when a later episode crashed
+                    store.commit(catalog)
+                records = [r for r in store.manifest() if r.seed in seeds]
+                rows = [{"seed": r.seed, "success": r.success, "failure_reason": r.failure_reason,
+                         "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid} for r in records]
+                wins = sum(r["success"] for r in rows)
+                catalog.finish_run(run_id, status, {"episodes": len(rows), "successes": wins,
+                                                    "success_rate": wins / max(len(rows), 1)})
     out = ckpt.parent.parent / "rollouts" / f"{cfg.task}-{seeds[0]}-{seeds[-1]}.jsonl"
     out.parent.mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(out, "".join(json.dumps({**r, **meta, "run_id": run_id}) + "\n" for r in rows).encode())

@@ -54,7 +54,7 @@ from artibench.pipelines.results import ResultsConfig, results
 from artibench.pipelines.train import TrainConfig, train
 
 ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner")
-SCALE_FIELDS = ("workers", "executor", "ray_address")  # how generation runs, not what it produces
+SCALE_FIELDS = ("workers", "executor", "ray_address")  # how generation and evaluation run, not what they produce
 
 
 @dataclass(frozen=True)
@@ -154,7 +154,8 @@ def run_eval(ctx: StageContext) -> StageResult:
     agent = ctx.stage.config["agent"]
     run_id = f"{ctx.exp.name}-{agent}-{ctx.tag}"
     ckpt = ctx.root.path / ctx.done["train"].outputs["run_dir"] if agent in NEEDS_CHECKPOINT else None
-    s = evaluate(EvalConfig(**ctx.stage.config["evaluate"], agent=agent, suite=ctx.exp.suite_name,
+    scale = {k: v for k, v in (ctx.exp.evaluate or {}).items() if k in SCALE_FIELDS}  # not part of the key
+    s = evaluate(EvalConfig(**ctx.stage.config["evaluate"], **scale, agent=agent, suite=ctx.exp.suite_name,
                             split_seed=ctx.exp.split_seed, checkpoint=ckpt, run_id=run_id, resume=True,
                             home=ctx.root.path, progress=ctx.progress))
     f = failures(FailuresConfig(run=run_id, home=ctx.root.path, progress=ctx.progress))
@@ -206,7 +207,8 @@ def plan(exp: Experiment) -> list[Stage]:
         stages.append(Stage("train", "train", ("generate",), {"train": exp.train}))
     for m in exp.methods:
         deps = ("splits",) + (("train",) if m in NEEDS_CHECKPOINT else ()) + (("memory",) if m in GROWS_MEMORY else ())
-        ev = {k: v for k, v in (exp.evaluate or {}).items() if m == "artibrain" or k not in ARTIBRAIN_ONLY}
+        ev = {k: v for k, v in (exp.evaluate or {}).items()  # the stored run is the same for any number of workers
+              if (m == "artibrain" or k not in ARTIBRAIN_ONLY) and k not in SCALE_FIELDS}
         stages.append(Stage(f"eval:{m}", "eval", deps, {"agent": m, "evaluate": ev}))
     if exp.methods:
         stages.append(Stage("results", "results", tuple(f"eval:{m}" for m in exp.methods), {}))

@@ -1,3 +1,8 @@
+import subprocess
+import sys
+import textwrap
+from pathlib import Path
+
 import duckdb
 import pytest
 
@@ -67,3 +72,61 @@ def test_record_validation_names_the_field():
         EpisodeRecord(**{**_record(0).to_dict(), "level": "L9"})
     with pytest.raises(ValueError, match="source"):
         EpisodeRecord(**{**_record(0).to_dict(), "source": "dream"})
+
+
+def _writer(path, n: int) -> subprocess.Popen:
+    """A process appending ``n`` memory entries, opening the catalog for each (as jobs do)."""
+    script = textwrap.dedent(f"""
+        import time
+        from artibench.datasets.catalog import Catalog
+        from artibench.memory_store.bank import MemoryBank
+        from tests.memory_store.test_bank import _entry
+        print("ready", flush=True)
+        for i in range({n}):
+            with Catalog({str(path)!r}, wait_s=30) as c:
+                MemoryBank(c).insert(_entry(f"u{{i:03d}}", [1.0, i]))
+            time.sleep(0.02)
+    """)
+    return subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
+                            cwd=Path(__file__).parents[2])
+
+
+def test_a_reader_in_another_process_waits_and_sees_only_committed_states(tmp_path):
+    path = tmp_path / "c.duckdb"
+    Catalog(path).close()
+    proc = _writer(path, 25)
+    assert proc.stdout.readline().strip() == "ready"
+    counts = []
+    while proc.poll() is None:
+        with Catalog(path, read_only=True, wait_s=30) as c:
+            n, bad = c.query("SELECT count(*), count(*) FILTER (WHERE len(embedding) <> 2) FROM affordance_memory")[0]
+        counts.append(n)
+        assert bad == 0  # never a half-written row
+    assert proc.returncode == 0
+    with Catalog(path, read_only=True) as c:
+        counts.append(c.query("SELECT count(*) FROM affordance_memory")[0][0])
+    assert counts == sorted(counts) and counts[-1] == 25  # states only move forward
+    assert len(set(counts)) > 2  # the reads interleaved with the writes
+
+
+def test_waiting_for_a_held_catalog_is_bounded_and_named(tmp_path):
+    path = tmp_path / "c.duckdb"
+    Catalog(path).close()
+    holder = subprocess.Popen([sys.executable, "-c", f"import duckdb, time; c = duckdb.connect({str(path)!r}); "
+                               "print('held', flush=True); time.sleep(30)"], stdout=subprocess.PIPE, text=True)
+    try:
+        assert holder.stdout.readline().strip() == "held"
+        with pytest.raises(CatalogError, match=r"another process held it for more than 0.3 s.*PID"):
+            Catalog(path, read_only=True, wait_s=0.3)
+    finally:
+        holder.kill()
+        holder.wait()
+    with Catalog(path, read_only=True, wait_s=5) as c:  # released: opens at once
+        assert c.schema_version() == SCHEMA_VERSION
+
+
+def test_a_bad_wait_setting_is_named(tmp_path, monkeypatch):
+    monkeypatch.setenv("ARTIBENCH_CATALOG_WAIT", "soon")
+    with pytest.raises(CatalogError, match="ARTIBENCH_CATALOG_WAIT.*'soon'"):
+        Catalog(tmp_path / "c.duckdb")
+    assert not (tmp_path / "c.duckdb").exists()

@@ -120,3 +120,31 @@ def test_bad_evaluation_configs_are_named():
         EvalConfig(levels=("L7",))
     with pytest.raises(ValueError, match="--resume needs the --run-id"):
         EvalConfig(resume=True)
+
+
+def test_two_workers_store_the_same_evaluation_as_one(expert_eval, tmp_path):
+    import pyarrow.parquet as pq
+
+    home_one, one = expert_eval
+    two = evaluate(EvalConfig(agent="expert", levels=("L1", "L3"), seeds=2, episodes=1, only=(VARIATION,),
+                              run_id="ev", home=tmp_path / "home", workers=2, wandb_mode="disabled", progress=False))
+    assert two.new_episodes == one.episodes == two.episodes == 2
+    assert two.table.metrics() == one.table.metrics()
+    rows = []
+    for home in (home_one, tmp_path / "home"):
+        with DataRoot(home).catalog(read_only=True) as c:
+            rows.append([(r.uid, r.episode_index, r.seed, r.frames, r.success, r.failure_reason)
+                         for r in c.episodes("eval/ev")])
+        data = DataRoot(home).dataset_path("eval/ev").resolve() / "data"
+        rows.append(pq.read_table(next(data.rglob("*.parquet")), columns=["episode_index", "index", "action"])
+                    .to_pydict())
+    assert rows[0] == rows[2] and len(rows[0]) == 2  # same episodes, order and outcomes
+    assert rows[1]["episode_index"] == rows[3]["episode_index"] and rows[1]["index"] == rows[3]["index"]
+    np.testing.assert_allclose(np.asarray(rows[1]["action"]), np.asarray(rows[3]["action"]))
+
+
+def test_bad_worker_settings_of_an_evaluation_are_named():
+    with pytest.raises(ValueError, match="workers must be >= 0"):
+        EvalConfig(workers=-1)
+    with pytest.raises(ValueError, match="executor='dask' is not one of"):
+        EvalConfig(executor="dask")

@@ -10,6 +10,7 @@ import subprocess
 import sys
 import time
 
+from artibench.datasets.catalog import Catalog
 from artibench.datasets.store import DataRoot, read_manifest
 from artibench.pipelines.doctor import DoctorConfig, doctor
 from artibench.pipelines.generate import GenerateConfig, generate
@@ -35,6 +36,7 @@ def _returned(home) -> dict[str, str]:
 
 def test_random_kills_lose_nothing_that_was_saved(tmp_path):
     rng = random.Random(0)
+    reads = 0
     for trial in range(3):
         home = tmp_path / f"t{trial}"
         cmd = [sys.executable, "-m", "artibench.cli", "generate", "--episodes", str(EPISODES), "--home", str(home),
@@ -42,6 +44,12 @@ def test_random_kills_lose_nothing_that_was_saved(tmp_path):
         proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                                 env={**os.environ, "OMP_NUM_THREADS": "1"})
         time.sleep(rng.uniform(8.0, 22.0))  # import takes ~8 s; then any moment of simulation or commit
+        catalog = DataRoot(home).catalog_path
+        if catalog.exists():  # the running job holds no lock while it simulates: a reader gets in at once
+            with Catalog(catalog, read_only=True, wait_s=5) as c:
+                running = c.query("SELECT count(*) FROM runs WHERE kind = 'generate' AND status = 'running'")
+            reads += 1
+            assert running == [(1,)], trial
         os.kill(proc.pid, signal.SIGKILL)
         proc.wait()
         saved = _returned(home)
@@ -52,3 +60,4 @@ def test_random_kills_lose_nothing_that_was_saved(tmp_path):
         kept = {r.uid: r.created_at for r in final}
         assert all(kept.get(u) == t for u, t in saved.items()), (trial, saved, kept)  # kept, not re-simulated
         assert doctor(DoctorConfig(NAME, home=home)).problems == [], trial
+    assert reads >= 1  # the catalog was read while a generation was running

@@ -1,0 +1,115 @@
+"""Evaluation episodes as a worker runs them: build the agent, simulate, record, stage.
+
+``evaluate_chunk`` is what an evaluation worker runs (in this process or a spawned one, see
+``pipelines/executor.py``), the counterpart of ``episodes.simulate_chunk`` for agents: every
+episode of its chunk is run by the chunk's agent and staged atomically under its own uid; nothing
+else is written, so workers never contend, and the caller commits the staged episodes in a fixed
+order — the evaluation dataset is the same for any number of workers.
+
+A worker keeps its agent context (the loaded policy) across chunks of the same run, and the scene
+and agent of a variation across consecutive chunks of that variation. Memory retrieval (ArtiBrain)
+opens the catalog read-only per episode; the memory only grows after the run's episodes are
+committed, so what a worker retrieves does not depend on the order the chunks ran in.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+from artibench.agent.registry import AgentContext, make_agent
+from artibench.datasets.features import episode_features
+from artibench.datasets.store import DataRoot, DatasetStore
+from artibench.datasets.suite import load_suite
+from artibench.datasets.tasks import TaskSpec
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.recorder import RecorderConfig, record_episode
+from artibench.pipelines.episodes import make_record, sidecar_metadata
+
+
+@dataclass(frozen=True)
+class AgentSetup:
+    """What every worker of one evaluation needs to build its agents (picklable)."""
+
+    home: str
+    dataset: str
+    run_id: str
+    agent: str
+    suite: str
+    checkpoint: str | None
+    affordance: str
+    max_steps: int
+    n_points: int
+    ablate: tuple[str, ...]
+    retries: int
+    reasoner: str
+
+    def context(self) -> AgentContext:
+        ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
+                           recorder=RecorderConfig(n_points=self.n_points), max_steps=self.max_steps,
+                           affordance=self.affordance)
+        ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
+                          retries=self.retries, reasoner=self.reasoner)
+        return ctx
+
+
+@dataclass(frozen=True)
+class EvalChunk:
+    """Episodes for one worker call: consecutive (spec, episode seed) jobs of one variation."""
+
+    setup: AgentSetup
+    jobs: tuple[tuple[TaskSpec, int], ...]
+
+
+@dataclass(frozen=True)
+class EvalOutcome:
+    variation: str
+    seed: int
+    success: bool
+    failure_reason: str | None
+
+
+_CONTEXT: dict[AgentSetup, AgentContext] = {}  # this worker's agent context (its loaded policy)
+_SCENE: dict = {}  # this worker's open scene: (setup, variation) → (env, agent)
+
+
+def close_eval_scene() -> None:
+    """Close the scene this process keeps open and forget its agent context (after the last chunk)."""
+    for env, _ in _SCENE.values():
+        env.close()
+    _SCENE.clear()
+    _CONTEXT.clear()
+
+
+def _scene(setup: AgentSetup, spec: TaskSpec):
+    key = (setup, spec.variation)
+    if key not in _SCENE:
+        for env, _ in _SCENE.values():
+            env.close()
+        _SCENE.clear()
+        if setup not in _CONTEXT:
+            _CONTEXT.clear()
+            _CONTEXT[setup] = setup.context()
+        _SCENE[key] = (make_env(spec), make_agent(setup.agent, _CONTEXT[setup], spec))
+    return _SCENE[key]
+
+
+def evaluate_chunk(chunk: EvalChunk) -> list[EvalOutcome]:
+    """Run and stage every episode of ``chunk``; returns their outcomes in order."""
+    setup = chunk.setup
+    recorder = RecorderConfig(n_points=setup.n_points)
+    store = DatasetStore(DataRoot(Path(setup.home)), setup.dataset,
+                         episode_features(list(recorder.cameras), CAMERA_SIZE, setup.n_points), fps=CONTROL_FREQ)
+    out = []
+    for spec, seed in chunk.jobs:
+        env, agent = _scene(setup, spec)
+        if hasattr(agent, "set_episode"):  # an agent that reads the instruction
+            agent.set_episode(seed, spec.instruction_for(seed))
+        ep = record_episode(env, agent, seed, spec.variation, spec.level, recorder)
+        fps = env.unwrapped.control_freq
+        record = make_record(spec, seed, ep, dataset=setup.dataset, source="rollout", run_id=setup.run_id, fps=fps,
+                             predicate=env.unwrapped.predicate.key)
+        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, setup.run_id, record.uid, setup.agent)
+        store.stage(record, ep.frames if ep.num_frames else None, ep.sidecar)
+        out.append(EvalOutcome(spec.variation, seed, bool(ep.success), ep.failure_reason))
+    return out

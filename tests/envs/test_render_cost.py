@@ -1,0 +1,43 @@
+"""Rendering only what a camera can see: dropping the wrist camera mount's unseen mesh changes no
+stored pixel (colour, depth, segmentation, position) while removing most of the scene's triangles."""
+
+import numpy as np
+import sapien
+
+from artibench.datasets.tasks import get_task
+from artibench.envs.factory import make_env
+
+
+def _triangles(env) -> int:
+    n = 0
+    for ent in env.unwrapped.scene.sub_scenes[0].entities:
+        body = ent.find_component_by_type(sapien.render.RenderBodyComponent)
+        for shape in body.render_shapes if body is not None else []:
+            n += sum(len(part.get_triangles()) for part in getattr(shape, "parts", []))
+    return n
+
+
+def _frames(lean: bool):
+    env = make_env(get_task("open_drawer"), lean_visuals=lean)
+    try:
+        obs, _ = env.reset(seed=3)
+        hold = np.concatenate([env.unwrapped.agent.robot.get_qpos()[0, :7].numpy(), [1.0]])
+        frames = [obs["sensor_data"]]
+        for _ in range(3):
+            obs, *_ = env.step(hold)
+            frames.append(obs["sensor_data"])
+        return frames, _triangles(env)
+    finally:
+        env.close()
+
+
+def test_the_lean_scene_renders_the_same_pictures_with_fewer_triangles():
+    full, full_tris = _frames(lean=False)
+    lean, lean_tris = _frames(lean=True)
+    assert lean_tris < 0.5 * full_tris  # the mount alone is ~70 % of the triangles
+    for a, b in zip(full, lean, strict=True):
+        assert a.keys() == b.keys() == {"front_camera", "hand_camera"}
+        for cam in a:
+            for texture in ("rgb", "depth", "segmentation", "position"):
+                np.testing.assert_array_equal(a[cam][texture].numpy(), b[cam][texture].numpy(),
+                                              err_msg=f"{cam} {texture}")
