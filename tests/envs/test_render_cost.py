@@ -1,5 +1,6 @@
-"""Rendering only what a camera can see: dropping the wrist camera mount's unseen mesh changes no
-stored pixel (colour, depth, segmentation, position) while removing most of the scene's triangles."""
+"""The lean scene: the wrist camera mount drawn from a decimated mesh leaves every stored texture
+(colour, depth, segmentation, position) of the pictures at rest unchanged while removing most of
+the scene's triangles (over a whole expert episode: ``bench/render_lean.py``)."""
 
 import numpy as np
 import sapien
