@@ -16,9 +16,9 @@ import numpy as np
 
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
+from artibench.envs.lean_visuals import MOUNT_TRIANGLES
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.registry import EXPERTS
-from artibench.envs.tasks.drawer import MOUNT_TRIANGLES
 
 
 def main() -> None:

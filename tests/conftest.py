@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import hashlib
 import os
+import tempfile
 from pathlib import Path
 
 import pytest
 
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("WANDB_MODE", "offline")
+# derived artifacts (decimated meshes) go to a private cache, not the user's ~/.cache
+os.environ.setdefault("ARTIBENCH_CACHE", tempfile.mkdtemp(prefix="artibench-test-cache-"))
 
 from artibench.pipelines.generate import GenerateConfig, GenerateSummary, generate  # noqa: E402
 

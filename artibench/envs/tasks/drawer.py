@@ -17,6 +17,7 @@ from mani_skill.utils.structs.pose import Pose
 from mani_skill.utils.structs.types import SimConfig
 
 from artibench.envs.assets.cabinet import CabinetSpec, build_cabinet
+from artibench.envs.lean_visuals import MOUNT_TRIANGLES, lighten_link
 from artibench.envs.predicates import get_predicate
 
 #: Sensor uid in ManiSkill → camera key in ArtiBench datasets (``observation.images.<key>``).
@@ -30,9 +31,6 @@ CONTROL_FREQ = 20  # Hz: one stored frame per control step
 ROBOT_POSES = {
     "retracted": [-0.0046, -0.7632, -0.0031, -2.1806, 0.0113, 1.4364, 0.7796, 0.04, 0.04],
 }
-
-
-MOUNT_TRIANGLES = 40_000  # the wrist camera mount's visual, decimated from 425 k (see _drop_unseen_visuals)
 
 
 @register_env("ArtiOpenDrawer-v1", max_episode_steps=200)
@@ -125,39 +123,12 @@ class ArtiOpenDrawerEnv(BaseEnv):
             self._drop_unseen_visuals()
 
     def _drop_unseen_visuals(self) -> None:
-        """Swap the wrist camera mount's visual mesh (425 k of the scene's 581 k triangles) for a
-        decimated copy (``MOUNT_TRIANGLES``, open3d quadric decimation; same pose and material).
-
-        The CPU rasteriser pays for every triangle: an expert episode records at ≈ 94 instead of
-        ≈ 157 ms per frame, and the mount still appears where it is, with its segmentation id: over
-        that episode 59 of 119 front frames differ in at most 12 of 49 152 values, the wrist
-        frames not at all (``python bench/render_lean.py``; tests/envs/test_render_cost.py checks
-        the pictures at rest are identical). Collision shapes are untouched.
-        """
-        import open3d as o3d
-
-        link = self.agent.robot.links_map.get("camera_link")
-        for obj in link._objs if link is not None else []:
-            body = obj.entity.find_component_by_type(sapien.render.RenderBodyComponent)
-            if body is None:
-                continue
-            lean = sapien.render.RenderBodyComponent()
-            for shape in body.render_shapes:
-                for part in shape.parts:
-                    mesh = o3d.geometry.TriangleMesh(o3d.utility.Vector3dVector(part.get_vertices().astype(np.float64)),
-                                                     o3d.utility.Vector3iVector(part.get_triangles().astype(np.int32)))
-                    mesh = mesh.simplify_quadric_decimation(MOUNT_TRIANGLES // max(1, len(shape.parts)))
-                    mesh.compute_vertex_normals()
-                    v = np.asarray(mesh.vertices, dtype=np.float32)
-                    new = sapien.render.RenderShapeTriangleMesh(  # grey, untextured: no UVs needed
-                        v, np.asarray(mesh.triangles, dtype=np.uint32),
-                        np.asarray(mesh.vertex_normals, dtype=np.float32), np.zeros((len(v), 2), dtype=np.float32),
-                        part.material)
-                    new.local_pose = shape.local_pose
-                    new.scale = shape.scale
-                    lean.attach(new)
-            obj.entity.remove_component(body)
-            obj.entity.add_component(lean)
+        """Draw the wrist camera mount (425 k of the scene's 581 k triangles) from a decimated copy
+        (``envs/lean_visuals.py``): an expert episode records at ≈ 94 instead of ≈ 157 ms per frame;
+        over it 59 of 119 front frames differ in at most 12 of 49 152 values, the wrist frames not
+        at all (``python bench/render_lean.py``); tests/envs/test_render_cost.py checks that the
+        pictures at rest are identical."""
+        lighten_link(self.agent.robot.links_map.get("camera_link"), MOUNT_TRIANGLES)
 
     def _build_object(self, pose: sapien.Pose):
         """Build the articulated object; return it with its target link and joint names."""
