@@ -21,13 +21,6 @@ def _entry(uid, emb, bucket="prismatic", variation="v", obj="drawer", category="
     )
 
 
-@pytest.fixture
-def bank(tmp_path):
-    cat = Catalog(tmp_path / "c.duckdb")
-    yield MemoryBank(cat)
-    cat.close()
-
-
 def test_ranking_follows_cosine_similarity(bank):
     q = np.array([1.0, 0.0, 0.0])
     for uid, v in [("far", [0, 1, 0]), ("near", [0.9, 0.1, 0]), ("mid", [0.6, 0.6, 0]), ("same", [1, 0, 0])]:

@@ -9,13 +9,6 @@ from artibench.memory_store.bank import MemoryBank
 from tests.memory_store.test_bank import _entry
 
 
-@pytest.fixture
-def bank(tmp_path):
-    cat = Catalog(tmp_path / "c.duckdb")
-    yield MemoryBank(cat)
-    cat.close()
-
-
 def _uids(hits):
     return [h.entry.uid for h in hits]
 
