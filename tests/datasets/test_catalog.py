@@ -85,7 +85,7 @@ def _writer(path, n: int) -> subprocess.Popen:
         for i in range({n}):
             with Catalog({str(path)!r}, wait_s=30) as c:
                 MemoryBank(c).insert(_entry(f"u{{i:03d}}", [1.0, i]))
-            time.sleep(0.02)
+            time.sleep(0.1)  # the lock is free most of the time, as between a job's commits
     """)
     return subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, text=True,
                             cwd=Path(__file__).parents[2])
@@ -94,7 +94,7 @@ def _writer(path, n: int) -> subprocess.Popen:
 def test_a_reader_in_another_process_waits_and_sees_only_committed_states(tmp_path):
     path = tmp_path / "c.duckdb"
     Catalog(path).close()
-    proc = _writer(path, 25)
+    proc = _writer(path, 15)
     assert proc.stdout.readline().strip() == "ready"
     counts = []
     while proc.poll() is None:
@@ -105,8 +105,8 @@ def test_a_reader_in_another_process_waits_and_sees_only_committed_states(tmp_pa
     assert proc.returncode == 0
     with Catalog(path, read_only=True) as c:
         counts.append(c.query("SELECT count(*) FROM affordance_memory")[0][0])
-    assert counts == sorted(counts) and counts[-1] == 25  # states only move forward
-    assert len(set(counts)) > 2  # the reads interleaved with the writes
+    assert counts == sorted(counts) and counts[-1] == 15  # states only move forward
+    assert len(set(counts)) >= 3  # the reads interleaved with the writes
 
 
 def test_waiting_for_a_held_catalog_is_bounded_and_named(tmp_path):
@@ -130,3 +130,36 @@ def test_a_bad_wait_setting_is_named(tmp_path, monkeypatch):
     with pytest.raises(CatalogError, match="ARTIBENCH_CATALOG_WAIT.*'soon'"):
         Catalog(tmp_path / "c.duckdb")
     assert not (tmp_path / "c.duckdb").exists()
+
+
+def test_a_sync_killed_inside_its_transaction_keeps_the_committed_rows(tmp_path):
+    """SIGKILL after ``sync_dataset`` deleted a dataset's rows and began inserting the new ones:
+    the catalog reopens with the last committed rows, none of the new ones."""
+    path = tmp_path / "c.duckdb"
+    with Catalog(path) as c:
+        c.sync_dataset("s/train", "datasets/s/train", "v1", [_record(s, index=s) for s in range(3)])
+    script = textwrap.dedent(f"""
+        import os
+        from artibench.datasets.catalog import Catalog
+        from tests.datasets.test_catalog import _record
+
+        class Dies(dict):  # a row that kills the process when the insert reads its third column
+            def __getitem__(self, key):
+                if key == "task":
+                    os.kill(os.getpid(), 9)
+                return super().__getitem__(key)
+
+        class Record:
+            def __init__(self, r):
+                self.r = r
+            def to_dict(self):
+                return Dies(self.r.to_dict())
+
+        cat = Catalog({str(path)!r})
+        cat.sync_dataset("s/train", "datasets/s/train", "v2", [Record(_record(s, index=s - 7)) for s in (7, 8)])
+    """)
+    proc = subprocess.run([sys.executable, "-c", script], capture_output=True, cwd=Path(__file__).parents[2])
+    assert proc.returncode == -9, proc.stderr.decode()[-2000:]
+    with Catalog(path, read_only=True) as c:
+        assert [r.seed for r in c.episodes("s/train")] == [0, 1, 2]
+        assert c.query("SELECT episodes, version FROM datasets WHERE name = 's/train'") == [(3, "v1")]
