@@ -84,3 +84,18 @@ def revolute_closed_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, tor
     """
     frac = torch.clamp(qpos / q_max, 0.0, 1.0)
     return {"success": frac <= REVOLUTE_CLOSED_FRACTION, "open_fraction": frac}
+
+
+#: fraction of the joint range a revolute part must swing to count as open (version 1; the same
+#: share as a drawer's ``prismatic_open@1``)
+REVOLUTE_OPEN_FRACTION = 0.5
+
+
+@register_predicate("revolute_open@1")
+def revolute_open_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, torch.Tensor]:
+    """A door or lid is open when it has swung through at least half its range (45° of a 90° oven door).
+
+    Args and returns as ``prismatic_open_v1`` (angles in radians).
+    """
+    frac = torch.clamp(qpos / q_max, 0.0, 1.0)
+    return {"success": frac >= REVOLUTE_OPEN_FRACTION, "open_fraction": frac}

@@ -3,14 +3,15 @@
 from functools import partial
 
 from artibench.envs.tasks.drawer import ArtiCloseDrawerEnv, ArtiOpenDrawerEnv
-from artibench.envs.tasks.hinged import ArtiCloseHingedEnv
+from artibench.envs.tasks.hinged import ArtiCloseHingedEnv, ArtiOpenHingedEnv
 
 #: env id → class, for tests that parametrise over every registered env
 ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv, "ArtiCloseDrawer-v1": ArtiCloseDrawerEnv,
-        "ArtiCloseHinged-v1": ArtiCloseHingedEnv}
+        "ArtiCloseHinged-v1": ArtiCloseHingedEnv, "ArtiOpenHinged-v1": ArtiOpenHingedEnv}
 
 from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig  # noqa: E402
 from artibench.envs.experts.hinge_expert import HingePushExpert  # noqa: E402
+from artibench.envs.experts.hinge_pull import HingePullExpert  # noqa: E402
 
 #: expert id (name@version, stored with every demo) → controller factory
 EXPERTS = {
@@ -23,4 +24,5 @@ EXPERTS = {
     # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
     "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
     "hinge_push@1": HingePushExpert,
+    "hinge_pull@1": HingePullExpert,
 }

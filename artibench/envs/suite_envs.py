@@ -93,30 +93,56 @@ def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
 
 HINGED_JOINTS = {"left": "door_joint", "right": "door_joint", "bottom": "door_joint", "back_top": "lid_joint"}
 
+#: where the object's front face stands (world x, m) by hinge. Side doors keep the body centre at
+#: 1.0 m; an opening oven door swings 0.4 m toward the arm; a lid is grasped (open) or pressed
+#: (close) near its front edge, which must be near enough for the Panda to follow its arc
+#: (bench/suite_experts.py; laptop closing with its front at 0.45 / 0.49 / 0.57 m: 100 / 100 / 41 %)
+FRONT_X = {"bottom": 0.725, "back_top": 0.475}
+#: lids whose front edge stands higher than this (m) are beyond the pull expert's arc
+#: (measured: a trash can lid at 0.70 m opened 0–5 of 10 seeds, a toilet lid 0.55 m deep 0 of 10)
+LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
 
-@register_simulator("hinged_box", "close")
-def _close_hinged(suite: Suite, v: Variation) -> TaskSpec:
+
+def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     inst = suite.instances[v.instance]
     hinge = inst.params.get("hinge", "left")
     joint = inst.part(v.part).joint
     if joint != HINGED_JOINTS.get(hinge):
         raise UnsupportedVariation(f"variation {v.id!r}: the hinged builder has no joint {joint!r} "
                                    f"(it builds {HINGED_JOINTS.get(hinge)!r} for a {hinge!r} hinge)")
-    if hinge == "bottom":
-        raise UnsupportedVariation(f"variation {v.id!r}: closing a bottom-hinged door is not scripted yet")
-    if hinge == "back_top":
-        # measured: PhysX joint friction does not hold a lid against gravity, so an open lid falls
-        # shut by itself (the physics gate's rest check fails); a holding hinge is still to build
-        raise UnsupportedVariation(f"variation {v.id!r}: lids are not simulated yet (an open lid falls shut)")
-    placement = suite.placements[v.placement]
     params = {k: x for k, x in inst.params.items() if k != "seat"}
-    # a lid opened past ~45° turns its outer face away from the arm; doors start wider
-    # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
-    width = float(params.get("size", [0, 0.5, 0])[1])
-    start = 0.4 if width < 0.55 else 0.25
-    kwargs = {"hinged": params, "initial_open_fraction": start,
-              "placement_xy": list(placement.xy),
+    depth, width, height = (float(x) for x in params.get("size", [0.40, 0.50, 0.40]))
+    if primitive == "close" and hinge == "bottom":
+        raise UnsupportedVariation(f"variation {v.id!r}: closing a bottom-hinged door is not scripted yet")
+    if primitive == "open":
+        if hinge in ("left", "right"):
+            raise UnsupportedVariation(f"variation {v.id!r}: opening a side-hinged door is not scripted yet")
+        top = float(params.get("plinth_height", 0.25)) + height
+        if hinge == "back_top" and (top > LID_OPEN_MAX_HEIGHT or depth > LID_OPEN_MAX_DEPTH):
+            raise UnsupportedVariation(
+                f"variation {v.id!r}: opening a lid {depth:.2f} m deep at {top:.2f} m height is not scripted "
+                f"yet (the pull expert reaches lids up to {LID_OPEN_MAX_DEPTH} m deep at {LID_OPEN_MAX_HEIGHT} m)")
+    placement = suite.placements[v.placement]
+    kwargs = {"hinged": params, "placement_xy": list(placement.xy),
               "placement_yaw": float(np.deg2rad(placement.yaw_deg)), "distractors": placement.distractors}
-    return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id="ArtiCloseHinged-v1", env_kwargs=kwargs,
-                    instructions=v.instructions, expert="hinge_push@1", primitive="close", articulation="revolute",
+    if hinge in FRONT_X:
+        kwargs["cabinet_x"] = FRONT_X[hinge] + depth / 2
+    if primitive == "close":
+        # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
+        kwargs["initial_open_fraction"] = 0.4 if width < 0.55 else 0.25
+        env_id, expert = "ArtiCloseHinged-v1", "hinge_push@1"
+    else:
+        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull@1"
+    return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
+                    instructions=v.instructions, expert=expert, primitive=primitive, articulation="revolute",
                     instance=v.instance, part=v.part, category=inst.category)
+
+
+@register_simulator("hinged_box", "close")
+def _close_hinged(suite: Suite, v: Variation) -> TaskSpec:
+    return _hinged_spec(suite, v, "close")
+
+
+@register_simulator("hinged_box", "open")
+def _open_hinged(suite: Suite, v: Variation) -> TaskSpec:
+    return _hinged_spec(suite, v, "open")

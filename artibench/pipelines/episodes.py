@@ -20,6 +20,7 @@ from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.datasets.tasks import TaskSpec
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.physics_gate import PhysicsGateError, require_gate
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.registry import EXPERTS
 
@@ -108,3 +109,27 @@ def sidecar_metadata(spec, seed: int, fps: int, run_id: str, uid: str, controlle
         "fps": str(fps),
         "run_id": run_id, "instruction": spec.instruction_for(seed),
     }
+
+
+def gate_variations(todo: list[tuple], unsupported: list[str], skip_refused: bool = True) -> list[tuple]:
+    """``todo`` (tuples of a ``TaskSpec`` first and an episode seed last) without the variations
+    the physics gate refuses: an asset enters a dataset or an evaluation only through the gate.
+
+    Each variation is gated once, on its first seed, here in the parent and not in the workers, so
+    the verdict cannot depend on how the episodes are sharded. A refused variation is appended to
+    ``unsupported`` with the gate's reason (named, never dropped silently), or, with
+    ``skip_refused=False``, its ``PhysicsGateError`` is raised.
+    """
+    refused: set[str] = set()
+    firsts: dict[str, tuple] = {}
+    for job in todo:
+        firsts.setdefault(job[0].variation, job)
+    for job in firsts.values():
+        try:
+            require_gate(job[0], job[-1])
+        except PhysicsGateError as exc:
+            if not skip_refused:
+                raise
+            refused.add(job[0].variation)
+            unsupported.append(f"{job[0].variation} ({exc})")
+    return [j for j in todo if j[0].variation not in refused]

@@ -32,11 +32,11 @@ from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.suite import load_suite
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
-from artibench.envs.physics_gate import PhysicsGateError, require_gate
 from artibench.envs.recorder import RecorderConfig
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 from artibench.pipelines.results import ResultsTable, results_for_run, write_results
@@ -169,23 +169,6 @@ def _start_wandb(cfg: EvalConfig, run_id: str, run_dir: Path):
                       job_type="eval", config=json.loads(json.dumps(asdict(cfg), default=str)), resume="allow")
 
 
-def _gate(todo: list, unsupported: list[str]) -> list:
-    """``todo`` without the variations the physics gate refuses (each gated once, on its first seed,
-    here and not in the workers, so the verdict cannot depend on how the episodes were sharded);
-    the refused ones are appended to ``unsupported``: named, not dropped silently."""
-    passed, refused = set(), set()
-    for spec, _k, seed in todo:
-        if spec.variation in passed or spec.variation in refused:
-            continue
-        try:
-            require_gate(spec, seed)
-            passed.add(spec.variation)
-        except PhysicsGateError:
-            refused.add(spec.variation)
-            unsupported.append(f"{spec.variation} (physics gate)")
-    return [j for j in todo if j[0].variation not in refused]
-
-
 def evaluate(cfg: EvalConfig) -> EvalSummary:
     """Run every missing episode, store it, commit, then write the results and log them."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
@@ -220,7 +203,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
             catalog.start_run(run_id, "eval", json.dumps(config), str(run_dir.relative_to(home)))
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
-        todo = _gate(todo, unsupported)
+        todo = gate_variations(todo, unsupported)
         chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c))
                   for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
         status = "failed"

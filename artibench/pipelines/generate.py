@@ -34,12 +34,11 @@ from artibench.datasets.store import (
 from artibench.datasets.suite import SPLITS, load_suite
 from artibench.datasets.tasks import TaskSpec, get_task
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
-from artibench.envs.physics_gate import PhysicsGateError, require_gate
 from artibench.envs.recorder import RecorderConfig
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
-from artibench.pipelines.episodes import Chunk, close_scene, simulate_chunk
+from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
@@ -196,25 +195,6 @@ def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int
     return jobs, unsupported, path
 
 
-def _gate(todo: list[tuple[TaskSpec, int]], skip_unsupported: bool, unsupported: list[str]):
-    """Pass each variation's scene through the physics gate once, before any worker simulates it:
-    an asset enters a dataset only through the gate. Refused variations are dropped (listed in
-    ``unsupported``) with skip_unsupported, else the refusal is raised."""
-    refused: set[str] = set()
-    firsts: dict[str, tuple[TaskSpec, int]] = {}
-    for j in todo:
-        firsts.setdefault(j[0].variation, j)
-    for spec, seed in firsts.values():
-        try:
-            require_gate(spec, seed)
-        except PhysicsGateError as exc:
-            if not skip_unsupported:
-                raise
-            refused.add(spec.variation)
-            unsupported.append(f"{spec.variation} ({exc})")
-    return [j for j in todo if j[0].variation not in refused]
-
-
 def generate(cfg: GenerateConfig) -> GenerateSummary:
     """Run the expert on every missing episode, stage each one, then commit the dataset."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
@@ -246,7 +226,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             store.discard_staged()
         known = set() if cfg.overwrite else store.known_uids()
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
-        todo = _gate(todo, cfg.skip_unsupported, unsupported)
+        todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
         succeeded, failures, per_var = 0, {}, {}
         chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c))
                   for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]

@@ -15,7 +15,9 @@ SIMULATED = [v.id for v in SUITE.variations.values() if supported(SUITE, v)]
 def test_the_simulated_variations():
     assets = [SUITE.category_of(SUITE.variations[v]).asset for v in SIMULATED]
     assert assets.count("drawer_cabinet") == 17  # 6 train, 6 L0 test (with distractors), 3 L1, 2 L2
-    assert assets.count("hinged_box") == 8  # closing side-hinged doors: 3 train, 3 L0, 2 L2
+    # closing side-hinged doors (3 train, 3 L0, 2 L2) and the laptop lid (train, L0); opening the
+    # oven door and the box lid (train, L0 each)
+    assert assets.count("hinged_box") == 14
 
 
 @pytest.mark.parametrize("vid", SIMULATED)
@@ -41,10 +43,8 @@ def test_gate_fails_an_unreachable_part():
 
 
 def test_unsupported_variations_say_why():
-    with pytest.raises(UnsupportedVariation, match="hinged_box"):
-        task_spec_for(SUITE, SUITE.variations["open_oven/oven3/door"])
-    with pytest.raises(UnsupportedVariation, match="lids are not simulated"):
-        task_spec_for(SUITE, SUITE.variations["close_laptop/laptop/lid"])
+    with pytest.raises(UnsupportedVariation, match="opening a lid 0.30 m deep at 0.70 m height"):
+        task_spec_for(SUITE, SUITE.variations["open_trashcan/trashcan/lid"])
     with pytest.raises(UnsupportedVariation, match="no joint 'seat_joint'"):
         task_spec_for(SUITE, SUITE.variations["close_toilet/toilet/seat"])
     with pytest.raises(UnsupportedVariation, match="long-horizon"):

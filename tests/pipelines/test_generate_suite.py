@@ -27,7 +27,7 @@ def test_suite_split_generation_uses_the_manifest(tmp_path):
 
 def test_unsupported_variations_stop_the_run_before_writing(tmp_path):
     with pytest.raises(UnsupportedVariation, match="--skip-unsupported"):
-        generate(GenerateConfig(suite="artibench-s", split="train", episodes_per_variation=1, home=tmp_path,
+        generate(GenerateConfig(suite="artibench-s", split="test", episodes_per_variation=1, home=tmp_path,
                                 progress=False))
     assert list(tmp_path.iterdir()) == []
     with pytest.raises(ValueError, match="matches no train variation"):

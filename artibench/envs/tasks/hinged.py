@@ -1,7 +1,8 @@
-"""ArtiCloseHinged-v1: push a hinged door or lid of a procedural object shut with a Panda arm."""
+"""Hinged-part tasks with a Panda arm: ArtiCloseHinged-v1 (push shut) and ArtiOpenHinged-v1 (pull open)."""
 
 from __future__ import annotations
 
+import numpy as np
 import sapien
 from mani_skill.utils.registration import register_env
 
@@ -45,3 +46,42 @@ class ArtiCloseHingedEnv(ArtiOpenDrawerEnv):
     def hinge_frame(self) -> sapien.Pose:
         """World pose of the hinge's joint frame at angle 0 (x = axis; +angle opens)."""
         return self.cabinet.pose.sp * self.hinged_spec.joint_pose()
+
+    # ------------------------------------------------------------------ privileged geometry
+    def _part_rotation(self) -> np.ndarray:
+        """(3, 3) rotation from the object's body frame to the world, carried by the part's angle."""
+        link = self.target_link.pose.sp.to_transformation_matrix()[:3, :3]  # the part's (joint) frame
+        return link @ self.hinged_spec.joint_pose().inv().to_transformation_matrix()[:3, :3]
+
+    def handle_pose(self) -> sapien.Pose:
+        """World pose of the handle's grasp point at the part's current angle (part orientation)."""
+        local = self.hinged_spec.joint_pose().inv() * sapien.Pose(self.hinged_spec.handle_in_body())
+        return self.target_link.pose.sp * local
+
+    def pull_direction(self) -> np.ndarray:
+        """Unit vector, world frame: the part's outward face normal at its current angle (the way a
+        hand backs off the handle)."""
+        return self._part_rotation() @ np.array([1.0, 0.0, 0.0])
+
+    def handle_axis(self) -> np.ndarray:
+        """Unit vector, world frame, along the handle bar (vertical on side doors, across otherwise)."""
+        body = [0.0, 0.0, 1.0] if self.hinged_spec.hinge in ("left", "right") else [0.0, 1.0, 0.0]
+        return self._part_rotation() @ np.array(body)
+
+
+@register_env("ArtiOpenHinged-v1", max_episode_steps=200)
+class ArtiOpenHingedEnv(ArtiCloseHingedEnv):
+    """
+    **Task Description:**
+    Open the door or lid of a procedural hinged object, which starts shut, by grasping its handle
+    and swinging it along the hinge's arc.
+
+    **Randomizations:**
+    As ``ArtiCloseHinged-v1``.
+
+    **Success Conditions:**
+    The versioned predicate ``predicate`` (default ``revolute_open@1``) holds on the hinge.
+    """
+
+    def __init__(self, *args, initial_open_fraction: float = 0.0, predicate: str = "revolute_open@1", **kwargs):
+        super().__init__(*args, initial_open_fraction=initial_open_fraction, predicate=predicate, **kwargs)

@@ -1,0 +1,200 @@
+"""Scripted expert that opens a hinged door or lid by grasping its handle and swinging it on its arc.
+
+Same machinery as the drawer expert (SAPIEN pinocchio IK per waypoint, ``pd_joint_pos``, named
+failures), a curved pull. Once the fingers hold the handle, the grasp point's place on the part
+is fixed: in the hinge's joint frame it is ``G``, and at angle θ it lies at ``hinge · Rx(θ) · G``.
+The hand follows that point but keeps its grasp orientation: the bar (parallel to the hinge on
+ovens and lids) turns in the closed fingers. Measured over 4 seeds each: a rigid grasp whose hand
+turns with the part drives the Panda's joints 4 and 6 past their ranges along the arc (oven 1/4,
+box 0/4); a fixed hand opens both 4/4 (``bench/suite_experts.py`` has the 50-seed table). The plan:
+  0. ``retract``: the TCP backs straight away from the object (as the drawer expert);
+  1. ``pre_grasp``: 10 cm off the handle along the face normal, fingers open, closing across the bar;
+  2. ``grasp``: straight in to the handle;
+  3. ``close``: the fingers close and hold;
+  4. ``pull``: along the arc, 2° per waypoint, to ``target_fraction`` of the range; if the arm runs
+     out of reach first, the arc ends at the last reachable waypoint provided it is past
+     ``min_fraction`` (else ``ik_unreachable:pull``); ``hold``: a few steps for the arm to catch up;
+  5. ``release``: the fingers open (the hinge holds the part's angle: ``HingedSpec.holds_angle``);
+  6. ``retreat``: the hand backs off along its approach axis.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sapien
+from scipy.spatial.transform import Rotation
+
+from artibench.envs.experts.drawer_expert import (
+    GRIPPER_CLOSED,
+    GRIPPER_OPEN,
+    DrawerExpert,
+    DrawerExpertConfig,
+    ExpertFailure,
+    Plan,
+)
+
+
+@dataclass(frozen=True)
+class HingePullConfig:
+    """Tuning of the hinge pulling expert (metres, degrees, control steps)."""
+
+    pre_grasp_distance: float = 0.10
+    retract_distance: float = 0.10
+    target_fraction: float = 0.7  # of the hinge's range; revolute_open@1 asks for 0.5
+    min_fraction: float = 0.58  # the shortest arc worth executing when the arm runs out of reach
+    arc_step_deg: float = 2.0
+    cartesian_step: float = 0.01
+    max_joint_step: float = 0.06
+    close_steps: int = 10
+    release_steps: int = 8
+    retreat: float = 0.08
+    settle_steps: int = 5
+    ik_iterations: int = 800
+    ik_restarts: int = 12  # perturbed IK seeds tried when the plain one leaves the joint ranges
+    max_arc_jump: float = 0.35  # rad: the largest joint change between two arc waypoints
+    # the approach tilted down about the bar (the fingers still close across it): a level hand at
+    # handle height puts the Panda's joint 6 at its limit, and the arc tilts the hand further
+    approach_pitch_deg: float = 30.0
+
+    def __post_init__(self) -> None:
+        if not 0 < self.min_fraction <= self.target_fraction <= 1:
+            raise ValueError(f"HingePullConfig needs 0 < min_fraction <= target_fraction <= 1, got "
+                             f"{self.min_fraction} and {self.target_fraction}")
+
+
+def across_bar(approach: np.ndarray, bar: np.ndarray, current: Rotation) -> Rotation:
+    """TCP orientation approaching along ``approach`` with the fingers closing across ``bar``.
+
+    TCP z = approach, TCP y (the finger axis) ⟂ bar and approach; of its two signs, the one whose
+    hand is nearer ``current``."""
+    z = approach / np.linalg.norm(approach)
+    y0 = np.cross(bar, z)
+    y0 /= np.linalg.norm(y0)
+    cands = [Rotation.from_matrix(np.stack([np.cross(s * y0, z), s * y0, z], axis=1)) for s in (1.0, -1.0)]
+    return min(cands, key=lambda r: (r * current.inv()).magnitude())
+
+
+def _pose(p: np.ndarray, rot: Rotation) -> sapien.Pose:
+    x, y, z, w = rot.as_quat()
+    return sapien.Pose(p=np.asarray(p, dtype=np.float64), q=[w, x, y, z])
+
+
+class HingePullExpert(DrawerExpert):
+    """Implements ``Controller`` for ``ArtiOpenHinged-v1`` (IK helpers shared with DrawerExpert)."""
+
+    def __init__(self, config: HingePullConfig | None = None):
+        cfg = config or HingePullConfig()
+        super().__init__(DrawerExpertConfig(ik_iterations=cfg.ik_iterations, max_joint_step=cfg.max_joint_step))
+        self.pull_config = cfg
+        # fixed (seeded) perturbations: the same state always gives the same plan
+        rng = np.random.default_rng(0)
+        self._seed_offsets = [np.zeros(7)] + [rng.uniform(-0.5, 0.5, 7) for _ in range(cfg.ik_restarts)]
+
+    def _ik_near(self, world_pose: sapien.Pose, q: np.ndarray) -> np.ndarray | None:
+        """An IK solution inside the joint ranges, near ``q``; ``None`` if there is none.
+
+        SAPIEN's pinocchio IK ignores joint ranges. Seeded at ``q`` it may land outside them, so
+        the redundant arm is re-seeded at fixed perturbations of ``q`` (the elbow's self-motion)
+        and the in-range solution nearest ``q`` is kept, if no joint moves more than
+        ``max_arc_jump``: along an arc a jump to another arm configuration would swing the part.
+        """
+        target = self.env.agent.robot.pose.sp.inv() * world_pose
+        lo, hi = self._qlimits[:7, 0], self._qlimits[:7, 1]
+        best, best_d = None, np.inf
+        for k, offset in enumerate(self._seed_offsets):
+            seed = np.asarray(q, dtype=np.float64).copy()
+            seed[:7] += offset
+            sol, ok, _ = self._pm.compute_inverse_kinematics(
+                self._tcp_index, target, initial_qpos=seed, active_qmask=self._mask,
+                max_iterations=self.pull_config.ik_iterations)
+            sol = np.asarray(sol, dtype=np.float64)
+            if not ok or np.any(sol[:7] < lo) or np.any(sol[:7] > hi):
+                continue
+            d = float(np.abs(sol[:7] - q[:7]).max())
+            if d < best_d:
+                best, best_d = sol, d
+            if k == 0:
+                break  # the plain seed stays in range: the nearest continuation
+        return best if best_d <= self.pull_config.max_arc_jump else None
+
+    def plan(self) -> Plan:
+        cfg, env = self.pull_config, self.env
+        q0 = env.agent.robot.get_qpos()[0].cpu().numpy().astype(np.float64)
+        handle = env.handle_pose().p.astype(np.float64)
+        out = env.pull_direction().astype(np.float64)
+        tcp0 = env.agent.tcp.pose.sp
+        now = Rotation.from_quat([*tcp0.q[1:], tcp0.q[0]])
+        bar = env.handle_axis()
+        rot = across_bar(_pitched(-out, bar, cfg.approach_pitch_deg), bar, now)
+        back_off = -rot.as_matrix()[:, 2]  # from the handle back along the approach axis
+
+        rows: list[tuple[np.ndarray, float]] = []
+        phases: dict[str, int] = {}
+
+        def add(phase: str, qs: list[np.ndarray], gripper: float) -> None:
+            phases.setdefault(phase, len(rows))
+            rows.extend((q, gripper) for q in qs)
+
+        start = tcp0.p.astype(np.float64)
+        retract = self._line(start, start + out * cfg.retract_distance, now, q0, cfg.cartesian_step, "retract")
+        add("retract", retract, GRIPPER_OPEN)
+        pre = handle + back_off * cfg.pre_grasp_distance
+        q_pre = self._ik(_pose(pre, rot), retract[-1], "pre_grasp")
+        add("pre_grasp", self._joint_move(retract[-1], q_pre), GRIPPER_OPEN)
+        approach = self._line(pre, handle, rot, q_pre, cfg.cartesian_step, "grasp")
+        add("grasp", approach, GRIPPER_OPEN)
+        add("close", [approach[-1]] * cfg.close_steps, GRIPPER_CLOSED)
+
+        # the grasp in the hinge's joint frame at angle 0: G = hinge⁻¹ · Rx(-θ0) · T_grasp
+        hinge = env.hinge_frame()
+        theta0 = float(env.cabinet.get_qpos()[0, env.target_qidx])
+        limit = env.joint_limit
+        grasp_in_part = sapien.Pose(q=_rx(-theta0)) * hinge.inv() * _pose(handle, rot)
+        q, path = approach[-1], []
+        for th in np.arange(theta0, cfg.target_fraction * limit, np.deg2rad(cfg.arc_step_deg))[1:]:
+            held = hinge * sapien.Pose(q=_rx(float(th))) * grasp_in_part
+            world = sapien.Pose(held.p, _pose(held.p, rot).q)  # the hand keeps its grasp orientation
+            q_next = self._ik_near(world, q)
+            if q_next is None:
+                if th < cfg.min_fraction * limit:
+                    raise ExpertFailure("ik_unreachable:pull")
+                break  # far enough: stop where the arm can still follow
+            q = q_next
+            path.append((q, world))
+        if not path:
+            raise ExpertFailure("ik_unreachable:pull")
+        add("pull", [x[0] for x in path], GRIPPER_CLOSED)
+        q_end, end = path[-1]
+        add("hold", [q_end] * cfg.settle_steps, GRIPPER_CLOSED)  # the arm lags its targets under load
+        add("release", [q_end] * cfg.release_steps, GRIPPER_OPEN)
+        end_rot = Rotation.from_quat([*end.q[1:], end.q[0]])
+        back_dir = -end_rot.as_matrix()[:, 2]  # back along the approach axis
+        back = self._line(end.p, end.p + back_dir * cfg.retreat, end_rot, q_end, cfg.cartesian_step, "retreat")
+        add("retreat", back, GRIPPER_OPEN)
+        add("settle", [back[-1]] * cfg.settle_steps, GRIPPER_OPEN)
+
+        actions = np.array([np.concatenate([x[:7], [g]]) for x, g in rows], dtype=np.float32)
+        w, x, y, z = _pose(pre, rot).q
+        kf = lambda p: np.concatenate([p, [w, x, y, z]]).astype(np.float32)  # noqa: E731
+        return Plan(
+            actions=actions, phases=phases,
+            keyframes={"pre_grasp": kf(pre), "grasp": kf(handle),
+                       "pull_end": np.concatenate([end.p, end.q]).astype(np.float32)},
+            contact_point=handle.astype(np.float32),
+            trajectory=np.array([handle] + [p.p for _, p in path], dtype=np.float32),
+        )
+
+
+def _pitched(approach: np.ndarray, bar: np.ndarray, pitch_deg: float) -> np.ndarray:
+    """``approach`` turned about ``bar`` by ``pitch_deg`` towards world down (either sense of ``bar``)."""
+    a = np.deg2rad(pitch_deg)
+    axis = bar / np.linalg.norm(bar)
+    cands = [Rotation.from_rotvec(s * a * axis).apply(approach) for s in (1.0, -1.0)]
+    return min(cands, key=lambda v: v[2])
+
+
+def _rx(theta: float) -> list[float]:
+    """Quaternion (w, x, y, z) of a turn by ``theta`` about x (SAPIEN's revolute axis)."""
+    return [float(np.cos(theta / 2)), float(np.sin(theta / 2)), 0.0, 0.0]

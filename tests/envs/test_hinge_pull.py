@@ -1,0 +1,55 @@
+"""Opening hinged parts: the revolute_open predicate, the pull expert on the suite's oven and box."""
+
+import numpy as np
+import pytest
+import torch
+from scipy.spatial.transform import Rotation
+
+from artibench.datasets.suite import load_suite
+from artibench.envs.experts import runner
+from artibench.envs.experts.hinge_pull import HingePullConfig, across_bar
+from artibench.envs.factory import make_env
+from artibench.envs.predicates import get_predicate
+from artibench.envs.registry import EXPERTS
+from artibench.envs.suite_envs import task_spec_for
+
+SUITE = load_suite("artibench-s")
+
+
+def test_revolute_open_needs_half_the_range():
+    out = get_predicate("revolute_open@1")(torch.tensor([0.0, 0.49, 0.5, 1.2]), torch.full((4,), 1.0))
+    assert out["success"].tolist() == [False, False, True, True]
+    assert out["open_fraction"].tolist() == pytest.approx([0.0, 0.49, 0.5, 1.0])
+
+
+def test_fingers_close_across_the_bar():
+    bar, approach = np.array([0.0, 1.0, 0.0]), np.array([1.0, 0.0, -1.0]) / np.sqrt(2)
+    m = across_bar(approach, bar, Rotation.identity()).as_matrix()
+    assert m[:, 2] @ approach == pytest.approx(1.0)  # TCP z along the approach
+    assert abs(m[:, 1] @ bar) < 1e-9  # finger axis across the bar
+    assert np.linalg.det(m) == pytest.approx(1.0)
+
+
+def test_config_is_validated():
+    with pytest.raises(ValueError, match="min_fraction"):
+        HingePullConfig(min_fraction=0.8, target_fraction=0.7)
+
+
+@pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])
+def test_pull_expert_opens_the_suite_part(vid):
+    spec = task_spec_for(SUITE, SUITE.variations[vid])
+    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull@1"
+    env = make_env(spec, obs_mode="state_dict")
+    expert = EXPERTS[spec.expert]()
+    for seed in (5, 6):
+        run = runner.run_expert(env, expert, seed)
+        assert run.success, (vid, seed, run)
+        assert list(expert.phases) == ["retract", "pre_grasp", "grasp", "close", "pull", "hold", "release",
+                                       "retreat", "settle"]
+        # the fingers let go: the part stays open by its hinge alone
+        assert float(env.unwrapped.agent.robot.get_qpos()[0, 7]) > 0.03
+        summary = expert.summary()["affordance"]
+        traj = np.array(summary["trajectory"])
+        assert traj.shape[1] == 3 and len(traj) > 10
+        assert np.allclose(traj[0], summary["contact_point"], atol=1e-5)
+    env.close()
