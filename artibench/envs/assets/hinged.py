@@ -39,10 +39,12 @@ class HingedSpec:
     handle_standoff: float = 0.04
     joint_friction: float = 0.6  # PhysX's joint friction coefficient (not a holding torque: lids still fall)
     joint_damping: float = 0.5
-    # the hinge holds the part at any angle, as a laptop's friction hinge, an oven door's
-    # counterbalance spring or a soft-close toilet hinge do: the part is gravity-compensated.
-    # Measured: PhysX joint friction alone lets an open lid fall shut (the physics gate's rest
-    # check fails); with compensation it drifts 0.0 rad over 2 s. No effect on vertical hinges.
+    # a horizontal hinge (oven door, lids) holds the part at any angle, as a laptop's friction
+    # hinge, an oven door's counterbalance spring or a soft-close toilet hinge do: the part is
+    # gravity-compensated. Measured: PhysX joint friction alone lets an open lid fall shut (the
+    # physics gate's rest check fails); with compensation it drifts 0.0 rad over 2 s. Side doors
+    # keep their weight: gravity has no torque about a vertical axis, and their joint's load (on
+    # which PhysX's joint friction depends) stays as it was measured.
     holds_angle: bool = True
     lid_thickness: float | None = None  # laptop: a thin lid (overrides door_thickness)
     seat: bool = False  # toilet: a second hinged part (the seat) under the lid
@@ -164,6 +166,6 @@ def build_hinged(scene, spec: HingedSpec, name: str = "hinged", initial_pose: sa
     for center_b, half_b in ((grip, bar_half), (stem_center, stem_half)):
         _box(door, np.abs(rot) @ half_b, sapien.Pose((jp.inv() * sapien.Pose(center_b)).p), spec.handle_color)
     obj = builder.build(name=name, fix_root_link=True)
-    if spec.holds_angle:
+    if spec.holds_angle and spec.hinge in ("bottom", "back_top"):
         obj.links_map[part].disable_gravity = True
     return obj

@@ -147,7 +147,7 @@ class HingePullExpert(DrawerExpert):
         add("grasp", approach, GRIPPER_OPEN)
         add("close", [approach[-1]] * cfg.close_steps, GRIPPER_CLOSED)
 
-        # the grasp in the hinge's joint frame at angle 0: G = hinge⁻¹ · Rx(-θ0) · T_grasp
+        # the grasp in the hinge's joint frame at angle 0: G = Rx(-θ0) · hinge⁻¹ · T_grasp
         hinge = env.hinge_frame()
         theta0 = float(env.cabinet.get_qpos()[0, env.target_qidx])
         limit = env.joint_limit
