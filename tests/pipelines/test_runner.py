@@ -190,8 +190,6 @@ BAD = {
     "bad value": (TINY.replace("steps = 3", "steps = 0"), "[train]: TrainConfig.steps must be >= 1"),
     "generation selects nothing": (TINY.replace('only = ["close_drawer/drawer/top"]', 'only = ["nope/*"]'),
                                    "[generate].only pattern 'nope/*' matches no train variation"),
-    "generation not simulated": (TINY.replace('only = ["close_drawer/drawer/top"]', 'only = ["open_oven/*"]'),
-                                 "cannot be simulated yet"),
     "not TOML": ("name = [", "not valid TOML"),
 }
 
@@ -203,6 +201,22 @@ def test_malformed_experiment_files_fail_before_any_work(tmp_path, case):
     with pytest.raises(ExperimentError) as err:
         run_pipeline(RunConfig(_write(tmp_path, text), home=home, progress=False))
     assert message in str(err.value) and str(tmp_path / "exp.toml") in str(err.value)
+    assert not home.exists()
+
+
+def test_a_training_variation_that_cannot_be_simulated_fails_before_any_work(tmp_path):
+    """Every ArtiBench-S training variation is simulated; a suite whose box is too deep for the
+    lid-opening expert has one that is not, and the experiment names it."""
+    suite = tmp_path / "deep-box.yaml"
+    box = "size: [0.35, 0.45, 0.22], hinge: back_top"
+    edited = SUITE_FILE.read_text().replace(box, box.replace("0.35", "0.55"), 1)
+    assert edited != SUITE_FILE.read_text()
+    suite.write_text(edited)
+    text = TINY.replace('suite = "artibench-s"', f'suite = "{suite}"').replace(
+        'only = ["close_drawer/drawer/top"]', 'only = ["open_box/*"]')
+    home = tmp_path / "home"
+    with pytest.raises(ExperimentError, match="'open_box/box/lid', which cannot be simulated yet"):
+        run_pipeline(RunConfig(_write(tmp_path, text), home=home, progress=False))
     assert not home.exists()
 
 
