@@ -106,9 +106,13 @@ def grasp_rotation(pull_dir: np.ndarray, current: Rotation, pitch_deg: float = 0
     return min(candidates, key=lambda r: (r * current.inv()).magnitude())
 
 
-def _pose(p: np.ndarray, rot: Rotation) -> sapien.Pose:
+def pose_from(p: np.ndarray, rot: Rotation) -> sapien.Pose:
+    """SAPIEN pose (w-first quaternion) from a position and a scipy rotation (x, y, z, w)."""
     x, y, z, w = rot.as_quat()
     return sapien.Pose(p=np.asarray(p, dtype=np.float64), q=[w, x, y, z])
+
+
+_pose = pose_from
 
 
 class DrawerExpert:

@@ -19,6 +19,7 @@ import sapien
 from scipy.spatial.transform import Rotation
 
 from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, DrawerExpert, DrawerExpertConfig, ExpertFailure, Plan
+from artibench.envs.experts.drawer_expert import pose_from as _pose
 
 
 @dataclass(frozen=True)
@@ -50,11 +51,6 @@ def _rot_facing(normal: np.ndarray, current: Rotation) -> Rotation:
         if best is None or (r * current.inv()).magnitude() < (best * current.inv()).magnitude():
             best = r
     return best
-
-
-def _pose(p: np.ndarray, rot: Rotation) -> sapien.Pose:
-    x, y, z, w = rot.as_quat()
-    return sapien.Pose(p=np.asarray(p, dtype=np.float64), q=[w, x, y, z])
 
 
 class HingePushExpert(DrawerExpert):

@@ -34,6 +34,7 @@ from artibench.envs.experts.drawer_expert import (
     ExpertFailure,
     Plan,
 )
+from artibench.envs.experts.drawer_expert import pose_from as _pose
 
 
 @dataclass(frozen=True)
@@ -74,11 +75,6 @@ def across_bar(approach: np.ndarray, bar: np.ndarray, current: Rotation) -> Rota
     y0 /= np.linalg.norm(y0)
     cands = [Rotation.from_matrix(np.stack([np.cross(s * y0, z), s * y0, z], axis=1)) for s in (1.0, -1.0)]
     return min(cands, key=lambda r: (r * current.inv()).magnitude())
-
-
-def _pose(p: np.ndarray, rot: Rotation) -> sapien.Pose:
-    x, y, z, w = rot.as_quat()
-    return sapien.Pose(p=np.asarray(p, dtype=np.float64), q=[w, x, y, z])
 
 
 class HingePullExpert(DrawerExpert):
