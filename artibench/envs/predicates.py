@@ -99,3 +99,37 @@ def revolute_open_v1(qpos: torch.Tensor, q_max: torch.Tensor) -> dict[str, torch
     """
     frac = torch.clamp(qpos / q_max, 0.0, 1.0)
     return {"success": frac >= REVOLUTE_OPEN_FRACTION, "open_fraction": frac}
+
+
+# ---------------------------------------------------------------------------- rigid items
+# The long-horizon chains judge an item by its pose, not a joint: these take the item's state.
+
+#: metres an item must rise above where it rested, held in the gripper, to count as picked (version 1)
+ITEM_LIFT_M = 0.03
+
+
+@register_predicate("item_lifted@1")
+def item_lifted_v1(height_gain: torch.Tensor, grasped: torch.Tensor) -> dict[str, torch.Tensor]:
+    """An item is picked when the gripper holds it (ManiSkill's ``is_grasping``) 3 cm or more above
+    where it rested.
+
+    Args:
+        height_gain: (B,) the item centre's height above its resting height (m).
+        grasped: (B,) bool.
+    """
+    return {"success": grasped & (height_gain >= ITEM_LIFT_M)}
+
+
+@register_predicate("item_in_part@1")
+def item_in_part_v1(local: torch.Tensor, low: torch.Tensor, high: torch.Tensor,
+                    grasped: torch.Tensor) -> dict[str, torch.Tensor]:
+    """An item is placed when its centre lies inside the receptacle's box (a drawer's tray, a box's
+    cavity) and the gripper has let go of it.
+
+    Args:
+        local: (B, 3) the item centre in the receptacle's frame (m).
+        low, high: (3,) the receptacle box's corners in that frame.
+        grasped: (B,) bool.
+    """
+    inside = torch.all((local >= low) & (local <= high), dim=-1)
+    return {"success": inside & ~grasped}

@@ -9,8 +9,10 @@ sidecar content (depth, segmentation, calibration, full simulator state, joints,
 affordance) and the outcome (success, failure reason, failed step).
 
 Events (frame, name): ``phase`` (a controller step starts), ``contact`` (a finger starts touching
-the target part, ≥ 0.5 N), ``grasp`` / ``release`` (ManiSkill's ``is_grasping`` changes), ``slip``
-(the grasp is lost before the task succeeded: the episode fails with ``grasp_lost``), ``success``
+the target part, ≥ 0.5 N), ``grasp`` / ``release`` (ManiSkill's ``is_grasping`` changes, on the
+part and on a chain's item), ``slip`` (the part's grasp is lost before the task or, in a chain, the
+part's step succeeded: the episode fails with ``grasp_lost``; the item let go of outside its
+receptacle: ``item_dropped``), ``success``
 (the predicate first holds) and ``failure`` (with its reason); a controller may add its own
 (the agent's ``verify`` and ``retry``).
 """
@@ -235,16 +237,18 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
         reason = getattr(exc, "reason", f"controller_error:{type(exc).__name__}: {exc}")
         buf.events.append(SidecarEvent(0, "failure", {"reason": reason}, level="ERROR"))
         return buf.finish(variation, level, summary(), False, reason, 0)
-    phase_at = {v: k for k, v in (getattr(controller, "phases", None) or {}).items()}
+    # read every frame: a controller that plans step by step (a chain) adds phases as it goes
+    phases_now = lambda: getattr(controller, "phases", None) or {}  # noqa: E731
 
-    grasping = touching = success_seen = success = False
+    grasping = touching = success_seen = success = holding_item = False
+    item = getattr(u, "item", None)  # a chain's rigid item: its grasps and drops are events too
     failure_reason: str | None = None
     failed_step: int | None = None
     t = 0
     while (action := controller.act(t, obs)) is not None:
         buf.add_observation(obs, action)
-        if t in phase_at:
-            buf.events.append(SidecarEvent(t, "phase", {"phase": phase_at[t]}))
+        for name in (k for k, v in phases_now().items() if v == t):
+            buf.events.append(SidecarEvent(t, "phase", {"phase": name}))
         obs, _, _, _, info = env.step(action)
         success = bool(info["success"][0])
         buf.success.append(success)
@@ -257,10 +261,18 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
         if now_grasping != grasping:
             buf.events.append(SidecarEvent(t, "grasp" if now_grasping else "release",
                                            {"link": u.target_link.name}))
-            if grasping and not success and failure_reason is None:
+            # letting go is a slip unless the task (or, in a chain, the part's step) is done
+            release_ok = success or bool(info.get("release_ok", [False])[0])
+            if grasping and not release_ok and failure_reason is None:
                 failure_reason, failed_step = "grasp_lost", t  # slipped before the part was open
                 buf.events.append(SidecarEvent(t, "slip", {"link": u.target_link.name}, level="WARNING"))
         grasping = now_grasping
+        if item is not None and (held := bool(u.agent.is_grasping(item)[0])) != holding_item:
+            buf.events.append(SidecarEvent(t, "grasp" if held else "release", {"link": item.name}))
+            if holding_item and not bool(info["step_place"][0]) and failure_reason is None:
+                failure_reason, failed_step = "item_dropped", t  # let go of outside the receptacle
+                buf.events.append(SidecarEvent(t, "slip", {"link": item.name}, level="WARNING"))
+            holding_item = held
         if success and not success_seen:
             buf.events.append(SidecarEvent(t, "success", {"open_fraction": float(info["open_fraction"][0])}))
             success_seen = True
@@ -274,7 +286,9 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
     if success:
         failure_reason, failed_step = None, None
     elif failure_reason is None:
-        failure_reason, failed_step = "predicate_false_at_end", max(t - 1, 0)
+        # a controller that stopped early says why (a chain's unmet step, an unreachable keyframe)
+        failure_reason = getattr(controller, "failure_reason", None) or "predicate_false_at_end"
+        failed_step = max(t - 1, 0)
     if failure_reason:
         buf.events.append(SidecarEvent(failed_step or 0, "failure", {"reason": failure_reason}, level="ERROR"))
     return buf.finish(variation, level, summary(), success, failure_reason, failed_step)

@@ -3,12 +3,15 @@
 from functools import partial
 
 from artibench.envs.tasks.drawer import ArtiCloseDrawerEnv, ArtiOpenDrawerEnv
+from artibench.envs.tasks.chain import ArtiChainDrawerEnv, ArtiChainHingedEnv
 from artibench.envs.tasks.hinged import ArtiCloseHingedEnv, ArtiOpenHingedEnv
 
 #: env id → class, for tests that parametrise over every registered env
 ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv, "ArtiCloseDrawer-v1": ArtiCloseDrawerEnv,
-        "ArtiCloseHinged-v1": ArtiCloseHingedEnv, "ArtiOpenHinged-v1": ArtiOpenHingedEnv}
+        "ArtiCloseHinged-v1": ArtiCloseHingedEnv, "ArtiOpenHinged-v1": ArtiOpenHingedEnv,
+        "ArtiChainDrawer-v1": ArtiChainDrawerEnv, "ArtiChainHinged-v1": ArtiChainHingedEnv}
 
+from artibench.envs.experts.chain_expert import ChainExpert  # noqa: E402
 from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig  # noqa: E402
 from artibench.envs.experts.hinge_expert import HingePushExpert  # noqa: E402
 from artibench.envs.experts.hinge_pull import HingePullExpert  # noqa: E402
@@ -25,4 +28,6 @@ EXPERTS = {
     "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
     "hinge_push@1": HingePushExpert,
     "hinge_pull@1": HingePullExpert,
+    # long-horizon chains: the part experts above for open/close, IK keyframes for pick/place
+    "chain@1": ChainExpert,
 }

@@ -131,6 +131,12 @@ class DrawerExpert:
 
     def reset(self, env) -> None:
         """Plan from the env's current state. Raises ``ExpertFailure`` if a keyframe is unreachable."""
+        self.bind(env)
+        self.current_plan = None
+        self.current_plan = self.plan()
+
+    def bind(self, env) -> None:
+        """Set up the IK model for ``env``'s robot (once per env)."""
         if self.env is not env:
             robot = env.agent.robot
             self._pm = robot.create_pinocchio_model()
@@ -139,8 +145,6 @@ class DrawerExpert:
             self._qlimits = robot.get_qlimits()[0].cpu().numpy().astype(np.float64)  # (9, 2)
             self._rest = np.asarray(env.agent.keyframes["rest"].qpos, dtype=np.float64)
             self.env = env
-        self.current_plan = None
-        self.current_plan = self.plan()
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         """The planned action for frame ``t``, or ``None`` after the last one."""

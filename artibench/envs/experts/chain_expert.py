@@ -1,0 +1,311 @@
+"""Scripted expert for the long-horizon chains: the part experts for open/close, keyframes for pick/place.
+
+A chain is planned one step at a time, each from the state the previous step left: the part's
+expert (``drawer_ik@1``, ``hinge_pull@1``, ``drawer_close_ik@1``, ``hinge_push@1``) for ``open``
+and ``close``; for ``pick`` and ``place``, IK keyframes through the same clamped IK as the drawer
+expert:
+
+  pick:  ``release`` and ``retreat`` (when the hand still holds a handle), ``pre_grasp`` (a joint
+         move to ``hover`` m above the item, fingers closing across its narrow side, pointing
+         down), ``descend``, ``close``, ``lift``;
+  place: ``carry`` (a joint move above the receptacle, the hand leaning ``place_pitch_deg``
+         away from the base, fingers across that direction), ``lower`` (until the item's bottom is ``drop`` m above the
+         floor, or its rim, whichever is higher), ``release``, ``retreat`` (straight up).
+
+Before planning a step, the one just executed is checked with its own predicate (the env's
+``step_<primitive>``); an unmet step ends the episode as ``step_failed:<primitive>`` and an
+unreachable keyframe as ``ik_unreachable:<step>.<keyframe>``. The plan stored with the episode
+lists the steps (primitive, target, predicate, first and last frame, verdict); the affordance is
+the opening step's (contact point and trajectory), as for a short-horizon demo.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import sapien
+from scipy.spatial.transform import Rotation, Slerp
+
+from artibench.envs.experts.drawer_expert import (GRIPPER_CLOSED, GRIPPER_OPEN, DrawerExpert, ExpertFailure,
+                                                  pose_from)
+
+#: (object kind, primitive) → expert id of an articulated step
+PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_close_ik@1",
+                ("hinged", "open"): "hinge_pull@1", ("hinged", "close"): "hinge_push@1"}
+
+
+@dataclass(frozen=True)
+class PickPlaceConfig:
+    """Tuning of the pick and place keyframes (metres, control steps)."""
+
+    hover: float = 0.12  # above the grasp / release point before the straight descent
+    lift: float = 0.20  # straight up after closing on the item
+    drop: float = 0.02  # item bottom above the receptacle floor when released
+    rim_margin: float = 0.06  # ... but never lower than this under the receptacle's rim (hand clearance)
+    retreat: float = 0.10  # off a handle (along the part's normal) or up from a released item
+    grasp_min_z: float = 0.012  # TCP height floor: thin items are grasped above their centre
+    place_pitch_deg: float = 30.0  # the placing hand leans away from the base (reach)
+    settle_steps: int = 8  # holds at the end of every approach (the arm catches up with its target)
+    close_steps: int = 12
+    ik_restarts: int = 12  # perturbed IK seeds tried when the plain one leaves the joint ranges
+    ik_tolerance: float = 0.005  # m: a range-clamped IK solution is kept only this close to its target
+    release_steps: int = 8
+
+    def __post_init__(self) -> None:
+        for name in ("hover", "lift", "retreat", "grasp_min_z", "settle_steps", "close_steps", "release_steps"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"PickPlaceConfig.{name} must be > 0, got {getattr(self, name)!r}")
+        if self.drop < 0 or self.rim_margin < 0:
+            raise ValueError(f"PickPlaceConfig.drop and rim_margin must be >= 0, got {self.drop}, {self.rim_margin}")
+
+
+def top_down(finger_dir: np.ndarray, current: Rotation, pitch_deg: float = 0.0) -> Rotation:
+    """Hand pointing down with the fingers closing along ``finger_dir`` (made horizontal), tilted
+    ``pitch_deg`` about the finger axis (the TCP z leans toward ``finger_dir`` × up); of the two
+    symmetric finger signs, the one nearer the hand's ``current`` orientation.
+
+    A pitched hand reaches higher and farther: a level top-down hand reaches a TCP 0.55 m high
+    at 0.65 m from the base, pitched 30° 0.70 m high (SAPIEN IK on the Panda, measured).
+    """
+    y = np.array([finger_dir[0], finger_dir[1], 0.0])
+    y /= np.linalg.norm(y)
+    lean = np.cross(y, [0.0, 0.0, 1.0])
+    p = np.deg2rad(pitch_deg)
+    cands = []
+    for s in (1.0, -1.0):
+        z = np.cos(p) * np.array([0.0, 0.0, -1.0]) + np.sin(p) * lean
+        cands.append(Rotation.from_matrix(np.stack([np.cross(s * y, z), s * y, z], axis=1)))
+    return min(cands, key=lambda r: (r * current.inv()).magnitude())
+
+
+def _rot(pose) -> Rotation:
+    w, x, y, z = pose.q
+    return Rotation.from_quat([x, y, z, w])
+
+
+class _Segment:
+    """Actions and phases of one planned step (phase names local to the step)."""
+
+    def __init__(self):
+        self.rows: list[np.ndarray] = []
+        self.phases: dict[str, int] = {}
+
+    def add(self, phase: str, qs: list[np.ndarray], gripper: float) -> None:
+        self.phases.setdefault(phase, len(self.rows))
+        self.rows.extend(np.concatenate([q[:7], [gripper]]).astype(np.float32) for q in qs)
+
+
+class PickPlacePlanner(DrawerExpert):
+    """Pick and place keyframes from the current state (the drawer expert's IK and interpolation)."""
+
+    def __init__(self, config: PickPlaceConfig | None = None):
+        super().__init__()
+        self.pp = config or PickPlaceConfig()
+        rng = np.random.default_rng(0)  # fixed perturbations: the same state gives the same plan
+        self._offsets = [rng.uniform(-0.6, 0.6, 7) for _ in range(self.pp.ik_restarts)]
+
+    def _ik(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str) -> np.ndarray:
+        """An IK solution inside the joint ranges, the nearest to ``q_init``.
+
+        SAPIEN's IK ignores joint ranges; the drawer expert clamps its solution, which near the
+        floor put the hand 10–18 cm from the item (measured). Here the plain seed, then the rest
+        pose and fixed perturbations of ``q_init`` are tried, and an out-of-range solution is
+        accepted only if, clamped, it still puts the TCP within ``ik_tolerance``.
+        """
+        target = self.env.agent.robot.pose.sp.inv() * world_pose
+        lo, hi = self._qlimits[:7, 0], self._qlimits[:7, 1]
+        q_init = np.asarray(q_init, dtype=np.float64)
+        best, best_d = None, np.inf
+        for k, seed in enumerate([q_init, self._rest] + [q_init + np.r_[o, 0.0, 0.0] for o in self._offsets]):
+            sol, ok, _ = self._pm.compute_inverse_kinematics(
+                self._tcp_index, target, initial_qpos=np.asarray(seed, dtype=np.float64),
+                active_qmask=self._mask, max_iterations=self.config.ik_iterations)
+            if not ok:
+                continue
+            sol = np.asarray(sol, dtype=np.float64)
+            if np.any(sol[:7] < lo) or np.any(sol[:7] > hi):
+                sol[:7] = np.clip(sol[:7], lo, hi)
+                self._pm.compute_forward_kinematics(sol)
+                if np.linalg.norm(self._pm.get_link_pose(self._tcp_index).p - target.p) > self.pp.ik_tolerance:
+                    continue
+            d = float(np.abs(sol[:7] - q_init[:7]).max())
+            if d < best_d:
+                best, best_d = sol, d
+            if k == 0:
+                break  # the plain seed is good: the nearest continuation of the line
+        if best is None:
+            raise ExpertFailure(f"ik_unreachable:{name}")
+        return best
+
+    def _state(self):
+        q = self.env.agent.robot.get_qpos()[0].cpu().numpy().astype(np.float64)
+        tcp = self.env.agent.tcp.pose.sp
+        return q, tcp.p.astype(np.float64), _rot(tcp)
+
+    def _sweep(self, start: np.ndarray, end: np.ndarray, r0: Rotation, r1: Rotation, q: np.ndarray,
+               name: str) -> list[np.ndarray]:
+        """A straight TCP line that turns the hand from ``r0`` to ``r1`` on the way (slerp), with
+        IK at every ``cartesian_step``: transit moves stay where the line is, clear of the object,
+        which a joint-space move between the two ends does not (it swung the arm through drawers)."""
+        n = max(2, int(np.ceil(max(np.linalg.norm(end - start) / self.config.cartesian_step,
+                                   (r1 * r0.inv()).magnitude() / 0.05))))
+        slerp = Slerp([0.0, 1.0], Rotation.concatenate([r0, r1]))
+        out = []
+        for s in np.linspace(0.0, 1.0, n + 1)[1:]:
+            q = self._ik(pose_from(start + (end - start) * s, slerp([s])[0]), q, name)
+            out.append(q)
+        return out
+
+    def release(self, seg: _Segment, away: np.ndarray) -> np.ndarray:
+        """Open the hand where it is, then back off along ``away``; returns the last joint target."""
+        q, p, rot = self._state()
+        seg.add("release", [q] * self.pp.release_steps, GRIPPER_OPEN)
+        back = self._line(p, p + away * self.pp.retreat, rot, q, self.config.cartesian_step, "retreat")
+        seg.add("retreat", back, GRIPPER_OPEN)
+        return back[-1]
+
+    def pick(self, seg: _Segment, q: np.ndarray, tcp_p: np.ndarray, tcp_rot: Rotation) -> None:
+        cfg, item = self.pp, self.env.item.pose.sp
+        rot = top_down(item.to_transformation_matrix()[:3, 1], tcp_rot)
+        grasp = item.p.astype(np.float64).copy()
+        grasp[2] = max(grasp[2], cfg.grasp_min_z)
+        hover = grasp + [0.0, 0.0, cfg.hover]
+        to_item = self._sweep(tcp_p, hover, tcp_rot, rot, q, "pick.pre_grasp")
+        q_h = to_item[-1]
+        seg.add("pre_grasp", to_item + [q_h] * cfg.settle_steps, GRIPPER_OPEN)
+        down = self._line(hover, grasp, rot, q_h, self.config.cartesian_step, "pick.descend")
+        # the PD-driven arm lags its targets by centimetres: wait at the bottom before closing
+        seg.add("descend", down + [down[-1]] * cfg.settle_steps, GRIPPER_OPEN)
+        seg.add("close", [down[-1]] * cfg.close_steps, GRIPPER_CLOSED)
+        seg.add("lift", self._line(grasp, grasp + [0.0, 0.0, cfg.lift], rot, down[-1], self.config.cartesian_step,
+                                   "pick.lift"), GRIPPER_CLOSED)
+
+    def place(self, seg: _Segment) -> None:
+        cfg, env = self.pp, self.env
+        q, p, rot_now = self._state()
+        item = env.item.pose.sp
+        held = rot_now.inv().apply(item.p - p)  # item centre in the hand's frame, as it is really held
+        frame = env.receptacle_pose().sp
+        radial = env.place_target()[:2] / np.linalg.norm(env.place_target()[:2])
+        # fingers across the way from the base to the receptacle, the hand leaning away from the base
+        rot = top_down(np.array([-radial[1], radial[0], 0.0]), rot_now, cfg.place_pitch_deg)
+        half = env.item_spec.half_height
+        floor = env.place_target()[2]
+        rim = (frame * sapien.Pose([0.0, 0.0, float(env.receptacle_box()[1][2])])).p[2]
+        centre = env.place_target() + [0.0, 0.0, max(half + cfg.drop, rim - floor + half - cfg.rim_margin)]
+        tcp_goal = centre - rot.apply(held)
+        hover = tcp_goal + [0.0, 0.0, cfg.hover]
+        # up first, then across in a straight line at the hover height: a joint-space move from
+        # the floor swings the arm through the receptacle's front (measured: it pushed drawers shut)
+        top = np.array([p[0], p[1], max(p[2], hover[2])])
+        up = self._sweep(p, top, rot_now, rot, q, "place.carry")
+        seg.add("carry", up, GRIPPER_CLOSED)
+        across = self._line(top, hover, rot, up[-1], self.config.cartesian_step, "place.carry")
+        seg.add("across", across + [across[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
+        down = self._line(hover, tcp_goal, rot, across[-1], self.config.cartesian_step, "place.lower")
+        seg.add("lower", down + [down[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
+        seg.add("release", [down[-1]] * cfg.release_steps, GRIPPER_OPEN)
+        seg.add("retreat", self._line(tcp_goal, tcp_goal + [0.0, 0.0, cfg.retreat], rot, down[-1],
+                                      self.config.cartesian_step, "place.retreat"), GRIPPER_OPEN)
+
+
+class ChainExpert:
+    """Implements ``artibench.envs.recorder.Controller`` for ``ArtiChain*`` envs (``env.chain_steps``)."""
+
+    def __init__(self, config: PickPlaceConfig | None = None):
+        self.planner = PickPlacePlanner(config)
+        self.env = None
+
+    # ------------------------------------------------------------------ controller
+    def reset(self, env) -> None:
+        """Plan the first step; raises ``ExpertFailure`` when its keyframes are unreachable."""
+        self.env, self.k = env, 0
+        self.actions: list[np.ndarray] = []
+        self.phases: dict[str, int] = {}
+        self.steps: list[dict] = []
+        self.affordance: dict = {}
+        self.failure_reason: str | None = None
+        self._finished = False
+        self.planner.bind(env)
+        self._plan(0)
+
+    def act(self, t: int, obs: dict) -> np.ndarray | None:
+        while t >= len(self.actions):
+            if not self._advance():
+                return None
+        return self.actions[t]
+
+    def summary(self) -> dict:
+        return {"plan": {"phases": dict(self.phases), "steps": [dict(s) for s in self.steps]},
+                "affordance": dict(self.affordance)}
+
+    # ------------------------------------------------------------------ steps
+    def _kind(self) -> str:
+        return "hinged" if hasattr(self.env, "hinged_spec") else "drawer"
+
+    def _append(self, primitive: str, target: str, seg: _Segment) -> None:
+        start = len(self.actions)
+        for name, i in seg.phases.items():
+            self.phases[f"{primitive}.{name}"] = start + i
+        self.actions.extend(seg.rows)
+        if primitive != "finish":
+            self.steps.append({"primitive": primitive, "target": target,
+                               "predicate": self.env.step_keys[primitive], "start": start,
+                               "end": len(self.actions) - 1, "verdict": None})
+
+    def _plan(self, k: int) -> None:
+        from artibench.envs.registry import EXPERTS  # the registry imports this module
+
+        env, primitive = self.env, self.env.chain_steps[k]
+        seg = _Segment()
+        if primitive in ("open", "close"):
+            # a part step starts with the hand free: first in the chain, or after a place's retreat
+            expert = EXPERTS[PART_EXPERTS[(self._kind(), primitive)]]()
+            try:
+                expert.reset(env)
+            except ExpertFailure as exc:
+                raise ExpertFailure(exc.reason.replace("ik_unreachable:", f"ik_unreachable:{primitive}.")) from None
+            plan = expert.current_plan
+            seg.rows.extend(np.asarray(a, dtype=np.float32) for a in plan.actions)
+            seg.phases.update(plan.phases)
+            if primitive == "open":
+                self.affordance = dict(expert.summary().get("affordance", {}))
+            self._append(primitive, env.target_link.name, seg)
+        elif primitive == "pick":
+            q, p, rot = self.planner._state()
+            if self.actions and self.actions[-1][7] < 0:  # the part expert ended holding the handle
+                away = np.asarray(env.pull_direction(), dtype=np.float64)
+                q = self.planner.release(seg, away)
+                p = p + away * self.planner.pp.retreat  # the retreat keeps the hand's orientation
+            self.planner.pick(seg, q, p, rot)
+            self._append("pick", env.item.name, seg)
+        else:
+            self.planner.place(seg)
+            self._append("place", env.target_link.name, seg)
+
+    def _advance(self) -> bool:
+        """Judge the step just executed; plan the next (or the final release). False: stop."""
+        if self._finished:
+            return False
+        step = self.steps[-1]
+        met = bool(self.env.evaluate()[f"step_{step['primitive']}"][0])
+        step["verdict"] = "met" if met else "unmet"
+        if not met:
+            self.failure_reason = f"step_failed:{step['primitive']}"
+            return False
+        if self.k + 1 == len(self.env.chain_steps):
+            self._finished = True
+            if self.actions[-1][7] >= 0:
+                return False
+            seg = _Segment()  # the last step ended holding the handle: let go of it
+            self.planner.release(seg, np.asarray(self.env.pull_direction(), dtype=np.float64))
+            self._append("finish", "", seg)
+            return True
+        self.k += 1
+        try:
+            self._plan(self.k)
+        except ExpertFailure as exc:
+            self.failure_reason = exc.reason
+            return False
+        return True
