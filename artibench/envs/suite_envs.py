@@ -21,6 +21,8 @@ class UnsupportedVariation(ValueError):
 
 
 SimBuilder = Callable[[Suite, Variation], TaskSpec]
+#: the "primitive" key of a long-horizon task's simulator (a chain of primitives on one object)
+CHAIN = "chain"
 SIMULATORS: dict[tuple[str, str], SimBuilder] = {}
 
 
@@ -40,9 +42,7 @@ def task_spec_for(suite: Suite, variation: Variation) -> TaskSpec:
     """
     task = suite.tasks[variation.task]
     asset = suite.category_of(variation).asset
-    if len(task.steps) != 1:
-        raise UnsupportedVariation(f"variation {variation.id!r}: long-horizon chains are not simulated yet")
-    key = (asset, task.steps[0].primitive)
+    key = (asset, task.steps[0].primitive if len(task.steps) == 1 else CHAIN)
     if key not in SIMULATORS:
         raise UnsupportedVariation(
             f"variation {variation.id!r}: no simulator yet for asset {asset!r} with primitive {key[1]!r} "
@@ -103,6 +103,17 @@ FRONT_X = {"bottom": 0.725, "back_top": 0.475}
 LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
 
 
+def _check_lid_reach(v: Variation, params: dict) -> None:
+    if params.get("hinge", "left") != "back_top":
+        return
+    depth, _, height = (float(x) for x in params.get("size", [0.40, 0.50, 0.40]))
+    top = float(params.get("plinth_height", 0.25)) + height
+    if top > LID_OPEN_MAX_HEIGHT or depth > LID_OPEN_MAX_DEPTH:
+        raise UnsupportedVariation(
+            f"variation {v.id!r}: opening a lid {depth:.2f} m deep at {top:.2f} m height is not scripted "
+            f"yet (the pull expert reaches lids up to {LID_OPEN_MAX_DEPTH} m deep at {LID_OPEN_MAX_HEIGHT} m)")
+
+
 def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     inst = suite.instances[v.instance]
     hinge = inst.params.get("hinge", "left")
@@ -117,11 +128,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     if primitive == "open":
         if hinge in ("left", "right"):
             raise UnsupportedVariation(f"variation {v.id!r}: opening a side-hinged door is not scripted yet")
-        top = float(params.get("plinth_height", 0.25)) + height
-        if hinge == "back_top" and (top > LID_OPEN_MAX_HEIGHT or depth > LID_OPEN_MAX_DEPTH):
-            raise UnsupportedVariation(
-                f"variation {v.id!r}: opening a lid {depth:.2f} m deep at {top:.2f} m height is not scripted "
-                f"yet (the pull expert reaches lids up to {LID_OPEN_MAX_DEPTH} m deep at {LID_OPEN_MAX_HEIGHT} m)")
+        _check_lid_reach(v, params)
     placement = suite.placements[v.placement]
     kwargs = {"hinged": params, "placement_xy": list(placement.xy),
               "placement_yaw": float(np.deg2rad(placement.yaw_deg)), "distractors": placement.distractors}
@@ -146,3 +153,40 @@ def _close_hinged(suite: Suite, v: Variation) -> TaskSpec:
 @register_simulator("hinged_box", "open")
 def _open_hinged(suite: Suite, v: Variation) -> TaskSpec:
     return _hinged_spec(suite, v, "open")
+
+
+# ---------------------------------------------------------------------------- long-horizon chains
+def _chain_spec(suite: Suite, v: Variation, base: TaskSpec) -> TaskSpec:
+    """The chain env over ``base`` (the object's short-horizon scene): its items and steps added."""
+    steps = [st.primitive for st in suite.tasks[v.task].steps]
+    if steps not in (["open", "pick", "place"], ["open", "pick", "place", "close"]):
+        raise UnsupportedVariation(f"variation {v.id!r}: no chain expert for the steps {steps}")
+    if len(v.items) != 1:
+        raise UnsupportedVariation(f"variation {v.id!r}: a chain moves one item, the variation names {list(v.items)}")
+    items = [{"id": i, **suite.instances[i].params} for i in v.items]
+    env_id = "ArtiChainDrawer-v1" if base.articulation == "prismatic" else "ArtiChainHinged-v1"
+    kwargs = {k: x for k, x in base.env_kwargs.items() if k not in ("initial_open_fraction",)}
+    kwargs.update(items=items, chain_steps=steps)
+    return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
+                    instructions=v.instructions, expert="chain@1", primitive="+".join(steps),
+                    articulation=base.articulation, instance=v.instance, part=v.part, category=base.category)
+
+
+@register_simulator("drawer_cabinet", CHAIN)
+def _drawer_chain(suite: Suite, v: Variation) -> TaskSpec:
+    return _chain_spec(suite, v, _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@1", "open"))
+
+
+@register_simulator("hinged_box", CHAIN)
+def _hinged_chain(suite: Suite, v: Variation) -> TaskSpec:
+    hinge = suite.instances[v.instance].params.get("hinge", "left")
+    if hinge != "back_top":
+        # the item would go in through a door, from the front: no such place keyframes yet
+        raise UnsupportedVariation(f"variation {v.id!r}: placing an item through a {hinge}-hinged door is not "
+                                   "scripted yet (chains drop items in through a lid)")
+    if suite.tasks[v.task].steps[-1].primitive == "close":
+        # hinge_push@1 presses a lid from straight above; a lid the chain opened stands at ≈ 70°,
+        # its pressing point ≈ 0.8 m high and 0.73 m out, beyond the Panda (0/10 seeds reached it)
+        raise UnsupportedVariation(f"variation {v.id!r}: closing a lid the chain has opened is not scripted yet "
+                                   "(the push expert presses lids from above; an opened lid's face is out of reach)")
+    return _chain_spec(suite, v, _hinged_spec(suite, v, "open"))

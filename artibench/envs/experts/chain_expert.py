@@ -50,6 +50,8 @@ class PickPlaceConfig:
     close_steps: int = 12
     ik_restarts: int = 12  # perturbed IK seeds tried when the plain one leaves the joint ranges
     ik_tolerance: float = 0.005  # m: a range-clamped IK solution is kept only this close to its target
+    transit_tolerance: float = 0.03  # ... on the way to the item, where the path need not be exact
+    transit_max_z: float = 0.60  # the hand crosses to above the item no higher than this (reach)
     release_steps: int = 8
 
     def __post_init__(self) -> None:
@@ -84,6 +86,14 @@ def _rot(pose) -> Rotation:
     return Rotation.from_quat([x, y, z, w])
 
 
+def _off_handle(env) -> np.ndarray:
+    """Unit direction to back off a released handle: out along the part's normal and as much up
+    (straight out from a low drawer folds the arm against its elbow limit: measured on the bottom
+    drawer, where the next move then had no IK solution)."""
+    d = np.asarray(env.pull_direction(), dtype=np.float64) + np.array([0.0, 0.0, 1.0])
+    return d / np.linalg.norm(d)
+
+
 class _Segment:
     """Actions and phases of one planned step (phase names local to the step)."""
 
@@ -105,7 +115,7 @@ class PickPlacePlanner(DrawerExpert):
         rng = np.random.default_rng(0)  # fixed perturbations: the same state gives the same plan
         self._offsets = [rng.uniform(-0.6, 0.6, 7) for _ in range(self.pp.ik_restarts)]
 
-    def _ik(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str) -> np.ndarray:
+    def _ik(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str, tolerance: float | None = None) -> np.ndarray:
         """An IK solution inside the joint ranges, the nearest to ``q_init``.
 
         SAPIEN's IK ignores joint ranges; the drawer expert clamps its solution, which near the
@@ -127,7 +137,8 @@ class PickPlacePlanner(DrawerExpert):
             if np.any(sol[:7] < lo) or np.any(sol[:7] > hi):
                 sol[:7] = np.clip(sol[:7], lo, hi)
                 self._pm.compute_forward_kinematics(sol)
-                if np.linalg.norm(self._pm.get_link_pose(self._tcp_index).p - target.p) > self.pp.ik_tolerance:
+                tol = self.pp.ik_tolerance if tolerance is None else tolerance
+                if np.linalg.norm(self._pm.get_link_pose(self._tcp_index).p - target.p) > tol:
                     continue
             d = float(np.abs(sol[:7] - q_init[:7]).max())
             if d < best_d:
@@ -144,7 +155,7 @@ class PickPlacePlanner(DrawerExpert):
         return q, tcp.p.astype(np.float64), _rot(tcp)
 
     def _sweep(self, start: np.ndarray, end: np.ndarray, r0: Rotation, r1: Rotation, q: np.ndarray,
-               name: str) -> list[np.ndarray]:
+               name: str, tolerance: float | None = None) -> list[np.ndarray]:
         """A straight TCP line that turns the hand from ``r0`` to ``r1`` on the way (slerp), with
         IK at every ``cartesian_step``: transit moves stay where the line is, clear of the object,
         which a joint-space move between the two ends does not (it swung the arm through drawers)."""
@@ -153,7 +164,9 @@ class PickPlacePlanner(DrawerExpert):
         slerp = Slerp([0.0, 1.0], Rotation.concatenate([r0, r1]))
         out = []
         for s in np.linspace(0.0, 1.0, n + 1)[1:]:
-            q = self._ik(pose_from(start + (end - start) * s, slerp([s])[0]), q, name)
+            # a transit waypoint need not be exact (the end is: ``tolerance`` applies before it)
+            tol = tolerance if tolerance is not None and s < 1.0 else None
+            q = self._ik(pose_from(start + (end - start) * s, slerp([s])[0]), q, name, tol)
             out.append(q)
         return out
 
@@ -161,7 +174,12 @@ class PickPlacePlanner(DrawerExpert):
         """Open the hand where it is, then back off along ``away``; returns the last joint target."""
         q, p, rot = self._state()
         seg.add("release", [q] * self.pp.release_steps, GRIPPER_OPEN)
-        back = self._line(p, p + away * self.pp.retreat, rot, q, self.config.cartesian_step, "retreat")
+        # off the handle with the part expert's own (clamped) IK: the hand starts where that IK put
+        # it, often against a joint limit, where a range-strict solution does not exist
+        back, n = [], max(1, int(np.ceil(self.pp.retreat / self.config.cartesian_step)))
+        for i in range(1, n + 1):
+            q = DrawerExpert._ik(self, pose_from(p + away * self.pp.retreat * i / n, rot), q, "pick.retreat")
+            back.append(q)
         seg.add("retreat", back, GRIPPER_OPEN)
         return back[-1]
 
@@ -171,7 +189,19 @@ class PickPlacePlanner(DrawerExpert):
         grasp = item.p.astype(np.float64).copy()
         grasp[2] = max(grasp[2], cfg.grasp_min_z)
         hover = grasp + [0.0, 0.0, cfg.hover]
-        to_item = self._sweep(tcp_p, hover, tcp_rot, rot, q, "pick.pre_grasp")
+        # high above the item first, then down: a straight line from a lid's top or a drawer's
+        # handle to the floor cuts through the object's front corner (measured on the box)
+        above = np.array([hover[0], hover[1], min(max(hover[2], tcp_p[2]), cfg.transit_max_z)])
+        to_item = self._sweep(tcp_p, above, tcp_rot, rot, q, "pick.pre_grasp", cfg.transit_tolerance)
+        # over the item, change to the arm posture of a floor pick (the rest pose turned toward the
+        # item): the posture inherited from a lid's handle kept the forearm low beside the item,
+        # where it struck the box on the way down (measured: panda_link5 against the body)
+        canonical = self._rest.copy()
+        canonical[0] = np.arctan2(grasp[1], grasp[0])
+        q_can = self._ik(pose_from(above, rot), canonical, "pick.pre_grasp")
+        to_item += self._joint_move(to_item[-1], q_can)
+        if above[2] > hover[2]:
+            to_item += self._line(above, hover, rot, to_item[-1], self.config.cartesian_step, "pick.pre_grasp")
         q_h = to_item[-1]
         seg.add("pre_grasp", to_item + [q_h] * cfg.settle_steps, GRIPPER_OPEN)
         down = self._line(hover, grasp, rot, q_h, self.config.cartesian_step, "pick.descend")
@@ -226,7 +256,6 @@ class ChainExpert:
         self.steps: list[dict] = []
         self.affordance: dict = {}
         self.failure_reason: str | None = None
-        self._finished = False
         self.planner.bind(env)
         self._plan(0)
 
@@ -249,10 +278,8 @@ class ChainExpert:
         for name, i in seg.phases.items():
             self.phases[f"{primitive}.{name}"] = start + i
         self.actions.extend(seg.rows)
-        if primitive != "finish":
-            self.steps.append({"primitive": primitive, "target": target,
-                               "predicate": self.env.step_keys[primitive], "start": start,
-                               "end": len(self.actions) - 1, "verdict": None})
+        self.steps.append({"primitive": primitive, "target": target, "predicate": self.env.step_keys[primitive],
+                           "start": start, "end": len(self.actions) - 1, "verdict": None})
 
     def _plan(self, k: int) -> None:
         from artibench.envs.registry import EXPERTS  # the registry imports this module
@@ -275,7 +302,7 @@ class ChainExpert:
         elif primitive == "pick":
             q, p, rot = self.planner._state()
             if self.actions and self.actions[-1][7] < 0:  # the part expert ended holding the handle
-                away = np.asarray(env.pull_direction(), dtype=np.float64)
+                away = _off_handle(env)
                 q = self.planner.release(seg, away)
                 p = p + away * self.planner.pp.retreat  # the retreat keeps the hand's orientation
             self.planner.pick(seg, q, p, rot)
@@ -286,8 +313,6 @@ class ChainExpert:
 
     def _advance(self) -> bool:
         """Judge the step just executed; plan the next (or the final release). False: stop."""
-        if self._finished:
-            return False
         step = self.steps[-1]
         met = bool(self.env.evaluate()[f"step_{step['primitive']}"][0])
         step["verdict"] = "met" if met else "unmet"
@@ -295,13 +320,9 @@ class ChainExpert:
             self.failure_reason = f"step_failed:{step['primitive']}"
             return False
         if self.k + 1 == len(self.env.chain_steps):
-            self._finished = True
-            if self.actions[-1][7] >= 0:
-                return False
-            seg = _Segment()  # the last step ended holding the handle: let go of it
-            self.planner.release(seg, np.asarray(self.env.pull_direction(), dtype=np.float64))
-            self._append("finish", "", seg)
-            return True
+            # done; a closing step ends holding the shut part's handle, as a close_drawer demo does
+            # (backing off it dragged a just-closed drawer 8 cm open again on 2 of 10 seeds)
+            return False
         self.k += 1
         try:
             self._plan(self.k)

@@ -32,4 +32,5 @@ def run_expert(env, expert, seed: int) -> ExpertRun:
         _, _, _, _, info = env.step(action)
         t += 1
     ok = bool(info["success"][0])
-    return ExpertRun(ok, None if ok else "predicate_false_at_end", t, float(info["open_fraction"][0]))
+    reason = None if ok else getattr(expert, "failure_reason", None) or "predicate_false_at_end"
+    return ExpertRun(ok, reason, t, float(info["open_fraction"][0]))

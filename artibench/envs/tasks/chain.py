@@ -229,6 +229,7 @@ class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
         return np.array([-d / 2 + t, -w / 2 + t, z0 + t]), np.array([d / 2 - t, w / 2 - t, z0 + h])
 
     def place_target(self) -> np.ndarray:
-        """The middle of the cavity's floor."""
+        """The middle of the cavity's front half, on its floor: the open lid leans over the back half."""
         s = self.hinged_spec
-        return (self.cabinet.pose.sp * sapien.Pose([0.0, 0.0, s.plinth_height + s.wall_thickness])).p
+        local = [s.size[0] / 4 - s.wall_thickness / 2, 0.0, s.plinth_height + s.wall_thickness]
+        return (self.cabinet.pose.sp * sapien.Pose(local)).p
