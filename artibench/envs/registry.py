@@ -14,7 +14,7 @@ ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv, "ArtiCloseDrawer-v1": ArtiCloseD
 from artibench.envs.experts.chain_expert import ChainExpert  # noqa: E402
 from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig  # noqa: E402
 from artibench.envs.experts.hinge_expert import HingePushExpert  # noqa: E402
-from artibench.envs.experts.hinge_pull import HingePullExpert  # noqa: E402
+from artibench.envs.experts.hinge_pull import HingePullConfig, HingePullExpert  # noqa: E402
 
 #: expert id (name@version, stored with every demo) → controller factory
 EXPERTS = {
@@ -28,6 +28,9 @@ EXPERTS = {
     "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
     "hinge_push@1": HingePushExpert,
     "hinge_pull@1": HingePullExpert,
+    # a chain's lid opening may end its arc from 52 % of the range where the arm runs out of reach
+    # (revolute_open@1 asks for 50 %): the toolbox's 0.40 m lid, 20 seeds, 13 → 19 chains succeed
+    "hinge_pull_reach@1": partial(HingePullExpert, HingePullConfig(min_fraction=0.52)),
     # long-horizon chains: the part experts above for open/close, IK keyframes for pick/place
     "chain@1": ChainExpert,
 }

@@ -14,10 +14,12 @@ SIMULATED = [v.id for v in SUITE.variations.values() if supported(SUITE, v)]
 
 def test_the_simulated_variations():
     assets = [SUITE.category_of(SUITE.variations[v]).asset for v in SIMULATED]
-    assert assets.count("drawer_cabinet") == 17  # 6 train, 6 L0 test (with distractors), 3 L1, 2 L2
+    # 6 train, 6 L0 test (with distractors), 3 L1, 2 L2, and 4 L4 chains (three store, one tidies and closes)
+    assert assets.count("drawer_cabinet") == 21
     # closing side-hinged doors (3 train, 3 L0, 2 L2) and the laptop lid (train, L0); opening the
-    # oven door and the box lid (train, L0 each)
-    assert assets.count("hinged_box") == 14
+    # oven door and the box lid (train, L0 each); the toolbox chain (L4)
+    assert assets.count("hinged_box") == 15
+    assert sum(SUITE.variations[v].level == "L4" for v in SIMULATED) == 5
 
 
 @pytest.mark.parametrize("vid", SIMULATED)
@@ -47,8 +49,14 @@ def test_unsupported_variations_say_why():
         task_spec_for(SUITE, SUITE.variations["open_trashcan/trashcan/lid"])
     with pytest.raises(UnsupportedVariation, match="no joint 'seat_joint'"):
         task_spec_for(SUITE, SUITE.variations["close_toilet/toilet/seat"])
-    with pytest.raises(UnsupportedVariation, match="long-horizon"):
-        task_spec_for(SUITE, SUITE.variations["bin_dispose_trash/bin/can"])
+    with pytest.raises(UnsupportedVariation, match="opening a lid 0.32 m deep at 0.65 m height"):
+        task_spec_for(SUITE, SUITE.variations["bin_dispose_trash/bin/can"])  # a chain whose first step is out of reach
+    with pytest.raises(UnsupportedVariation, match="through a bottom-hinged door"):
+        task_spec_for(SUITE, SUITE.variations["oven_place_food/oven3/apple"])
+    with pytest.raises(UnsupportedVariation, match="through a left-hinged door"):
+        task_spec_for(SUITE, SUITE.variations["microwave_heat_food/microwave/bread"])
+    with pytest.raises(UnsupportedVariation, match="closing a lid the chain has opened"):
+        task_spec_for(SUITE, SUITE.variations["box_store_toy/box/toy_block"])
 
 
 def test_drawer_parts_map_to_their_joint():

@@ -1,7 +1,7 @@
 """Scripted expert for the long-horizon chains: the part experts for open/close, keyframes for pick/place.
 
 A chain is planned one step at a time, each from the state the previous step left: the part's
-expert (``drawer_ik@1``, ``hinge_pull@1``, ``drawer_close_ik@1``, ``hinge_push@1``) for ``open``
+expert (``drawer_ik@1``, ``hinge_pull_reach@1``, ``drawer_close_ik@1``, ``hinge_push@1``) for ``open``
 and ``close``; for ``pick`` and ``place``, IK keyframes through the same clamped IK as the drawer
 expert:
 
@@ -32,7 +32,7 @@ from artibench.envs.experts.drawer_expert import (GRIPPER_CLOSED, GRIPPER_OPEN, 
 
 #: (object kind, primitive) → expert id of an articulated step
 PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_close_ik@1",
-                ("hinged", "open"): "hinge_pull@1", ("hinged", "close"): "hinge_push@1"}
+                ("hinged", "open"): "hinge_pull_reach@1", ("hinged", "close"): "hinge_push@1"}
 
 
 @dataclass(frozen=True)
@@ -62,10 +62,10 @@ class PickPlaceConfig:
             raise ValueError(f"PickPlaceConfig.drop and rim_margin must be >= 0, got {self.drop}, {self.rim_margin}")
 
 
-def top_down(finger_dir: np.ndarray, current: Rotation, pitch_deg: float = 0.0) -> Rotation:
+def top_down(finger_dir: np.ndarray, current: Rotation | None, pitch_deg: float = 0.0):
     """Hand pointing down with the fingers closing along ``finger_dir`` (made horizontal), tilted
     ``pitch_deg`` about the finger axis (the TCP z leans toward ``finger_dir`` × up); of the two
-    symmetric finger signs, the one nearer the hand's ``current`` orientation.
+    symmetric finger signs, the one nearer the hand's ``current`` orientation (both, for ``None``).
 
     A pitched hand reaches higher and farther: a level top-down hand reaches a TCP 0.55 m high
     at 0.65 m from the base, pitched 30° 0.70 m high (SAPIEN IK on the Panda, measured).
@@ -74,11 +74,9 @@ def top_down(finger_dir: np.ndarray, current: Rotation, pitch_deg: float = 0.0) 
     y /= np.linalg.norm(y)
     lean = np.cross(y, [0.0, 0.0, 1.0])
     p = np.deg2rad(pitch_deg)
-    cands = []
-    for s in (1.0, -1.0):
-        z = np.cos(p) * np.array([0.0, 0.0, -1.0]) + np.sin(p) * lean
-        cands.append(Rotation.from_matrix(np.stack([np.cross(s * y, z), s * y, z], axis=1)))
-    return min(cands, key=lambda r: (r * current.inv()).magnitude())
+    z = np.cos(p) * np.array([0.0, 0.0, -1.0]) + np.sin(p) * lean
+    cands = [Rotation.from_matrix(np.stack([np.cross(s * y, z), s * y, z], axis=1)) for s in (1.0, -1.0)]
+    return cands if current is None else min(cands, key=lambda r: (r * current.inv()).magnitude())
 
 
 def _rot(pose) -> Rotation:
@@ -185,20 +183,30 @@ class PickPlacePlanner(DrawerExpert):
 
     def pick(self, seg: _Segment, q: np.ndarray, tcp_p: np.ndarray, tcp_rot: Rotation) -> None:
         cfg, item = self.pp, self.env.item.pose.sp
-        rot = top_down(item.to_transformation_matrix()[:3, 1], tcp_rot)
         grasp = item.p.astype(np.float64).copy()
         grasp[2] = max(grasp[2], cfg.grasp_min_z)
         hover = grasp + [0.0, 0.0, cfg.hover]
         # high above the item first, then down: a straight line from a lid's top or a drawer's
         # handle to the floor cuts through the object's front corner (measured on the box)
         above = np.array([hover[0], hover[1], min(max(hover[2], tcp_p[2]), cfg.transit_max_z)])
-        to_item = self._sweep(tcp_p, above, tcp_rot, rot, q, "pick.pre_grasp", cfg.transit_tolerance)
         # over the item, change to the arm posture of a floor pick (the rest pose turned toward the
         # item): the posture inherited from a lid's handle kept the forearm low beside the item,
-        # where it struck the box on the way down (measured: panda_link5 against the body)
+        # where it struck the box on the way down (measured: panda_link5 against the body). Of the
+        # two finger signs, the one whose posture stays nearest that pose (the other can need the
+        # shoulder turned round: joint 1 at -2.3 rad, the forearm on the toolbox, measured).
         canonical = self._rest.copy()
         canonical[0] = np.arctan2(grasp[1], grasp[0])
-        q_can = self._ik(pose_from(above, rot), canonical, "pick.pre_grasp")
+        options = []
+        for rot in top_down(item.to_transformation_matrix()[:3, 1], None):
+            try:
+                q_c = self._ik(pose_from(above, rot), canonical, "pick.pre_grasp")
+            except ExpertFailure:
+                continue
+            options.append((float(np.abs(q_c[:7] - canonical[:7]).max()), rot, q_c))
+        if not options:
+            raise ExpertFailure("ik_unreachable:pick.pre_grasp")
+        _, rot, q_can = min(options, key=lambda o: o[0])
+        to_item = self._sweep(tcp_p, above, tcp_rot, rot, q, "pick.pre_grasp", cfg.transit_tolerance)
         to_item += self._joint_move(to_item[-1], q_can)
         if above[2] > hover[2]:
             to_item += self._line(above, hover, rot, to_item[-1], self.config.cartesian_step, "pick.pre_grasp")
