@@ -28,9 +28,14 @@ EXPERTS = {
     "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
     "hinge_push@1": HingePushExpert,
     "hinge_pull@1": HingePullExpert,
-    # a chain's lid opening may end its arc from 52 % of the range where the arm runs out of reach
-    # (revolute_open@1 asks for 50 %): the toolbox's 0.40 m lid, 20 seeds, 13 → 19 chains succeed
-    "hinge_pull_reach@1": partial(HingePullExpert, HingePullConfig(min_fraction=0.52)),
+    # a chain's lid opening: to 60 % of the range (a lid at 70 % stands so high that taking its tab
+    # again to close it was out of reach: box chain 15/20 → 20/20), and the arc may end from 52 %
+    # where the arm runs out of reach (revolute_open@1 asks for 50 %; the toolbox's 0.40 m lid: 13/20 → 19/20)
+    "hinge_pull_reach@1": partial(HingePullExpert, HingePullConfig(target_fraction=0.6, min_fraction=0.52)),
+    # a chain closes the lid it opened by taking the tab again and swinging it back down its arc,
+    # 3 % into the stop (hinge_push@1 presses lids from above, out of reach once they stand open)
+    "hinge_close_pull@1": partial(HingePullExpert, HingePullConfig(closing=True, target_fraction=-0.03,
+                                                                   min_fraction=0.05)),
     # long-horizon chains: the part experts above for open/close, IK keyframes for pick/place
     "chain@1": ChainExpert,
 }

@@ -184,9 +184,4 @@ def _hinged_chain(suite: Suite, v: Variation) -> TaskSpec:
         # the item would go in through a door, from the front: no such place keyframes yet
         raise UnsupportedVariation(f"variation {v.id!r}: placing an item through a {hinge}-hinged door is not "
                                    "scripted yet (chains drop items in through a lid)")
-    if suite.tasks[v.task].steps[-1].primitive == "close":
-        # hinge_push@1 presses a lid from straight above; a lid the chain opened stands at ≈ 70°,
-        # its pressing point ≈ 0.8 m high and 0.73 m out, beyond the Panda (0/10 seeds reached it)
-        raise UnsupportedVariation(f"variation {v.id!r}: closing a lid the chain has opened is not scripted yet "
-                                   "(the push expert presses lids from above; an opened lid's face is out of reach)")
     return _chain_spec(suite, v, _hinged_spec(suite, v, "open"))

@@ -1,13 +1,13 @@
 """Scripted expert for the long-horizon chains: the part experts for open/close, keyframes for pick/place.
 
 A chain is planned one step at a time, each from the state the previous step left: the part's
-expert (``drawer_ik@1``, ``hinge_pull_reach@1``, ``drawer_close_ik@1``, ``hinge_push@1``) for ``open``
+expert (``drawer_ik@1``, ``hinge_pull_reach@1``, ``drawer_close_ik@1``, ``hinge_close_pull@1``) for ``open``
 and ``close``; for ``pick`` and ``place``, IK keyframes through the same clamped IK as the drawer
 expert:
 
-  pick:  ``release`` and ``retreat`` (when the hand still holds a handle), ``pre_grasp`` (a joint
-         move to ``hover`` m above the item, fingers closing across its narrow side, pointing
-         down), ``descend``, ``close``, ``lift``;
+  pick:  ``release`` and ``retreat`` (when the hand still holds a handle), ``pre_grasp`` (over
+         the item, then to ``hover`` m above it, fingers closing across its narrow side, pointing
+         down), then, planned from where the arm settled, ``descend``, ``close``, ``lift``;
   place: ``carry`` (a joint move above the receptacle, the hand leaning ``place_pitch_deg``
          away from the base, fingers across that direction), ``lower`` (until the item's bottom is ``drop`` m above the
          floor, or its rim, whichever is higher), ``release``, ``retreat`` (straight up).
@@ -32,7 +32,7 @@ from artibench.envs.experts.drawer_expert import (GRIPPER_CLOSED, GRIPPER_OPEN, 
 
 #: (object kind, primitive) → expert id of an articulated step
 PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_close_ik@1",
-                ("hinged", "open"): "hinge_pull_reach@1", ("hinged", "close"): "hinge_push@1"}
+                ("hinged", "open"): "hinge_pull_reach@1", ("hinged", "close"): "hinge_close_pull@1"}
 
 
 @dataclass(frozen=True)
@@ -181,7 +181,8 @@ class PickPlacePlanner(DrawerExpert):
         seg.add("retreat", back, GRIPPER_OPEN)
         return back[-1]
 
-    def pick(self, seg: _Segment, q: np.ndarray, tcp_p: np.ndarray, tcp_rot: Rotation) -> None:
+    def pick(self, seg: _Segment, q: np.ndarray, tcp_p: np.ndarray, tcp_rot: Rotation):
+        """To ``hover`` m above the item, in a floor-pick posture; returns (hover, grasp, rotation)."""
         cfg, item = self.pp, self.env.item.pose.sp
         grasp = item.p.astype(np.float64).copy()
         grasp[2] = max(grasp[2], cfg.grasp_min_z)
@@ -210,13 +211,24 @@ class PickPlacePlanner(DrawerExpert):
         to_item += self._joint_move(to_item[-1], q_can)
         if above[2] > hover[2]:
             to_item += self._line(above, hover, rot, to_item[-1], self.config.cartesian_step, "pick.pre_grasp")
-        q_h = to_item[-1]
-        seg.add("pre_grasp", to_item + [q_h] * cfg.settle_steps, GRIPPER_OPEN)
-        down = self._line(hover, grasp, rot, q_h, self.config.cartesian_step, "pick.descend")
-        # the PD-driven arm lags its targets by centimetres: wait at the bottom before closing
+        seg.add("pre_grasp", to_item + [to_item[-1]] * cfg.settle_steps, GRIPPER_OPEN)
+        return hover, grasp, rot
+
+    def pick_grasp(self, seg: _Segment, hover: np.ndarray, grasp: np.ndarray, rot: Rotation) -> None:
+        """From the hover pose as the arm really holds it: descend, close, lift.
+
+        The PD-driven arm settles up to 1.6 cm beside its target (measured over the box; enough to
+        squeeze a sphere out of the fingers), so the rest of the pick is commanded shifted by the
+        error it shows now: the fingers close centred on the item."""
+        cfg = self.pp
+        q, p, _ = self._state()
+        err = p - hover
+        hover_c, grasp_c = hover - err, grasp - err
+        down = self._line(hover_c, grasp_c, rot, q, self.config.cartesian_step, "pick.descend")
+        # the arm lags its targets while moving: wait at the bottom before closing
         seg.add("descend", down + [down[-1]] * cfg.settle_steps, GRIPPER_OPEN)
         seg.add("close", [down[-1]] * cfg.close_steps, GRIPPER_CLOSED)
-        seg.add("lift", self._line(grasp, grasp + [0.0, 0.0, cfg.lift], rot, down[-1], self.config.cartesian_step,
+        seg.add("lift", self._line(grasp_c, grasp_c + [0.0, 0.0, cfg.lift], rot, down[-1], self.config.cartesian_step,
                                    "pick.lift"), GRIPPER_CLOSED)
 
     def place(self, seg: _Segment) -> None:
@@ -264,6 +276,7 @@ class ChainExpert:
         self.steps: list[dict] = []
         self.affordance: dict = {}
         self.failure_reason: str | None = None
+        self._then = None  # (hover, grasp, rotation) of a pick whose grasp is still to plan
         self.planner.bind(env)
         self._plan(0)
 
@@ -281,11 +294,14 @@ class ChainExpert:
     def _kind(self) -> str:
         return "hinged" if hasattr(self.env, "hinged_spec") else "drawer"
 
-    def _append(self, primitive: str, target: str, seg: _Segment) -> None:
+    def _append(self, primitive: str, target: str, seg: _Segment, extend: bool = False) -> None:
         start = len(self.actions)
         for name, i in seg.phases.items():
             self.phases[f"{primitive}.{name}"] = start + i
         self.actions.extend(seg.rows)
+        if extend:  # the second half of a step planned in two (the pick's grasp)
+            self.steps[-1]["end"] = len(self.actions) - 1
+            return
         self.steps.append({"primitive": primitive, "target": target, "predicate": self.env.step_keys[primitive],
                            "start": start, "end": len(self.actions) - 1, "verdict": None})
 
@@ -313,14 +329,23 @@ class ChainExpert:
                 away = _off_handle(env)
                 q = self.planner.release(seg, away)
                 p = p + away * self.planner.pp.retreat  # the retreat keeps the hand's orientation
-            self.planner.pick(seg, q, p, rot)
+            self._then = self.planner.pick(seg, q, p, rot)  # the grasp is planned once the arm is there
             self._append("pick", env.item.name, seg)
         else:
             self.planner.place(seg)
             self._append("place", env.target_link.name, seg)
 
     def _advance(self) -> bool:
-        """Judge the step just executed; plan the next (or the final release). False: stop."""
+        """Judge the step just executed and plan the next; False: stop."""
+        if self._then is not None:  # the pick's grasp, from where the arm really is
+            seg, args, self._then = _Segment(), self._then, None
+            try:
+                self.planner.pick_grasp(seg, *args)
+            except ExpertFailure as exc:
+                self.failure_reason = exc.reason
+                return False
+            self._append("pick", self.env.item.name, seg, extend=True)
+            return True
         step = self.steps[-1]
         met = bool(self.env.evaluate()[f"step_{step['primitive']}"][0])
         step["verdict"] = "met" if met else "unmet"

@@ -58,9 +58,17 @@ class HingePullConfig:
     # the approach tilted down about the bar (the fingers still close across it): a level hand at
     # handle height puts the Panda's joint 6 at its limit, and the arc tilts the hand further
     approach_pitch_deg: float = 30.0
+    # swing the part shut instead: the arc runs down to ``target_fraction`` (below 0 presses it
+    # against its stop) and must get below ``min_fraction``; the hand is the one that would grasp
+    # the handle of the shut part (a lid's tab from above), which still holds it when the lid stands open
+    closing: bool = False
 
     def __post_init__(self) -> None:
-        if not 0 < self.min_fraction <= self.target_fraction <= 1:
+        if self.closing:
+            if not -0.1 <= self.target_fraction < self.min_fraction < 1:
+                raise ValueError(f"HingePullConfig(closing=True) needs -0.1 <= target_fraction < min_fraction < 1, "
+                                 f"got {self.target_fraction} and {self.min_fraction}")
+        elif not 0 < self.min_fraction <= self.target_fraction <= 1:
             raise ValueError(f"HingePullConfig needs 0 < min_fraction <= target_fraction <= 1, got "
                              f"{self.min_fraction} and {self.target_fraction}")
 
@@ -123,6 +131,13 @@ class HingePullExpert(DrawerExpert):
         tcp0 = env.agent.tcp.pose.sp
         now = Rotation.from_quat([*tcp0.q[1:], tcp0.q[0]])
         bar = env.handle_axis()
+        hinge = env.hinge_frame()
+        theta0 = float(env.cabinet.get_qpos()[0, env.target_qidx])
+        limit = env.joint_limit
+        if cfg.closing:  # the face normal and bar of the shut part: the hand that opens it, reversed
+            h = hinge.to_transformation_matrix()[:3, :3]
+            back = h @ Rotation.from_euler("x", -theta0).as_matrix() @ h.T
+            out, bar = back @ out, back @ bar
         rot = across_bar(_pitched(-out, bar, cfg.approach_pitch_deg), bar, now)
         back_off = -rot.as_matrix()[:, 2]  # from the handle back along the approach axis
 
@@ -144,17 +159,15 @@ class HingePullExpert(DrawerExpert):
         add("close", [approach[-1]] * cfg.close_steps, GRIPPER_CLOSED)
 
         # the grasp in the hinge's joint frame at angle 0: G = Rx(-θ0) · hinge⁻¹ · T_grasp
-        hinge = env.hinge_frame()
-        theta0 = float(env.cabinet.get_qpos()[0, env.target_qidx])
-        limit = env.joint_limit
         grasp_in_part = sapien.Pose(q=_rx(-theta0)) * hinge.inv() * _pose(handle, rot)
         q, path = approach[-1], []
-        for th in np.arange(theta0, cfg.target_fraction * limit, np.deg2rad(cfg.arc_step_deg))[1:]:
+        step = np.deg2rad(cfg.arc_step_deg) * (-1.0 if cfg.closing else 1.0)
+        for th in np.arange(theta0, cfg.target_fraction * limit, step)[1:]:
             held = hinge * sapien.Pose(q=_rx(float(th))) * grasp_in_part
             world = sapien.Pose(held.p, _pose(held.p, rot).q)  # the hand keeps its grasp orientation
             q_next = self._ik_near(world, q)
             if q_next is None:
-                if th < cfg.min_fraction * limit:
+                if (th > cfg.min_fraction * limit) if cfg.closing else (th < cfg.min_fraction * limit):
                     raise ExpertFailure("ik_unreachable:pull")
                 break  # far enough: stop where the arm can still follow
             q = q_next

@@ -71,14 +71,16 @@ class ChainMixin:
     Args (on top of the scene's):
         items: one item, ``{"id": str, "shape": ..., "size": [...]}`` (``ItemSpec`` fields).
         chain_steps: ``open, pick, place`` or ``open, pick, place, close``.
-        item_xy: where the item rests (world x, y, m), ``item_xy_noise`` the uniform spread about it,
+        item_xy: where the item rests (world x, y, m; default the scene's ``ITEM_XY``),
+            ``item_xy_noise`` the uniform spread about it,
             ``item_yaw`` the spread of its yaw (rad, ±).
     """
 
     OPEN_KEY = CLOSE_KEY = ""
+    ITEM_XY = (0.36, -0.30)  # where the item rests by default (world x, y)
 
     def __init__(self, *args, items: list | None = None, chain_steps=("open", "pick", "place"),
-                 item_xy=(0.36, -0.30), item_xy_noise=(0.04, 0.05), item_yaw: float = np.pi / 2, **kwargs):
+                 item_xy=None, item_xy_noise=(0.04, 0.05), item_yaw: float = np.pi / 2, **kwargs):
         items = list(DEFAULT_ITEMS) if items is None else items
         if not items or len(items) != 1:
             raise ValueError(f"items: a chain moves exactly one item, got {items!r}")
@@ -86,7 +88,7 @@ class ChainMixin:
         self.item_id = str(item.pop("id", "item"))
         self.item_spec = ItemSpec(**{k: tuple(v) if isinstance(v, list) else v for k, v in item.items()})
         self.chain_steps = check_chain(chain_steps)
-        self.item_xy = tuple(float(v) for v in item_xy)
+        self.item_xy = tuple(float(v) for v in (self.ITEM_XY if item_xy is None else item_xy))
         self.item_xy_noise = tuple(float(v) for v in item_xy_noise)
         self.item_yaw = float(item_yaw)
         self.step_keys = {"open": self.OPEN_KEY, **ITEM_PREDICATES}
@@ -212,6 +214,9 @@ class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
     """
 
     OPEN_KEY, CLOSE_KEY = "revolute_open@1", "revolute_closed@1"
+    # further aside than beside a drawer cabinet: a box's front corner stands at x ≈ 0.44 m,
+    # y ≈ -0.3 m, where the hand and the wrist camera struck it picking the apple (measured)
+    ITEM_XY = (0.34, -0.42)
 
     def __init__(self, *args, hinged: dict | None = None, cabinet_x: float = 0.65, **kwargs):
         hinged = dict(DEFAULT_LIDDED) if hinged is None else hinged
