@@ -80,7 +80,8 @@ def _run(env, expert, seed, hook=None):
     return t, info
 
 
-@pytest.mark.parametrize("vid", ["drawer_store_stationery/drawer/top/pen", "drawer_tidy_and_close/drawer/bottom/eraser"])
+@pytest.mark.parametrize("vid", ["drawer_store_stationery/drawer/top/pen", "drawer_tidy_and_close/drawer/bottom/eraser",
+                                 "box_store_toy/box/apple"])
 def test_the_chain_expert_verifies_every_step(vid):
     spec = task_spec_for(SUITE, SUITE.variations[vid])
     env, expert = make_env(spec, obs_mode="state_dict"), ChainExpert()

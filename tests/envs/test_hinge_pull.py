@@ -33,6 +33,17 @@ def test_fingers_close_across_the_bar():
 def test_config_is_validated():
     with pytest.raises(ValueError, match="min_fraction"):
         HingePullConfig(min_fraction=0.8, target_fraction=0.7)
+    with pytest.raises(ValueError, match=r"closing=True\) needs -0.1 <= target_fraction < min_fraction"):
+        HingePullConfig(closing=True, target_fraction=0.7)
+
+
+def test_the_closing_pull_swings_an_open_lid_shut():
+    spec = task_spec_for(SUITE, SUITE.variations["open_box/box/lid"])
+    env = make_env(spec, obs_mode="state_dict", initial_open_fraction=0.6, predicate="revolute_closed@1")
+    run = runner.run_expert(env, EXPERTS["hinge_close_pull@1"](), seed=3)
+    q = float(env.unwrapped.cabinet.get_qpos()[0, env.unwrapped.target_qidx])
+    env.close()
+    assert run.success and q < 0.08 * env.unwrapped.joint_limit, (run, q)
 
 
 @pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])

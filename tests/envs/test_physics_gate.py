@@ -17,9 +17,9 @@ def test_the_simulated_variations():
     # 6 train, 6 L0 test (with distractors), 3 L1, 2 L2, and 4 L4 chains (three store, one tidies and closes)
     assert assets.count("drawer_cabinet") == 21
     # closing side-hinged doors (3 train, 3 L0, 2 L2) and the laptop lid (train, L0); opening the
-    # oven door and the box lid (train, L0 each); the toolbox chain (L4)
-    assert assets.count("hinged_box") == 15
-    assert sum(SUITE.variations[v].level == "L4" for v in SIMULATED) == 5
+    # oven door and the box lid (train, L0 each); the toolbox and box chains (L4)
+    assert assets.count("hinged_box") == 17
+    assert sum(SUITE.variations[v].level == "L4" for v in SIMULATED) == 7
 
 
 @pytest.mark.parametrize("vid", SIMULATED)
@@ -55,8 +55,6 @@ def test_unsupported_variations_say_why():
         task_spec_for(SUITE, SUITE.variations["oven_place_food/oven3/apple"])
     with pytest.raises(UnsupportedVariation, match="through a left-hinged door"):
         task_spec_for(SUITE, SUITE.variations["microwave_heat_food/microwave/bread"])
-    with pytest.raises(UnsupportedVariation, match="closing a lid the chain has opened"):
-        task_spec_for(SUITE, SUITE.variations["box_store_toy/box/toy_block"])
 
 
 def test_drawer_parts_map_to_their_joint():
