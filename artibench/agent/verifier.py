@@ -5,8 +5,9 @@
 * ``part_open`` / ``part_closed``: the step's part's joint displacement as a fraction of its range,
   judged by the scene's versioned success predicate (the one episodes are scored by) applied to
   that joint — so a plan that grounds the wrong part is caught on the part it actually moved;
-* ``item_grasped``: ManiSkill's ``is_grasping`` on the item; ``item_inside``: the item's centre
-  inside the container's bounding box (both for the long-horizon chains, not simulated yet).
+* ``item_grasped`` / ``item_inside``: a chain scene's versioned item predicates (``item_lifted@1``:
+  held by ManiSkill's ``is_grasping`` 3 cm above where it rested; ``item_in_part@1``: its centre in
+  the receptacle's box, released), with the item's position as evidence.
 
 The agent asks after each attempt; an unmet condition is refined (the next memory entry) and
 retried a bounded number of times, then recorded with its evidence as the failure reason.
@@ -56,9 +57,20 @@ def _part_check(name: str) -> Callable:
     return check
 
 
-def _not_simulated(name: str) -> Callable:
+def _item_check(name: str, cue: str) -> Callable:
+    """A chain scene's own item cue (``step_pick``: held above where it rested; ``step_place``: its
+    centre inside the receptacle, released), with the item's pose as evidence."""
+
     def check(env, step, joint: str | None) -> Verdict:
-        raise VerifierError(f"{name}: rigid pick/place is not simulated yet, so it cannot be verified")
+        item = getattr(env, "item", None)
+        if item is None:
+            raise VerifierError(f"{name}: the scene has no rigid item (not a chain scene)")
+        carried = step.item or (step.target if step.primitive == "pick" else None)
+        if carried not in (None, env.item_id):  # a plan grounded in another item is caught, not judged
+            raise VerifierError(f"{name}: the step's item {carried!r} is not the scene's item {env.item_id!r}")
+        met = bool(env.evaluate()[cue][0])
+        return Verdict(met, name, {"item": env.item_id, "item_position": [round(float(v), 4) for v in item.pose.p[0]],
+                                   "predicate_version": env.step_keys["pick" if cue == "step_pick" else "place"]})
 
     return check
 
@@ -66,8 +78,8 @@ def _not_simulated(name: str) -> Callable:
 PREDICATES: dict[str, Callable] = {
     "part_open": _part_check("part_open"),
     "part_closed": _part_check("part_closed"),
-    "item_grasped": _not_simulated("item_grasped"),
-    "item_inside": _not_simulated("item_inside"),
+    "item_grasped": _item_check("item_grasped", "step_pick"),
+    "item_inside": _item_check("item_inside", "step_place"),
 }
 
 

@@ -86,7 +86,7 @@ def test_the_verifier_catches_a_deliberately_failed_step():
         assert [h["met"] for h in v.history] == [False, True, False]
         with pytest.raises(VerifierError, match="no joint 'lid_joint'"):
             v.check(env.unwrapped, step, "lid_joint", 12)
-        with pytest.raises(VerifierError, match="not simulated yet"):
+        with pytest.raises(VerifierError, match="the scene has no rigid item"):
             v.check(env.unwrapped, PlanStep("pick", "pen", None, None, {"predicate": "item_grasped"}), None, 12)
     finally:
         env.close()

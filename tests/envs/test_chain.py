@@ -134,3 +134,27 @@ def test_a_chain_demo_is_stored_with_its_steps_and_item_events(tmp_path):
     assert not [e for e in side.events if e.name in ("slip", "failure")]
     ds = LeRobotDataset("artibench/" + cfg.dataset.replace("/", "__"), root=DataRoot(tmp_path).dataset_path(cfg.dataset))
     assert ds.num_episodes == 1 and ds.num_frames == row.frames == side.plan["steps"][-1]["end"] + 1
+
+
+def test_the_verifier_judges_item_steps_on_a_chain_scene():
+    from artibench.agent.reasoner import PlanStep
+    from artibench.agent.verifier import Verifier, VerifierError
+
+    spec = task_spec_for(SUITE, SUITE.variations["drawer_store_stationery/drawer/middle/eraser"])
+    env, expert, verifier = make_env(spec, obs_mode="state_dict"), ChainExpert(), Verifier()
+    pick = PlanStep("pick", "eraser", None, None, {"predicate": "item_grasped"})
+    place = PlanStep("place", "drawer", "middle", "eraser", {"predicate": "item_inside"})
+    verdicts = {}
+
+    def judge(t, u, ex):
+        if t == ex.phases.get("pick.lift", -1) + 10:
+            verdicts["held"] = verifier.check(u, pick, None, t).met
+        if t == 0:
+            verdicts["before"] = verifier.check(u, pick, None, t).met
+    _, info = _run(env, expert, seed=2**30 + 5, hook=judge)
+    verdicts["placed"] = verifier.check(env.unwrapped, place, None, 999).met
+    with pytest.raises(VerifierError, match="'pen' is not the scene's item 'eraser'"):
+        verifier.check(env.unwrapped, PlanStep("pick", "pen", None, None, {"predicate": "item_grasped"}), None, 0)
+    env.close()
+    assert bool(info["success"][0]) and verdicts == {"before": False, "held": True, "placed": True}
+    assert verifier.history[-1]["predicate_version"] == "item_in_part@1"
