@@ -2,7 +2,7 @@
 
 Three checks on a variation's scene, state-only (no rendering):
   * rest: with the arm holding still and nothing touching the object, no joint drifts by more
-    than ``max_drift`` over ``rest_seconds``;
+    than ``max_drift`` over ``rest_seconds`` (nor does a chain's rigid item move that far);
   * reset: no two bodies interpenetrate by more than ``max_penetration`` right after reset;
   * reach: the variation's scripted expert can solve IK for every keyframe (so the part's
     range is reachable by the Panda from its base) for at least one of ``reach_seeds`` placements
@@ -70,12 +70,18 @@ def physics_gate(spec: TaskSpec, seed: int = 0, rest_seconds: float = 2.0, max_d
             problems.append(f"not reachable on {reach_seeds} placements: {reasons[0]}")
         env.reset(seed=seed)
         env.step(hold)
-        drift = 0.0
+        item = getattr(u, "item", None)  # a chain's rigid item must rest where it was put, too
+        p0 = item.pose.p[0].numpy().copy() if item is not None else None
+        drift = item_drift = 0.0
         for _ in range(int(rest_seconds * u.control_freq)):
             env.step(hold)
             drift = max(drift, float(np.abs(u.cabinet.get_qpos()[0].numpy() - q0).max()))
+            if item is not None:
+                item_drift = max(item_drift, float(np.linalg.norm(item.pose.p[0].numpy() - p0)))
         if drift > max_drift:
             problems.append(f"a joint drifts {drift * 1000:.2f} mm (or mrad) at rest")
+        if item_drift > max_drift:
+            problems.append(f"the item {item.name!r} moves {item_drift * 1000:.2f} mm at rest")
     finally:
         env.close()
     return GateReport(spec.variation, seed, drift, worst_pen, reachable, problems)

@@ -63,3 +63,13 @@ def test_drawer_parts_map_to_their_joint():
     assert spec.level == "L1" and spec.expert == "drawer_close_ik@1"
     l0 = task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top@L0"])
     assert l0.env_kwargs["distractors"] == 2 and l0.env_kwargs["placement_yaw"] > spec.env_kwargs["placement_yaw"]
+
+
+def test_gate_fails_an_item_that_does_not_rest():
+    spec = task_spec_for(SUITE, SUITE.variations["box_store_toy/box/apple"])
+    assert physics_gate(spec, seed=2**30 + 1).passed  # on the floor beside the box the apple rests
+    # half a centimetre into the box's front face: the solver pushes it out and the apple rolls away
+    buried = dataclasses.replace(spec, env_kwargs={**spec.env_kwargs, "placement_xy": [0, 0], "placement_yaw": 0.0,
+                                                   "item_xy": [0.475 - 0.03, 0.0], "item_xy_noise": [0, 0]})
+    report = physics_gate(buried)
+    assert any("the item 'item_apple' moves" in p for p in report.problems), report.problems
