@@ -13,7 +13,7 @@ ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv, "ArtiCloseDrawer-v1": ArtiCloseD
 
 from artibench.envs.experts.chain_expert import ChainExpert  # noqa: E402
 from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig  # noqa: E402
-from artibench.envs.experts.hinge_expert import HingePushExpert  # noqa: E402
+from artibench.envs.experts.hinge_expert import HingeExpertConfig, HingePushExpert  # noqa: E402
 from artibench.envs.experts.hinge_pull import HingePullConfig, HingePullExpert  # noqa: E402
 
 #: expert id (name@version, stored with every demo) → controller factory
@@ -27,6 +27,8 @@ EXPERTS = {
     # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
     "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
     "hinge_push@1": HingePushExpert,
+    # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
+    "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),
     "hinge_pull@1": HingePullExpert,
     # a chain's lid opening: to 60 % of the range (a lid at 70 % stands so high that taking its tab
     # again to close it was out of reach: box chain 15/20 → 20/20), and the arc may end from 52 %

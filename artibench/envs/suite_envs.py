@@ -137,7 +137,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     if primitive == "close":
         # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
         kwargs["initial_open_fraction"] = 0.4 if width < 0.55 else 0.25
-        env_id, expert = "ArtiCloseHinged-v1", "hinge_push@1"
+        env_id, expert = "ArtiCloseHinged-v1", "hinge_push@2"
     else:
         env_id, expert = "ArtiOpenHinged-v1", "hinge_pull@1"
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,

@@ -94,3 +94,15 @@ def test_push_expert_shuts_a_side_hinged_door(hinge):
     run = runner.run_expert(env, expert, 3)
     env.close()
     assert run.success and list(expert.phases)[:3] == ["pre_push", "approach", "push"]
+
+
+def test_push_expert_v2_only_adds_ik_restarts_where_v1_fails():
+    env = gym.make("ArtiCloseHinged-v1", obs_mode="state_dict", control_mode="pd_joint_pos",
+                   hinged={"size": [0.38, 0.5, 0.3], "hinge": "left", "limit_deg": 100}, initial_open_fraction=0.4)
+    env.reset(seed=3)
+    v1, v2 = EXPERTS["hinge_push@1"](), EXPERTS["hinge_push@2"]()
+    v1.reset(env.unwrapped)
+    v2.reset(env.unwrapped)
+    env.close()
+    assert v2.hinge_config.ik_restarts == 12 and v1.hinge_config.ik_restarts == 0
+    assert np.array_equal(v1.current_plan.actions, v2.current_plan.actions)  # a plan v1 finds is kept

@@ -37,6 +37,10 @@ class HingeExpertConfig:
     max_joint_step: float = 0.06
     settle_steps: int = 5
     ik_iterations: int = 800
+    # when IK from the previous waypoint and from the rest pose both fail, retry from this many
+    # fixed perturbations of the previous waypoint (0: fail at once, as version 1 does); measured on
+    # close_microwave@L0's 50 seeds: 0 → 44/50, 12 → 49/50
+    ik_restarts: int = 0
 
 
 def _rot_facing(normal: np.ndarray, current: Rotation) -> Rotation:
@@ -60,6 +64,19 @@ class HingePushExpert(DrawerExpert):
         # arcs visit wrist orientations far from the IK seeds: allow the solver more iterations
         super().__init__(DrawerExpertConfig(ik_iterations=(config or HingeExpertConfig()).ik_iterations))
         self.hinge_config = config or HingeExpertConfig()
+        rng = np.random.default_rng(0)  # fixed perturbations: the same state gives the same plan
+        self._restarts = [rng.uniform(-0.5, 0.5, 7) for _ in range(self.hinge_config.ik_restarts)]
+
+    def _ik(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str) -> np.ndarray:
+        try:
+            return super()._ik(world_pose, q_init, name)
+        except ExpertFailure:
+            for offset in self._restarts:  # only where the plain seeds failed: plans that worked are unchanged
+                try:
+                    return super()._ik(world_pose, np.asarray(q_init, dtype=np.float64) + np.r_[offset, 0.0, 0.0], name)
+                except ExpertFailure:
+                    continue
+            raise
 
     def _push_point(self, spec) -> tuple[np.ndarray, np.ndarray]:
         """Push point and outward face normal of the closed part, object (body) frame."""
