@@ -8,6 +8,7 @@ from pathlib import Path
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import default_home
 from artibench.datasets.suite import load_suite, render_suite
+from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 
 
 @dataclass
@@ -24,8 +25,20 @@ class SplitsConfig:
 
 
 def show_suite(name: str) -> str:
-    """The suite's listing (counts, then every variation by split and level)."""
-    return render_suite(load_suite(name))
+    """The suite's listing (counts, then every variation by split and level), and which variations
+    this version can simulate: the others are named with the reason (as ``generate`` names them)."""
+    suite = load_suite(name)
+    missing = []
+    for v in suite.variations.values():
+        try:
+            task_spec_for(suite, v)
+        except UnsupportedVariation as exc:
+            missing.append(f"  {exc}")
+    n = len(suite.variations)
+    lines = [render_suite(suite), "", f"simulated: {n - len(missing)} of {n} variations"]
+    if missing:
+        lines += [f"not simulated yet ({len(missing)}):", *missing]
+    return "\n".join(lines)
 
 
 def make_splits(cfg: SplitsConfig) -> str:
