@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import atexit
 import hashlib
 import os
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -12,7 +14,9 @@ import pytest
 os.environ.setdefault("HF_HUB_OFFLINE", "1")
 os.environ.setdefault("WANDB_MODE", "offline")
 # derived artifacts (decimated meshes) go to a private cache, not the user's ~/.cache
-os.environ.setdefault("ARTIBENCH_CACHE", tempfile.mkdtemp(prefix="artibench-test-cache-"))
+if "ARTIBENCH_CACHE" not in os.environ:
+    os.environ["ARTIBENCH_CACHE"] = tempfile.mkdtemp(prefix="artibench-test-cache-")
+    atexit.register(shutil.rmtree, os.environ["ARTIBENCH_CACHE"], True)  # ours: gone with the session
 
 from artibench.pipelines.generate import GenerateConfig, GenerateSummary, generate  # noqa: E402
 
@@ -30,8 +34,6 @@ def generated(tmp_path_factory) -> tuple[Path, GenerateSummary]:
 @pytest.fixture
 def home(generated, tmp_path) -> Path:
     """A private copy of the generated data root (2 stored episodes), for a test that changes it."""
-    import shutil
-
     src, _ = generated
     shutil.copytree(src, tmp_path / "home", symlinks=True)
     return tmp_path / "home"
@@ -40,8 +42,6 @@ def home(generated, tmp_path) -> Path:
 @pytest.fixture(scope="session")
 def trained(generated, tmp_path_factory) -> Path:
     """A copy of the generated root holding a tiny policy trained for 3 steps (run ``r``); returns its run dir."""
-    import shutil
-
     from artibench.pipelines.train import TrainConfig, train
 
     src, _ = generated

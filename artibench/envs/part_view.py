@@ -56,6 +56,22 @@ def visible_pixels(obs: dict, seg_ids: set[int]) -> dict[str, int]:
             for cam, uid in CAMERAS.items() if uid in obs["sensor_data"]}
 
 
+def labelled_points(obs: dict, env, cameras: tuple[str, ...] | None = None) -> np.ndarray:
+    """Every valid pixel of the observation's cameras as a world point with its segmentation id.
+
+    Returns:
+        (N, 4) float64: x, y, z (world, m) and the segmentation id; ``cameras`` (``CAMERAS``
+        names) limits the views (default: every camera in ``obs``).
+    """
+    uids = [CAMERAS[c] for c in cameras] if cameras is not None else list(obs["sensor_data"])
+    sensors = {uid: env._sensors[uid] for uid in uids}
+    view = {"sensor_data": {k: dict(obs["sensor_data"][k]) for k in uids}, "sensor_param": obs["sensor_param"]}
+    pcd = sensor_data_to_pointcloud(view, sensors)["pointcloud"]
+    xyzw = _np(pcd["xyzw"][0])
+    keep = xyzw[:, 3] > 0  # ManiSkill sets w = 0 where a pixel shows nothing (segmentation 0)
+    return np.concatenate([xyzw[keep, :3], _np(pcd["segmentation"][0])[keep, :1]], axis=1).astype(np.float64)
+
+
 def capture_region(obs: dict, env, seg_ids: set[int], camera: str = "front") -> dict:
     """Crop (from ``camera``) and cloud (every camera) of the pixels whose segmentation is in ``seg_ids``.
 
@@ -74,12 +90,8 @@ def capture_region(obs: dict, env, seg_ids: set[int], camera: str = "front") -> 
         r0, r1 = max(rows.min() - CROP_MARGIN, 0), min(rows.max() + CROP_MARGIN + 1, h)
         c0, c1 = max(cols.min() - CROP_MARGIN, 0), min(cols.max() + CROP_MARGIN + 1, w)
         crop = np.asarray(Image.fromarray(rgb[r0:r1, c0:c1]).resize((CROP_SIZE, CROP_SIZE), Image.BILINEAR))
-    sensors = {uid: env._sensors[uid] for uid in obs["sensor_data"]}
-    view = {"sensor_data": {k: dict(v) for k, v in obs["sensor_data"].items()}, "sensor_param": obs["sensor_param"]}
-    pcd = sensor_data_to_pointcloud(view, sensors)["pointcloud"]
-    xyz = _np(pcd["xyzw"][0])[:, :3]
-    sel = np.isin(_np(pcd["segmentation"][0, :, 0]), ids)
-    pts = xyz[sel].astype(np.float64)
+    pts = labelled_points(obs, env)
+    pts = pts[np.isin(pts[:, 3], ids), :3]
     cloud = np.zeros((PART_POINTS, 3), dtype=np.float32)
     if len(pts):
         pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts))

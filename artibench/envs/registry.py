@@ -2,8 +2,8 @@
 
 from functools import partial
 
-from artibench.envs.tasks.drawer import ArtiCloseDrawerEnv, ArtiOpenDrawerEnv
 from artibench.envs.tasks.chain import ArtiChainDrawerEnv, ArtiChainHingedEnv
+from artibench.envs.tasks.drawer import ArtiCloseDrawerEnv, ArtiOpenDrawerEnv
 from artibench.envs.tasks.hinged import ArtiCloseHingedEnv, ArtiOpenHingedEnv
 
 #: env id → class, for tests that parametrise over every registered env

@@ -27,8 +27,7 @@ import numpy as np
 import sapien
 from scipy.spatial.transform import Rotation, Slerp
 
-from artibench.envs.experts.drawer_expert import (GRIPPER_CLOSED, GRIPPER_OPEN, DrawerExpert, ExpertFailure,
-                                                  pose_from)
+from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, DrawerExpert, ExpertFailure, pose_from
 
 #: (object kind, primitive) → expert id of an articulated step
 PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_close_ik@1",
@@ -181,10 +180,12 @@ class PickPlacePlanner(DrawerExpert):
         seg.add("retreat", back, GRIPPER_OPEN)
         return back[-1]
 
-    def pick(self, seg: _Segment, q: np.ndarray, tcp_p: np.ndarray, tcp_rot: Rotation):
-        """To ``hover`` m above the item, in a floor-pick posture; returns (hover, grasp, rotation)."""
-        cfg, item = self.pp, self.env.item.pose.sp
-        grasp = item.p.astype(np.float64).copy()
+    def pick(self, seg: _Segment, q: np.ndarray, tcp_p: np.ndarray, tcp_rot: Rotation, grasp: np.ndarray,
+             finger_dir: np.ndarray, name: str = "pick.pre_grasp"):
+        """To ``hover`` m above ``grasp`` (the TCP's grasp point, world) in a floor-pick posture, the
+        fingers to close along ``finger_dir`` (horizontal part used); returns (hover, grasp, rotation)."""
+        cfg = self.pp
+        grasp = np.array(grasp, dtype=np.float64)
         grasp[2] = max(grasp[2], cfg.grasp_min_z)
         hover = grasp + [0.0, 0.0, cfg.hover]
         # high above the item first, then down: a straight line from a lid's top or a drawer's
@@ -198,19 +199,19 @@ class PickPlacePlanner(DrawerExpert):
         canonical = self._rest.copy()
         canonical[0] = np.arctan2(grasp[1], grasp[0])
         options = []
-        for rot in top_down(item.to_transformation_matrix()[:3, 1], None):
+        for rot in top_down(np.asarray(finger_dir, dtype=np.float64), None):
             try:
-                q_c = self._ik(pose_from(above, rot), canonical, "pick.pre_grasp")
+                q_c = self._ik(pose_from(above, rot), canonical, name)
             except ExpertFailure:
                 continue
             options.append((float(np.abs(q_c[:7] - canonical[:7]).max()), rot, q_c))
         if not options:
-            raise ExpertFailure("ik_unreachable:pick.pre_grasp")
+            raise ExpertFailure(f"ik_unreachable:{name}")
         _, rot, q_can = min(options, key=lambda o: o[0])
-        to_item = self._sweep(tcp_p, above, tcp_rot, rot, q, "pick.pre_grasp", cfg.transit_tolerance)
+        to_item = self._sweep(tcp_p, above, tcp_rot, rot, q, name, cfg.transit_tolerance)
         to_item += self._joint_move(to_item[-1], q_can)
         if above[2] > hover[2]:
-            to_item += self._line(above, hover, rot, to_item[-1], self.config.cartesian_step, "pick.pre_grasp")
+            to_item += self._line(above, hover, rot, to_item[-1], self.config.cartesian_step, name)
         seg.add("pre_grasp", to_item + [to_item[-1]] * cfg.settle_steps, GRIPPER_OPEN)
         return hover, grasp, rot
 
@@ -231,19 +232,20 @@ class PickPlacePlanner(DrawerExpert):
         seg.add("lift", self._line(grasp_c, grasp_c + [0.0, 0.0, cfg.lift], rot, down[-1], self.config.cartesian_step,
                                    "pick.lift"), GRIPPER_CLOSED)
 
-    def place(self, seg: _Segment) -> None:
-        cfg, env = self.pp, self.env
+    def place(self, seg: _Segment, held: np.ndarray, half: float, target: np.ndarray, rim: float) -> None:
+        """Carry the held item over ``target`` (world, on the receptacle's floor), lower it and let go.
+
+        ``held``: the item's centre in the hand's frame; ``half``: its half height; ``rim``: the
+        world height of the receptacle's rim (the item is released no lower than ``drop`` above
+        the floor, and the hand stays ``rim_margin`` under the rim at most)."""
+        cfg = self.pp
         q, p, rot_now = self._state()
-        item = env.item.pose.sp
-        held = rot_now.inv().apply(item.p - p)  # item centre in the hand's frame, as it is really held
-        frame = env.receptacle_pose().sp
-        radial = env.place_target()[:2] / np.linalg.norm(env.place_target()[:2])
+        target = np.asarray(target)
+        radial = target[:2] / np.linalg.norm(target[:2])
         # fingers across the way from the base to the receptacle, the hand leaning away from the base
         rot = top_down(np.array([-radial[1], radial[0], 0.0]), rot_now, cfg.place_pitch_deg)
-        half = env.item_spec.half_height
-        floor = env.place_target()[2]
-        rim = (frame * sapien.Pose([0.0, 0.0, float(env.receptacle_box()[1][2])])).p[2]
-        centre = env.place_target() + [0.0, 0.0, max(half + cfg.drop, rim - floor + half - cfg.rim_margin)]
+        floor = target[2]
+        centre = target + [0.0, 0.0, max(half + cfg.drop, rim - floor + half - cfg.rim_margin)]
         tcp_goal = centre - rot.apply(held)
         hover = tcp_goal + [0.0, 0.0, cfg.hover]
         # up first, then across in a straight line at the hover height: a joint-space move from
@@ -329,10 +331,16 @@ class ChainExpert:
                 away = _off_handle(env)
                 q = self.planner.release(seg, away)
                 p = p + away * self.planner.pp.retreat  # the retreat keeps the hand's orientation
-            self._then = self.planner.pick(seg, q, p, rot)  # the grasp is planned once the arm is there
+            item = env.item.pose.sp  # privileged: the expert grasps at the item's centre, across its y axis
+            # the grasp is planned once the arm is there
+            self._then = self.planner.pick(seg, q, p, rot, item.p, item.to_transformation_matrix()[:3, 1])
             self._append("pick", env.item.name, seg)
         else:
-            self.planner.place(seg)
+            _, p, rot_now = self.planner._state()
+            frame = env.receptacle_pose().sp
+            rim = (frame * sapien.Pose([0.0, 0.0, float(env.receptacle_box()[1][2])])).p[2]
+            held = rot_now.inv().apply(env.item.pose.sp.p - p)  # the item's centre as it is really held
+            self.planner.place(seg, held, env.item_spec.half_height, env.place_target(), rim)
             self._append("place", env.target_link.name, seg)
 
     def _advance(self) -> bool:

@@ -1,0 +1,321 @@
+"""GeoKeyframe: the hybrid controller's rigid pick and place, from segmented point clouds.
+
+Nothing here reads an object's pose from the simulator: the item and the receptacle are what the
+segmenter labels in the cameras' views (the simulator's per-actor / per-link segmentation by
+default, as for the articulated parts), turned into world points with the cameras' depth.
+
+* **pick** — ``locate``: the item's points in the current views give its rough place;
+  ``look``: the hand goes ``look_height`` m above it, pointing down, so the wrist camera sees it
+  from above (the front camera sees a lying pen as ~6 pixels at 128², measured); ``grasp``: from
+  the fused item cloud, ``grasp_candidates`` scores top-down grasps (finger axis every
+  180°/``yaw_candidates``: the item's width across the fingers, which must leave ``width_margin``
+  of the gripper's span; the open fingers' descent boxes must hold no point of another object;
+  narrower is better, ties to the wrist's least turn) and the best whose approach IK reaches is
+  executed: a straight descent from ``hover`` above, close, lift (``PickPlacePlanner``).
+* **place** — ``place_goal`` finds the receptacle's floor in its cloud: the most populated
+  layer of upward-facing points under its rim, less the points that have another part of the
+  object above them (the body over a drawer's inner half, a lid over a box's back); the item is
+  carried above the median of that free floor, lowered until its bottom is just above it (never
+  deeper under the rim than the hand fits) and released.
+
+The held item's offset in the hand and its height come from the cloud the grasp was planned on.
+Keyframes become joint targets through the Panda's IK (``PickPlacePlanner``: the dataset's action
+space is ``pd_joint_pos``). Written here: the grasp scoring and floor finding (no installed
+library plans parallel-jaw grasps from a partial cloud; open3d gives the normals).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+import open3d as o3d
+
+from artibench.envs.experts.chain_expert import PickPlaceConfig, PickPlacePlanner, _off_handle, _Segment, top_down
+from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
+from artibench.envs.part_view import labelled_points, link_segmentation_id
+
+GRIPPER_SPAN = 0.08  # m: the Panda's fingers fully open
+
+
+class GeoFailure(RuntimeError):
+    """A rigid step cannot be planned; ``reason`` (``pick.<why>`` / ``place.<why>``) is recorded."""
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class GeoKeyframeConfig:
+    look_height: float = 0.30  # TCP height when the wrist camera looks down at the item
+    # where the wrist camera looks for an item no camera sees (world x, y; the floor in front of
+    # the robot, right then left), from this height
+    survey: tuple[tuple[float, float], ...] = ((0.35, -0.30), (0.35, 0.30))
+    survey_height: float = 0.45
+    place_look_height: float = 0.15  # above the receptacle's rim, where the wrist camera looks into it
+    place_look_back: float = 0.10  # ... from this far in front of its middle (toward the robot)
+    width_margin: float = 0.012  # the item's width across the fingers leaves at least this of the span
+    yaw_candidates: int = 12
+    pad_width: float = 0.022  # a finger's extent across the finger axis (the descent box)
+    pad_thickness: float = 0.02  # ... and along it, outside the open span
+    turn_weight: float = 0.004  # m of width a radian of wrist turn is worth (ties between round items)
+    min_points: int = 8  # fewer labelled points than this: the object is not seen
+    floor_band: float = 0.012  # m: the floor layer's thickness
+    roof_radius: float = 0.025  # a floor point with another part this close above it (xy) is covered
+    normal_z: float = 0.8  # |n_z| above this: an upward-facing point
+    pick: PickPlaceConfig = field(default_factory=PickPlaceConfig)
+
+    def __post_init__(self) -> None:
+        for name in ("look_height", "survey_height", "place_look_height", "width_margin", "pad_width",
+                     "pad_thickness", "floor_band", "roof_radius"):
+            if not getattr(self, name) > 0:
+                raise ValueError(f"GeoKeyframeConfig.{name} must be > 0, got {getattr(self, name)!r}")
+        if self.yaw_candidates < 2 or self.min_points < 3:
+            raise ValueError(f"GeoKeyframeConfig needs yaw_candidates >= 2 and min_points >= 3, got "
+                             f"{self.yaw_candidates}, {self.min_points}")
+        if not 0 < self.normal_z < 1:
+            raise ValueError(f"GeoKeyframeConfig.normal_z must be in (0, 1), got {self.normal_z}")
+
+
+@dataclass(frozen=True)
+class GraspCandidate:
+    """A top-down grasp: the TCP's point (world), the fingers' closing axis, and its score."""
+
+    centre: np.ndarray  # (3,)
+    finger_dir: np.ndarray  # (3,) unit, horizontal
+    width: float  # the item's extent along ``finger_dir``
+    score: float  # lower is better
+    rejected: str | None = None  # why it cannot be used (``too_wide`` / ``collision``)
+
+    def log(self) -> dict:
+        return {"centre": np.round(self.centre, 4).tolist(), "finger_dir": np.round(self.finger_dir, 4).tolist(),
+                "width": round(self.width, 4), "score": round(self.score, 4), "rejected": self.rejected}
+
+
+@dataclass(frozen=True)
+class PlaceGoal:
+    target: np.ndarray  # (3,) world point on the receptacle's floor
+    rim: float  # world height of the receptacle's rim
+    floor_points: int  # free floor points the target is the median of
+
+    def log(self) -> dict:
+        return {"target": np.round(self.target, 4).tolist(), "rim": round(self.rim, 4),
+                "floor_points": self.floor_points}
+
+
+def grasp_candidates(item: np.ndarray, obstacles: np.ndarray, ground_z: float, cfg: GeoKeyframeConfig,
+                     preferred_dir: np.ndarray | None = None) -> list[GraspCandidate]:
+    """Top-down grasps of a cloud ``item`` (N, 3), best first; rejected ones last, with the reason.
+
+    The grasp point is the middle of the item's extent in the grasp's own axes, at half its
+    height above ``ground_z``. ``obstacles`` (M, 3): points of everything else that the open fingers
+    must not meet on the way down; ``preferred_dir``: the finger axis the wrist turns least to reach.
+    """
+    if len(item) < cfg.min_points:
+        raise GeoFailure(f"pick.not_seen: {len(item)} item points (< {cfg.min_points})")
+    top = float(np.percentile(item[:, 2], 95))
+    z = (top + ground_z) / 2
+    xy = item[:, :2]
+    out = []
+    for k in range(cfg.yaw_candidates):
+        a = np.pi * k / cfg.yaw_candidates
+        d, e = np.array([np.cos(a), np.sin(a)]), np.array([-np.sin(a), np.cos(a)])
+        s, t = xy @ d, xy @ e
+        width = float(s.max() - s.min())
+        c_xy = d * (s.max() + s.min()) / 2 + e * (t.max() + t.min()) / 2
+        turn = 0.0 if preferred_dir is None else float(np.arccos(min(1.0, abs(float(d @ preferred_dir[:2])))))
+        rejected = None
+        if width > GRIPPER_SPAN - cfg.width_margin:
+            rejected = "too_wide"
+        elif len(obstacles):
+            rel = obstacles[:, :2] - c_xy
+            along, across = np.abs(rel @ d), np.abs(rel @ e)
+            # the open fingers sweep down to the grasp height just outside the span
+            inside = ((along > GRIPPER_SPAN / 2 - 0.005) & (along < GRIPPER_SPAN / 2 + cfg.pad_thickness)
+                      & (across < cfg.pad_width / 2) & (obstacles[:, 2] > ground_z + 0.004))
+            if inside.any():
+                rejected = "collision"
+        out.append(GraspCandidate(np.array([c_xy[0], c_xy[1], z]), np.array([d[0], d[1], 0.0]), width,
+                                  width + cfg.turn_weight * turn, rejected))
+    return sorted(out, key=lambda c: (c.rejected is not None, c.score))
+
+
+def _upward(points: np.ndarray, cfg: GeoKeyframeConfig) -> np.ndarray:
+    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
+    pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.03, max_nn=20))
+    return np.abs(np.asarray(pc.normals)[:, 2]) > cfg.normal_z
+
+
+def place_goal(receptacle: np.ndarray, others: np.ndarray, cfg: GeoKeyframeConfig) -> PlaceGoal:
+    """Where to put an item in a receptacle seen as ``receptacle`` (N, 3); ``others`` (M, 3): the
+    object's other parts, whose points above a floor point mean it is covered."""
+    if len(receptacle) < cfg.min_points:
+        raise GeoFailure(f"place.not_seen: {len(receptacle)} receptacle points (< {cfg.min_points})")
+    rim = float(np.percentile(receptacle[:, 2], 98))
+    up = _upward(receptacle, cfg) & (receptacle[:, 2] < rim - 2 * cfg.floor_band)
+    if up.sum() < cfg.min_points:
+        raise GeoFailure(f"place.no_floor: {int(up.sum())} upward points under the rim at z={rim:.3f}")
+    z = receptacle[up, 2]
+    bins = np.floor((z - z.min()) / cfg.floor_band).astype(int)
+    floor_z = float(np.median(z[bins == np.bincount(bins).argmax()]))
+    floor = receptacle[up & (np.abs(receptacle[:, 2] - floor_z) < cfg.floor_band)]
+    if len(others):
+        high = others[others[:, 2] > floor_z + 2 * cfg.floor_band]
+        d2 = ((floor[:, None, :2] - high[None, :, :2]) ** 2).sum(-1) if len(high) else np.full((len(floor), 1), np.inf)
+        floor = floor[d2.min(axis=1) > cfg.roof_radius ** 2]
+    if len(floor) < cfg.min_points:
+        raise GeoFailure(f"place.floor_covered: {len(floor)} uncovered floor points at z={floor_z:.3f}")
+    return PlaceGoal(np.array([*np.median(floor[:, :2], axis=0), floor_z]), rim, len(floor))
+
+
+class GeoKeyframe:
+    """Rigid pick and place from what the cameras see; one instance per episode (it remembers the grasp).
+
+    ``pick(env, item_name, holding_handle)`` and ``place(env, receptacle_link, others)`` are
+    generators: each yields a ``_Segment`` of actions to execute and is sent the observation once
+    they are done (first ``send``: the observation the step starts from); ``log`` keeps every
+    intermediate (points seen, candidates, chosen grasp, place goal) for the rollout's sidecar.
+    """
+
+    def __init__(self, cfg: GeoKeyframeConfig | None = None):
+        self.cfg = cfg or GeoKeyframeConfig()
+        self.planner = PickPlacePlanner(self.cfg.pick)
+        self.log: dict = {}
+        self.held: tuple[np.ndarray, float] | None = None  # (item centre in the hand frame, half height)
+
+    def _split(self, obs: dict, env, ids: set[int]) -> tuple[np.ndarray, np.ndarray, float]:
+        """(points with ``ids``, points of other objects, ground height) of the current views."""
+        pts = labelled_points(obs, env)
+        names = env.object_names()
+        robot = {i for i, n in names.items() if n in {link.name for link in env.agent.robot.links}}
+        ground = {i for i, n in names.items() if n == "ground"}
+        mine = np.isin(pts[:, 3], list(ids))
+        floor = pts[np.isin(pts[:, 3], list(ground)), 2]
+        other = ~mine & ~np.isin(pts[:, 3], list(robot | ground))
+        return pts[mine, :3], pts[other, :3], float(np.median(floor)) if len(floor) else 0.0
+
+    def _move(self, seg: _Segment, q: np.ndarray, p: np.ndarray, rot, goal: np.ndarray, phase: str) -> _Segment:
+        """Add a straight TCP line to ``goal`` with the hand turning to point down, then a settle."""
+        down = top_down(np.array([-goal[1], goal[0], 0.0]), rot)
+        try:
+            qs = self.planner._sweep(p, goal, rot, down, q, f"pick.{phase}", self.cfg.pick.transit_tolerance)
+        except ExpertFailure as exc:
+            raise GeoFailure(exc.reason.replace("ik_unreachable:", "pick.ik_unreachable:")) from None
+        seg.add(phase, qs + [qs[-1]] * self.cfg.pick.settle_steps, GRIPPER_OPEN)
+        return seg
+
+    def pick(self, env, item_name: str, holding_handle: bool):
+        cfg, planner = self.cfg, self.planner
+        planner.bind(env)
+        self.log["pick"] = {}
+        ids = {link_segmentation_id(env, item_name)}
+        obs = yield None
+        item, _, ground_z = self._split(obs, env, ids)
+        seg = _Segment()
+        q, p, rot = planner._state()
+        if holding_handle:  # an articulated step ended holding its handle
+            away = _off_handle(env)
+            try:
+                q = planner.release(seg, away)
+            except ExpertFailure as exc:
+                raise GeoFailure(exc.reason) from None  # ik_unreachable:pick.retreat
+            p = p + away * cfg.pick.retreat
+        surveyed = []
+        for xy in cfg.survey:
+            if len(item) >= 2:  # enough to know where to look from closer
+                break
+            # not in view (the front camera's field ends about where items lie): look down on the
+            # floor in front of the robot with the wrist camera, one survey pose after another
+            seg = self._move(seg, q, p, rot, np.array([xy[0], xy[1], ground_z + cfg.survey_height]), "survey")
+            obs = yield seg
+            seg, (q, p, rot) = _Segment(), planner._state()
+            item, _, ground_z = self._split(obs, env, ids)
+            surveyed.append([*xy, len(item)])
+        self.log["pick"]["survey"] = surveyed
+        if len(item) < 2:
+            raise GeoFailure(f"pick.not_seen: {len(item)} points of {item_name} in the views"
+                             + (f" and from {len(surveyed)} survey poses" if surveyed else ""))
+        rough = np.median(item, axis=0)
+        self.log["pick"]["rough"] = np.round(rough, 4).tolist()
+        obs = yield self._move(seg, q, p, rot, np.array([rough[0], rough[1], ground_z + cfg.look_height]), "look")
+
+        item, others, ground_z = self._split(obs, env, ids)
+        cands = grasp_candidates(item, others, ground_z, cfg, preferred_dir=np.array([-rough[1], rough[0], 0.0])
+                                 / np.linalg.norm(rough[:2]))
+        self.log["pick"].update(points=len(item), ground_z=round(ground_z, 4), candidates=[c.log() for c in cands])
+        q, p, rot = planner._state()
+        seg, chosen = _Segment(), None
+        for c in (c for c in cands if c.rejected is None):
+            try:
+                plan = planner.pick(seg, q, p, rot, c.centre, c.finger_dir, "pick.pre_grasp")
+            except ExpertFailure:
+                continue
+            chosen = c
+            break
+        if chosen is None:
+            why = sorted({c.rejected or "ik_unreachable" for c in cands})
+            raise GeoFailure(f"pick.no_grasp: every candidate rejected ({', '.join(why)})")
+        top = float(np.percentile(item[:, 2], 95))
+        grasp_z = max(chosen.centre[2], cfg.pick.grasp_min_z)
+        self.log["pick"]["chosen"] = chosen.log()
+        obs = yield seg
+
+        seg = _Segment()
+        try:
+            planner.pick_grasp(seg, *plan)
+        except ExpertFailure as exc:
+            raise GeoFailure(exc.reason.replace("ik_unreachable:", "pick.ik_unreachable:")) from None
+        # what the hand holds, as the cloud showed it: its centre this far above the fingers' middle
+        self.held = (plan[2].inv().apply([0.0, 0.0, chosen.centre[2] - grasp_z]), (top - ground_z) / 2)
+        yield seg
+
+    def place(self, env, receptacle_link: str, others: set[int]):
+        """``others``: segmentation ids of the object's other parts (what may cover the floor)."""
+        if self.held is None:
+            raise GeoFailure("place.nothing_held: no pick before this place")
+        cfg, planner = self.cfg, self.planner
+        planner.bind(env)
+        obs = yield None
+        rec_ids = {link_segmentation_id(env, receptacle_link)}
+        rec, _, _ = self._split(obs, env, rec_ids)
+        cover, _, _ = self._split(obs, env, others - rec_ids)
+        if len(rec) < cfg.min_points:
+            raise GeoFailure(f"place.not_seen: {len(rec)} points of {receptacle_link} in the views")
+        # the front camera sees into a receptacle only past its front wall (a drawer's front panel,
+        # a box's front side): its floor near the robot is hidden (measured: the box's visible floor
+        # lay all under the open lid). Look in from above and in front with the wrist camera.
+        rough, rim = np.median(rec[:, :2], axis=0), float(np.percentile(rec[:, 2], 98))
+        radial = rough / np.linalg.norm(rough)
+        look = np.array([*(rough - radial * cfg.place_look_back), rim + cfg.place_look_height])
+        q, p, rot = planner._state()
+        lean = top_down(np.array([-radial[1], radial[0], 0.0]), rot, cfg.pick.place_pitch_deg)
+        top = np.array([p[0], p[1], max(p[2], look[2])])
+        try:
+            qs = planner._sweep(p, top, rot, lean, q, "place.look")
+            qs += planner._line(top, look, lean, qs[-1], planner.config.cartesian_step, "place.look")
+        except ExpertFailure as exc:
+            raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
+        seg = _Segment()
+        seg.add("look", qs + [qs[-1]] * cfg.pick.settle_steps, GRIPPER_CLOSED)
+        obs = yield seg
+        rec2, _, _ = self._split(obs, env, rec_ids)
+        cover2, _, _ = self._split(obs, env, others - rec_ids)
+        goal = place_goal(np.concatenate([rec, rec2]), np.concatenate([cover, cover2]), cfg)
+        self.log["place"] = {"points": len(rec) + len(rec2), "cover_points": len(cover) + len(cover2),
+                             "look": np.round(look, 4).tolist(), **goal.log()}
+        seg = _Segment()
+        try:
+            self.planner.place(seg, self.held[0], self.held[1], goal.target, goal.rim)
+        except ExpertFailure as exc:
+            raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
+        self.held = None
+        yield seg
+
+
+def receptacle_of(env, joint_name: str):
+    """The link a part's contents rest in: a drawer (prismatic) holds them itself; a door or lid
+    (revolute) closes the body it hangs on."""
+    joint = env.cabinet.joints_map[joint_name]
+    return joint.child_link if joint.type[0] == "prismatic" else joint.parent_link
+
