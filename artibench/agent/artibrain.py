@@ -1,27 +1,33 @@
-"""ArtiBrain closed-loop: reasoner → segment → retrieve → transfer → ArtiDiffusion, checked by the verifier.
+"""ArtiBrain closed-loop: reasoner → per-step hybrid controller → verifier, over every step of the plan.
 
 Per episode (a ``Controller`` of ``envs.recorder.record_episode``):
 
-1. **Reason**: the instruction and the scene's objects → a plan (``reasoner.py``); the articulated
-   step's part is named by the plan, and its view is the camera that sees most of it.
-2. **Segment** the part (``SEGMENTERS``; ``sim`` = the simulator's per-link segmentation, the
-   default; a learned segmenter registers under another name) → its first-frame crop and cloud.
-3. **Retrieve** the top-``k`` memory entries of the part's articulation bucket by the embedding of
-   that view (``memory_store.bank.MemoryBank.query``).
-4. **Transfer** the best entry's contact point and trajectory onto the part (``transfer.py``).
-5. **Act**: ArtiDiffusion conditioned on the transferred affordance (``controllers.PolicyController``).
-6. **Verify**: when an attempt's frame budget is spent the verifier checks the step's condition on
-   the part's joint; unmet → the next retrieved entry is transferred and the policy retries, up
-   to ``retries`` times; met (the task's predicate holds) → done.
+1. **Reason**: the instruction and the scene's objects (the articulated object and its items) →
+   a plan of steps (``reasoner.py``): ``open``/``close`` a part, ``pick`` an item, ``place`` it in a part.
+2. **Act** on each step in turn with its runner (``steps.py``), started on the observation the
+   step begins from:
+   * articulated steps: the part is segmented (``SEGMENTERS``; ``sim`` = the simulator's per-link
+     segmentation, the default; a learned segmenter registers under another name) in the camera
+     that sees most of it; the top-``k`` memory entries of the part's bucket that did the same
+     primitive are retrieved by the embedding of that view (``memory_store.bank.MemoryBank.query``);
+     the best entry's contact point and trajectory are transferred onto the part (``transfer.py``);
+     ArtiDiffusion acts conditioned on that affordance (``controllers.PolicyController``);
+   * rigid steps: GeoKeyframe (``geokeyframe.py``): grasps scored on the item's segmented cloud,
+     the receptacle's floor found in its cloud, keyframes through the arm's IK.
+3. **Verify** after each step (``verifier.py``): an unmet articulated step is refined (the next
+   retrieved entry) and retried, an unmet pick is planned again, each up to ``retries`` times;
+   then the episode ends with ``step_failed:<primitive>`` (or the planner's own reason, e.g.
+   ``pick.not_seen``). Every step met: done.
+
+``motion="expert"`` swaps ArtiDiffusion for the part's scripted expert: a reference that isolates
+the reasoner, GeoKeyframe and the verifier from the policy (it needs no checkpoint).
 
 Ablations (the paper's): ``reasoner`` — no plan: the agent acts on the part that is most visible
-(it cannot tell which part the instruction means); ``segmentation`` — no part mask: retrieval and
-registration see the whole object. Every intermediate (plan, view, hits with similarities,
-registration fitness, contact correction, verifier verdicts, timings) goes to the sidecar's
-``/plan`` and ``/affordance``; retries and verdicts are episode events.
-
-Rigid pick/place (GeoKeyframe) is not built: a plan with such a step fails with reason
-``no_rigid_controller``.
+(it cannot tell which part the instruction means, nor that items are to be moved);
+``segmentation`` — no part mask: retrieval and registration see the whole object. Every
+intermediate (plan, per step: view, hits with similarities, registration fitness, contact
+correction, grasp candidates, place goal, verdicts; timings) goes to the sidecar's ``/plan`` and
+``/affordance``; retries and verdicts are episode events.
 """
 
 from __future__ import annotations
@@ -32,18 +38,13 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from artibench.agent.controllers import PolicyController
-from artibench.agent.reasoner import (
-    REASONERS,
-    SUCCESS,
-    PlanStep,
-    SceneObject,
-    Ungroundable,
-    choose_view,
-    make_reasoner,
-)
-from artibench.agent.transfer import TransferConfig, transfer_affordance
+from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
+from artibench.agent.reasoner import REASONERS, SUCCESS, PlanStep, SceneObject, Ungroundable, make_reasoner
+from artibench.agent.steps import RUNNERS
+from artibench.agent.transfer import TransferConfig
 from artibench.agent.verifier import Verifier
-from artibench.datasets.sidecar import SidecarEvent, read_json_topic
+from artibench.datasets.sidecar import SidecarEvent
+from artibench.envs.experts.chain_expert import PART_EXPERTS
 from artibench.envs.part_view import (
     capture_region,
     link_segmentation_id,
@@ -51,9 +52,9 @@ from artibench.envs.part_view import (
     part_link_of_joint,
     visible_pixels,
 )
-from artibench.memory_store.bank import MemoryBank
 
 ABLATIONS = ("reasoner", "segmentation")
+MOTIONS = tuple(RUNNERS)
 
 
 def _sim_segmenter(obs: dict, env, link, camera: str, whole_object: bool) -> dict:
@@ -79,8 +80,10 @@ class ArtiBrainConfig:
     reasoner: str = "rules"
     segmenter: str = "sim"
     k: int = 3  # memory entries retrieved; the ones after the first serve the retries
-    retries: int = 1  # verifier-triggered retries of an articulated step
+    retries: int = 1  # verifier-triggered retries of a step (articulated: the next entry; pick: a new grasp)
+    motion: str = "policy"  # articulated steps by ArtiDiffusion, or "expert": the part's scripted expert
     transfer: TransferConfig = field(default_factory=TransferConfig)
+    geo: GeoKeyframeConfig = field(default_factory=GeoKeyframeConfig)
     ablate: tuple[str, ...] = ()
 
     def __post_init__(self) -> None:
@@ -88,6 +91,8 @@ class ArtiBrainConfig:
             raise ValueError(f"ArtiBrainConfig.reasoner={self.reasoner!r} is not one of {sorted(REASONERS)}")
         if self.segmenter not in SEGMENTERS:
             raise ValueError(f"ArtiBrainConfig.segmenter={self.segmenter!r} is not one of {sorted(SEGMENTERS)}")
+        if self.motion not in MOTIONS:
+            raise ValueError(f"ArtiBrainConfig.motion={self.motion!r} is not one of {list(MOTIONS)}")
         bad = [a for a in self.ablate if a not in ABLATIONS]
         if bad:
             raise ValueError(f"ArtiBrainConfig.ablate: {bad} not in {list(ABLATIONS)}")
@@ -98,111 +103,107 @@ class ArtiBrainConfig:
 
 class ArtiBrainController:
     """See the module docstring. ``scene``: the objects the reasoner may ground in; ``joints``: part id →
-    joint name of the scene's articulated object; ``articulation``: the part's memory bucket."""
+    joint name of the scene's articulated object; ``articulation``: the parts' memory bucket;
+    ``policy``: ``None`` with ``motion="expert"``; ``expert``: the variation's expert id (the
+    scripted motion of a short-horizon task; a chain's steps use ``PART_EXPERTS``)."""
 
     def __init__(self, policy, cfg: ArtiBrainConfig, suite, scene: list[SceneObject], joints: dict[str, str],
-                 articulation: str, root, embedder, recorder, max_steps: int):
+                 articulation: str, root, embedder, recorder, max_steps: int, expert: str | None = None):
         self.policy, self.cfg, self.scene, self.joints = policy, cfg, scene, joints
-        self.articulation, self.root, self.embedder = articulation, root, embedder
+        self.articulation, self.root, self.embedder, self.expert = articulation, root, embedder, expert
         self.reasoner = make_reasoner(cfg.reasoner, suite)
-        self.budget = max(1, max_steps // (cfg.retries + 1))
-        self.max_steps = self.budget * (cfg.retries + 1)
-        self.inner = PolicyController(policy, lambda env: self.affordance, recorder, max_steps=10**9,
-                                      name="artibrain")
+        self.budget = max(1, max_steps // (cfg.retries + 1))  # frames per attempt of an articulated step
+        self.policy_ctl = None if policy is None else PolicyController(
+            policy, lambda env: self.current, recorder, max_steps=10**9, name="artidiffusion")
+        # a memory entry's primitive, by its task (a chain's entry holds its opening step)
+        self._primitives = {tid: t.steps[0].primitive for tid, t in suite.tasks.items()}
         self.instruction = ""
         self.events: list[SidecarEvent] = []
 
     def set_episode(self, seed: int, instruction: str) -> None:
         self.instruction = instruction
 
+    # ------------------------------------------------------------------ what the runners ask
+    def primitive_of(self, task: str) -> str | None:
+        return self._primitives.get(task)
+
+    def part_expert(self, env, primitive: str) -> str:
+        if self.expert and self.expert not in ("chain@1",):
+            return self.expert  # a short-horizon task's own expert
+        return PART_EXPERTS[("hinged" if hasattr(env, "hinged_spec") else "drawer", primitive)]
+
+    def holding(self) -> bool:
+        """The last action closed the gripper (an articulated step ended on its handle)."""
+        return self.last_action is not None and float(self.last_action[7]) < 0
+
     # ------------------------------------------------------------------ planning
-    def _step(self, obs, env) -> PlanStep:
-        target = next(o for o in self.scene if not o.is_item)
+    def _plan(self, obs, env) -> list[PlanStep]:
         if "reasoner" in self.cfg.ablate:  # no plan: the most visible part of the object
+            target = next(o for o in self.scene if not o.is_item)
             pixels = {p: sum(visible_pixels(obs, {link_segmentation_id(env, part_link_of_joint(env, j).name)})
                              .values()) for p, j in self.joints.items()}
             part = max(pixels, key=pixels.get)
             primitive = "open" if "open" in env.predicate.key else "close"  # the motion the policy was asked for
-            return PlanStep(primitive, target.id, part, None, {"predicate": SUCCESS[primitive], "part": part})
+            return [PlanStep(primitive, target.id, part, None, {"predicate": SUCCESS[primitive], "part": part})]
         try:
             plan = self.reasoner.plan(self.instruction, self.scene)
         except Ungroundable as exc:
             raise AgentFailure(f"reasoner:{exc.reason}") from None
         self.log["reasoner"] = plan.to_json()
-        if any(s.primitive in ("pick", "place") for s in plan.steps):
-            raise AgentFailure("no_rigid_controller: pick/place (GeoKeyframe) is not built yet")
-        return plan.steps[0]
+        return list(plan.steps)
 
-    def _transfer(self, rank: int, env) -> None:
-        hit = self.hits[rank]
-        t = time.perf_counter()
-        source = read_json_topic(self.root.path / hit.entry.cloud_ref.split("#", 1)[0], "/part/cloud")
-        result = transfer_affordance(np.asarray(source["points"], dtype=np.float32).reshape(-1, 3),
-                                     hit.entry.contact_point_world, hit.entry.trajectory, self.view["cloud"],
-                                     self.cfg.transfer)
-        self.timing["transfer_ms"] += (time.perf_counter() - t) * 1000
-        self.affordance = {"frame": "world", "contact_point": result.contact_point.tolist(),
-                           "trajectory": result.trajectory.tolist(), "source_entry": hit.entry.uid}
-        self.log["transfer"].append({"rank": rank, "entry": hit.entry.uid, **result.log()})
+    def _start(self, obs: dict, t: int) -> None:
+        self.k += 1
+        step = self.plan[self.k]
+        self.runner = RUNNERS[self.cfg.motion][step.primitive](self, step, self.joints.get(step.part))
+        self.runner.log["start"] = t
+        self.step_logs.append(self.runner.log)
+        self.runner.start(self.env, obs, t)
 
     def reset(self, env) -> None:
         t0 = time.perf_counter()
-        self.events, self.attempt, self.start = [], 0, 0
-        self.timing = {"reason_ms": 0.0, "transfer_ms": 0.0, "retrieve_ms": 0.0}
-        self.log: dict = {"transfer": [], "ablate": list(self.cfg.ablate)}
-        self.affordance = None
-        self.verifier = Verifier()
+        self.env, self.k, self.runner = env, -1, None
+        self.events, self.phases, self.step_logs = [], {}, []
+        self.timing = {"reason_ms": 0.0, "retrieve_ms": 0.0, "transfer_ms": 0.0, "geo_ms": 0.0}
+        self.log: dict = {"ablate": list(self.cfg.ablate), "motion": self.cfg.motion}
+        self.affordance = self.current = self.last_action = self.failure_reason = None
+        self.verifier, self.geo = Verifier(), GeoKeyframe(self.cfg.geo)
+        if self.policy_ctl is None and self.cfg.motion == "policy":
+            raise AgentFailure("no_policy: articulated steps by the policy need a checkpoint")
         obs = env.get_obs()
-        self.step = self._step(obs, env)
-        self.link = part_link_of_joint(env, self.joints[self.step.part])
-        pixels = visible_pixels(obs, {link_segmentation_id(env, self.link.name)})
-        view = choose_view(pixels) if max(pixels.values()) > 0 else "front"
+        self.plan = self._plan(obs, env)
         self.timing["reason_ms"] = (time.perf_counter() - t0) * 1000
-        self.view = SEGMENTERS[self.cfg.segmenter](obs, env, self.link, view, "segmentation" in self.cfg.ablate)
-        t = time.perf_counter()
-        # the catalog is opened per retrieval, read-only: the run holds no lock while it simulates, and
-        # the resident snapshot outlives the handle (it reloads only if the memory changed)
-        with self.root.catalog(read_only=True) as catalog:
-            self.hits = MemoryBank(catalog).query(self.embedder.embed(self.view["crop"], self.view["cloud"]),
-                                                  self.embedder.name, self.embedder.version, self.articulation,
-                                                  self.cfg.k)
-        self.timing["retrieve_ms"] = (time.perf_counter() - t) * 1000
-        self.log.update(step={"primitive": self.step.primitive, "part": self.step.part, "link": self.link.name},
-                        view=view, pixels=pixels, segmentation_ids=self.view["segmentation_ids"],
-                        retrieval=[{"rank": i, "entry": h.entry.uid, "similarity": round(h.similarity, 5),
-                                    "variation": h.entry.variation, "object": h.entry.object, "part": h.entry.part}
-                                   for i, h in enumerate(self.hits)])
-        if not self.hits:
-            raise AgentFailure(f"memory_empty: no {self.articulation} entry for embedder {self.embedder.name}")
-        self._transfer(0, env)
-        self.inner.reset(env)
-        self.phases = {f"attempt 1: {self.step.primitive} {self.step.part} (memory {self.hits[0].entry.uid[:8]})": 0}
+        self._start(obs, 0)
 
     # ------------------------------------------------------------------ acting
     def act(self, t: int, obs: dict) -> np.ndarray | None:
-        env = self.inner.env
-        if t > 0 and bool(env.evaluate()["success"][0]):
-            self.verifier.check(env, self.step, self.joints[self.step.part], t)
-            self.events.append(SidecarEvent(t, "verify", {"met": True, "attempt": self.attempt + 1}))
-            return None
-        if t - self.start >= self.budget:
-            verdict = self.verifier.check(env, self.step, self.joints[self.step.part], t)
-            self.events.append(SidecarEvent(t, "verify", {"met": verdict.met, "attempt": self.attempt + 1,
-                                                          **verdict.evidence}, level="WARNING"))
-            if self.attempt + 1 > self.cfg.retries or self.attempt + 1 >= len(self.hits):
-                return None
-            self.attempt, self.start = self.attempt + 1, t
-            self._transfer(self.attempt, env)
-            self.inner.reset(env)
-            self.events.append(SidecarEvent(t, "retry", {"attempt": self.attempt + 1,
-                                                         "entry": self.hits[self.attempt].entry.uid}, level="WARNING"))
-            self.phases[f"attempt {self.attempt + 1}: {self.step.primitive} {self.step.part} "
-                        f"(memory {self.hits[self.attempt].entry.uid[:8]})"] = t
-        return self.inner.act(t, obs)
+        from artibench.agent.geokeyframe import GeoFailure
+
+        while self.runner is not None:
+            action = self.runner.act(t, obs)
+            if action is not None:
+                self.last_action = action
+                return action
+            runner = self.runner
+            runner.log.update(end=t - 1, verdict="met" if runner.met else "unmet")
+            if not runner.met:
+                self.failure_reason, self.runner = runner.failure or f"step_failed:{runner.step.primitive}", None
+            elif self.k + 1 == len(self.plan):
+                self.runner = None  # every step met
+            else:
+                try:
+                    self._start(obs, t)
+                except (AgentFailure, GeoFailure) as exc:
+                    self.step_logs[-1].update(verdict="unplanned", failure=exc.reason)
+                    self.failure_reason, self.runner = exc.reason, None
+        return None
 
     def summary(self) -> dict:
-        policy_ms = float(np.sum(self.inner.chunk_ms)) if self.inner.chunk_ms else 0.0
+        ctl = self.policy_ctl
+        policy_ms = float(np.sum(ctl.chunk_ms)) if ctl is not None and ctl.chunk_ms else 0.0
         plan = {"phases": dict(getattr(self, "phases", {})), "controller": "artibrain", **getattr(self, "log", {}),
+                "steps": [dict(s) for s in getattr(self, "step_logs", [])],
                 "verifier": list(getattr(getattr(self, "verifier", None), "history", [])),
-                "timing": {**getattr(self, "timing", {}), "policy_ms": round(policy_ms, 2)}}
+                "timing": {**{k: round(v, 2) for k, v in getattr(self, "timing", {}).items()},
+                           "policy_ms": round(policy_ms, 2)}}
         return {"plan": plan, "affordance": dict(self.affordance or {})}

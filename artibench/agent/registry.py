@@ -9,8 +9,9 @@ on the same paired episode seeds, so their numbers compare.
 * ``policy``: a trained checkpoint alone. An affordance-conditioned checkpoint gets the expert's
   (oracle) affordance; a ``dp`` checkpoint needs none.
 * ``artibrain``: the agent (``agent/artibrain.py``): reasoner, part segmentation, memory retrieval,
-  part-aware transfer, ArtiDiffusion and the verifier; ``extras["ablate"]`` switches off the
-  reasoner and/or the part segmentation.
+  part-aware transfer, ArtiDiffusion, GeoKeyframe and the verifier; ``extras["ablate"]`` switches
+  off the reasoner and/or the part segmentation; ``extras["motion"] == "expert"`` moves the parts
+  with their scripted experts instead of the policy (a reference; no checkpoint needed).
 """
 
 from __future__ import annotations
@@ -59,11 +60,12 @@ def _policy(ctx: AgentContext, spec: TaskSpec):
 
 def _artibrain(ctx: AgentContext, spec: TaskSpec):
     from artibench.agent.artibrain import ArtiBrainConfig, ArtiBrainController
-    from artibench.agent.reasoner import scene_of
+    from artibench.agent.reasoner import scene_from_variation, scene_of
     from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 
-    policy = ctx.policy()
-    if not policy.config.use_affordance:
+    motion = ctx.extras.get("motion", "policy")
+    policy = ctx.policy() if motion == "policy" or ctx.checkpoint is not None else None
+    if policy is not None and not policy.config.use_affordance:
         raise ValueError("--agent artibrain needs an affordance-conditioned checkpoint (policy artidiffusion), "
                          f"{ctx.checkpoint} is {policy.config.policy_name}")
     suite = ctx.extras["suite"]
@@ -72,12 +74,15 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
     if "embedder" not in ctx.cache:
         ctx.cache["embedder"] = make_embedder(ctx.extras.get("embedder", DEFAULT_EMBEDDER))
     inst = suite.instances[spec.instance]
+    # the scene as the reasoner sees it: the articulated object and the variation's items
+    scene = (scene_from_variation(suite, suite.variations[spec.variation]) if spec.variation in suite.variations
+             else scene_of(suite, spec.instance))
     cfg = ArtiBrainConfig(reasoner=ctx.extras.get("reasoner", "rules"), ablate=tuple(ctx.extras.get("ablate", ())),
-                          retries=int(ctx.extras.get("retries", 1)),
+                          retries=int(ctx.extras.get("retries", 1)), motion=motion,
                           k=max(3, int(ctx.extras.get("retries", 1)) + 1))
-    return ArtiBrainController(policy, cfg, suite, scene_of(suite, spec.instance), {p.id: p.joint for p in inst.parts},
-                               spec.articulation, ctx.extras["root"], ctx.cache["embedder"],
-                               ctx.recorder, ctx.max_steps)
+    return ArtiBrainController(policy, cfg, suite, scene, {p.id: p.joint for p in inst.parts}, spec.articulation,
+                               ctx.extras["root"], ctx.cache["embedder"], ctx.recorder, ctx.max_steps,
+                               expert=spec.expert)
 
 
 #: agent name → factory(context, spec) → controller

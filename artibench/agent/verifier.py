@@ -34,8 +34,9 @@ class Verdict:
     evidence: dict = field(default_factory=dict)
 
 
-def _part_state(env, joint: str) -> dict:
-    """The task's versioned predicate applied to ``joint`` (the step's part) of the scene's object."""
+def _part_state(env, joint: str, primitive: str) -> dict:
+    """The step's versioned predicate applied to ``joint`` (the step's part) of the scene's object:
+    a chain's own per-step predicate (its ``open`` and its ``close`` differ), else the task's."""
     import torch
 
     names = [j.name for j in env.cabinet.active_joints]
@@ -44,15 +45,17 @@ def _part_state(env, joint: str) -> dict:
     idx = names.index(joint)
     q = env.cabinet.get_qpos()[:, idx]
     q_max = env.cabinet.get_qlimits()[:, idx, 1]
-    result = env.predicate(q, q_max.to(q.dtype))
+    predicate = getattr(env, "part_predicates", {}).get(primitive, env.predicate)
+    result = predicate(q, q_max.to(q.dtype))
     return {"met": bool(torch.as_tensor(result["success"])[0]),
             "open_fraction": round(float(torch.as_tensor(result["open_fraction"])[0]), 4)}
 
 
 def _part_check(name: str) -> Callable:
     def check(env, step, joint: str) -> Verdict:
-        state = _part_state(env, joint)
-        return Verdict(state.pop("met"), name, {"joint": joint, **state, "predicate_version": env.predicate.key})
+        state = _part_state(env, joint, step.primitive)
+        key = env.step_keys[step.primitive] if hasattr(env, "step_keys") else env.predicate.key
+        return Verdict(state.pop("met"), name, {"joint": joint, **state, "predicate_version": key})
 
     return check
 

@@ -43,13 +43,14 @@ class AgentSetup:
     ablate: tuple[str, ...]
     retries: int
     reasoner: str
+    motion: str = "policy"
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
                            recorder=RecorderConfig(n_points=self.n_points), max_steps=self.max_steps,
                            affordance=self.affordance)
         ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
-                          retries=self.retries, reasoner=self.reasoner)
+                          retries=self.retries, reasoner=self.reasoner, motion=self.motion)
         return ctx
 
 

@@ -52,6 +52,7 @@ class EvalConfig:
     ablate: tuple[str, ...] = ()  # artibrain ablations: reasoner, segmentation
     retries: int = 1  # artibrain: verifier-triggered retries per articulated step
     reasoner: str = "rules"  # artibrain: rules (offline) | openai (ARTIBENCH_LLM_* environment, docs/EVALUATION.md)
+    motion: str = "policy"  # artibrain's articulated steps: policy (ArtiDiffusion) | expert (scripted reference)
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -75,7 +76,11 @@ class EvalConfig:
     def __post_init__(self) -> None:
         if self.agent not in AGENTS:
             raise ValueError(f"EvalConfig.agent={self.agent!r} is not one of {sorted(AGENTS)}")
-        if self.agent in NEEDS_CHECKPOINT and self.checkpoint is None:
+        if self.motion not in ("policy", "expert"):
+            raise ValueError(f"EvalConfig.motion={self.motion!r} is not policy | expert")
+        if self.motion != "policy" and self.agent != "artibrain":
+            raise ValueError(f"--motion applies to --agent artibrain, not {self.agent!r}")
+        if self.agent in NEEDS_CHECKPOINT and self.checkpoint is None and self.motion == "policy":
             raise ValueError(f"--agent {self.agent} needs --checkpoint <run dir or checkpoint dir>")
         bad = [lv for lv in self.levels if lv not in LEVELS]
         if bad or not self.levels:
@@ -196,7 +201,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     wb = _start_wandb(cfg, run_id, run_dir)
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
-                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner)
+                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile
@@ -223,7 +228,9 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 if store.staged():  # what finished is kept, even when a later episode crashed
                     store.commit(catalog)
                 records = store.manifest()
-                if cfg.agent in GROWS_MEMORY:  # verified articulated successes join the memory (idempotent)
+                # verified articulated successes join the memory (idempotent); a scripted-motion
+                # reference acted with the experts' affordances, not the agent's: it does not
+                if cfg.agent in GROWS_MEMORY and cfg.motion == "policy":
                     memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
                 table = results_for_run(records, manifest, cfg.seeds, cfg.episodes, label=cfg.agent,
                                         levels=cfg.levels)

@@ -226,6 +226,7 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --checkpoint {conf['checkpoint']}" if conf.get("checkpoint") else "")
                    + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
+                   + (f" --motion {conf['motion']}" if conf.get("motion", "policy") != "policy" else "")
                    + f" --run-id {run_id}")
             lines.append(f"| {run_id} | {conf['agent']} | `{cmd}` | {conf['seeds']} × {conf['episodes']} | "
                          f"{conf['suite_sha256'][:12]} | {conf['split_seed']} / {msha[:12]} | {', '.join(preds)} | "

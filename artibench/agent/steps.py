@@ -1,0 +1,219 @@
+"""The hybrid controller's step runners: one per plan step, each says when its step is done.
+
+A runner is started on the observation its step begins from (``start``), then asked for an
+action every frame (``act``) until it returns ``None``; by then it has asked the verifier, and
+``met`` (and, when unmet, ``failure``) say how the step ended. Frames are the episode's.
+
+* ``ArticulatedStep`` — ArtiDiffusion on the transferred affordance: segment the step's part,
+  retrieve the most similar memory entries of its bucket that did the same primitive, transfer
+  the best one's contact and trajectory onto the part, run the policy; the step is met as soon as
+  its condition holds; when an attempt's frame budget is spent unmet, the next entry is
+  transferred and the policy retries (bounded).
+* ``ScriptedStep`` — the part's scripted expert instead of the policy (``motion="expert"``): a
+  reference that isolates the rest of the agent (plan, rigid steps, verifier) from the policy.
+* ``RigidStep`` — GeoKeyframe pick or place (``geokeyframe.py``); an unmet pick is planned again
+  from what the cameras then show (bounded); an unmet place is final (the item is not in hand).
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+
+from artibench.agent.geokeyframe import GeoFailure, receptacle_of
+from artibench.agent.verifier import PREDICATES
+from artibench.datasets.sidecar import SidecarEvent, read_json_topic
+from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.part_view import link_segmentation_id, object_segmentation_ids, part_link_of_joint, visible_pixels
+from artibench.memory_store.bank import MemoryBank
+
+
+class _Runner:
+    def __init__(self, brain, step, joint: str | None):
+        self.brain, self.step, self.joint = brain, step, joint
+        self.met, self.failure = False, None
+        self.log: dict = {"primitive": step.primitive, "target": step.target, "part": step.part, "item": step.item}
+
+    def _verdict(self, env, t: int, **extra):
+        verdict = self.brain.verifier.check(env, self.step, self.joint, t)
+        self.brain.events.append(SidecarEvent(t, "verify", {"met": verdict.met, "step": self.step.primitive, **extra,
+                                                            **verdict.evidence},
+                                              level="INFO" if verdict.met else "WARNING"))
+        return verdict
+
+    def _holds(self, env) -> bool:
+        """The step's condition, polled every frame (not logged: the final verdict is)."""
+        return PREDICATES[self.step.success["predicate"]](env, self.step, self.joint).met
+
+
+class ArticulatedStep(_Runner):
+    """ArtiDiffusion on a transferred affordance; ``brain`` is the ``ArtiBrainController``."""
+
+    def start(self, env, obs: dict, t: int) -> None:
+        from artibench.agent.artibrain import SEGMENTERS, AgentFailure
+        from artibench.agent.reasoner import choose_view
+
+        b, cfg = self.brain, self.brain.cfg
+        self.env, self.attempt, self.t0 = env, 0, t
+        self.link = part_link_of_joint(env, self.joint)
+        pixels = visible_pixels(obs, {link_segmentation_id(env, self.link.name)})
+        view = choose_view(pixels) if max(pixels.values()) > 0 else "front"
+        self.view = SEGMENTERS[cfg.segmenter](obs, env, self.link, view, "segmentation" in cfg.ablate)
+        start = time.perf_counter()
+        # the catalog is opened per retrieval, read-only: the run holds no lock while it simulates, and
+        # the resident snapshot outlives the handle (it reloads only if the memory changed)
+        with b.root.catalog(read_only=True) as catalog:
+            hits = MemoryBank(catalog).query(b.embedder.embed(self.view["crop"], self.view["cloud"]), b.embedder.name,
+                                             b.embedder.version, b.articulation, 4 * cfg.k)
+        # an entry that did the other motion (closing, for an open step) would move the part backwards
+        self.hits = [h for h in hits if b.primitive_of(h.entry.task) in (None, self.step.primitive)][:cfg.k]
+        b.timing["retrieve_ms"] += (time.perf_counter() - start) * 1000
+        self.log.update(controller="artidiffusion", link=self.link.name, view=view, pixels=pixels,
+                        segmentation_ids=self.view["segmentation_ids"], transfer=[],
+                        retrieval=[{"rank": i, "entry": h.entry.uid, "similarity": round(h.similarity, 5),
+                                    "variation": h.entry.variation, "object": h.entry.object, "part": h.entry.part,
+                                    "task": h.entry.task} for i, h in enumerate(self.hits)])
+        if not self.hits:
+            raise AgentFailure(f"memory_empty: no {b.articulation} entry for {self.step.primitive} by embedder "
+                               f"{b.embedder.name}")
+        self.start = t
+        self._transfer(0)
+
+    def _transfer(self, rank: int) -> None:
+        from artibench.agent.transfer import transfer_affordance
+
+        b, hit = self.brain, self.hits[rank]
+        start = time.perf_counter()
+        source = read_json_topic(b.root.path / hit.entry.cloud_ref.split("#", 1)[0], "/part/cloud")
+        result = transfer_affordance(np.asarray(source["points"], dtype=np.float32).reshape(-1, 3),
+                                     hit.entry.contact_point_world, hit.entry.trajectory, self.view["cloud"],
+                                     b.cfg.transfer)
+        b.timing["transfer_ms"] += (time.perf_counter() - start) * 1000
+        b.current = {"frame": "world", "contact_point": result.contact_point.tolist(),
+                     "trajectory": result.trajectory.tolist(), "source_entry": hit.entry.uid}
+        if b.k == 0:  # the sidecar keeps the affordance the first step acted on last
+            b.affordance = b.current
+        self.log["transfer"].append({"rank": rank, "entry": hit.entry.uid, **result.log()})
+        b.policy_ctl.reset(self.env)  # reads ``b.current``
+        phase = f"{self.step.primitive} {self.step.part}: attempt {rank + 1} (memory {hit.entry.uid[:8]})"
+        b.phases[phase] = self.start
+
+    def act(self, t: int, obs: dict) -> np.ndarray | None:
+        if t > self.start and self._holds(self.env):
+            self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
+            return None
+        if t - self.start >= self.brain.budget:
+            self._verdict(self.env, t, attempt=self.attempt + 1)
+            if self.attempt + 1 > self.brain.cfg.retries or self.attempt + 1 >= len(self.hits):
+                self.failure = f"step_failed:{self.step.primitive}"
+                return None
+            self.attempt, self.start = self.attempt + 1, t
+            self._transfer(self.attempt)
+            self.brain.events.append(SidecarEvent(t, "retry", {"step": self.step.primitive, "attempt": self.attempt + 1,
+                                                               "entry": self.hits[self.attempt].entry.uid},
+                                                  level="WARNING"))
+        action = self.brain.policy_ctl.act(t, obs)
+        if action is None:  # the policy controller stops once the task's predicate holds
+            self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
+            self.failure = None if self.met else f"step_failed:{self.step.primitive}"
+        return action
+
+
+class ScriptedStep(_Runner):
+    """The scene's part expert for an articulated step (a reference: it plans from simulator state)."""
+
+    def start(self, env, obs: dict, t: int) -> None:
+        from artibench.agent.artibrain import AgentFailure
+        from artibench.envs.registry import EXPERTS
+
+        if self.joint != env.target_joint.name:
+            raise AgentFailure(f"scripted_motion: the plan's part {self.step.part!r} is not the scene's target part "
+                               f"(the experts move only that one)")
+        expert = EXPERTS[self.brain.part_expert(env, self.step.primitive)]()
+        try:
+            expert.reset(env)
+        except ExpertFailure as exc:
+            raise AgentFailure(exc.reason) from None
+        self.env, self.queue = env, [np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions]
+        if self.brain.k == 0:
+            self.brain.affordance = dict(expert.summary().get("affordance", {}))
+        self.brain.phases[f"{self.step.primitive} {self.step.part}: scripted"] = t
+        self.log.update(controller="scripted", expert=type(expert).__name__)
+
+    def act(self, t: int, obs: dict) -> np.ndarray | None:
+        if self.queue:
+            return self.queue.pop(0)
+        self.met = self._verdict(self.env, t).met
+        self.failure = None if self.met else f"step_failed:{self.step.primitive}"
+        return None
+
+
+class RigidStep(_Runner):
+    """GeoKeyframe pick or place."""
+
+    def start(self, env, obs: dict, t: int) -> None:
+        self.env, self.tries, self.queue, self.gen = env, 0, [], None
+        self.log.update(controller="geokeyframe", tries=[])
+        self._begin(obs, t)
+
+    def _begin(self, obs: dict, t: int) -> None:
+        b, step = self.brain, self.step
+        if step.primitive == "pick":
+            name = f"item_{step.target}"
+            if name not in set(self.env.object_names().values()):
+                raise GeoFailure(f"pick.not_in_scene: no {name!r} in the segmentation")
+            self.gen = b.geo.pick(self.env, name, holding_handle=b.holding())
+        else:
+            link = receptacle_of(self.env, b.joints[step.part]).name
+            self.gen = b.geo.place(self.env, link, object_segmentation_ids(self.env))
+        next(self.gen)
+        self._send(obs, t)
+
+    def _send(self, obs: dict, t: int) -> bool:
+        """Plan the next segment from ``obs``; False when the step has no more."""
+        start = time.perf_counter()
+        try:
+            seg = self.gen.send(obs)
+        except StopIteration:
+            return False
+        finally:
+            self.brain.timing["geo_ms"] += (time.perf_counter() - start) * 1000
+        for name, i in seg.phases.items():
+            self.brain.phases[f"{self.step.primitive} {self.step.target}: {name}"] = t + i
+        self.queue = list(seg.rows)
+        return True
+
+    def act(self, t: int, obs: dict) -> np.ndarray | None:
+        try:
+            while not self.queue:
+                if not self._send(obs, t):
+                    return self._finish(t, obs)
+        except GeoFailure as exc:
+            self.log["tries"].append(dict(self.brain.geo.log.get(self.step.primitive, {})))
+            self.failure = exc.reason
+            return None
+        return self.queue.pop(0)
+
+    def _finish(self, t: int, obs: dict) -> np.ndarray | None:
+        self.log["tries"].append(dict(self.brain.geo.log.get(self.step.primitive, {})))
+        self.met = self._verdict(self.env, t, attempt=self.tries + 1).met
+        if self.met:
+            return None
+        if self.step.primitive == "pick" and self.tries < self.brain.cfg.retries:
+            self.tries += 1  # look again and grasp what the cameras show now
+            self.brain.events.append(SidecarEvent(t, "retry", {"step": "pick", "attempt": self.tries + 1},
+                                                  level="WARNING"))
+            try:
+                self._begin(obs, t)
+            except GeoFailure as exc:
+                self.failure = exc.reason
+                return None
+            return self.act(t, obs)
+        self.failure = f"step_failed:{self.step.primitive}"
+        return None
+
+
+#: primitive → runner class, by the articulated motion's source
+RUNNERS = {"policy": {"open": ArticulatedStep, "close": ArticulatedStep, "pick": RigidStep, "place": RigidStep},
+           "expert": {"open": ScriptedStep, "close": ScriptedStep, "pick": RigidStep, "place": RigidStep}}
