@@ -32,18 +32,20 @@ def full(trained):
 def test_the_plan_retrieval_transfer_and_verdicts_are_logged(full):
     _, rec, side, _ = full
     plan = side.plan
-    assert plan["controller"] == "artibrain"
+    assert plan["controller"] == "artibrain" and plan["motion"] == "policy"
     assert plan["reasoner"]["steps"][0] == {"primitive": "open", "target": "drawer", "part": "middle", "item": None,
                                             "success": {"predicate": "part_open", "part": "middle"}}
-    assert plan["step"]["link"] == "drawer_1" and plan["view"] in ("front", "wrist")
-    assert len(plan["retrieval"]) == 2 and plan["retrieval"][0]["similarity"] >= plan["retrieval"][1]["similarity"]
-    assert [t["rank"] for t in plan["transfer"]] == [0, 1] and all(t["fitness"] > 0 for t in plan["transfer"])
+    (step,) = plan["steps"]  # a short-horizon task: one articulated step
+    assert step["controller"] == "artidiffusion" and step["link"] == "drawer_1" and step["view"] in ("front", "wrist")
+    assert len(step["retrieval"]) == 2 and step["retrieval"][0]["similarity"] >= step["retrieval"][1]["similarity"]
+    assert [t["rank"] for t in step["transfer"]] == [0, 1] and all(t["fitness"] > 0 for t in step["transfer"])
+    assert step["verdict"] == "unmet" and (step["start"], step["end"]) == (0, rec.frames - 1)
     assert [v["met"] for v in plan["verifier"]] == [False, False]  # a 3-step policy does not open it
-    assert {"reason_ms", "retrieve_ms", "transfer_ms", "policy_ms"} <= set(plan["timing"])
+    assert {"reason_ms", "retrieve_ms", "transfer_ms", "geo_ms", "policy_ms"} <= set(plan["timing"])
     names = [e.name for e in side.events]
     assert names.count("verify") == 2 and names.count("retry") == 1
-    assert side.affordance["source_entry"] == plan["retrieval"][1]["entry"]  # the retry used the next entry
-    assert not rec.success and rec.failure_reason == "predicate_false_at_end"
+    assert side.affordance["source_entry"] == step["retrieval"][1]["entry"]  # the retry used the next entry
+    assert not rec.success and rec.failure_reason == "step_failed:open"
 
 
 def test_a_failed_episode_does_not_grow_the_memory(full, trained):
@@ -53,9 +55,9 @@ def test_a_failed_episode_does_not_grow_the_memory(full, trained):
 
 def test_ablations_change_what_the_agent_sees(trained):
     _, _, side, _ = run(trained, "ab-seg", ablate=("segmentation",))
-    assert len(side.plan["segmentation_ids"]) > 1 and side.plan["ablate"] == ["segmentation"]
+    assert len(side.plan["steps"][0]["segmentation_ids"]) > 1 and side.plan["ablate"] == ["segmentation"]
     _, _, side, _ = run(trained, "ab-rsn", ablate=("reasoner",))
-    assert "reasoner" not in side.plan and side.plan["step"]["part"] in ("top", "middle", "bottom")
+    assert "reasoner" not in side.plan and side.plan["steps"][0]["part"] in ("top", "middle", "bottom")
     with pytest.raises(ValueError, match="--ablate applies to --agent artibrain"):
         EvalConfig(agent="expert", ablate=("reasoner",))
     with pytest.raises(ValueError, match="retries < k"):
