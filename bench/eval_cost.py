@@ -6,7 +6,8 @@ Reads stored evaluation runs only (catalog + sidecars). Seconds per episode is t
 between consecutive episodes' creation times (simulation, policy, recording, staging; robust to a
 resumed run), or the run's wall time per episode when it has fewer than 3 episodes. For ArtiBrain
 the sidecar's ``/plan`` timing splits each episode into reasoning (reasoner + view choice),
-retrieval, transfer and policy inference; simulation and recording is the rest.
+retrieval, transfer, policy inference and GeoKeyframe's planning (grasp scoring, floor finding,
+IK); simulation and recording is the rest.
 """
 
 from __future__ import annotations
@@ -29,8 +30,8 @@ def main() -> None:
     args = ap.parse_args()
     root = DataRoot(args.home)
     print("| run | agent | episodes | wall (min) | episodes / hour | reasoning | retrieval | transfer | policy | "
-          "simulation + recording |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
+          "geokeyframe | simulation + recording |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
     with root.catalog(read_only=True) as c:
         for run_id in args.run:
             rows = c.query("SELECT config, epoch(finished_at) - epoch(started_at) FROM runs WHERE run_id = ?",
@@ -47,12 +48,12 @@ def main() -> None:
             timings = [t for t in timings if t]
             if timings:
                 ms = {k: float(np.mean([t.get(k, 0.0) for t in timings])) for k in
-                      ("reason_ms", "retrieve_ms", "transfer_ms", "policy_ms")}
+                      ("reason_ms", "retrieve_ms", "transfer_ms", "policy_ms", "geo_ms")}
                 rest = max(per_ep * 1000 - sum(ms.values()), 0.0)
                 total = sum(ms.values()) + rest
                 shares = " | ".join(f"{100 * v / total:.1f} %" for v in (*ms.values(), rest))
             else:
-                shares = " | ".join(["–"] * 5)
+                shares = " | ".join(["–"] * 6)
             print(f"| {run_id} | {conf['agent']} | {len(records)} | {wall / 60:.1f} | "
                   f"{3600 / per_ep if per_ep else float('nan'):.0f} | {shares} |")
 

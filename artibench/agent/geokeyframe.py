@@ -8,9 +8,10 @@ default, as for the articulated parts), turned into world points with the camera
   ``look``: the hand goes ``look_height`` m above it, pointing down, so the wrist camera sees it
   from above (the front camera sees a lying pen as ~6 pixels at 128², measured); ``grasp``: from
   the fused item cloud, ``grasp_candidates`` scores top-down grasps (finger axis every
-  180°/``yaw_candidates``: the item's width across the fingers, which must leave ``width_margin``
-  of the gripper's span; the open fingers' descent boxes must hold no point of another object;
-  narrower is better, ties to the wrist's least turn) and the best whose approach IK reaches is
+  180°/``yaw_candidates`` and along the cloud's principal axes: the item's width across the
+  fingers, which must leave ``width_margin`` of the gripper's span; the open fingers' descent
+  boxes must hold no point of another object; narrower is better, ties to the wrist's least
+  turn) and the best whose approach IK reaches is
   executed: a straight descent from ``hover`` above, close, lift (``PickPlacePlanner``).
 * **place** — ``place_goal`` finds the receptacle's floor in its cloud: the most populated
   layer of upward-facing points under its rim, less the points that have another part of the
@@ -98,10 +99,11 @@ class PlaceGoal:
     target: np.ndarray  # (3,) world point on the receptacle's floor
     rim: float  # world height of the receptacle's rim
     floor_points: int  # free floor points the target is the median of
+    alternates: tuple[np.ndarray, ...] = ()  # targets to try, in order, when the arm cannot reach ``target``
 
     def log(self) -> dict:
         return {"target": np.round(self.target, 4).tolist(), "rim": round(self.rim, 4),
-                "floor_points": self.floor_points}
+                "floor_points": self.floor_points, "alternates": [np.round(a, 4).tolist() for a in self.alternates]}
 
 
 def grasp_candidates(item: np.ndarray, obstacles: np.ndarray, ground_z: float, cfg: GeoKeyframeConfig,
@@ -117,9 +119,13 @@ def grasp_candidates(item: np.ndarray, obstacles: np.ndarray, ground_z: float, c
     top = float(np.percentile(item[:, 2], 95))
     z = (top + ground_z) / 2
     xy = item[:, :2]
+    # the cloud's own axes besides the fixed yaws: a long item's narrow side off the grid by half a
+    # step is wider than the span (the 15 × 6 cm notebook 7.5° off: 7.9 cm; measured failures)
+    _, vecs = np.linalg.eigh(np.cov((xy - xy.mean(axis=0)).T))
+    angles = [np.pi * k / cfg.yaw_candidates for k in range(cfg.yaw_candidates)]
+    angles += [float(np.arctan2(v[1], v[0]) % np.pi) for v in vecs.T]
     out = []
-    for k in range(cfg.yaw_candidates):
-        a = np.pi * k / cfg.yaw_candidates
+    for a in angles:
         d, e = np.array([np.cos(a), np.sin(a)]), np.array([-np.sin(a), np.cos(a)])
         s, t = xy @ d, xy @ e
         width = float(s.max() - s.min())
@@ -166,7 +172,11 @@ def place_goal(receptacle: np.ndarray, others: np.ndarray, cfg: GeoKeyframeConfi
         floor = floor[d2.min(axis=1) > cfg.roof_radius ** 2]
     if len(floor) < cfg.min_points:
         raise GeoFailure(f"place.floor_covered: {len(floor)} uncovered floor points at z={floor_z:.3f}")
-    return PlaceGoal(np.array([*np.median(floor[:, :2], axis=0), floor_z]), rim, len(floor))
+    # fallbacks nearer the robot (the median of the nearer half, then quarter of the free floor):
+    # the arm may not reach over the middle of a deep drawer with the item held (measured, 1 in 42)
+    near = floor[np.argsort(np.linalg.norm(floor[:, :2], axis=1))]
+    alternates = tuple(np.array([*np.median(near[: max(len(near) // n, 1), :2], axis=0), floor_z]) for n in (2, 4))
+    return PlaceGoal(np.array([*np.median(floor[:, :2], axis=0), floor_z]), rim, len(floor), alternates)
 
 
 class GeoKeyframe:
@@ -304,13 +314,19 @@ class GeoKeyframe:
         goal = place_goal(np.concatenate([rec, rec2]), np.concatenate([cover, cover2]), cfg)
         self.log["place"] = {"points": len(rec) + len(rec2), "cover_points": len(cover) + len(cover2),
                              "look": np.round(look, 4).tolist(), **goal.log()}
-        seg = _Segment()
-        try:
-            self.planner.place(seg, self.held[0], self.held[1], goal.target, goal.rim)
-        except ExpertFailure as exc:
-            raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
-        self.held = None
-        yield seg
+        reason = None
+        for i, target in enumerate((goal.target, *goal.alternates)):
+            seg = _Segment()
+            try:
+                self.planner.place(seg, self.held[0], self.held[1], target, goal.rim)
+            except ExpertFailure as exc:
+                reason = reason or exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")
+                continue
+            self.log["place"]["used"] = i  # 0: the target, k: alternate k
+            self.held = None
+            yield seg
+            return
+        raise GeoFailure(reason)
 
 
 def receptacle_of(env, joint_name: str):

@@ -51,6 +51,8 @@ def test_the_place_goal_is_the_uncovered_part_of_the_floor():
     goal = place_goal(np.concatenate([floor, walls]), roof, CFG)
     assert goal.target[2] == pytest.approx(0.5, abs=0.005) and goal.rim == pytest.approx(0.6, abs=0.01)
     assert 0.55 < goal.target[0] < 0.66 and abs(goal.target[1]) < 0.02  # the open half, not under the roof
+    reach = [np.linalg.norm(p[:2]) for p in (goal.target, *goal.alternates)]
+    assert len(reach) == 3 and reach == sorted(reach, reverse=True)  # fallbacks ever nearer the robot
     with pytest.raises(GeoFailure, match="place.floor_covered"):
         place_goal(np.concatenate([floor, walls]), np.concatenate([roof, roof - [0.2, 0.0, 0.0]]), CFG)
 
