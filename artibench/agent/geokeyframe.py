@@ -13,10 +13,12 @@ default, as for the articulated parts), turned into world points with the camera
   boxes must hold no point of another object; narrower is better, ties to the wrist's least
   turn) and the best whose approach IK reaches is
   executed: a straight descent from ``hover`` above, close, lift (``PickPlacePlanner``).
-* **place** — ``place_goal`` finds the receptacle's floor in its cloud: the most populated
+* **place** — the wrist camera looks into the receptacle from above and in front (before the
+  pick, with the hand still empty, when the plan says where the item goes); ``place_goal`` finds
+  the receptacle's floor in its cloud: the most populated
   layer of upward-facing points under its rim, less the points that have another part of the
   object above them (the body over a drawer's inner half, a lid over a box's back); the item is
-  carried above the median of that free floor, lowered until its bottom is just above it (never
+  carried above the middle of that free floor, lowered until its bottom is just above it (never
   deeper under the rim than the hand fits) and released.
 
 The held item's offset in the hand and its height come from the cloud the grasp was planned on.
@@ -98,7 +100,7 @@ class GraspCandidate:
 class PlaceGoal:
     target: np.ndarray  # (3,) world point on the receptacle's floor
     rim: float  # world height of the receptacle's rim
-    floor_points: int  # free floor points the target is the median of
+    floor_points: int  # free floor cells (1 cm) the target is the middle of
     alternates: tuple[np.ndarray, ...] = ()  # targets to try, in order, when the arm cannot reach ``target``
 
     def log(self) -> dict:
@@ -170,13 +172,24 @@ def place_goal(receptacle: np.ndarray, others: np.ndarray, cfg: GeoKeyframeConfi
         high = others[others[:, 2] > floor_z + 2 * cfg.floor_band]
         d2 = ((floor[:, None, :2] - high[None, :, :2]) ** 2).sum(-1) if len(high) else np.full((len(floor), 1), np.inf)
         floor = floor[d2.min(axis=1) > cfg.roof_radius ** 2]
+    # one point per 1 cm cell: the views overlap unevenly (the front camera sees a drawer's right
+    # side densely), and a median over raw points drifted 20 cm toward it (measured, grey cabinet)
+    floor = floor[np.unique(np.floor(floor[:, :2] / 0.01).astype(int), axis=0, return_index=True)[1]]
     if len(floor) < cfg.min_points:
         raise GeoFailure(f"place.floor_covered: {len(floor)} uncovered floor points at z={floor_z:.3f}")
-    # fallbacks nearer the robot (the median of the nearer half, then quarter of the free floor):
-    # the arm may not reach over the middle of a deep drawer with the item held (measured, 1 in 42)
-    near = floor[np.argsort(np.linalg.norm(floor[:, :2], axis=1))]
-    alternates = tuple(np.array([*np.median(near[: max(len(near) // n, 1), :2], axis=0), floor_z]) for n in (2, 4))
-    return PlaceGoal(np.array([*np.median(floor[:, :2], axis=0), floor_z]), rim, len(floor), alternates)
+    # the middle of the free floor's extent (2nd-98th percentile along its principal axes), not a
+    # mean: what the held item hides from the wrist camera leaves a hole, not a bias
+    xy = floor[:, :2]
+    _, vecs = np.linalg.eigh(np.cov((xy - xy.mean(axis=0)).T))
+    proj = xy @ vecs
+    lo, hi = np.percentile(proj, 2, axis=0), np.percentile(proj, 98, axis=0)
+    mid = vecs @ ((lo + hi) / 2)
+    # fallbacks nearer the robot, still 3 cm inside that extent: the arm may not reach over the
+    # middle of a deep drawer with the item held (measured, 2 in 48)
+    radial = mid / np.linalg.norm(mid)
+    alternates = tuple(np.array([*(mid - radial * d), floor_z]) for d in (0.03, 0.06)
+                       if np.all(((mid - radial * d) @ vecs >= lo + 0.03) & ((mid - radial * d) @ vecs <= hi - 0.03)))
+    return PlaceGoal(np.array([*mid, floor_z]), rim, len(floor), alternates)
 
 
 class GeoKeyframe:
@@ -193,6 +206,7 @@ class GeoKeyframe:
         self.planner = PickPlacePlanner(self.cfg.pick)
         self.log: dict = {}
         self.held: tuple[np.ndarray, float] | None = None  # (item centre in the hand frame, half height)
+        self.goal: PlaceGoal | None = None  # where the next place puts the item, if already looked into
 
     def _split(self, obs: dict, env, ids: set[int]) -> tuple[np.ndarray, np.ndarray, float]:
         """(points with ``ids``, points of other objects, ground height) of the current views."""
@@ -215,13 +229,15 @@ class GeoKeyframe:
         seg.add(phase, qs + [qs[-1]] * self.cfg.pick.settle_steps, GRIPPER_OPEN)
         return seg
 
-    def pick(self, env, item_name: str, holding_handle: bool):
+    def pick(self, env, item_name: str, holding_handle: bool, receptacle: tuple[str, set[int]] | None = None):
+        """``receptacle``: (link, the object's segmentation ids) of the place that follows: it is
+        looked into first, with the hand still empty (the held item hides much of the wrist view:
+        a 15 cm notebook left the near half of a drawer's floor unseen, measured)."""
         cfg, planner = self.cfg, self.planner
         planner.bind(env)
         self.log["pick"] = {}
         ids = {link_segmentation_id(env, item_name)}
         obs = yield None
-        item, _, ground_z = self._split(obs, env, ids)
         seg = _Segment()
         q, p, rot = planner._state()
         if holding_handle:  # an articulated step ended holding its handle
@@ -231,6 +247,10 @@ class GeoKeyframe:
             except ExpertFailure as exc:
                 raise GeoFailure(exc.reason) from None  # ik_unreachable:pick.retreat
             p = p + away * cfg.pick.retreat
+        if receptacle is not None and self.goal is None:
+            self.goal, obs = yield from self._inspect(env, obs, *receptacle, GRIPPER_OPEN, seg, q, p, rot)
+            seg, (q, p, rot) = _Segment(), planner._state()
+        item, _, ground_z = self._split(obs, env, ids)
         surveyed = []
         for xy in cfg.survey:
             if len(item) >= 2:  # enough to know where to look from closer
@@ -280,13 +300,11 @@ class GeoKeyframe:
         self.held = (plan[2].inv().apply([0.0, 0.0, chosen.centre[2] - grasp_z]), (top - ground_z) / 2)
         yield seg
 
-    def place(self, env, receptacle_link: str, others: set[int]):
-        """``others``: segmentation ids of the object's other parts (what may cover the floor)."""
-        if self.held is None:
-            raise GeoFailure("place.nothing_held: no pick before this place")
+    def _inspect(self, env, obs: dict, receptacle_link: str, others: set[int], gripper: float, seg: _Segment,
+                 q: np.ndarray, p: np.ndarray, rot):
+        """Look into the receptacle from above and in front with the wrist camera (after ``seg``,
+        which leaves the arm at ``q``/``p``/``rot``); returns (its ``PlaceGoal``, the observation)."""
         cfg, planner = self.cfg, self.planner
-        planner.bind(env)
-        obs = yield None
         rec_ids = {link_segmentation_id(env, receptacle_link)}
         rec, _, _ = self._split(obs, env, rec_ids)
         cover, _, _ = self._split(obs, env, others - rec_ids)
@@ -294,11 +312,10 @@ class GeoKeyframe:
             raise GeoFailure(f"place.not_seen: {len(rec)} points of {receptacle_link} in the views")
         # the front camera sees into a receptacle only past its front wall (a drawer's front panel,
         # a box's front side): its floor near the robot is hidden (measured: the box's visible floor
-        # lay all under the open lid). Look in from above and in front with the wrist camera.
+        # lay all under the open lid)
         rough, rim = np.median(rec[:, :2], axis=0), float(np.percentile(rec[:, 2], 98))
         radial = rough / np.linalg.norm(rough)
         look = np.array([*(rough - radial * cfg.place_look_back), rim + cfg.place_look_height])
-        q, p, rot = planner._state()
         lean = top_down(np.array([-radial[1], radial[0], 0.0]), rot, cfg.pick.place_pitch_deg)
         top = np.array([p[0], p[1], max(p[2], look[2])])
         try:
@@ -306,14 +323,27 @@ class GeoKeyframe:
             qs += planner._line(top, look, lean, qs[-1], planner.config.cartesian_step, "place.look")
         except ExpertFailure as exc:
             raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
-        seg = _Segment()
-        seg.add("look", qs + [qs[-1]] * cfg.pick.settle_steps, GRIPPER_CLOSED)
+        seg.add("inspect", qs + [qs[-1]] * cfg.pick.settle_steps, gripper)
         obs = yield seg
         rec2, _, _ = self._split(obs, env, rec_ids)
         cover2, _, _ = self._split(obs, env, others - rec_ids)
         goal = place_goal(np.concatenate([rec, rec2]), np.concatenate([cover, cover2]), cfg)
         self.log["place"] = {"points": len(rec) + len(rec2), "cover_points": len(cover) + len(cover2),
-                             "look": np.round(look, 4).tolist(), **goal.log()}
+                             "look": np.round(look, 4).tolist(), "hand": "empty" if gripper > 0 else "holding",
+                             **goal.log()}
+        return goal, obs
+
+    def place(self, env, receptacle_link: str, others: set[int]):
+        """``others``: segmentation ids of the object's other parts (what may cover the floor)."""
+        if self.held is None:
+            raise GeoFailure("place.nothing_held: no pick before this place")
+        self.planner.bind(env)
+        obs = yield None
+        goal = self.goal
+        if goal is None:  # not looked into before the pick: now, holding the item
+            q, p, rot = self.planner._state()
+            goal, obs = yield from self._inspect(env, obs, receptacle_link, others, GRIPPER_CLOSED, _Segment(),
+                                                 q, p, rot)
         reason = None
         for i, target in enumerate((goal.target, *goal.alternates)):
             seg = _Segment()
@@ -323,7 +353,7 @@ class GeoKeyframe:
                 reason = reason or exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")
                 continue
             self.log["place"]["used"] = i  # 0: the target, k: alternate k
-            self.held = None
+            self.held = self.goal = None
             yield seg
             return
         raise GeoFailure(reason)

@@ -163,7 +163,11 @@ class RigidStep(_Runner):
             name = f"item_{step.target}"
             if name not in set(self.env.object_names().values()):
                 raise GeoFailure(f"pick.not_in_scene: no {name!r} in the segmentation")
-            self.gen = b.geo.pick(self.env, name, holding_handle=b.holding())
+            then = b.plan[b.k + 1] if b.k + 1 < len(b.plan) else None
+            receptacle = None
+            if then is not None and then.primitive == "place" and then.part in b.joints:
+                receptacle = (receptacle_of(self.env, b.joints[then.part]).name, object_segmentation_ids(self.env))
+            self.gen = b.geo.pick(self.env, name, holding_handle=b.holding(), receptacle=receptacle)
         else:
             link = receptacle_of(self.env, b.joints[step.part]).name
             self.gen = b.geo.place(self.env, link, object_segmentation_ids(self.env))

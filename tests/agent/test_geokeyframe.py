@@ -47,14 +47,16 @@ def test_the_place_goal_is_the_uncovered_part_of_the_floor():
     g = np.linspace(0.0, 1.0, 25)
     floor = np.stack(np.meshgrid(0.5 + 0.4 * g, -0.15 + 0.3 * g, [0.5]), -1).reshape(-1, 3)
     walls = np.stack(np.meshgrid(0.5 + 0.4 * g, [-0.15, 0.15], 0.5 + 0.1 * g), -1).reshape(-1, 3)
-    roof = np.stack(np.meshgrid(0.7 + 0.2 * g, -0.15 + 0.3 * g, [0.65]), -1).reshape(-1, 3)  # over x > 0.7
+    roof = np.stack(np.meshgrid(0.8 + 0.1 * g, -0.15 + 0.3 * g, [0.65]), -1).reshape(-1, 3)  # over x > 0.8
     goal = place_goal(np.concatenate([floor, walls]), roof, CFG)
     assert goal.target[2] == pytest.approx(0.5, abs=0.005) and goal.rim == pytest.approx(0.6, abs=0.01)
-    assert 0.55 < goal.target[0] < 0.66 and abs(goal.target[1]) < 0.02  # the open half, not under the roof
+    assert 0.62 < goal.target[0] < 0.68 and abs(goal.target[1]) < 0.02  # the open part, not under the roof
     reach = [np.linalg.norm(p[:2]) for p in (goal.target, *goal.alternates)]
-    assert len(reach) == 3 and reach == sorted(reach, reverse=True)  # fallbacks ever nearer the robot
+    # fallbacks ever nearer the robot, still inside the free floor
+    assert len(reach) == 3 and reach == sorted(reach, reverse=True) and reach[0] - reach[2] > 0.05
     with pytest.raises(GeoFailure, match="place.floor_covered"):
-        place_goal(np.concatenate([floor, walls]), np.concatenate([roof, roof - [0.2, 0.0, 0.0]]), CFG)
+        place_goal(np.concatenate([floor, walls]), np.concatenate([roof, roof - [0.15, 0.0, 0.0], roof - [0.3, 0, 0]]),
+                   CFG)
 
 
 def test_configuration_errors_name_the_field():
