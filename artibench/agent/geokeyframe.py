@@ -248,8 +248,13 @@ class GeoKeyframe:
                 raise GeoFailure(exc.reason) from None  # ik_unreachable:pick.retreat
             p = p + away * cfg.pick.retreat
         if receptacle is not None and self.goal is None:
-            self.goal, obs = yield from self._inspect(env, obs, *receptacle, GRIPPER_OPEN, seg, q, p, rot)
-            seg, (q, p, rot) = _Segment(), planner._state()
+            try:
+                self.goal, obs = yield from self._inspect(env, obs, *receptacle, GRIPPER_OPEN, seg, q, p, rot)
+                seg, (q, p, rot) = _Segment(), planner._state()
+            except GeoFailure as exc:  # from where a lid's opening left the hand: look again when placing
+                self.log["pick"]["inspect_failed"] = exc.reason
+                if "inspect" in seg.phases:  # the look was executed (its floor not found): go on from there
+                    seg, (q, p, rot) = _Segment(), planner._state()
         item, _, ground_z = self._split(obs, env, ids)
         surveyed = []
         for xy in cfg.survey:
@@ -319,7 +324,7 @@ class GeoKeyframe:
         lean = top_down(np.array([-radial[1], radial[0], 0.0]), rot, cfg.pick.place_pitch_deg)
         top = np.array([p[0], p[1], max(p[2], look[2])])
         try:
-            qs = planner._sweep(p, top, rot, lean, q, "place.look")
+            qs = planner._sweep(p, top, rot, lean, q, "place.look", cfg.pick.transit_tolerance)
             qs += planner._line(top, look, lean, qs[-1], planner.config.cartesian_step, "place.look")
         except ExpertFailure as exc:
             raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
