@@ -29,6 +29,9 @@ EXPERTS = {
     "hinge_push@1": HingePushExpert,
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
     "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),
+    # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
+    # rim stands beyond a straight-down hand's reach)
+    "hinge_push_tilted@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),
     "hinge_pull@1": HingePullExpert,
     # a chain's lid opening: to 60 % of the range (a lid at 70 % stands so high that taking its tab
     # again to close it was out of reach: box chain 15/20 → 20/20), and the arc may end from 52 %

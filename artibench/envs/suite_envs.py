@@ -14,6 +14,7 @@ import numpy as np
 
 from artibench.datasets.suite import Suite, Variation
 from artibench.datasets.tasks import TaskSpec
+from artibench.envs.assets.hinged import HingedSpec
 
 
 class UnsupportedVariation(ValueError):
@@ -91,53 +92,80 @@ def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
     return _drawer_spec(suite, v, "ArtiCloseDrawer-v1", "drawer_close_ik@1", "close")
 
 
-HINGED_JOINTS = {"left": "door_joint", "right": "door_joint", "bottom": "door_joint", "back_top": "lid_joint"}
-
 #: where the object's front face stands (world x, m) by hinge. Side doors keep the body centre at
 #: 1.0 m; an opening oven door swings 0.4 m toward the arm; a lid is grasped (open) or pressed
 #: (close) near its front edge, which must be near enough for the Panda to follow its arc
 #: (bench/suite_experts.py; laptop closing with its front at 0.45 / 0.49 / 0.57 m: 100 / 100 / 41 %)
 FRONT_X = {"bottom": 0.725, "back_top": 0.475}
-#: lids whose front edge stands higher than this (m) are beyond the pull expert's arc
+#: a lidded body at least this tall (m) stands on the floor, as trash cans, bins and toilets do;
+#: smaller ones (box, laptop, toolbox) stand on a block at the height of a low table. Measured with
+#: the pull expert on 5 seeds: a trash can lid (0.45 m body) on a 0.25 m block 0–5 of 10 seeds, on
+#: the floor 5/5; the bin on the floor 5/5
+LID_FLOOR_HEIGHT = 0.35
+#: lids whose front edge stands higher than this (m) or that are deeper are beyond the pull expert's arc
 #: (measured: a trash can lid at 0.70 m opened 0–5 of 10 seeds, a toilet lid 0.55 m deep 0 of 10)
 LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
+#: a lid (or seat) whose front edge starts higher than this (m) is pressed shut with the hand tilted
+#: (``hinge_push_tilted@1``): a straight-down hand does not reach it. Measured on 10 seeds: the
+#: toilet seat (front rim at 0.66 m) 0/10 straight down, 10/10 tilted; the laptop (0.45 m) 10/10
+#: straight down, 0/10 tilted (its fingertips slide off the thin lid)
+LID_PRESS_MAX_HEIGHT = 0.55
 
 
-def _check_lid_reach(v: Variation, params: dict) -> None:
-    if params.get("hinge", "left") != "back_top":
+def _hinged_params(v: Variation, params: dict) -> dict:
+    """The instance's parameters as the builder takes them, validated (errors name the variation)."""
+    params = dict(params)
+    size = params.get("size", HingedSpec.size)
+    if params.get("hinge") == "back_top" and "plinth_height" not in params and float(size[2]) >= LID_FLOOR_HEIGHT:
+        params["plinth_height"] = 0.0
+    try:
+        HingedSpec(**{k: tuple(x) if isinstance(x, list) else x for k, x in params.items()})
+    except (TypeError, ValueError) as exc:
+        raise UnsupportedVariation(f"variation {v.id!r}: instance {v.instance!r} params: {exc}") from None
+    return params
+
+
+def _check_lid_reach(v: Variation, spec: HingedSpec, part: str) -> None:
+    if spec.hinge != "back_top":
         return
-    depth, _, height = (float(x) for x in params.get("size", [0.40, 0.50, 0.40]))
-    top = float(params.get("plinth_height", 0.25)) + height
-    if top > LID_OPEN_MAX_HEIGHT or depth > LID_OPEN_MAX_DEPTH:
+    _, depth, bottom, _ = spec.panel(part)  # bottom: where the shut lid lies
+    if bottom > LID_OPEN_MAX_HEIGHT or depth > LID_OPEN_MAX_DEPTH:
         raise UnsupportedVariation(
-            f"variation {v.id!r}: opening a lid {depth:.2f} m deep at {top:.2f} m height is not scripted "
+            f"variation {v.id!r}: opening a lid {depth:.2f} m deep at {bottom:.2f} m height is not scripted "
             f"yet (the pull expert reaches lids up to {LID_OPEN_MAX_DEPTH} m deep at {LID_OPEN_MAX_HEIGHT} m)")
 
 
 def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     inst = suite.instances[v.instance]
-    hinge = inst.params.get("hinge", "left")
-    joint = inst.part(v.part).joint
-    if joint != HINGED_JOINTS.get(hinge):
+    params = _hinged_params(v, inst.params)
+    spec = HingedSpec(**{k: tuple(x) if isinstance(x, list) else x for k, x in params.items()})
+    hinge, joint = spec.hinge, inst.part(v.part).joint
+    joints = {f"{p}_joint": p for p in spec.parts}
+    if joint not in joints:
         raise UnsupportedVariation(f"variation {v.id!r}: the hinged builder has no joint {joint!r} "
-                                   f"(it builds {HINGED_JOINTS.get(hinge)!r} for a {hinge!r} hinge)")
-    params = {k: x for k, x in inst.params.items() if k != "seat"}
-    depth, width, height = (float(x) for x in params.get("size", [0.40, 0.50, 0.40]))
+                                   f"(it builds {sorted(joints)} for a {hinge!r} hinge)")
+    depth, width, height = spec.size
     if primitive == "close" and hinge == "bottom":
         raise UnsupportedVariation(f"variation {v.id!r}: closing a bottom-hinged door is not scripted yet")
     if primitive == "open":
         if hinge in ("left", "right"):
             raise UnsupportedVariation(f"variation {v.id!r}: opening a side-hinged door is not scripted yet")
-        _check_lid_reach(v, params)
+        _check_lid_reach(v, spec, joints[joint])
     placement = suite.placements[v.placement]
     kwargs = {"hinged": params, "placement_xy": list(placement.xy),
               "placement_yaw": float(np.deg2rad(placement.yaw_deg)), "distractors": placement.distractors}
+    if joints[joint] != spec.main_part:
+        kwargs["part"] = joints[joint]
     if hinge in FRONT_X:
         kwargs["cabinet_x"] = FRONT_X[hinge] + depth / 2
     if primitive == "close":
         # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
-        kwargs["initial_open_fraction"] = 0.4 if width < 0.55 else 0.25
+        kwargs["initial_open_fraction"] = frac = 0.4 if width < 0.55 else 0.25
         env_id, expert = "ArtiCloseHinged-v1", "hinge_push@2"
+        if hinge == "back_top":
+            _, lid_depth, bottom, _ = spec.panel(joints[joint])
+            if bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
+                expert = "hinge_push_tilted@1"
     else:
         env_id, expert = "ArtiOpenHinged-v1", "hinge_pull@1"
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,

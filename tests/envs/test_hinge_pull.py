@@ -46,7 +46,8 @@ def test_the_closing_pull_swings_an_open_lid_shut():
     assert run.success and q < 0.08 * env.unwrapped.joint_limit, (run, q)
 
 
-@pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])
+@pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid", "open_trashcan/trashcan/lid",
+                                 "open_toilet/toilet/lid"])
 def test_pull_expert_opens_the_suite_part(vid):
     spec = task_spec_for(SUITE, SUITE.variations[vid])
     assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull@1"

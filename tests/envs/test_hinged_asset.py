@@ -60,3 +60,49 @@ def test_spec_validation_names_the_field():
         HingedSpec(hinge="top")
     with pytest.raises(ValueError, match="limit_deg"):
         HingedSpec(limit_deg=200)
+
+
+TOILET = {"size": [0.55, 0.40, 0.42], "hinge": "back_top", "limit_deg": 100, "seat": True, "plinth_height": 0.0}
+
+
+def test_a_toilet_has_a_seat_under_its_lid_in_front_of_the_cistern():
+    spec = HingedSpec(**{k: tuple(v) if isinstance(v, list) else v for k, v in TOILET.items()})
+    assert spec.parts == ("seat", "lid")
+    x_seat, depth_seat, bottom_seat, t_seat = spec.panel("seat")
+    x_lid, depth_lid, bottom_lid, _ = spec.panel("lid")
+    assert x_seat == pytest.approx(-0.55 / 2 + spec.tank_depth)  # in front of the cistern
+    assert x_lid == pytest.approx(x_seat - t_seat)  # a raised seat's back edge clears the lid
+    assert depth_lid == pytest.approx(0.55 / 2 - x_lid) and bottom_lid == pytest.approx(bottom_seat + t_seat)
+    with pytest.raises(ValueError, match="no hinged part 'door'"):
+        spec.panel("door")
+
+
+@pytest.mark.parametrize("part", ["seat", "lid"])
+def test_the_toilet_task_moves_its_own_part_and_the_other_stays(part):
+    """The seat's task starts with the lid standing open at its limit; the lid's with the seat down.
+    Both rest (the lid leans back against nothing: the cistern stands clear of it)."""
+    env = gym.make("ArtiCloseHinged-v1", obs_mode="state_dict", control_mode="pd_joint_pos", hinged=TOILET,
+                   part=part, initial_open_fraction=0.4, cabinet_x=0.75)
+    env.reset(seed=0)
+    u = env.unwrapped
+    names = [j.name for j in u.cabinet.active_joints]
+    assert names[u.target_qidx] == f"{part}_joint" and u.target_link.name.endswith(part)
+    q0 = u.cabinet.get_qpos()[0].numpy().copy()
+    other = names.index("lid_joint" if part == "seat" else "seat_joint")
+    assert q0[u.target_qidx] == pytest.approx(0.4 * u.joint_limit, abs=1e-5)
+    assert q0[other] == pytest.approx(u.joint_limit if part == "seat" else 0.0, abs=1e-5)
+    hold = np.concatenate([u.agent.robot.get_qpos()[0, :7].numpy(), [1.0]])
+    for _ in range(40):
+        env.step(hold)
+    drift = np.abs(u.cabinet.get_qpos()[0].numpy() - q0).max()
+    env.close()
+    assert drift < 1e-3
+
+
+def test_a_seat_needs_a_lid_and_a_hinged_env_names_a_missing_part():
+    with pytest.raises(ValueError, match="seat needs a back_top hinge"):
+        HingedSpec(hinge="left", seat=True)
+    with pytest.raises(ValueError, match="tank_depth"):
+        HingedSpec(size=(0.3, 0.3, 0.3), hinge="back_top", seat=True, tank_depth=0.2)
+    with pytest.raises(ValueError, match="no part 'seat'"):
+        gym.make("ArtiCloseHinged-v1", obs_mode="state_dict", hinged={"hinge": "back_top"}, part="seat")

@@ -17,9 +17,11 @@ def test_the_simulated_variations():
     # 6 train, 6 L0 test (with distractors), 3 L1, 2 L2, and 4 L4 chains (three store, one tidies and closes)
     assert assets.count("drawer_cabinet") == 21
     # closing side-hinged doors (3 train, 3 L0, 2 L2) and the laptop lid (train, L0); opening the
-    # oven door and the box lid (train, L0 each); the toolbox and box chains (L4)
-    assert assets.count("hinged_box") == 17
-    assert sum(SUITE.variations[v].level == "L4" for v in SIMULATED) == 7
+    # oven door and the box lid (train, L0 each); the trash can and toilet lids and the toilet seat
+    # (L3); the toolbox, box and bin chains (L4)
+    assert assets.count("hinged_box") == 22
+    assert sum(SUITE.variations[v].level == "L4" for v in SIMULATED) == 9
+    assert sum(SUITE.variations[v].level == "L3" for v in SIMULATED) == 3
 
 
 @pytest.mark.parametrize("vid", SIMULATED)
@@ -44,13 +46,35 @@ def test_gate_fails_an_unreachable_part():
     assert not report.reachable and any("ik_unreachable" in p for p in report.problems)
 
 
+def _with_params(vid: str, **params):
+    """SUITE with ``vid``'s instance given extra parameters."""
+    inst = SUITE.instances[SUITE.variations[vid].instance]
+    changed = dataclasses.replace(inst, params={**inst.params, **params})
+    return dataclasses.replace(SUITE, instances={**SUITE.instances, inst.id: changed})
+
+
+def test_tall_lidded_bodies_stand_on_the_floor_and_small_ones_on_a_block():
+    trashcan = task_spec_for(SUITE, SUITE.variations["open_trashcan/trashcan/lid"])
+    assert trashcan.env_kwargs["hinged"]["plinth_height"] == 0.0
+    box = task_spec_for(SUITE, SUITE.variations["open_box/box/lid"])
+    assert "plinth_height" not in box.env_kwargs["hinged"]  # the builder's 0.25 m block
+    seat = task_spec_for(SUITE, SUITE.variations["close_toilet/toilet/seat"])
+    assert seat.env_kwargs["part"] == "seat" and seat.expert == "hinge_push_tilted@1"
+    lid = task_spec_for(SUITE, SUITE.variations["open_toilet/toilet/lid"])
+    assert "part" not in lid.env_kwargs and lid.expert == "hinge_pull@1"
+    assert task_spec_for(SUITE, SUITE.variations["close_laptop/laptop/lid"]).expert == "hinge_push@2"
+
+
 def test_unsupported_variations_say_why():
+    raised = _with_params("open_trashcan/trashcan/lid", plinth_height=0.25)
     with pytest.raises(UnsupportedVariation, match="opening a lid 0.30 m deep at 0.70 m height"):
-        task_spec_for(SUITE, SUITE.variations["open_trashcan/trashcan/lid"])
-    with pytest.raises(UnsupportedVariation, match="no joint 'seat_joint'"):
-        task_spec_for(SUITE, SUITE.variations["close_toilet/toilet/seat"])
-    with pytest.raises(UnsupportedVariation, match="opening a lid 0.32 m deep at 0.65 m height"):
-        task_spec_for(SUITE, SUITE.variations["bin_dispose_trash/bin/can"])  # a chain whose first step is out of reach
+        task_spec_for(raised, raised.variations["open_trashcan/trashcan/lid"])
+    no_seat = _with_params("close_toilet/toilet/seat", seat=False)
+    with pytest.raises(UnsupportedVariation, match=r"no joint 'seat_joint' \(it builds \['lid_joint'\]"):
+        task_spec_for(no_seat, no_seat.variations["close_toilet/toilet/seat"])
+    bad = _with_params("close_toilet/toilet/seat", tank_depth=0.5)
+    with pytest.raises(UnsupportedVariation, match="instance 'toilet' params: HingedSpec.tank_depth"):
+        task_spec_for(bad, bad.variations["close_toilet/toilet/seat"])
     with pytest.raises(UnsupportedVariation, match="through a bottom-hinged door"):
         task_spec_for(SUITE, SUITE.variations["oven_place_food/oven3/apple"])
     with pytest.raises(UnsupportedVariation, match="through a left-hinged door"):

@@ -41,6 +41,16 @@ class HingeExpertConfig:
     # fixed perturbations of the previous waypoint (0: fail at once, as version 1 does); measured on
     # close_microwave@L0's 50 seeds: 0 → 44/50, 12 → 49/50
     ik_restarts: int = 0
+    # a lid is pressed from above; this tilts the hand's approach away from the arm (fingertips
+    # leading, the wrist nearer the base). 0 = straight down, as versions 1 and 2. Measured on a
+    # toilet seat 40 % open (front rim 0.67 m high): straight down is out of reach on 10/10
+    # seeds, the pose 10 cm above the rim tilted 40° is in reach at every angle of the arc
+    lid_press_pitch_deg: float = 0.0
+
+    def __post_init__(self) -> None:
+        if not 0.0 <= self.lid_press_pitch_deg < 80.0:
+            raise ValueError("HingeExpertConfig.lid_press_pitch_deg must be in [0, 80), "
+                             f"got {self.lid_press_pitch_deg}")
 
 
 def _rot_facing(normal: np.ndarray, current: Rotation) -> Rotation:
@@ -78,8 +88,8 @@ class HingePushExpert(DrawerExpert):
                     continue
             raise
 
-    def _push_point(self, spec) -> tuple[np.ndarray, np.ndarray]:
-        """Push point and outward face normal of the closed part, object (body) frame."""
+    def _push_point(self, spec, part: str | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """Push point and outward face normal of the closed ``part``, object (body) frame."""
         d, w, h = spec.size
         cfg = self.hinge_config
         t, z0 = spec.thickness, spec.plinth_height
@@ -90,29 +100,36 @@ class HingePushExpert(DrawerExpert):
             return np.array([d / 2 + t, w / 2 - cfg.width_fraction * w, z]), np.array([1.0, 0, 0])
         if spec.hinge == "right":
             return np.array([d / 2 + t, -w / 2 + cfg.width_fraction * w, z]), np.array([1.0, 0, 0])
-        if spec.hinge == "back_top":
-            return np.array([-d / 2 + cfg.width_fraction * d * 1.3, 0.0, z0 + h + t]), np.array([0, 0, 1.0])
+        if spec.hinge == "back_top":  # on the top face (a seat's front rim)
+            x0, depth, bottom, t = spec.panel(part)
+            # a seat is a ring: the middle of its front rim (a panel's 78 % of the depth is its hole)
+            x = depth - spec.seat_ring / 2 if part == "seat" else cfg.width_fraction * depth * 1.3
+            return np.array([x0 + x, 0.0, bottom + t]), np.array([0, 0, 1.0])
         raise ExpertFailure(f"unsupported_hinge:{spec.hinge}")
 
     def plan(self) -> Plan:
         cfg, env = self.hinge_config, self.env
         spec = env.hinged_spec
         hinge = env.hinge_frame()
-        jp_inv = spec.joint_pose().inv()
-        p_body, n_body = self._push_point(spec)
+        part = getattr(env, "part", None)
+        jp_inv = spec.joint_pose(part).inv()
+        p_body, n_body = self._push_point(spec, part)
         p_local = (jp_inv * sapien.Pose(p_body)).p
         n_local = jp_inv.to_transformation_matrix()[:3, :3] @ n_body
         h_mat = hinge.to_transformation_matrix()
-
         lid = spec.hinge == "back_top"
+        pitch = np.deg2rad(cfg.lid_press_pitch_deg)
+        front = env.cabinet.pose.sp.to_transformation_matrix()[:3, 0]  # the body's +x: toward the arm
+        press_normal = np.cos(pitch) * np.array([0.0, 0.0, 1.0]) + np.sin(pitch) * front
 
         def at(theta: float, off: float) -> tuple[np.ndarray, np.ndarray]:
             """Push point offset ``off`` along the approach normal, and that normal, at ``theta``.
 
             A lid's outer face turns away from the arm as it opens, so a lid is pressed from
-            straight above (normal = world up) instead of along its face normal."""
+            above (world up, tilted by ``lid_press_pitch_deg`` toward the arm) instead of along its
+            face normal."""
             rx = Rotation.from_euler("x", theta).as_matrix()
-            n = np.array([0.0, 0.0, 1.0]) if lid else h_mat[:3, :3] @ rx @ n_local
+            n = press_normal if lid else h_mat[:3, :3] @ rx @ n_local
             p = h_mat[:3, :3] @ (rx @ p_local) + h_mat[:3, 3]
             return p + n * off, n
 

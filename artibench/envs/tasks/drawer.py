@@ -170,11 +170,8 @@ class ArtiOpenDrawerEnv(BaseEnv):
         q = np.stack([np.cos(yaw / 2), np.zeros(b), np.zeros(b), np.sin(yaw / 2)], axis=-1)
         self.cabinet.set_pose(Pose.create_from_pq(p=torch.tensor(p, dtype=torch.float32),
                                                   q=torch.tensor(q, dtype=torch.float32)))
-        n = self.cabinet.max_dof
-        q_cab = torch.zeros((b, n))
-        q_cab[:, self.target_qidx] = self.initial_open_fraction * self.joint_limit
-        self.cabinet.set_qpos(q_cab)
-        self.cabinet.set_qvel(torch.zeros((b, n)))
+        self.cabinet.set_qpos(self._initial_cabinet_qpos(b))
+        self.cabinet.set_qvel(torch.zeros((b, self.cabinet.max_dof)))
 
         for i, (actor, half) in enumerate(self.distractors):
             side = 1.0 if i % 2 == 0 else -1.0  # alternate sides so they never stack
@@ -189,6 +186,12 @@ class ArtiOpenDrawerEnv(BaseEnv):
         qpos = np.tile(rest, (b, 1))
         qpos[:, :7] += noise.reshape(b, 7)
         self.agent.reset(torch.tensor(qpos, dtype=torch.float32))
+
+    def _initial_cabinet_qpos(self, b: int) -> torch.Tensor:
+        """(b, dof) joint positions at reset: the target part at ``initial_open_fraction``, others shut."""
+        q_cab = torch.zeros((b, self.cabinet.max_dof))
+        q_cab[:, self.target_qidx] = self.initial_open_fraction * self.joint_limit
+        return q_cab
 
     def evaluate(self) -> dict[str, torch.Tensor]:
         q = self.cabinet.get_qpos()[:, self.target_qidx]

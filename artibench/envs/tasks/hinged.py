@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import sapien
+import torch
 from mani_skill.utils.registration import register_env
 
 from artibench.envs.assets.hinged import HingedSpec, build_hinged
@@ -27,8 +28,12 @@ class ArtiCloseHingedEnv(ArtiOpenDrawerEnv):
 
     def __init__(self, *args, hinged: dict | None = None, initial_open_fraction: float = 0.5,
                  predicate: str = "revolute_closed@1", robot_init: str = "retracted", cabinet_x: float = 1.0,
-                 **kwargs):
+                 part: str | None = None, **kwargs):
         self.hinged_spec = HingedSpec(**{k: tuple(v) if isinstance(v, list) else v for k, v in (hinged or {}).items()})
+        self.part = part or self.hinged_spec.main_part
+        if self.part not in self.hinged_spec.parts:
+            raise ValueError(f"part: the hinged object has no part {self.part!r} "
+                             f"(it has {list(self.hinged_spec.parts)})")
         kwargs.pop("cabinet", None)
         kwargs.pop("drawer_index", None)
         super().__init__(*args, initial_open_fraction=initial_open_fraction, predicate=predicate,
@@ -36,8 +41,15 @@ class ArtiCloseHingedEnv(ArtiOpenDrawerEnv):
 
     def _build_object(self, pose: sapien.Pose):
         obj = build_hinged(self.scene, self.hinged_spec, name="hinged", initial_pose=pose)
-        part = "lid" if self.hinged_spec.hinge == "back_top" else "door"
-        return obj, part, f"{part}_joint"
+        return obj, self.part, f"{self.part}_joint"
+
+    def _initial_cabinet_qpos(self, b: int) -> torch.Tensor:
+        """The seat moves only under a lid that stands open: its task starts with the lid at its limit."""
+        q = super()._initial_cabinet_qpos(b)
+        if self.part == "seat":
+            names = [j.name for j in self.cabinet.active_joints]
+            q[:, names.index("lid_joint")] = self.joint_limit
+        return q
 
     @property
     def joint_limit(self) -> float:
@@ -45,17 +57,18 @@ class ArtiCloseHingedEnv(ArtiOpenDrawerEnv):
 
     def hinge_frame(self) -> sapien.Pose:
         """World pose of the hinge's joint frame at angle 0 (x = axis; +angle opens)."""
-        return self.cabinet.pose.sp * self.hinged_spec.joint_pose()
+        return self.cabinet.pose.sp * self.hinged_spec.joint_pose(self.part)
 
     # ------------------------------------------------------------------ privileged geometry
     def _part_rotation(self) -> np.ndarray:
         """(3, 3) rotation from the object's body frame to the world, carried by the part's angle."""
         link = self.target_link.pose.sp.to_transformation_matrix()[:3, :3]  # the part's (joint) frame
-        return link @ self.hinged_spec.joint_pose().inv().to_transformation_matrix()[:3, :3]
+        return link @ self.hinged_spec.joint_pose(self.part).inv().to_transformation_matrix()[:3, :3]
 
     def handle_pose(self) -> sapien.Pose:
         """World pose of the handle's grasp point at the part's current angle (part orientation)."""
-        local = self.hinged_spec.joint_pose().inv() * sapien.Pose(self.hinged_spec.handle_in_body())
+        spec = self.hinged_spec
+        local = spec.joint_pose(self.part).inv() * sapien.Pose(spec.handle_in_body(self.part))
         return self.target_link.pose.sp * local
 
     def pull_direction(self) -> np.ndarray:
