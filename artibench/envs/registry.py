@@ -32,6 +32,9 @@ EXPERTS = {
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
     # rim stands beyond a straight-down hand's reach)
     "hinge_push_tilted@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),
+    # a chain's oven door, which the pull leaves 55–60 % open (where the arm passing to the item
+    # and back over the door struck its top edge), pressed down by its outer face to 95 %
+    "hinge_press_open@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, press_open_to=0.95)),
     "hinge_pull@1": HingePullExpert,
     # a chain's lid opening: to 60 % of the range (a lid at 70 % stands so high that taking its tab
     # again to close it was out of reach: box chain 15/20 → 20/20), and the arc may end from 52 %

@@ -208,8 +208,8 @@ def _drawer_chain(suite: Suite, v: Variation) -> TaskSpec:
 @register_simulator("hinged_box", CHAIN)
 def _hinged_chain(suite: Suite, v: Variation) -> TaskSpec:
     hinge = suite.instances[v.instance].params.get("hinge", "left")
-    if hinge != "back_top":
-        # the item would go in through a door, from the front: no such place keyframes yet
+    if hinge in ("left", "right"):
+        # the door must be swung open from its side first: no such opening expert yet
         raise UnsupportedVariation(f"variation {v.id!r}: placing an item through a {hinge}-hinged door is not "
-                                   "scripted yet (chains drop items in through a lid)")
+                                   "scripted yet (chains put items in through a lid or an oven's door)")
     return _chain_spec(suite, v, _hinged_spec(suite, v, "open"))

@@ -42,7 +42,7 @@ def test_chain_configuration_is_validated():
         check_chain(["pick", "open"])
     with pytest.raises(ValueError, match="exactly one item"):
         _make("ArtiChainDrawer-v1", items=[])
-    with pytest.raises(ValueError, match="back_top"):
+    with pytest.raises(ValueError, match=r"through a lid \(back_top\) or an oven's door \(bottom\), got 'left'"):
         _make("ArtiChainHinged-v1", hinged={"hinge": "left"})
     with pytest.raises(ValueError, match="PickPlaceConfig.hover"):
         PickPlaceConfig(hover=0.0)
@@ -100,6 +100,29 @@ def test_the_chain_expert_verifies_every_step(vid):
     phases = expert.phases
     assert phases["pick.close"] < phases["pick.lift"] < phases["place.release"]
     assert expert.summary()["affordance"]["contact_point"]  # the opening step's affordance
+
+
+def test_an_item_goes_into_an_oven_through_its_door_pressed_flat():
+    """The oven chain: the pull leaves the door half open, the open step goes on to let go of the
+    handle and press the door down by its inner face; the item is carried in through the front."""
+    spec = task_spec_for(SUITE, SUITE.variations["oven_place_food/oven3/bread"])
+    assert spec.env_id == "ArtiChainHinged-v1"
+    env, expert = make_env(spec, obs_mode="state_dict"), ChainExpert()
+    t, info = _run(env, expert, seed=2**30 + 5)
+    u = env.unwrapped
+    door = float(u.cabinet.get_qpos()[0, u.target_qidx]) / u.joint_limit
+    inside = u.item_in_receptacle_frame()[0].numpy()
+    low, high = u.receptacle_box()
+    env.close()
+    assert u.opening == "front" and bool(info["success"][0]), expert.failure_reason
+    assert door > 0.85  # pressed flat (the pull alone ends near 0.6)
+    phases = expert.phases
+    assert phases["open.pull"] < phases["open.release"] < phases["open.press_push"] < phases["pick.pre_grasp"]
+    assert phases["place.across"] < phases["place.enter"] < phases["place.lower"] < phases["place.release"]
+    steps = expert.summary()["plan"]["steps"]
+    assert [s["primitive"] for s in steps] == ["open", "pick", "place"] and steps[0]["end"] + 1 == steps[1]["start"]
+    # through the front: inside the cavity, under its ceiling, near the door
+    assert np.all(inside >= low) and np.all(inside <= high) and inside[0] > high[0] - 0.15
 
 
 def test_a_pick_that_closes_on_nothing_fails_that_step():

@@ -15,7 +15,7 @@ def test_the_suite_listing_names_what_is_not_simulated_and_why():
     assert f"not simulated yet ({len(missing)}):" in text
     for vid in missing:
         assert f"variation {vid!r}:" in text
-    assert "variation 'oven_place_food/oven3/apple': placing an item through a bottom-hinged door" in text
+    assert "variation 'microwave_heat_food/microwave/apple': placing an item through a left-hinged door" in text
     assert "variation 'drawer_store_stationery/drawer/top/pen':" not in text  # simulated
 
 

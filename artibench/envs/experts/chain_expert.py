@@ -32,6 +32,8 @@ from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, D
 #: (object kind, primitive) → expert id of an articulated step
 PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_close_ik@1",
                 ("hinged", "open"): "hinge_pull_reach@1", ("hinged", "close"): "hinge_close_pull@1"}
+#: presses an oven's half-open door flat before the item is carried in over it
+FLATTEN_EXPERT = "hinge_press_open@1"
 
 
 @dataclass(frozen=True)
@@ -52,6 +54,10 @@ class PickPlaceConfig:
     transit_tolerance: float = 0.03  # ... on the way to the item, where the path need not be exact
     transit_max_z: float = 0.60  # the hand crosses to above the item no higher than this (reach)
     release_steps: int = 8
+    # through a front opening (an oven door): the hand crosses over the open door to this far in
+    # front of the opening, then in along a straight line to ``inside_lift`` above the release
+    front_clearance: float = 0.25
+    inside_lift: float = 0.06
 
     def __post_init__(self) -> None:
         for name in ("hover", "lift", "retreat", "grasp_min_z", "settle_steps", "close_steps", "release_steps"):
@@ -262,6 +268,38 @@ class PickPlacePlanner(DrawerExpert):
                                       self.config.cartesian_step, "place.retreat"), GRIPPER_OPEN)
 
 
+    def place_through(self, seg: _Segment, held: np.ndarray, half: float, target: np.ndarray,
+                      mouth: np.ndarray, normal: np.ndarray) -> None:
+        """Carry the held item in through a front opening (``mouth``: its centre, ``normal``: out of
+        it, world) to ``target`` on the cavity's floor, lower it, let go, and come back out.
+
+        The hand keeps ``place``'s posture (top-down, leaning away from the base); it crosses over
+        the open door at the transit height to ``front_clearance`` in front of the opening, then
+        goes in along one straight line, so the forearm follows the hand through the opening."""
+        cfg = self.pp
+        q, p, rot_now = self._state()
+        target = np.asarray(target, dtype=np.float64)
+        radial = target[:2] / np.linalg.norm(target[:2])
+        rot = top_down(np.array([-radial[1], radial[0], 0.0]), rot_now, cfg.place_pitch_deg)
+        tcp_goal = target + [0.0, 0.0, half + cfg.drop] - rot.apply(held)
+        inside = tcp_goal + [0.0, 0.0, cfg.inside_lift]
+        outside = np.asarray(mouth, dtype=np.float64) + np.asarray(normal) * cfg.front_clearance
+        outside[2] = max(cfg.transit_max_z, inside[2])
+        top = np.array([p[0], p[1], max(p[2], outside[2])])
+        up = self._sweep(p, top, rot_now, rot, q, "place.carry")
+        seg.add("carry", up, GRIPPER_CLOSED)
+        across = self._line(top, outside, rot, up[-1], self.config.cartesian_step, "place.carry")
+        seg.add("across", across + [across[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
+        enter = self._line(outside, inside, rot, across[-1], self.config.cartesian_step, "place.enter")
+        seg.add("enter", enter + [enter[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
+        down = self._line(inside, tcp_goal, rot, enter[-1], self.config.cartesian_step, "place.lower")
+        seg.add("lower", down + [down[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
+        seg.add("release", [down[-1]] * cfg.release_steps, GRIPPER_OPEN)
+        back = self._line(tcp_goal, inside, rot, down[-1], self.config.cartesian_step, "place.retreat")
+        back += self._line(inside, outside, rot, back[-1], self.config.cartesian_step, "place.retreat")
+        seg.add("retreat", back, GRIPPER_OPEN)
+
+
 class ChainExpert:
     """Implements ``artibench.envs.recorder.Controller`` for ``ArtiChain*`` envs (``env.chain_steps``)."""
 
@@ -279,6 +317,8 @@ class ChainExpert:
         self.affordance: dict = {}
         self.failure_reason: str | None = None
         self._then = None  # (hover, grasp, rotation) of a pick whose grasp is still to plan
+        # a front opening's door: released (1), then pressed flat (2), before the pick is planned
+        self._flatten = 0
         self.planner.bind(env)
         self._plan(0)
 
@@ -340,8 +380,27 @@ class ChainExpert:
             frame = env.receptacle_pose().sp
             rim = (frame * sapien.Pose([0.0, 0.0, float(env.receptacle_box()[1][2])])).p[2]
             held = rot_now.inv().apply(env.item.pose.sp.p - p)  # the item's centre as it is really held
-            self.planner.place(seg, held, env.item_spec.half_height, env.place_target(), rim)
+            if getattr(env, "opening", "top") == "front":
+                self.planner.place_through(seg, held, env.item_spec.half_height, env.place_target(), *env.mouth())
+            else:
+                self.planner.place(seg, held, env.item_spec.half_height, env.place_target(), rim)
             self._append("place", env.target_link.name, seg)
+
+    def _extend_open(self, expert_id: str) -> bool:
+        """Plan ``expert_id`` from the current state as the rest of the open step."""
+        from artibench.envs.registry import EXPERTS
+
+        expert = EXPERTS[expert_id]()
+        try:
+            expert.reset(self.env)
+        except ExpertFailure as exc:
+            self.failure_reason = exc.reason.replace("ik_unreachable:", "ik_unreachable:open.")
+            return False
+        seg = _Segment()
+        seg.rows.extend(np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions)
+        seg.phases.update({f"press_{k}": v for k, v in expert.current_plan.phases.items()})
+        self._append("open", self.env.target_link.name, seg, extend=True)
+        return True
 
     def _advance(self) -> bool:
         """Judge the step just executed and plan the next; False: stop."""
@@ -354,12 +413,23 @@ class ChainExpert:
                 return False
             self._append("pick", self.env.item.name, seg, extend=True)
             return True
+        if self._flatten == 1:  # the door's handle let go: press the door down from where the arm is
+            self._flatten = 2
+            return self._extend_open(FLATTEN_EXPERT)
         step = self.steps[-1]
         met = bool(self.env.evaluate()[f"step_{step['primitive']}"][0])
         step["verdict"] = "met" if met else "unmet"
         if not met:
             self.failure_reason = f"step_failed:{step['primitive']}"
             return False
+        if step["primitive"] == "open" and getattr(self.env, "opening", "top") == "front" and not self._flatten:
+            # the pull leaves an oven door half open, its top edge where the arm passes to the item
+            # and back: let go of the handle, then press the door down by its outer face
+            self._flatten = 1
+            seg = _Segment()
+            self.planner.release(seg, _off_handle(self.env))
+            self._append("open", self.env.target_link.name, seg, extend=True)
+            return True
         if self.k + 1 == len(self.env.chain_steps):
             # done; a closing step ends holding the shut part's handle, as a close_drawer demo does
             # (backing off it dragged a just-closed drawer 8 cm open again on 2 of 10 seeds)

@@ -46,8 +46,13 @@ class HingeExpertConfig:
     # toilet seat 40 % open (front rim 0.67 m high): straight down is out of reach on 10/10
     # seeds, the pose 10 cm above the rim tilted 40° is in reach at every angle of the arc
     lid_press_pitch_deg: float = 0.0
+    # press the part further *open* instead, to this fraction of its range (an oven door that the
+    # pull left standing half open is pressed down flat by its outer face); None: close it
+    press_open_to: float | None = None
 
     def __post_init__(self) -> None:
+        if self.press_open_to is not None and not 0.0 < self.press_open_to <= 1.0:
+            raise ValueError(f"HingeExpertConfig.press_open_to must be in (0, 1], got {self.press_open_to}")
         if not 0.0 <= self.lid_press_pitch_deg < 80.0:
             raise ValueError("HingeExpertConfig.lid_press_pitch_deg must be in [0, 80), "
                              f"got {self.lid_press_pitch_deg}")
@@ -105,6 +110,10 @@ class HingePushExpert(DrawerExpert):
             # a seat is a ring: the middle of its front rim (a panel's 78 % of the depth is its hole)
             x = depth - spec.seat_ring / 2 if part == "seat" else cfg.width_fraction * depth * 1.3
             return np.array([x0 + x, 0.0, bottom + t]), np.array([0, 0, 1.0])
+        if spec.hinge == "bottom" and cfg.press_open_to is not None:
+            # pressed further open by its inner face (which faces up once the door is down), near
+            # its top edge
+            return np.array([d / 2, 0.0, z0 + cfg.width_fraction * 1.3 * h]), np.array([-1.0, 0, 0])
         raise ExpertFailure(f"unsupported_hinge:{spec.hinge}")
 
     def plan(self) -> Plan:
@@ -117,7 +126,8 @@ class HingePushExpert(DrawerExpert):
         p_local = (jp_inv * sapien.Pose(p_body)).p
         n_local = jp_inv.to_transformation_matrix()[:3, :3] @ n_body
         h_mat = hinge.to_transformation_matrix()
-        lid = spec.hinge == "back_top"
+        # lids, and a door pressed further open (its inner face turns up), are pressed from above
+        lid = spec.hinge == "back_top" or cfg.press_open_to is not None
         pitch = np.deg2rad(cfg.lid_press_pitch_deg)
         front = env.cabinet.pose.sp.to_transformation_matrix()[:3, 0]  # the body's +x: toward the arm
         press_normal = np.cos(pitch) * np.array([0.0, 0.0, 1.0]) + np.sin(pitch) * front
@@ -152,16 +162,21 @@ class HingePushExpert(DrawerExpert):
         approach = self._line(p_pre, p_touch, rot0, q_pre, cfg.cartesian_step, "approach")
         add("approach", approach)
         q = approach[-1]
-        thetas = np.arange(theta0, -np.deg2rad(cfg.overshoot_deg), -np.deg2rad(cfg.arc_step_deg))
+        if cfg.press_open_to is None:  # shut, a few degrees into the stop
+            end = -np.deg2rad(cfg.overshoot_deg)
+            thetas = list(np.arange(theta0, end, -np.deg2rad(cfg.arc_step_deg))[1:]) + [end]
+        else:  # further open, to the asked fraction (the upper stop holds the part there)
+            end = cfg.press_open_to * env.joint_limit
+            thetas = list(np.arange(theta0, end, np.deg2rad(cfg.arc_step_deg))[1:]) + [end]
         path, rot = [], rot0
-        for th in list(thetas[1:]) + [-np.deg2rad(cfg.overshoot_deg)]:
+        for th in thetas:
             p, n = at(float(th), -cfg.press_depth)
             rot = _rot_facing(n, rot)
             q = self._ik(_pose(p, rot), q, "push")
             path.append((q, p))
         add("push", [x[0] for x in path])
         p_end = path[-1][1]
-        _, n_end = at(0.0, 0.0)
+        _, n_end = at(0.0 if cfg.press_open_to is None else thetas[-1], 0.0)
         back = self._line(p_end, p_end + n_end * cfg.retreat, rot, q, cfg.cartesian_step, "retreat")
         add("retreat", back)
         add("settle", [back[-1]] * cfg.settle_steps)

@@ -202,14 +202,15 @@ class ArtiChainDrawerEnv(ChainMixin, ArtiOpenDrawerEnv):
 class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
     """
     **Task Description:**
-    Open the lid of a procedural box-like object (box, toolbox), pick the item lying on the floor,
-    drop it into the box, and (``chain_steps`` ending in ``close``) push the lid shut.
+    Open the lid of a procedural box-like object (box, toolbox, bin) or the door of an oven, pick
+    the item lying on the floor, put it into the body's cavity (dropped in through the lid's
+    opening, carried in through the door's), and (``chain_steps`` ending in ``close``) shut the lid.
 
     **Randomizations:**
     As ``ArtiOpenHinged-v1``, plus the item's position and yaw.
 
     **Success Conditions:**
-    ``item_in_part@1`` on the body's cavity and the lid open (``revolute_open@1``) or, for a chain
+    ``item_in_part@1`` on the body's cavity and the part open (``revolute_open@1``) or, for a chain
     that closes, shut (``revolute_closed@1``), at the end.
     """
 
@@ -217,24 +218,49 @@ class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
     # further aside than beside a drawer cabinet: a box's front corner stands at x ≈ 0.44 m,
     # y ≈ -0.3 m, where the hand and the wrist camera struck it picking the apple (measured)
     ITEM_XY = (0.34, -0.42)
+    #: the hinges a chain can put an item in through: a lid's top opening, an oven door's front one
+    OPENINGS = {"back_top": "top", "bottom": "front"}
+    #: an item put in through a door comes to rest this far behind the door's plane (m): the middle
+    #: of an oven's front half (0.14 m in) was beyond the arm's reach on 3 of 6 seeds
+    INSIDE_DOOR = 0.08
+    #: beside an oven, further aside and nearer the base: the open door reaches 0.5 m toward the
+    #: arm. Measured (chain expert): at (0.34, -0.42) the arm reaching down for the item pressed the
+    #: door to its stop (3 of 6 picks failed); at (0.26, -0.56), with the door pressed flat, the
+    #: forearm (panda_link5) still met its edge on 5 of 100 picks; at (0.20, -0.58) on 2 of 100
+    FRONT_ITEM_XY = (0.20, -0.58)
 
     def __init__(self, *args, hinged: dict | None = None, cabinet_x: float = 0.65, **kwargs):
         hinged = dict(DEFAULT_LIDDED) if hinged is None else hinged
         hinge = hinged.get("hinge", "left")
-        if hinge != "back_top":
-            raise ValueError(f"hinged.hinge: a chain drops its item in through a lid (back_top), got {hinge!r}")
+        if hinge not in self.OPENINGS:
+            raise ValueError(f"hinged.hinge: a chain puts its item in through a lid (back_top) or an oven's "
+                             f"door (bottom), got {hinge!r}")
+        self.opening = self.OPENINGS[hinge]
+        if self.opening == "front" and kwargs.get("item_xy") is None:
+            kwargs["item_xy"] = self.FRONT_ITEM_XY
         super().__init__(*args, hinged=hinged, cabinet_x=cabinet_x, **kwargs)
 
     def receptacle_pose(self) -> Pose:
         return self.cabinet.pose
 
     def receptacle_box(self) -> tuple[np.ndarray, np.ndarray]:
+        """The cavity inside the walls, from its floor to the rim (a lid) or the ceiling (a door)."""
         s = self.hinged_spec
         (d, w, h), t, z0 = s.size, s.wall_thickness, s.plinth_height
-        return np.array([-d / 2 + t, -w / 2 + t, z0 + t]), np.array([d / 2 - t, w / 2 - t, z0 + h])
+        top = z0 + h if self.opening == "top" else z0 + h - t
+        return np.array([-d / 2 + t, -w / 2 + t, z0 + t]), np.array([d / 2 - t, w / 2 - t, top])
 
     def place_target(self) -> np.ndarray:
-        """The middle of the cavity's front half, on its floor: the open lid leans over the back half."""
+        """The middle of the cavity's front half, on its floor: the open lid leans over the back
+        half; through a door, the front half is the nearer."""
         s = self.hinged_spec
-        local = [s.size[0] / 4 - s.wall_thickness / 2, 0.0, s.plinth_height + s.wall_thickness]
+        x = s.size[0] / 4 - s.wall_thickness / 2 if self.opening == "top" else s.size[0] / 2 - self.INSIDE_DOOR
+        local = [x, 0.0, s.plinth_height + s.wall_thickness]
         return (self.cabinet.pose.sp * sapien.Pose(local)).p
+
+    def mouth(self) -> tuple[np.ndarray, np.ndarray]:
+        """World centre of the front opening (the door's plane, mid-height) and its outward normal."""
+        s = self.hinged_spec
+        (d, _, h), z0 = s.size, s.plinth_height
+        pose = self.cabinet.pose.sp
+        return (pose * sapien.Pose([d / 2, 0.0, z0 + h / 2])).p, pose.to_transformation_matrix()[:3, 0]
