@@ -19,7 +19,9 @@ default, as for the articulated parts), turned into world points with the camera
   layer of upward-facing points under its rim, less the points that have another part of the
   object above them (the body over a drawer's inner half, a lid over a box's back); the item is
   carried above the middle of that free floor, lowered until its bottom is just above it (never
-  deeper under the rim than the hand fits) and released.
+  deeper under the rim than the hand fits) and released. A receptacle that opens at the front (an
+  oven's door: ``env.opening``) is entered through it instead: ``front_goal.front_goal`` finds
+  its front plane and floor in the current views, and the item is carried in over the open door.
 
 The held item's offset in the hand and its height come from the cloud the grasp was planned on.
 Keyframes become joint targets through the Panda's IK (``PickPlacePlanner``: the dataset's action
@@ -32,8 +34,8 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 import numpy as np
-import open3d as o3d
 
+from artibench.agent.front_goal import FrontGoalError, front_goal, upward
 from artibench.envs.experts.chain_expert import PickPlaceConfig, PickPlacePlanner, _off_handle, _Segment, top_down
 from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 from artibench.envs.part_view import labelled_points, link_segmentation_id
@@ -67,11 +69,12 @@ class GeoKeyframeConfig:
     floor_band: float = 0.012  # m: the floor layer's thickness
     roof_radius: float = 0.025  # a floor point with another part this close above it (xy) is covered
     normal_z: float = 0.8  # |n_z| above this: an upward-facing point
+    front_inside: float = 0.08  # through a front opening, the item rests this far behind the floor's near edge
     pick: PickPlaceConfig = field(default_factory=PickPlaceConfig)
 
     def __post_init__(self) -> None:
         for name in ("look_height", "survey_height", "place_look_height", "width_margin", "pad_width",
-                     "pad_thickness", "floor_band", "roof_radius"):
+                     "pad_thickness", "floor_band", "roof_radius", "front_inside"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"GeoKeyframeConfig.{name} must be > 0, got {getattr(self, name)!r}")
         if self.yaw_candidates < 2 or self.min_points < 3:
@@ -149,19 +152,13 @@ def grasp_candidates(item: np.ndarray, obstacles: np.ndarray, ground_z: float, c
     return sorted(out, key=lambda c: (c.rejected is not None, c.score))
 
 
-def _upward(points: np.ndarray, cfg: GeoKeyframeConfig) -> np.ndarray:
-    pc = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(points))
-    pc.estimate_normals(o3d.geometry.KDTreeSearchParamHybrid(radius=0.03, max_nn=20))
-    return np.abs(np.asarray(pc.normals)[:, 2]) > cfg.normal_z
-
-
 def place_goal(receptacle: np.ndarray, others: np.ndarray, cfg: GeoKeyframeConfig) -> PlaceGoal:
     """Where to put an item in a receptacle seen as ``receptacle`` (N, 3); ``others`` (M, 3): the
     object's other parts, whose points above a floor point mean it is covered."""
     if len(receptacle) < cfg.min_points:
         raise GeoFailure(f"place.not_seen: {len(receptacle)} receptacle points (< {cfg.min_points})")
     rim = float(np.percentile(receptacle[:, 2], 98))
-    up = _upward(receptacle, cfg) & (receptacle[:, 2] < rim - 2 * cfg.floor_band)
+    up = upward(receptacle, cfg.normal_z) & (receptacle[:, 2] < rim - 2 * cfg.floor_band)
     if up.sum() < cfg.min_points:
         raise GeoFailure(f"place.no_floor: {int(up.sum())} upward points under the rim at z={rim:.3f}")
     z = receptacle[up, 2]
@@ -247,7 +244,7 @@ class GeoKeyframe:
             except ExpertFailure as exc:
                 raise GeoFailure(exc.reason) from None  # ik_unreachable:pick.retreat
             p = p + away * cfg.pick.retreat
-        if receptacle is not None and self.goal is None:
+        if receptacle is not None and self.goal is None and getattr(env, "opening", "top") == "top":
             try:
                 self.goal, obs = yield from self._inspect(env, obs, *receptacle, GRIPPER_OPEN, seg, q, p, rot)
                 seg, (q, p, rot) = _Segment(), planner._state()
@@ -344,6 +341,9 @@ class GeoKeyframe:
             raise GeoFailure("place.nothing_held: no pick before this place")
         self.planner.bind(env)
         obs = yield None
+        if getattr(env, "opening", "top") == "front":
+            yield from self._place_through(env, obs, receptacle_link)
+            return
         goal = self.goal
         if goal is None:  # not looked into before the pick: now, holding the item
             q, p, rot = self.planner._state()
@@ -362,6 +362,25 @@ class GeoKeyframe:
             yield seg
             return
         raise GeoFailure(reason)
+
+
+    def _place_through(self, env, obs: dict, receptacle_link: str):
+        """Into a receptacle that opens at the front: ``front_goal`` on its points in the current
+        views (the front camera sees into an oven whose door lies open), then in through the front."""
+        cfg = self.cfg
+        body, _, _ = self._split(obs, env, {link_segmentation_id(env, receptacle_link)})
+        try:
+            goal = front_goal(body, cfg.min_points, cfg.normal_z, cfg.floor_band, cfg.front_inside)
+        except FrontGoalError as exc:
+            raise GeoFailure(str(exc)) from None
+        self.log["place"] = {"points": len(body), **goal.log()}
+        seg = _Segment()
+        try:
+            self.planner.place_through(seg, self.held[0], self.held[1], goal.target, goal.mouth, goal.normal)
+        except ExpertFailure as exc:
+            raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
+        self.held = self.goal = None
+        yield seg
 
 
 def receptacle_of(env, joint_name: str):

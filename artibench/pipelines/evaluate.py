@@ -39,7 +39,7 @@ from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
-from artibench.pipelines.results import ResultsTable, results_for_run, write_results
+from artibench.pipelines.results import ResultsTable, method_label, results_for_run, write_results
 
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
@@ -232,8 +232,8 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 # reference acted with the experts' affordances, not the agent's: it does not
                 if cfg.agent in GROWS_MEMORY and cfg.motion == "policy":
                     memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
-                table = results_for_run(records, manifest, cfg.seeds, cfg.episodes, label=cfg.agent,
-                                        levels=cfg.levels)
+                table = results_for_run(records, manifest, cfg.seeds, cfg.episodes,
+                                        label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=cfg.levels)
                 catalog.finish_run(run_id, status, {**table.metrics(), "not_simulated": sorted(set(unsupported))})
     write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
     if wb is not None:

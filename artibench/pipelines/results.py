@@ -131,6 +131,17 @@ class ResultsTable:
         write_bytes_atomic(path, buf.getvalue())
 
 
+def method_label(agent: str, motion: str = "policy", ablate: tuple[str, ...] | list[str] = ()) -> str:
+    """A results column's name: the agent, with what sets its variant apart (a scripted-motion
+    reference or an ablation must not pass for the agent itself)."""
+    label = agent
+    if motion != "policy":
+        label += f" ({motion} motion)"
+    if ablate:
+        label += " w/o " + "+".join(ablate)
+    return label
+
+
 def results_for_run(records: list[EpisodeRecord], manifest: Manifest, seeds: int, episodes: int,
                     label: str, levels: tuple[str, ...] = ()) -> ResultsTable:
     """Per-level results of one evaluation run's ``records``; a level of ``levels`` without episodes
@@ -200,14 +211,17 @@ def results(cfg: ResultsConfig) -> str:
             conf["unsupported"] = sorted(set(conf.get("unsupported", []))
                                          | set(json.loads(rows[0][2] or "{}").get("not_simulated", [])))
             confs[run_id] = (conf, rows[0][1])
-        agents = [conf["agent"] for conf, _ in confs.values()]
+        labels = {run_id: method_label(conf["agent"], conf.get("motion", "policy"), conf.get("ablate", ()))
+                  for run_id, (conf, _) in confs.items()}
         for run_id, (conf, status) in confs.items():
             suite = load_suite(conf["suite"])
             if suite.sha256 != conf["suite_sha256"]:
                 raise ValueError(f"run {run_id!r} used suite {conf['suite']} with sha256 {conf['suite_sha256'][:12]}, "
                                  f"the file now hashes to {suite.sha256[:12]}: its episode seeds no longer pair")
             manifest = eval_manifest(suite, conf["split_seed"], conf["seeds"], conf["episodes"])
-            label = conf["agent"] if agents.count(conf["agent"]) == 1 else f"{conf['agent']} ({run_id})"
+            label = labels[run_id]
+            if list(labels.values()).count(label) > 1:  # two runs of one method: tell them apart
+                label = f"{label} [{run_id}]"
             part = results_for_run(catalog.episodes(conf["dataset"]), manifest, conf["seeds"], conf["episodes"], label,
                                    tuple(conf["levels"]))
             table.rows += part.rows

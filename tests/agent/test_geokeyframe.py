@@ -90,3 +90,21 @@ def test_a_chain_runs_step_by_step_through_the_agent(tmp_path):
     assert s.memory_added == 0  # a scripted-motion reference does not grow the memory
     item_events = [e.name for e in side.events if e.name in ("grasp", "release") and e.data["link"] == "item_pen"]
     assert item_events == ["grasp", "release"]
+
+
+def test_an_oven_chain_goes_in_through_the_door(tmp_path):
+    """The scripted open step lets go of the oven's door and presses it flat; GeoKeyframe finds the
+    opening and the cavity's floor in the front view and carries the item in."""
+    home = tmp_path / "home"
+    evaluate(EvalConfig(agent="artibrain", motion="expert", levels=("L4",), seeds=1, episodes=1,
+                        only=("oven_place_food/oven3/apple",), run_id="oven", home=home,
+                        wandb_mode="disabled", progress=False))
+    with DataRoot(home).catalog(read_only=True) as c:
+        (rec,) = c.episodes("eval/oven")
+    side = read_sidecar(home / rec.sidecar_path)
+    assert rec.success and rec.failure_reason is None
+    phases = side.plan["phases"]
+    assert phases["open door: scripted"] < phases["open door: release"] < phases["open door: hinge_press_open@1"]
+    place = side.plan["steps"][2]["tries"][0]
+    assert place["opening"] == "front" and place["floor_points"] >= CFG.min_points
+    assert place["mouth"][2] > place["target"][2] and place["top"] > place["mouth"][2]

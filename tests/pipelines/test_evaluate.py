@@ -14,10 +14,16 @@ import pytest
 from artibench.datasets.store import DataRoot, DatasetExistsError
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
-from artibench.pipelines.results import LevelResult, ResultsConfig, results
+from artibench.pipelines.results import LevelResult, ResultsConfig, method_label, results
 from tests.conftest import tree_digest
 
 VARIATION = "close_drawer/drawer/middle"  # L1, simulated, the quickest expert episodes
+
+
+def test_a_method_is_named_with_its_variant():
+    assert method_label("artibrain") == "artibrain"
+    assert method_label("artibrain", "expert") == "artibrain (expert motion)"
+    assert method_label("artibrain", ablate=("reasoner", "segmentation")) == "artibrain w/o reasoner+segmentation"
 
 
 def test_confidence_interval_is_students_t_over_seeds():
@@ -46,7 +52,7 @@ def test_an_evaluation_stores_rollouts_and_writes_results(expert_eval):
     cell = s.table.cell("L1", "expert")
     assert cell.episodes == 2 and cell.successes == sum(r.success for r in rows)
     assert json.loads(run[2])["success/L1"] == pytest.approx(cell.mean)
-    assert s.table.cell("L3", "expert").episodes == 0  # requested, nothing simulated there yet
+    assert s.table.cell("L3", "expert").episodes == 0  # requested, none of its variations selected
     assert "| L3 | not run |" in (s.run_dir / "results.md").read_text()
     assert (s.run_dir / "results.csv").read_text().startswith("level,method,mean,ci95")
     assert (s.run_dir / "results.png").read_bytes()[:4] == b"\x89PNG"
