@@ -69,12 +69,19 @@ class GeoKeyframeConfig:
     floor_band: float = 0.012  # m: the floor layer's thickness
     roof_radius: float = 0.025  # a floor point with another part this close above it (xy) is covered
     normal_z: float = 0.8  # |n_z| above this: an upward-facing point
+    # the column a downward hand fills above its TCP (the wrist camera's mount included), and how
+    # often / how far the look into a receptacle backs off toward the robot to keep it clear
+    hand_radius: float = 0.08
+    hand_height: float = 0.25
+    look_backoffs: int = 4
+    look_backoff: float = 0.05
     front_inside: float = 0.08  # through a front opening, the item rests this far behind the floor's near edge
     pick: PickPlaceConfig = field(default_factory=PickPlaceConfig)
 
     def __post_init__(self) -> None:
         for name in ("look_height", "survey_height", "place_look_height", "width_margin", "pad_width",
-                     "pad_thickness", "floor_band", "roof_radius", "front_inside"):
+                     "pad_thickness", "floor_band", "roof_radius", "front_inside", "hand_radius", "hand_height",
+                     "look_backoff"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"GeoKeyframeConfig.{name} must be > 0, got {getattr(self, name)!r}")
         if self.yaw_candidates < 2 or self.min_points < 3:
@@ -318,6 +325,13 @@ class GeoKeyframe:
         rough, rim = np.median(rec[:, :2], axis=0), float(np.percentile(rec[:, 2], 98))
         radial = rough / np.linalg.norm(rough)
         look = np.array([*(rough - radial * cfg.place_look_back), rim + cfg.place_look_height])
+        # the hand above the look point must miss the object's other parts (an open lid leaning over
+        # the body: the look pressed a bin's lid from 58 to 46 % of its range, measured): back off
+        # toward the robot until the column it fills holds none of their points
+        backs = 0
+        while backs < cfg.look_backoffs and _in_hand_column(look, cover, cfg):
+            look[:2] -= radial * cfg.look_backoff
+            backs += 1
         lean = top_down(np.array([-radial[1], radial[0], 0.0]), rot, cfg.pick.place_pitch_deg)
         top = np.array([p[0], p[1], max(p[2], look[2])])
         try:
@@ -331,7 +345,8 @@ class GeoKeyframe:
         cover2, _, _ = self._split(obs, env, others - rec_ids)
         goal = place_goal(np.concatenate([rec, rec2]), np.concatenate([cover, cover2]), cfg)
         self.log["place"] = {"points": len(rec) + len(rec2), "cover_points": len(cover) + len(cover2),
-                             "look": np.round(look, 4).tolist(), "hand": "empty" if gripper > 0 else "holding",
+                             "look": np.round(look, 4).tolist(), "look_backoffs": backs,
+                             "hand": "empty" if gripper > 0 else "holding",
                              **goal.log()}
         return goal, obs
 
@@ -381,6 +396,15 @@ class GeoKeyframe:
             raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
         self.held = self.goal = None
         yield seg
+
+
+def _in_hand_column(tcp: np.ndarray, points: np.ndarray, cfg: GeoKeyframeConfig) -> bool:
+    """Whether any of ``points`` lies where a hand at ``tcp`` (pointing down) would be: within
+    ``hand_radius`` of it horizontally, from just under the fingertips to ``hand_height`` above."""
+    if not len(points):
+        return False
+    near = np.linalg.norm(points[:, :2] - tcp[:2], axis=1) < cfg.hand_radius
+    return bool(np.any(near & (points[:, 2] > tcp[2] - 0.02) & (points[:, 2] < tcp[2] + cfg.hand_height)))
 
 
 def receptacle_of(env, joint_name: str):

@@ -3,7 +3,7 @@
 import numpy as np
 import pytest
 
-from artibench.agent.geokeyframe import GeoFailure, GeoKeyframeConfig, grasp_candidates, place_goal
+from artibench.agent.geokeyframe import GeoFailure, GeoKeyframeConfig, _in_hand_column, grasp_candidates, place_goal
 from artibench.datasets.sidecar import read_sidecar
 from artibench.datasets.store import DataRoot
 from artibench.pipelines.evaluate import EvalConfig, evaluate
@@ -108,3 +108,11 @@ def test_an_oven_chain_goes_in_through_the_door(tmp_path):
     place = side.plan["steps"][2]["tries"][0]
     assert place["opening"] == "front" and place["floor_points"] >= CFG.min_points
     assert place["mouth"][2] > place["target"][2] and place["top"] > place["mouth"][2]
+
+
+def test_the_hand_column_sees_a_lid_over_the_look_point():
+    lid_edge = np.array([[0.60, 0.0, 0.67], [0.62, 0.02, 0.66]])  # a bin's open lid, its front edge
+    assert _in_hand_column(np.array([0.60, 0.0, 0.55]), lid_edge, CFG)  # under it: the wrist would strike it
+    assert not _in_hand_column(np.array([0.45, 0.0, 0.55]), lid_edge, CFG)  # backed off 15 cm: clear
+    assert not _in_hand_column(np.array([0.60, 0.0, 0.70]), lid_edge, CFG)  # above it
+    assert not _in_hand_column(np.array([0.60, 0.0, 0.55]), np.zeros((0, 3)), CFG)
