@@ -259,14 +259,21 @@ class PickPlacePlanner(DrawerExpert):
         top = np.array([p[0], p[1], max(p[2], hover[2])])
         up = self._sweep(p, top, rot_now, rot, q, "place.carry")
         seg.add("carry", up, GRIPPER_CLOSED)
-        across = self._line(top, hover, rot, up[-1], self.config.cartesian_step, "place.carry")
-        seg.add("across", across + [across[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
-        down = self._line(hover, tcp_goal, rot, across[-1], self.config.cartesian_step, "place.lower")
-        seg.add("lower", down + [down[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
-        seg.add("release", [down[-1]] * cfg.release_steps, GRIPPER_OPEN)
-        seg.add("retreat", self._line(tcp_goal, tcp_goal + [0.0, 0.0, cfg.retreat], rot, down[-1],
-                                      self.config.cartesian_step, "place.retreat"), GRIPPER_OPEN)
+        q = self._legs(seg, top, up[-1], rot, [("across", hover, "place.carry", GRIPPER_CLOSED, True),
+                                               ("lower", tcp_goal, "place.lower", GRIPPER_CLOSED, True)])
+        seg.add("release", [q] * cfg.release_steps, GRIPPER_OPEN)
+        self._legs(seg, tcp_goal, q, rot, [("retreat", tcp_goal + [0.0, 0.0, cfg.retreat], "place.retreat",
+                                            GRIPPER_OPEN, False)])
 
+    def _legs(self, seg: _Segment, start: np.ndarray, q: np.ndarray, rot: Rotation, legs: list) -> np.ndarray:
+        """Straight TCP lines from ``start`` through each leg's end, the hand at ``rot``; a leg is
+        (phase, end, IK failure name, gripper, settle: hold ``settle_steps`` at its end). Returns
+        the last joint target."""
+        for phase, end, name, gripper, settle in legs:
+            qs = self._line(start, end, rot, q, self.config.cartesian_step, name)
+            seg.add(phase, qs + [qs[-1]] * (self.pp.settle_steps if settle else 0), gripper)
+            start, q = end, qs[-1]
+        return q
 
     def place_through(self, seg: _Segment, held: np.ndarray, half: float, target: np.ndarray,
                       mouth: np.ndarray, normal: np.ndarray) -> None:
@@ -288,16 +295,12 @@ class PickPlacePlanner(DrawerExpert):
         top = np.array([p[0], p[1], max(p[2], outside[2])])
         up = self._sweep(p, top, rot_now, rot, q, "place.carry")
         seg.add("carry", up, GRIPPER_CLOSED)
-        across = self._line(top, outside, rot, up[-1], self.config.cartesian_step, "place.carry")
-        seg.add("across", across + [across[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
-        enter = self._line(outside, inside, rot, across[-1], self.config.cartesian_step, "place.enter")
-        seg.add("enter", enter + [enter[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
-        down = self._line(inside, tcp_goal, rot, enter[-1], self.config.cartesian_step, "place.lower")
-        seg.add("lower", down + [down[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
-        seg.add("release", [down[-1]] * cfg.release_steps, GRIPPER_OPEN)
-        back = self._line(tcp_goal, inside, rot, down[-1], self.config.cartesian_step, "place.retreat")
-        back += self._line(inside, outside, rot, back[-1], self.config.cartesian_step, "place.retreat")
-        seg.add("retreat", back, GRIPPER_OPEN)
+        q = self._legs(seg, top, up[-1], rot, [("across", outside, "place.carry", GRIPPER_CLOSED, True),
+                                               ("enter", inside, "place.enter", GRIPPER_CLOSED, True),
+                                               ("lower", tcp_goal, "place.lower", GRIPPER_CLOSED, True)])
+        seg.add("release", [q] * cfg.release_steps, GRIPPER_OPEN)
+        self._legs(seg, tcp_goal, q, rot, [("retreat", inside, "place.retreat", GRIPPER_OPEN, False),
+                                            ("retreat", outside, "place.retreat", GRIPPER_OPEN, False)])
 
 
 class ChainExpert:
