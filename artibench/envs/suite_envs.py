@@ -67,6 +67,13 @@ def _drawer_index(joint: str) -> int:
     return int(m.group(1))
 
 
+#: a drawer cabinet at least this wide (m) stands with its centre at ``WIDE_CABINET_X`` to be opened:
+#: yawed 8°, the long cabinet's (0.80 m) front corner met the open fingers of the arm's rest pose
+#: and threw its bottom drawer 11 cm out at the first step (the physics gate refused the variation
+#: on an evaluation seed); at 1.0 m the gate passes there and the expert opens it 50/50
+WIDE_CABINET, WIDE_CABINET_X = 0.7, 1.0
+
+
 def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive: str) -> TaskSpec:
     inst = suite.instances[v.instance]
     placement = suite.placements[v.placement]
@@ -77,6 +84,8 @@ def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive
         "placement_yaw": float(np.deg2rad(placement.yaw_deg)),
         "distractors": placement.distractors,
     }
+    if primitive == "open" and env_id == "ArtiOpenDrawer-v1" and float(inst.params.get("width", 0)) >= WIDE_CABINET:
+        kwargs["cabinet_x"] = WIDE_CABINET_X
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="prismatic",
                     instance=v.instance, part=v.part, category=inst.category)

@@ -85,6 +85,18 @@ def test_drawer_parts_map_to_their_joint():
     assert spec.level == "L1" and spec.expert == "drawer_close_ik@1"
     l0 = task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top@L0"])
     assert l0.env_kwargs["distractors"] == 2 and l0.env_kwargs["placement_yaw"] > spec.env_kwargs["placement_yaw"]
+    # the 0.80 m cabinet stands further back (yawed, its corner met the rest pose's fingers)
+    assert task_spec_for(SUITE, SUITE.variations["open_drawer_long/drawer_long/top"]).env_kwargs["cabinet_x"] == 1.0
+    assert "cabinet_x" not in l0.env_kwargs
+
+
+def test_the_long_cabinet_passes_the_gate_on_its_first_evaluation_seed():
+    """Seed 1118889921 (the first evaluation seed of split seed 0): at the default 0.95 m the
+    cabinet's corner threw its bottom drawer 11 cm out at the first step."""
+    spec = task_spec_for(SUITE, SUITE.variations["open_drawer_long/drawer_long/top"])
+    assert physics_gate(spec, seed=1118889921).passed
+    near = dataclasses.replace(spec, env_kwargs={**spec.env_kwargs, "cabinet_x": 0.95})
+    assert any("drifts" in p for p in physics_gate(near, seed=1118889921).problems)
 
 
 def test_gate_fails_an_item_that_does_not_rest():
