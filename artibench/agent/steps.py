@@ -24,7 +24,7 @@ import numpy as np
 from artibench.agent.geokeyframe import GeoFailure, receptacle_of
 from artibench.agent.verifier import PREDICATES
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
-from artibench.envs.experts.chain_expert import FLATTEN_EXPERT, PickPlacePlanner, _off_handle, _Segment
+from artibench.envs.experts.chain_expert import PickPlacePlanner, open_follow_ups, plan_follow_up
 from artibench.envs.experts.drawer_expert import ExpertFailure
 from artibench.envs.part_view import link_segmentation_id, object_segmentation_ids, part_link_of_joint, visible_pixels
 from artibench.memory_store.bank import MemoryBank
@@ -139,28 +139,19 @@ class ScriptedStep(_Runner):
         self.env, self.queue = env, [np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions]
         # a chain's door that opens toward the robot (an oven's) is then let go of and pressed down
         # flat, as the chain expert does: half open, it stands where the arm passes
-        self.more = ["release", FLATTEN_EXPERT] if (self.step.primitive == "open" and
-                                                     getattr(env, "opening", "top") == "front") else []
+        self.more = open_follow_ups(env) if self.step.primitive == "open" else []
         if self.brain.k == 0:
             self.brain.affordance = dict(expert.summary().get("affordance", {}))
         self.brain.phases[f"{self.step.primitive} {self.step.part}: scripted"] = t
         self.log.update(controller="scripted", expert=type(expert).__name__)
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
-        from artibench.envs.registry import EXPERTS
-
         while not self.queue and self.more:  # the next part of the step, planned from where the arm is
             what = self.more.pop(0)
             try:
-                if what == "release":
-                    planner, seg = PickPlacePlanner(), _Segment()
-                    planner.bind(self.env)
-                    planner.release(seg, _off_handle(self.env))
-                    self.queue = list(seg.rows)
-                else:
-                    expert = EXPERTS[what]()
-                    expert.reset(self.env)
-                    self.queue = [np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions]
+                planner = PickPlacePlanner()
+                planner.bind(self.env)
+                self.queue = list(plan_follow_up(self.env, planner, what).rows)
             except ExpertFailure as exc:  # the step ends unmet, named by what could not be planned
                 self.failure = f"{self.step.primitive}.{what}.{exc.reason}"
                 return None

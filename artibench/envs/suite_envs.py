@@ -121,17 +121,18 @@ LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
 LID_PRESS_MAX_HEIGHT = 0.55
 
 
-def _hinged_params(v: Variation, params: dict) -> dict:
-    """The instance's parameters as the builder takes them, validated (errors name the variation)."""
+def _hinged_params(v: Variation, params: dict) -> tuple[dict, HingedSpec]:
+    """The instance's parameters as the builder takes them, and the spec they make (errors name
+    the variation)."""
     params = dict(params)
     size = params.get("size", HingedSpec.size)
     if params.get("hinge") == "back_top" and "plinth_height" not in params and float(size[2]) >= LID_FLOOR_HEIGHT:
         params["plinth_height"] = 0.0
     try:
-        HingedSpec(**{k: tuple(x) if isinstance(x, list) else x for k, x in params.items()})
+        spec = HingedSpec(**{k: tuple(x) if isinstance(x, list) else x for k, x in params.items()})
     except (TypeError, ValueError) as exc:
         raise UnsupportedVariation(f"variation {v.id!r}: instance {v.instance!r} params: {exc}") from None
-    return params
+    return params, spec
 
 
 def _check_lid_reach(v: Variation, spec: HingedSpec, part: str) -> None:
@@ -146,8 +147,7 @@ def _check_lid_reach(v: Variation, spec: HingedSpec, part: str) -> None:
 
 def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     inst = suite.instances[v.instance]
-    params = _hinged_params(v, inst.params)
-    spec = HingedSpec(**{k: tuple(x) if isinstance(x, list) else x for k, x in params.items()})
+    params, spec = _hinged_params(v, inst.params)
     hinge, joint = spec.hinge, inst.part(v.part).joint
     joints = {f"{p}_joint": p for p in spec.parts}
     if joint not in joints:

@@ -36,6 +36,29 @@ PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_
 FLATTEN_EXPERT = "hinge_press_open@1"
 
 
+def open_follow_ups(env) -> list[str]:
+    """What an opening step does after its part expert, in order: for a door that opens toward the
+    robot (an oven's: the pull leaves it half open, its top edge where the arm passes to the item
+    and back), let go of the handle, then press the door down flat; otherwise nothing."""
+    return ["release", FLATTEN_EXPERT] if getattr(env, "opening", "top") == "front" else []
+
+
+def plan_follow_up(env, planner: PickPlacePlanner, what: str) -> _Segment:
+    """The segment of one of ``open_follow_ups``, planned from the current state (``planner``
+    bound to ``env``). Raises ``ExpertFailure``."""
+    from artibench.envs.registry import EXPERTS  # the registry imports this module
+
+    seg = _Segment()
+    if what == "release":
+        planner.release(seg, _off_handle(env))
+        return seg
+    expert = EXPERTS[what]()
+    expert.reset(env)
+    seg.rows.extend(np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions)
+    seg.phases.update({f"press_{k}": v for k, v in expert.current_plan.phases.items()})
+    return seg
+
+
 @dataclass(frozen=True)
 class PickPlaceConfig:
     """Tuning of the pick and place keyframes (metres, control steps)."""
@@ -320,8 +343,10 @@ class ChainExpert:
         self.affordance: dict = {}
         self.failure_reason: str | None = None
         self._then = None  # (hover, grasp, rotation) of a pick whose grasp is still to plan
-        # a front opening's door: released (1), then pressed flat (2), before the pick is planned
-        self._flatten = 0
+        # what the opening step still does once its part is open (``open_follow_ups``), and whether
+        # they were scheduled
+        self._follow_ups: list[str] = []
+        self._followed = False
         self.planner.bind(env)
         self._plan(0)
 
@@ -389,19 +414,14 @@ class ChainExpert:
                 self.planner.place(seg, held, env.item_spec.half_height, env.place_target(), rim)
             self._append("place", env.target_link.name, seg)
 
-    def _extend_open(self, expert_id: str) -> bool:
-        """Plan ``expert_id`` from the current state as the rest of the open step."""
-        from artibench.envs.registry import EXPERTS
-
-        expert = EXPERTS[expert_id]()
+    def _follow_up(self) -> bool:
+        """Plan the next of the opening step's follow-ups from the current state, as its rest."""
+        what = self._follow_ups.pop(0)
         try:
-            expert.reset(self.env)
+            seg = plan_follow_up(self.env, self.planner, what)
         except ExpertFailure as exc:
             self.failure_reason = exc.reason.replace("ik_unreachable:", "ik_unreachable:open.")
             return False
-        seg = _Segment()
-        seg.rows.extend(np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions)
-        seg.phases.update({f"press_{k}": v for k, v in expert.current_plan.phases.items()})
         self._append("open", self.env.target_link.name, seg, extend=True)
         return True
 
@@ -416,23 +436,18 @@ class ChainExpert:
                 return False
             self._append("pick", self.env.item.name, seg, extend=True)
             return True
-        if self._flatten == 1:  # the door's handle let go: press the door down from where the arm is
-            self._flatten = 2
-            return self._extend_open(FLATTEN_EXPERT)
+        if self._follow_ups:  # each planned from where the previous one left the arm
+            return self._follow_up()
         step = self.steps[-1]
         met = bool(self.env.evaluate()[f"step_{step['primitive']}"][0])
         step["verdict"] = "met" if met else "unmet"
         if not met:
             self.failure_reason = f"step_failed:{step['primitive']}"
             return False
-        if step["primitive"] == "open" and getattr(self.env, "opening", "top") == "front" and not self._flatten:
-            # the pull leaves an oven door half open, its top edge where the arm passes to the item
-            # and back: let go of the handle, then press the door down by its outer face
-            self._flatten = 1
-            seg = _Segment()
-            self.planner.release(seg, _off_handle(self.env))
-            self._append("open", self.env.target_link.name, seg, extend=True)
-            return True
+        if step["primitive"] == "open" and not self._followed:
+            self._followed, self._follow_ups = True, open_follow_ups(self.env)
+            if self._follow_ups:
+                return self._follow_up()
         if self.k + 1 == len(self.env.chain_steps):
             # done; a closing step ends holding the shut part's handle, as a close_drawer demo does
             # (backing off it dragged a just-closed drawer 8 cm open again on 2 of 10 seeds)
