@@ -29,6 +29,9 @@ EXPERTS = {
     "hinge_push@1": HingePushExpert,
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
     "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),
+    # version 2, its move to the pre-push pose routed round the door where the direct move would
+    # strike it (close_cabinet2@L0: 45/50 → see docs/BENCHMARKS.md)
+    "hinge_push@3": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
     # rim stands beyond a straight-down hand's reach)
     "hinge_push_tilted@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),

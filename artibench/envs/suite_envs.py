@@ -170,7 +170,8 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     if primitive == "close":
         # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
         kwargs["initial_open_fraction"] = frac = 0.4 if width < 0.55 else 0.25
-        env_id, expert = "ArtiCloseHinged-v1", "hinge_push@2"
+        # a side door's pre-push move is routed round the door where the direct move strikes it
+        env_id, expert = "ArtiCloseHinged-v1", "hinge_push@3" if hinge in ("left", "right") else "hinge_push@2"
         if hinge == "back_top":
             _, lid_depth, bottom, _ = spec.panel(joints[joint])
             if bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:

@@ -106,3 +106,30 @@ def test_push_expert_v2_only_adds_ik_restarts_where_v1_fails():
     env.close()
     assert v2.hinge_config.ik_restarts == 12 and v1.hinge_config.ik_restarts == 0
     assert np.array_equal(v1.current_plan.actions, v2.current_plan.actions)  # a plan v1 finds is kept
+
+
+def test_push_expert_v3_routes_round_a_door_that_the_direct_move_strikes():
+    """close_cabinet2@L0's 10th manifest seed: v2's joint-space move to the pre-push pose sweeps the
+    hand through the half-open door and swings it wide open; v3 goes round its free edge and shuts
+    it. On the first seed the direct move is clear and v3's plan is v2's."""
+    from artibench.datasets.splits import build_manifest
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.factory import make_env
+    from artibench.envs.suite_envs import task_spec_for
+
+    suite = load_suite("artibench-s")
+    vid = "close_cabinet2/cabinet2/door@L0"
+    spec = task_spec_for(suite, suite.variations[vid])
+    assert spec.expert == "hinge_push@3"
+    seeds = [r.episode_seed for r in build_manifest(suite, 0, 50, 50).rows if r.variation == vid]
+    env = make_env(spec, obs_mode="state_dict")
+    v2, v3 = EXPERTS["hinge_push@2"](), EXPERTS["hinge_push@3"]()
+    env.reset(seed=seeds[0])
+    v2.reset(env.unwrapped)
+    v3.reset(env.unwrapped)
+    assert np.array_equal(v2.current_plan.actions, v3.current_plan.actions)
+    struck, shut = runner.run_expert(env, v2, seeds[9]), runner.run_expert(env, v3, seeds[9])
+    env.close()
+    assert not struck.success and struck.open_fraction > 0.6  # started at 0.4, swung open
+    assert shut.success, shut.failure_reason
+    assert not np.array_equal(v2.current_plan.actions, v3.current_plan.actions)  # the via point's legs

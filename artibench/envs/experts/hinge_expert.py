@@ -49,8 +49,21 @@ class HingeExpertConfig:
     # press the part further *open* instead, to this fraction of its range (an oven door that the
     # pull left standing half open is pressed down flat by its outer face); None: close it
     press_open_to: float | None = None
+    # the joint-space move to the pre-push pose can sweep the hand through the door it is about to
+    # push (measured: close_cabinet2@L0, 4 of 50 seeds swung 0.77 → 1.72 rad open before the push).
+    # With a margin (m), that move is checked by forward kinematics (link origins against the door
+    # panel grown by the margin) and, where it strikes, goes through the first via point of
+    # ``via_offsets`` whose two legs are clear. None: no check (versions 1 and 2)
+    clear_door_margin: float | None = None
+    # via points, each (along the pre-push normal, up, horizontally toward the arm's base) from the
+    # pre-push point (m): the hand goes round a door's free edge on the arm's side
+    via_offsets: tuple[tuple[float, float, float], ...] = (
+        (0.0, 0.0, 0.2), (0.05, 0.05, 0.2), (0.0, 0.0, 0.3), (0.1, 0.0, 0.15), (0.15, 0.0, 0.0), (0.1, 0.15, 0.0))
 
     def __post_init__(self) -> None:
+        if self.clear_door_margin is not None and not 0.0 <= self.clear_door_margin < 0.2:
+            raise ValueError("HingeExpertConfig.clear_door_margin must be in [0, 0.2) m or None, "
+                             f"got {self.clear_door_margin}")
         if self.press_open_to is not None and not 0.0 < self.press_open_to <= 1.0:
             raise ValueError(f"HingeExpertConfig.press_open_to must be in (0, 1], got {self.press_open_to}")
         if not 0.0 <= self.lid_press_pitch_deg < 80.0:
@@ -116,6 +129,50 @@ class HingePushExpert(DrawerExpert):
             return np.array([d / 2, 0.0, z0 + cfg.width_fraction * 1.3 * h]), np.array([-1.0, 0, 0])
         raise ExpertFailure(f"unsupported_hinge:{spec.hinge}")
 
+    def _strikes(self, path: list[np.ndarray], door: sapien.Pose, half: np.ndarray) -> bool:
+        """Whether a link origin of the arm's distal links comes within ``clear_door_margin`` of the
+        door panel (pose ``door``, half size ``half``) at any waypoint of ``path``. Origins, not
+        meshes: the margin stands for the links' size."""
+        to_door = door.inv() * self.env.agent.robot.pose.sp
+        grown = half + self.hinge_config.clear_door_margin
+        for q in path:
+            self._pm.compute_forward_kinematics(np.r_[q[:7], self._rest[7:]].astype(np.float64))
+            for j in self._distal:
+                if np.all(np.abs((to_door * self._pm.get_link_pose(j)).p) <= grown):
+                    return True
+        return False
+
+    def _clear_move(self, q0: np.ndarray, q_pre: np.ndarray, p_pre: np.ndarray, n0: np.ndarray,
+                    rot0: Rotation, theta0: float) -> list[np.ndarray]:
+        """The joint-space move to the pre-push pose; with ``clear_door_margin``, through the first
+        via point whose legs clear the door where the direct move strikes it (the direct move when
+        none does: the plan is then version 2's)."""
+        direct = self._joint_move(q0, q_pre)
+        cfg, env = self.hinge_config, self.env
+        if cfg.clear_door_margin is None:
+            return direct
+        if not hasattr(self, "_distal"):
+            names = [link.name for link in env.agent.robot.get_links()]
+            self._distal = [i for i, n in enumerate(names) if n not in ("panda_link0", "panda_link1", "panda_link2")]
+        center, half = env.hinged_spec.door_box(getattr(env, "part", None))
+        turned = sapien.Pose(q=[np.cos(theta0 / 2), np.sin(theta0 / 2), 0.0, 0.0])  # the door's angle about x
+        door = env.hinge_frame() * turned * sapien.Pose(center)
+        if not self._strikes(direct, door, half):
+            return direct
+        home = env.agent.robot.pose.sp.p - p_pre
+        home[2] = 0.0
+        home /= max(float(np.linalg.norm(home)), 1e-9)
+        for out, up, back in cfg.via_offsets:
+            try:
+                via = p_pre + n0 * out + np.array([0.0, 0.0, up]) + home * back
+                q_via = self._ik(_pose(via, rot0), q0, "pre_push_via")
+            except ExpertFailure:
+                continue
+            path = self._joint_move(q0, q_via) + self._joint_move(q_via, q_pre)
+            if not self._strikes(path, door, half):
+                return path
+        return direct
+
     def plan(self) -> Plan:
         cfg, env = self.hinge_config, self.env
         spec = env.hinged_spec
@@ -157,7 +214,7 @@ class HingePushExpert(DrawerExpert):
         p_pre, n0 = at(theta0, cfg.pre_distance)
         rot0 = _rot_facing(n0, current)
         q_pre = self._ik(_pose(p_pre, rot0), q0, "pre_push")
-        add("pre_push", self._joint_move(q0, q_pre))
+        add("pre_push", self._clear_move(q0, q_pre, p_pre, n0, rot0, theta0))
         p_touch, _ = at(theta0, 0.0)
         approach = self._line(p_pre, p_touch, rot0, q_pre, cfg.cartesian_step, "approach")
         add("approach", approach)
