@@ -48,6 +48,22 @@ class _Runner:
         return PREDICATES[self.step.success["predicate"]](env, self.step, self.joint).met
 
 
+def retrieve_for_primitive(bank: MemoryBank, embedding, embedder, bucket: str, primitive: str, primitive_of,
+                           k: int) -> list:
+    """The ``k`` entries of ``bucket`` most similar to ``embedding`` whose task did ``primitive``
+    (``primitive_of(task)``; ``None`` counts as any): an entry that did the other motion (closing,
+    for an open step) would move the part backwards. The query widens (×4) until ``k`` remain or the
+    bucket is exhausted: measured, the 12 nearest of a revolute bucket holding 100 closing and 40
+    opening demos were all closing ones for an oven, and a fixed 4·k left the open step nothing."""
+    n = 4 * k
+    while True:
+        hits = bank.query(embedding, embedder.name, embedder.version, bucket, n)
+        kept = [h for h in hits if primitive_of(h.entry.task) in (None, primitive)]
+        if len(kept) >= k or len(hits) < n:
+            return kept[:k]
+        n *= 4
+
+
 class ArticulatedStep(_Runner):
     """ArtiDiffusion on a transferred affordance; ``brain`` is the ``ArtiBrainController``."""
 
@@ -65,10 +81,9 @@ class ArticulatedStep(_Runner):
         # the catalog is opened per retrieval, read-only: the run holds no lock while it simulates, and
         # the resident snapshot outlives the handle (it reloads only if the memory changed)
         with b.root.catalog(read_only=True) as catalog:
-            hits = MemoryBank(catalog).query(b.embedder.embed(self.view["crop"], self.view["cloud"]), b.embedder.name,
-                                             b.embedder.version, b.articulation, 4 * cfg.k)
-        # an entry that did the other motion (closing, for an open step) would move the part backwards
-        self.hits = [h for h in hits if b.primitive_of(h.entry.task) in (None, self.step.primitive)][:cfg.k]
+            embedding = b.embedder.embed(self.view["crop"], self.view["cloud"])
+            self.hits = retrieve_for_primitive(MemoryBank(catalog), embedding, b.embedder, b.articulation,
+                                               self.step.primitive, b.primitive_of, cfg.k)
         b.timing["retrieve_ms"] += (time.perf_counter() - start) * 1000
         self.log.update(controller="artidiffusion", link=self.link.name, view=view, pixels=pixels,
                         segmentation_ids=self.view["segmentation_ids"], transfer=[],
