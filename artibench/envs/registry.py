@@ -22,6 +22,12 @@ EXPERTS = {
     # the finger axis fixed (TCP y down): every demo in the same wrist mode, which a policy can
     # learn; @1 splits demos between two wrist modes by the random initial pose (docs/TRAINING.md)
     "drawer_ik@2": partial(DrawerExpert, DrawerExpertConfig(finger_axis=-1.0)),
+    # the suite's drawer opening: @2's finger axis, approached 35° downward, the pre-grasp in the
+    # posture nearest the rest pose. @2 held its fixed sign but its IK, seeded at the random pose,
+    # clamped bottom handles at joint 5's limit (bottom@L0 66 %) and split them across it (±2.9 rad);
+    # 35° keeps joint 5 off its limit (bench/suite_experts.py: 100 % on all 12 drawer openings)
+    "drawer_ik@3": partial(DrawerExpert, DrawerExpertConfig(finger_axis=-1.0, approach_pitch_deg=35.0,
+                                                            posture_restarts=16)),
     # pushes 2 % past home so the drawer seats against its limit; approaches 30° downward, which keeps
     # joint 6 inside its range for handles near the base (bench/suite_experts.py: 0° 74–86 %,
     # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
@@ -39,6 +45,10 @@ EXPERTS = {
     # and back over the door struck its top edge), pressed down by its outer face to 95 %
     "hinge_press_open@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, press_open_to=0.95)),
     "hinge_pull@1": HingePullExpert,
+    # the suite's door and lid opening: the finger axis tilted up and the pre-grasp in the posture
+    # nearest the rest pose, so every demo of a task holds one wrist mode (@1: two, by the random
+    # initial pose; bench/suite_experts.py, docs/BENCHMARKS.md "One wrist mode per opening task")
+    "hinge_pull@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
     # a chain's lid opening: to 60 % of the range (a lid at 70 % stands so high that taking its tab
     # again to close it was out of reach: box chain 15/20 → 20/20), and the arc may end from 52 %
     # where the arm runs out of reach (revolute_open@1 asks for 50 %; the toolbox's 0.40 m lid: 13/20 → 19/20)

@@ -93,7 +93,8 @@ def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive
 
 @register_simulator("drawer_cabinet", "open")
 def _open_drawer(suite: Suite, v: Variation) -> TaskSpec:
-    return _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@1", "open")
+    # one wrist mode in every demo of a task (drawer_ik@1 split them in two: a policy averaged them)
+    return _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@3", "open")
 
 
 @register_simulator("drawer_cabinet", "close")
@@ -177,7 +178,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
             if bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
                 expert = "hinge_push_tilted@1"
     else:
-        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull@1"
+        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull@2"  # one wrist mode per task, as drawer_ik@3
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="revolute",
                     instance=v.instance, part=v.part, category=inst.category)

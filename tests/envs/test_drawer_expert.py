@@ -133,3 +133,46 @@ def test_push_expert_v3_routes_round_a_door_that_the_direct_move_strikes():
     assert not struck.success and struck.open_fraction > 0.6  # started at 0.4, swung open
     assert shut.success, shut.failure_reason
     assert not np.array_equal(v2.current_plan.actions, v3.current_plan.actions)  # the via point's legs
+
+
+def largest_mode_gap(grasps: np.ndarray) -> float:
+    """The widest empty interval between the sorted values of any one joint over a set of plans:
+    demos split between two wrist modes leave a wide gap (the policy would average across it)."""
+    return float(max(np.diff(np.sort(grasps[:, j])).max() for j in range(grasps.shape[1])))
+
+
+def grasp_poses(spec, expert_id: str, seeds) -> np.ndarray:
+    from artibench.envs.factory import make_env
+
+    env, expert, out = make_env(spec, obs_mode="state_dict"), EXPERTS[expert_id](), []
+    for seed in seeds:
+        env.reset(seed=seed)
+        expert.reset(env.unwrapped)
+        out.append(expert.current_plan.actions[expert.phases["grasp"], :7])
+    env.close()
+    return np.array(out)
+
+
+@pytest.mark.parametrize("part", ["top", "bottom"])
+def test_suite_drawer_opening_plans_hold_one_wrist_mode(part):
+    """drawer_ik@1 (the suite's expert before) alternates between wrist modes seed by seed (joint 5
+    at +2.9 or -2.9 rad); the suite's drawer_ik@3 plans every seed in one posture."""
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.suite_envs import task_spec_for
+
+    suite = load_suite("artibench-s")
+    spec = task_spec_for(suite, suite.variations[f"open_drawer/drawer/{part}"])
+    assert spec.expert == "drawer_ik@3"
+    assert largest_mode_gap(grasp_poses(spec, "drawer_ik@1", range(8))) > 2.0
+    assert largest_mode_gap(grasp_poses(spec, "drawer_ik@3", range(8))) < 0.8
+
+
+def test_posture_config_is_validated():
+    from artibench.envs.experts.drawer_expert import DrawerExpertConfig
+
+    with pytest.raises(ValueError, match="finger_axis must be -1, 0 or \\+1, got 0.5"):
+        DrawerExpertConfig(finger_axis=0.5)
+    with pytest.raises(ValueError, match="posture must hold 7 arm joints, got 2"):
+        DrawerExpertConfig(posture=(0.0, 1.0))
+    with pytest.raises(ValueError, match="posture_restarts must be >= 0"):
+        DrawerExpertConfig(posture_restarts=-1)

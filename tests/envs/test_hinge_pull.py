@@ -7,6 +7,7 @@ from scipy.spatial.transform import Rotation
 
 from artibench.datasets.suite import load_suite
 from artibench.envs.experts import runner
+from artibench.envs.experts.drawer_expert import ExpertFailure
 from artibench.envs.experts.hinge_pull import HingePullConfig, across_bar
 from artibench.envs.factory import make_env
 from artibench.envs.predicates import get_predicate
@@ -50,7 +51,7 @@ def test_the_closing_pull_swings_an_open_lid_shut():
                                  "open_toilet/toilet/lid"])
 def test_pull_expert_opens_the_suite_part(vid):
     spec = task_spec_for(SUITE, SUITE.variations[vid])
-    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull@1"
+    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull@2"
     env = make_env(spec, obs_mode="state_dict")
     expert = EXPERTS[spec.expert]()
     for seed in (5, 6):
@@ -65,3 +66,26 @@ def test_pull_expert_opens_the_suite_part(vid):
         assert traj.shape[1] == 3 and len(traj) > 10
         assert np.allclose(traj[0], summary["contact_point"], atol=1e-5)
     env.close()
+
+
+def test_a_fixed_finger_axis_points_the_fingers_up_or_down():
+    bar, approach = np.array([0.0, 1.0, 0.0]), np.array([1.0, 0.0, -1.0]) / np.sqrt(2)
+    for sign in (1.0, -1.0):
+        m = across_bar(approach, bar, Rotation.identity(), finger_axis=sign).as_matrix()
+        assert np.sign(m[2, 1]) == sign and m[:, 2] @ approach == pytest.approx(1.0)
+    # an approach along the world vertical leaves the finger axis level: no "up" to choose
+    with pytest.raises(ExpertFailure, match="finger_axis_ambiguous"):
+        across_bar(np.array([0.0, 0.0, -1.0]), bar, Rotation.identity(), finger_axis=1.0)
+    with pytest.raises(ValueError, match="finger_axis must be -1, 0 or \\+1"):
+        HingePullConfig(finger_axis=2.0)
+
+
+@pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])
+def test_suite_pull_plans_hold_one_wrist_mode(vid):
+    """hinge_pull@1 alternates the finger-axis sign seed by seed (joint 7 ≈ π apart: two wrist modes);
+    the suite's hinge_pull@2 plans every seed in one."""
+    from tests.envs.test_drawer_expert import grasp_poses, largest_mode_gap
+
+    spec = task_spec_for(SUITE, SUITE.variations[vid])
+    assert largest_mode_gap(grasp_poses(spec, "hinge_pull@1", range(8))) > 1.2
+    assert largest_mode_gap(grasp_poses(spec, "hinge_pull@2", range(8))) < 0.8

@@ -56,8 +56,22 @@ class DrawerExpertConfig:
     approach_pitch_deg: float = 0.0
     # +1 / -1: fixed finger-axis sign (one wrist mode in every demo); 0: nearest the current hand
     finger_axis: float = 0.0
+    # > 0: the pre-grasp keyframe is solved from the rest pose and this many fixed perturbations of
+    # it, and of the solutions inside the joint ranges the one nearest the rest pose is kept: one arm
+    # posture for the task whatever the random initial pose (seeded at the current pose, the IK lands
+    # in a different elbow/wrist posture from seed to seed, some clamped at a joint limit: measured
+    # in docs/BENCHMARKS.md); 0: seeded at the current pose
+    posture_restarts: int = 0
+    # the 7 arm joints that "nearest" is measured to (Euclidean, rad); None: the rest pose
+    posture: tuple[float, ...] | None = None
 
     def __post_init__(self) -> None:
+        if self.posture is not None and len(self.posture) != 7:
+            raise ValueError(f"DrawerExpertConfig.posture must hold 7 arm joints, got {len(self.posture)}")
+        if self.finger_axis not in (-1.0, 0.0, 1.0):
+            raise ValueError(f"DrawerExpertConfig.finger_axis must be -1, 0 or +1, got {self.finger_axis}")
+        if self.posture_restarts < 0:
+            raise ValueError(f"DrawerExpertConfig.posture_restarts must be >= 0, got {self.posture_restarts}")
         if not -0.1 <= self.target_fraction <= 1:
             raise ValueError(f"DrawerExpertConfig.target_fraction must be in [-0.1, 1], got {self.target_fraction}")
         for name in ("pre_grasp_distance", "cartesian_step", "pull_step", "max_joint_step"):
@@ -144,6 +158,12 @@ class DrawerExpert:
             self._mask = [1] * 7 + [0, 0]
             self._qlimits = robot.get_qlimits()[0].cpu().numpy().astype(np.float64)  # (9, 2)
             self._rest = np.asarray(env.agent.keyframes["rest"].qpos, dtype=np.float64)
+            rng = np.random.default_rng(0)  # fixed perturbations: the same state always gives the same plan
+            ref = self.config.posture
+            self._posture = self._rest[:7] if ref is None else np.asarray(ref, dtype=np.float64)
+            self._posture_seeds = [self._rest] + [
+                np.concatenate([self._rest[:7] + rng.uniform(-0.8, 0.8, 7), self._rest[7:]])
+                for _ in range(self.config.posture_restarts)]
             self.env = env
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
@@ -187,6 +207,30 @@ class DrawerExpert:
                 q[:7] = np.clip(q[:7], self._qlimits[:7, 0], self._qlimits[:7, 1])
                 return q
         raise ExpertFailure(f"ik_unreachable:{name}")
+
+    def _ik_posture(self, world_pose: sapien.Pose, q_init: np.ndarray, name: str) -> np.ndarray:
+        """IK for a keyframe in the task's canonical arm posture (``posture_restarts``).
+
+        Of the converged solutions inside the joint ranges from the rest pose and its perturbations,
+        the one nearest ``posture`` (Euclidean over the 7 joints); with none in range, or with
+        ``posture_restarts`` = 0, ``_ik`` from ``q_init``.
+        """
+        if not self.config.posture_restarts:
+            return self._ik(world_pose, q_init, name)
+        target = self.env.agent.robot.pose.sp.inv() * world_pose
+        lo, hi = self._qlimits[:7, 0], self._qlimits[:7, 1]
+        best, best_d = None, np.inf
+        for seed in self._posture_seeds:
+            q, ok, _err = self._pm.compute_inverse_kinematics(
+                self._tcp_index, target, initial_qpos=np.asarray(seed, dtype=np.float64),
+                active_qmask=self._mask, max_iterations=self.config.ik_iterations)
+            q = np.asarray(q, dtype=np.float64)
+            if not ok or np.any(q[:7] < lo) or np.any(q[:7] > hi):
+                continue
+            d = float(np.linalg.norm(q[:7] - self._posture))
+            if d < best_d:
+                best, best_d = q, d
+        return best if best is not None else self._ik(world_pose, q_init, name)
 
     def _line(self, start: np.ndarray, end: np.ndarray, rot: Rotation, q: np.ndarray,
               step: float, name: str) -> list[np.ndarray]:
@@ -234,7 +278,7 @@ class DrawerExpert:
         rot0 = Rotation.from_quat([*tcp0.q[1:], tcp0.q[0]])
         retract = self._line(start, away, rot0, q0, cfg.cartesian_step, "retract")
         add("retract", retract, GRIPPER_OPEN)
-        q_pre = self._ik(_pose(pre, rot), retract[-1], "pre_grasp")
+        q_pre = self._ik_posture(_pose(pre, rot), retract[-1], "pre_grasp")
         add("pre_grasp", self._joint_move(retract[-1], q_pre), GRIPPER_OPEN)
         approach = self._line(pre, handle, rot, q_pre, cfg.cartesian_step, "grasp")
         add("grasp", approach, GRIPPER_OPEN)

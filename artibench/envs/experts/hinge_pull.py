@@ -62,8 +62,16 @@ class HingePullConfig:
     # against its stop) and must get below ``min_fraction``; the hand is the one that would grasp
     # the handle of the shut part (a lid's tab from above), which still holds it when the lid stands open
     closing: bool = False
+    # +1 / -1: the finger axis (TCP y) of the grasp points up / down in the world (one wrist mode in
+    # every demo, as ``drawer_ik@2``); 0: the sign nearer the hand's current orientation, which
+    # depends on the random initial arm pose and splits the demos between two wrist modes
+    finger_axis: float = 0.0
+    # > 0: the pre-grasp keyframe in one arm posture for every demo (``DrawerExpertConfig.posture_restarts``)
+    posture_restarts: int = 0
 
     def __post_init__(self) -> None:
+        if self.finger_axis not in (-1.0, 0.0, 1.0):
+            raise ValueError(f"HingePullConfig.finger_axis must be -1, 0 or +1, got {self.finger_axis}")
         if self.closing:
             if not -0.1 <= self.target_fraction < self.min_fraction < 1:
                 raise ValueError(f"HingePullConfig(closing=True) needs -0.1 <= target_fraction < min_fraction < 1, "
@@ -73,15 +81,30 @@ class HingePullConfig:
                              f"{self.min_fraction} and {self.target_fraction}")
 
 
-def across_bar(approach: np.ndarray, bar: np.ndarray, current: Rotation) -> Rotation:
+#: a fixed finger-axis sign needs the axis at least this far out of the horizontal (|y·z|): nearer
+#: level, "up" and "down" are no longer two clearly different hands
+MIN_FINGER_TILT = 0.2
+
+
+def across_bar(approach: np.ndarray, bar: np.ndarray, current: Rotation, finger_axis: float = 0.0) -> Rotation:
     """TCP orientation approaching along ``approach`` with the fingers closing across ``bar``.
 
-    TCP z = approach, TCP y (the finger axis) ⟂ bar and approach; of its two signs, the one whose
-    hand is nearer ``current``."""
+    TCP z = approach, TCP y (the finger axis) ⟂ bar and approach. Of its two signs: with
+    ``finger_axis`` = +1 / -1 the one whose y points up / down in the world; with 0 the one whose
+    hand is nearer ``current``.
+
+    Raises:
+        ExpertFailure: ``finger_axis`` is fixed but the axis lies within ``MIN_FINGER_TILT`` of level
+            (``finger_axis_ambiguous``).
+    """
     z = approach / np.linalg.norm(approach)
     y0 = np.cross(bar, z)
     y0 /= np.linalg.norm(y0)
     cands = [Rotation.from_matrix(np.stack([np.cross(s * y0, z), s * y0, z], axis=1)) for s in (1.0, -1.0)]
+    if finger_axis:
+        if abs(y0[2]) < MIN_FINGER_TILT:
+            raise ExpertFailure("finger_axis_ambiguous")
+        return cands[0] if (y0[2] > 0) == (finger_axis > 0) else cands[1]
     return min(cands, key=lambda r: (r * current.inv()).magnitude())
 
 
@@ -90,7 +113,8 @@ class HingePullExpert(DrawerExpert):
 
     def __init__(self, config: HingePullConfig | None = None):
         cfg = config or HingePullConfig()
-        super().__init__(DrawerExpertConfig(ik_iterations=cfg.ik_iterations, max_joint_step=cfg.max_joint_step))
+        super().__init__(DrawerExpertConfig(ik_iterations=cfg.ik_iterations, max_joint_step=cfg.max_joint_step,
+                                            posture_restarts=cfg.posture_restarts))
         self.pull_config = cfg
         # fixed (seeded) perturbations: the same state always gives the same plan
         rng = np.random.default_rng(0)
@@ -138,7 +162,7 @@ class HingePullExpert(DrawerExpert):
             h = hinge.to_transformation_matrix()[:3, :3]
             back = h @ Rotation.from_euler("x", -theta0).as_matrix() @ h.T
             out, bar = back @ out, back @ bar
-        rot = across_bar(_pitched(-out, bar, cfg.approach_pitch_deg), bar, now)
+        rot = across_bar(_pitched(-out, bar, cfg.approach_pitch_deg), bar, now, cfg.finger_axis)
         back_off = -rot.as_matrix()[:, 2]  # from the handle back along the approach axis
 
         rows: list[tuple[np.ndarray, float]] = []
@@ -152,7 +176,7 @@ class HingePullExpert(DrawerExpert):
         retract = self._line(start, start + out * cfg.retract_distance, now, q0, cfg.cartesian_step, "retract")
         add("retract", retract, GRIPPER_OPEN)
         pre = handle + back_off * cfg.pre_grasp_distance
-        q_pre = self._ik(_pose(pre, rot), retract[-1], "pre_grasp")
+        q_pre = self._ik_posture(_pose(pre, rot), retract[-1], "pre_grasp")
         add("pre_grasp", self._joint_move(retract[-1], q_pre), GRIPPER_OPEN)
         approach = self._line(pre, handle, rot, q_pre, cfg.cartesian_step, "grasp")
         add("grasp", approach, GRIPPER_OPEN)
