@@ -15,7 +15,6 @@ import fnmatch
 import time
 
 import numpy as np
-
 from tqdm import tqdm
 
 from artibench.datasets.splits import build_manifest
@@ -75,7 +74,8 @@ def main() -> None:
     print("\n| split | level | variation | expert | success | failures | joints 5, 7 at the grasp (rad) |\n"
           "|---|---|---|---|---|---|---|")
     for split, level, vid, expert, wins, n, reasons, mode in rows:
-        print(f"| {split} | {level} | {vid} | {expert} | {wins}/{n} = {100 * wins / n:.0f} % | {reasons or '—'} | {mode} |")
+        rate = f"{wins}/{n} = {100 * wins / n:.0f} %"
+        print(f"| {split} | {level} | {vid} | {expert} | {rate} | {reasons or '—'} | {mode} |")
     print(f"\n{len(rows)} variations simulated in {time.time() - start:.0f} s; {len(missing)} not yet:")
     for m in missing:
         print(f"  - {m}")
