@@ -32,6 +32,10 @@ EXPERTS = {
     # joint 6 inside its range for handles near the base (bench/suite_experts.py: 0° 74–86 %,
     # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
     "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
+    # the suite's drawer closing: @1 with drawer_ik@3's hand (finger axis down, 35°, the pre-grasp
+    # posture nearest rest): one wrist mode per task (@1 split its demos in two; bench/suite_experts.py)
+    "drawer_close_ik@2": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
+                                                                  finger_axis=-1.0, posture_restarts=16)),
     "hinge_push@1": HingePushExpert,
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
     "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),

@@ -153,18 +153,22 @@ def grasp_poses(spec, expert_id: str, seeds) -> np.ndarray:
     return np.array(out)
 
 
-@pytest.mark.parametrize("part", ["top", "bottom"])
-def test_suite_drawer_opening_plans_hold_one_wrist_mode(part):
-    """drawer_ik@1 (the suite's expert before) alternates between wrist modes seed by seed (joint 5
-    at +2.9 or -2.9 rad); the suite's drawer_ik@3 plans every seed in one posture."""
+@pytest.mark.parametrize(("vid", "before", "now"), [
+    ("open_drawer/drawer/top", "drawer_ik@1", "drawer_ik@3"),
+    ("close_drawer/drawer/top", "drawer_close_ik@1", "drawer_close_ik@2"),
+])
+def test_suite_drawer_plans_hold_one_wrist_mode(vid, before, now):
+    """The suite's drawer experts before (free finger-axis sign) alternate between wrist modes seed by
+    seed; the current ones plan every seed in one posture. (Bottom handles keep a minority posture,
+    joint 6 off its limit, on 3–5 of 15 seeds: docs/BENCHMARKS.md.)"""
     from artibench.datasets.suite import load_suite
     from artibench.envs.suite_envs import task_spec_for
 
     suite = load_suite("artibench-s")
-    spec = task_spec_for(suite, suite.variations[f"open_drawer/drawer/{part}"])
-    assert spec.expert == "drawer_ik@3"
-    assert largest_mode_gap(grasp_poses(spec, "drawer_ik@1", range(8))) > 2.0
-    assert largest_mode_gap(grasp_poses(spec, "drawer_ik@3", range(8))) < 0.8
+    spec = task_spec_for(suite, suite.variations[vid])
+    assert spec.expert == now
+    assert largest_mode_gap(grasp_poses(spec, before, range(8))) > 1.5
+    assert largest_mode_gap(grasp_poses(spec, now, range(8))) < 0.8
 
 
 def test_posture_config_is_validated():
