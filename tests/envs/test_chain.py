@@ -95,7 +95,7 @@ def test_the_chain_expert_verifies_every_step(vid):
     assert [s["primitive"] for s in steps] == list(spec.env_kwargs["chain_steps"])
     assert all(s["verdict"] == "met" for s in steps)
     assert steps[0]["start"] == 0 and steps[-1]["end"] == t - 1
-    assert all(b["start"] == a["end"] + 1 for a, b in zip(steps, steps[1:]))  # contiguous spans
+    assert all(b["start"] == a["end"] + 1 for a, b in zip(steps, steps[1:], strict=False))  # contiguous spans
     assert np.all(inside >= low) and np.all(inside <= high)
     phases = expert.phases
     assert phases["pick.close"] < phases["pick.lift"] < phases["place.release"]
@@ -155,7 +155,8 @@ def test_a_chain_demo_is_stored_with_its_steps_and_item_events(tmp_path):
     item_events = [e.name for e in side.events if e.data.get("link") == "item_pen"]
     assert item_events[:2] == ["grasp", "release"]
     assert not [e for e in side.events if e.name in ("slip", "failure")]
-    ds = LeRobotDataset("artibench/" + cfg.dataset.replace("/", "__"), root=DataRoot(tmp_path).dataset_path(cfg.dataset))
+    ds = LeRobotDataset("artibench/" + cfg.dataset.replace("/", "__"),
+                        root=DataRoot(tmp_path).dataset_path(cfg.dataset))
     assert ds.num_episodes == 1 and ds.num_frames == row.frames == side.plan["steps"][-1]["end"] + 1
 
 

@@ -24,7 +24,8 @@ def test_splits_writes_a_manifest_and_refuses_a_different_one(tmp_path):
     assert "leakage   none (checked)" in out and "rows      48" in out
     path = tmp_path / "splits" / "artibench-s" / "seed-0" / "manifest.csv"
     before = path.read_bytes()
-    assert make_splits(SplitsConfig(seed=0, train_episodes=1, test_episodes=1, home=tmp_path)) == out  # same bytes: fine
+    # the same bytes again: fine
+    assert make_splits(SplitsConfig(seed=0, train_episodes=1, test_episodes=1, home=tmp_path)) == out
     with pytest.raises(FileExistsError, match="holds a different manifest"):
         make_splits(SplitsConfig(seed=0, train_episodes=2, test_episodes=1, home=tmp_path))
     assert path.read_bytes() == before
