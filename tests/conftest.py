@@ -21,6 +21,18 @@ if "ARTIBENCH_CACHE" not in os.environ:
 from artibench.pipelines.generate import GenerateConfig, GenerateSummary, generate  # noqa: E402
 
 N_POINTS = 256  # small clouds keep the fixture fast; the shape contract is the same
+SUITE_FILE = Path(__file__).resolve().parents[1] / "artibench" / "datasets" / "suites" / "artibench-s.yaml"
+
+
+def deep_box_suite(tmp_path: Path) -> Path:
+    """A copy of ArtiBench-S whose box is 0.55 m deep, beyond the lid-opening expert: its opening
+    variations (train, L0) and its two chains cannot be simulated."""
+    box = "size: [0.35, 0.45, 0.22], hinge: back_top"
+    edited = SUITE_FILE.read_text().replace(box, box.replace("0.35", "0.55"), 1)
+    assert edited != SUITE_FILE.read_text()
+    path = tmp_path / "deep-box.yaml"
+    path.write_text(edited)
+    return path
 
 
 @pytest.fixture(scope="session")

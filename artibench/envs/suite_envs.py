@@ -107,6 +107,12 @@ def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
 #: (close) near its front edge, which must be near enough for the Panda to follow its arc
 #: (bench/suite_experts.py; laptop closing with its front at 0.45 / 0.49 / 0.57 m: 100 / 100 / 41 %)
 FRONT_X = {"bottom": 0.725, "back_top": 0.475}
+#: a side-hinged object in a chain: its body centre (world x, m; the close tasks' default) and its
+#: offset toward its hinge's side (world y, m): the door swung open then stands further from the
+#: line along which the arm reaches into the opening. Measured with the chain expert on 20 seeds
+#: (microwave, cabinet): 0 → 13/20 and 9/10 (the forearm struck the open door's edge putting the
+#: item in); 0.08 → 14/20, 10/10; 0.12 → 14/20, 17/20; 0.15 → 17/20, 17/20; 0.2 → 9/20, 16/20
+SIDE_DOOR_X, SIDE_DOOR_Y = 1.0, 0.15
 #: a lidded body at least this tall (m) stands on the floor, as trash cans, bins and toilets do;
 #: smaller ones (box, laptop, toolbox) stand on a block at the height of a low table. Measured with
 #: the pull expert on 5 seeds: a trash can lid (0.45 m body) on a 0.25 m block 0–5 of 10 seeds, on
@@ -158,8 +164,6 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     if primitive == "close" and hinge == "bottom":
         raise UnsupportedVariation(f"variation {v.id!r}: closing a bottom-hinged door is not scripted yet")
     if primitive == "open":
-        if hinge in ("left", "right"):
-            raise UnsupportedVariation(f"variation {v.id!r}: opening a side-hinged door is not scripted yet")
         _check_lid_reach(v, spec, joints[joint])
     placement = suite.placements[v.placement]
     kwargs = {"hinged": params, "placement_xy": list(placement.xy),
@@ -218,9 +222,8 @@ def _drawer_chain(suite: Suite, v: Variation) -> TaskSpec:
 
 @register_simulator("hinged_box", CHAIN)
 def _hinged_chain(suite: Suite, v: Variation) -> TaskSpec:
-    hinge = suite.instances[v.instance].params.get("hinge", "left")
-    if hinge in ("left", "right"):
-        # the door must be swung open from its side first: no such opening expert yet
-        raise UnsupportedVariation(f"variation {v.id!r}: placing an item through a {hinge}-hinged door is not "
-                                   "scripted yet (chains put items in through a lid or an oven's door)")
-    return _chain_spec(suite, v, _hinged_spec(suite, v, "open"))
+    base = _hinged_spec(suite, v, "open")
+    hinge = base.env_kwargs["hinged"].get("hinge", "left")
+    if hinge in ("left", "right"):  # the chain env's default x is a lid's; a left hinge is at world -y
+        base.env_kwargs.update(cabinet_x=SIDE_DOOR_X, cabinet_y=SIDE_DOOR_Y * (1.0 if hinge == "right" else -1.0))
+    return _chain_spec(suite, v, base)

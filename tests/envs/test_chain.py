@@ -42,8 +42,8 @@ def test_chain_configuration_is_validated():
         check_chain(["pick", "open"])
     with pytest.raises(ValueError, match="exactly one item"):
         _make("ArtiChainDrawer-v1", items=[])
-    with pytest.raises(ValueError, match=r"through a lid \(back_top\) or an oven's door \(bottom\), got 'left'"):
-        _make("ArtiChainHinged-v1", hinged={"hinge": "left"})
+    with pytest.raises(ValueError, match=r"a lid or a door \(\['back_top', 'bottom', 'left', 'right'\]\), got 'top'"):
+        _make("ArtiChainHinged-v1", hinged={"hinge": "top"})
     with pytest.raises(ValueError, match="PickPlaceConfig.hover"):
         PickPlaceConfig(hover=0.0)
 
@@ -123,6 +123,36 @@ def test_an_item_goes_into_an_oven_through_its_door_pressed_flat():
     assert [s["primitive"] for s in steps] == ["open", "pick", "place"] and steps[0]["end"] + 1 == steps[1]["start"]
     # through the front: inside the cavity, under its ceiling, near the door
     assert np.all(inside >= low) and np.all(inside <= high) and inside[0] > high[0] - 0.15
+
+
+@pytest.mark.parametrize("vid", ["microwave_heat_food/microwave/apple", "cabinet_store_can/cabinet2/can"])
+def test_an_item_goes_in_through_a_side_door_which_is_then_shut(vid):
+    """Side-door chains: the door pulled past half its range, the item carried in level through the
+    opening beside the free edge while the door stays open, and the door pushed shut by a hand that
+    went round its free edge (from inside the opening to the outer face)."""
+    spec = task_spec_for(SUITE, SUITE.variations[vid])
+    assert spec.env_kwargs["cabinet_y"] < 0  # left hinges: the object stands aside, toward the hinge
+    env, expert = make_env(spec, obs_mode="state_dict"), ChainExpert()
+    env.reset(seed=2**30 + 5)
+    u = env.unwrapped
+    expert.reset(u)
+    t, info, door = 0, None, []
+    while (action := expert.act(t, None)) is not None:
+        _, _, _, _, info = env.step(action)
+        door.append(float(u.cabinet.get_qpos()[0, u.target_qidx]) / u.joint_limit)
+        t += 1
+    inside = u.item_in_receptacle_frame()[0].numpy()
+    low, high = u.receptacle_box()
+    env.close()
+    assert u.opening == "front" and bool(info["success"][0]), expert.failure_reason
+    steps = {s["primitive"]: s for s in expert.summary()["plan"]["steps"]}
+    assert list(steps) == ["open", "pick", "place", "close"] and all(s["verdict"] == "met" for s in steps.values())
+    assert min(door[steps["place"]["start"]:steps["place"]["end"] + 1]) > 0.5  # not knocked shut
+    assert door[-1] < 0.05
+    phases = expert.phases
+    assert phases["place.across"] < phases["place.down"] < phases["place.enter"] < phases["place.release"]
+    assert phases["place.release"] < phases["close.pre_push"] < phases["close.push"]
+    assert np.all(inside >= low) and np.all(inside <= high)
 
 
 def test_a_pick_that_closes_on_nothing_fails_that_step():

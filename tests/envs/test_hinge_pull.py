@@ -1,5 +1,7 @@
 """Opening hinged parts: the revolute_open predicate, the pull expert on the suite's oven and box."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import torch
@@ -78,6 +80,38 @@ def test_a_fixed_finger_axis_points_the_fingers_up_or_down():
         across_bar(np.array([0.0, 0.0, -1.0]), bar, Rotation.identity(), finger_axis=1.0)
     with pytest.raises(ValueError, match="finger_axis must be -1, 0 or \\+1"):
         HingePullConfig(finger_axis=2.0)
+
+
+def test_a_side_doors_fixed_finger_axis_is_read_toward_its_free_edge():
+    """A vertical bar leaves the finger axis level: the sign is read along ``ref`` (the expert
+    passes the direction from the hinge to the handle), and level to ``ref`` it is ambiguous."""
+    bar, approach, ref = np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0]), np.array([0.0, 0.7, 0.0])
+    for sign in (1.0, -1.0):
+        m = across_bar(approach, bar, Rotation.identity(), finger_axis=sign, ref=ref).as_matrix()
+        assert np.sign(m[:, 1] @ ref) == sign and m[:, 2] @ approach == pytest.approx(1.0)
+    with pytest.raises(ExpertFailure, match="finger_axis_ambiguous"):
+        across_bar(approach, bar, Rotation.identity(), finger_axis=1.0, ref=np.array([1.0, 0.0, 0.0]))
+
+
+def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
+    """hinge_pull@2 on the door cabinet of close_cabinet2, shut: opened past half its range on two
+    seeds, the hand's finger axis (TCP y) at the grasp pointing from the hinge toward the handle."""
+    base = task_spec_for(SUITE, SUITE.variations["close_cabinet2/cabinet2/door"])
+    kwargs = {k: v for k, v in base.env_kwargs.items() if k != "initial_open_fraction"}
+    spec = dataclasses.replace(base, env_id="ArtiOpenHinged-v1", env_kwargs=kwargs, primitive="open",
+                               expert="hinge_pull@2")
+    env = make_env(spec, obs_mode="state_dict")
+    for seed in (11, 12):
+        expert = EXPERTS["hinge_pull@2"]()
+        run = runner.run_expert(env, expert, seed)
+        assert run.success and run.open_fraction > 0.5, run.failure_reason
+        u = env.unwrapped
+        env.reset(seed=seed)
+        free_edge = u.handle_pose().p - u.hinge_frame().p
+        grasp = expert.current_plan.keyframes["grasp"]
+        finger_axis = Rotation.from_quat([*grasp[4:], grasp[3]]).as_matrix()[:, 1]
+        assert finger_axis @ free_edge > 0.2 * np.linalg.norm(free_edge)
+    env.close()
 
 
 @pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])

@@ -18,9 +18,9 @@ def test_the_simulated_variations():
     assert assets.count("drawer_cabinet") == 21
     # closing side-hinged doors (3 train, 3 L0, 2 L2) and the laptop lid (train, L0); opening the
     # oven door and the box lid (train, L0 each); the trash can and toilet lids and the toilet seat
-    # (L3); the toolbox, box, bin and oven chains (L4)
-    assert assets.count("hinged_box") == 24
-    assert sum(SUITE.variations[v].level == "L4" for v in SIMULATED) == 11
+    # (L3); the toolbox, box, bin, oven, microwave and cabinet chains (L4)
+    assert assets.count("hinged_box") == 27
+    assert sum(SUITE.variations[v].level == "L4" for v in SIMULATED) == 14
     assert sum(SUITE.variations[v].level == "L3" for v in SIMULATED) == 3
 
 
@@ -75,8 +75,11 @@ def test_unsupported_variations_say_why():
     bad = _with_params("close_toilet/toilet/seat", tank_depth=0.5)
     with pytest.raises(UnsupportedVariation, match="instance 'toilet' params: HingedSpec.tank_depth"):
         task_spec_for(bad, bad.variations["close_toilet/toilet/seat"])
-    with pytest.raises(UnsupportedVariation, match="through a left-hinged door"):
-        task_spec_for(SUITE, SUITE.variations["microwave_heat_food/microwave/bread"])
+    chain = SUITE.variations["microwave_heat_food/microwave/bread"]
+    two = dataclasses.replace(SUITE, variations={**SUITE.variations,
+                                                 chain.id: dataclasses.replace(chain, items=("bread", "apple"))})
+    with pytest.raises(UnsupportedVariation, match=r"a chain moves one item, the variation names \['bread', 'apple'\]"):
+        task_spec_for(two, two.variations[chain.id])
 
 
 def test_drawer_parts_map_to_their_joint():

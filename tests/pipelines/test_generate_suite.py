@@ -7,7 +7,7 @@ from artibench.datasets.store import DataRoot
 from artibench.datasets.suite import load_suite
 from artibench.envs.suite_envs import UnsupportedVariation
 from artibench.pipelines.generate import GenerateConfig, generate
-from tests.conftest import N_POINTS
+from tests.conftest import N_POINTS, deep_box_suite
 
 
 def test_suite_split_generation_uses_the_manifest(tmp_path):
@@ -26,10 +26,11 @@ def test_suite_split_generation_uses_the_manifest(tmp_path):
 
 
 def test_unsupported_variations_stop_the_run_before_writing(tmp_path):
+    suite = deep_box_suite(tmp_path)
+    home = tmp_path / "home"
     with pytest.raises(UnsupportedVariation, match="--skip-unsupported"):
-        generate(GenerateConfig(suite="artibench-s", split="test", episodes_per_variation=1, home=tmp_path,
-                                progress=False))
-    assert list(tmp_path.iterdir()) == []
+        generate(GenerateConfig(suite=str(suite), split="test", episodes_per_variation=1, home=home, progress=False))
+    assert not home.exists()
     with pytest.raises(ValueError, match="matches no train variation"):
-        generate(GenerateConfig(suite="artibench-s", only=("nothing/*",), home=tmp_path, progress=False))
-    assert list(tmp_path.iterdir()) == []
+        generate(GenerateConfig(suite="artibench-s", only=("nothing/*",), home=home, progress=False))
+    assert not home.exists()

@@ -15,9 +15,7 @@ from artibench.datasets.store import DataRoot, read_manifest
 from artibench.pipelines.experiment import ExperimentError, load_experiment
 from artibench.pipelines.runner import RunConfig, StageResult, plan, run_pipeline, stage_key
 from artibench.pipelines.runs import RunsConfig, runs
-from tests.conftest import N_POINTS
-
-SUITE_FILE = Path(__file__).resolve().parents[2] / "artibench" / "datasets" / "suites" / "artibench-s.yaml"
+from tests.conftest import N_POINTS, SUITE_FILE, deep_box_suite
 
 TINY = f"""
 name = "tiny"
@@ -207,11 +205,7 @@ def test_malformed_experiment_files_fail_before_any_work(tmp_path, case):
 def test_a_training_variation_that_cannot_be_simulated_fails_before_any_work(tmp_path):
     """Every ArtiBench-S training variation is simulated; a suite whose box is too deep for the
     lid-opening expert has one that is not, and the experiment names it."""
-    suite = tmp_path / "deep-box.yaml"
-    box = "size: [0.35, 0.45, 0.22], hinge: back_top"
-    edited = SUITE_FILE.read_text().replace(box, box.replace("0.35", "0.55"), 1)
-    assert edited != SUITE_FILE.read_text()
-    suite.write_text(edited)
+    suite = deep_box_suite(tmp_path)
     text = TINY.replace('suite = "artibench-s"', f'suite = "{suite}"').replace(
         'only = ["close_drawer/drawer/top"]', 'only = ["open_box/*"]')
     home = tmp_path / "home"

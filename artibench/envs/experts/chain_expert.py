@@ -1,8 +1,8 @@
 """Scripted expert for the long-horizon chains: the part experts for open/close, keyframes for pick/place.
 
 A chain is planned one step at a time, each from the state the previous step left: the part's
-expert (``drawer_ik@1``, ``hinge_pull_reach@1``, ``drawer_close_ik@1``, ``hinge_close_pull@1``) for ``open``
-and ``close``; for ``pick`` and ``place``, IK keyframes through the same clamped IK as the drawer
+expert (``PART_EXPERTS``: drawers, lids and the oven's door, side doors) for ``open`` and
+``close``; for ``pick`` and ``place``, IK keyframes through the same clamped IK as the drawer
 expert:
 
   pick:  ``release`` and ``retreat`` (when the hand still holds a handle), ``pre_grasp`` (over
@@ -31,16 +31,19 @@ from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, D
 
 #: (object kind, primitive) → expert id of an articulated step
 PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_close_ik@1",
-                ("hinged", "open"): "hinge_pull_reach@1", ("hinged", "close"): "hinge_close_pull@1"}
+                ("hinged", "open"): "hinge_pull_reach@1", ("hinged", "close"): "hinge_close_pull@1",
+                ("side_door", "open"): "hinge_pull_side@1", ("side_door", "close"): "hinge_push_side@1"}
 #: presses an oven's half-open door flat before the item is carried in over it
 FLATTEN_EXPERT = "hinge_press_open@1"
 
 
 def open_follow_ups(env) -> list[str]:
-    """What an opening step does after its part expert, in order: for a door that opens toward the
-    robot (an oven's: the pull leaves it half open, its top edge where the arm passes to the item
-    and back), let go of the handle, then press the door down flat; otherwise nothing."""
-    return ["release", FLATTEN_EXPERT] if getattr(env, "opening", "top") == "front" else []
+    """What an opening step does after its part expert, in order: for a door hinged at its bottom,
+    which opens down toward the robot (an oven's: the pull leaves it half open, its top edge where
+    the arm passes to the item and back), let go of the handle, then press the door down flat;
+    otherwise nothing."""
+    spec = getattr(env, "hinged_spec", None)
+    return ["release", FLATTEN_EXPERT] if spec is not None and spec.hinge == "bottom" else []
 
 
 def plan_follow_up(env, planner: PickPlacePlanner, what: str) -> _Segment:
@@ -81,6 +84,12 @@ class PickPlaceConfig:
     # front of the opening, then in along a straight line to ``inside_lift`` above the release
     front_clearance: float = 0.25
     inside_lift: float = 0.06
+    # ... through a side door, the hand goes down in front of the opening and in level with it,
+    # leaning this far from vertical toward the opening, ``side_inside_lift`` above the release.
+    # Measured on 10–20 microwave chains: 30° ``ik_unreachable:place.enter`` (the cavity is 0.9 m
+    # out) on 6 of 10; 55–75° the forearm swung onto the open door (8–12 of 20 ``step_failed:place``)
+    side_door_pitch_deg: float = 45.0
+    side_inside_lift: float = 0.03
 
     def __post_init__(self) -> None:
         for name in ("hover", "lift", "retreat", "grasp_min_z", "settle_steps", "close_steps", "release_steps"):
@@ -210,9 +219,10 @@ class PickPlacePlanner(DrawerExpert):
         return back[-1]
 
     def pick(self, seg: _Segment, q: np.ndarray, tcp_p: np.ndarray, tcp_rot: Rotation, grasp: np.ndarray,
-             finger_dir: np.ndarray, name: str = "pick.pre_grasp"):
+             finger_dir: np.ndarray, name: str = "pick.pre_grasp", high: bool = False):
         """To ``hover`` m above ``grasp`` (the TCP's grasp point, world) in a floor-pick posture, the
-        fingers to close along ``finger_dir`` (horizontal part used); returns (hover, grasp, rotation)."""
+        fingers to close along ``finger_dir`` (horizontal part used); returns (hover, grasp, rotation).
+        ``high``: up to ``transit_max_z`` first and across at that height (from a side door's handle)."""
         cfg = self.pp
         grasp = np.array(grasp, dtype=np.float64)
         grasp[2] = max(grasp[2], cfg.grasp_min_z)
@@ -220,6 +230,12 @@ class PickPlacePlanner(DrawerExpert):
         # high above the item first, then down: a straight line from a lid's top or a drawer's
         # handle to the floor cuts through the object's front corner (measured on the box)
         above = np.array([hover[0], hover[1], min(max(hover[2], tcp_p[2]), cfg.transit_max_z)])
+        lead: list[np.ndarray] = []
+        if high:  # a side door's handle at mid-height, near the base: across low, the wrist ran out of range
+            above[2] = cfg.transit_max_z
+            up = np.array([tcp_p[0], tcp_p[1], max(tcp_p[2], above[2])])
+            lead = self._sweep(tcp_p, up, tcp_rot, tcp_rot, q, name, cfg.transit_tolerance)
+            tcp_p, q = up, lead[-1]
         # over the item, change to the arm posture of a floor pick (the rest pose turned toward the
         # item): the posture inherited from a lid's handle kept the forearm low beside the item,
         # where it struck the box on the way down (measured: panda_link5 against the body). Of the
@@ -237,7 +253,7 @@ class PickPlacePlanner(DrawerExpert):
         if not options:
             raise ExpertFailure(f"ik_unreachable:{name}")
         _, rot, q_can = min(options, key=lambda o: o[0])
-        to_item = self._sweep(tcp_p, above, tcp_rot, rot, q, name, cfg.transit_tolerance)
+        to_item = lead + self._sweep(tcp_p, above, tcp_rot, rot, q, name, cfg.transit_tolerance)
         to_item += self._joint_move(to_item[-1], q_can)
         if above[2] > hover[2]:
             to_item += self._line(above, hover, rot, to_item[-1], self.config.cartesian_step, name)
@@ -299,28 +315,36 @@ class PickPlacePlanner(DrawerExpert):
         return q
 
     def place_through(self, seg: _Segment, held: np.ndarray, half: float, target: np.ndarray,
-                      mouth: np.ndarray, normal: np.ndarray) -> None:
+                      mouth: np.ndarray, normal: np.ndarray, pitch_deg: float | None = None,
+                      level_entry: bool = False) -> None:
         """Carry the held item in through a front opening (``mouth``: its centre, ``normal``: out of
         it, world) to ``target`` on the cavity's floor, lower it, let go, and come back out.
 
         The hand keeps ``place``'s posture (top-down, leaning away from the base); it crosses over
         the open door at the transit height to ``front_clearance`` in front of the opening, then
-        goes in along one straight line, so the forearm follows the hand through the opening."""
+        goes in along one straight line, so the forearm follows the hand through the opening.
+        ``pitch_deg``: the hand's lean instead of ``place_pitch_deg``; ``level_entry``: the hand goes
+        down in front of the opening and in level (a door in a side, under the body's top), instead
+        of in and down from the transit height over a door that lies open below the opening."""
         cfg = self.pp
         q, p, rot_now = self._state()
         target = np.asarray(target, dtype=np.float64)
         radial = target[:2] / np.linalg.norm(target[:2])
-        rot = top_down(np.array([-radial[1], radial[0], 0.0]), rot_now, cfg.place_pitch_deg)
+        pitch = cfg.place_pitch_deg if pitch_deg is None else pitch_deg
+        rot = top_down(np.array([-radial[1], radial[0], 0.0]), rot_now, pitch)
         tcp_goal = target + [0.0, 0.0, half + cfg.drop] - rot.apply(held)
-        inside = tcp_goal + [0.0, 0.0, cfg.inside_lift]
+        inside = tcp_goal + [0.0, 0.0, cfg.side_inside_lift if level_entry else cfg.inside_lift]
         outside = np.asarray(mouth, dtype=np.float64) + np.asarray(normal) * cfg.front_clearance
         outside[2] = max(cfg.transit_max_z, inside[2])
         top = np.array([p[0], p[1], max(p[2], outside[2])])
         up = self._sweep(p, top, rot_now, rot, q, "place.carry")
         seg.add("carry", up, GRIPPER_CLOSED)
-        q = self._legs(seg, top, up[-1], rot, [("across", outside, "place.carry", GRIPPER_CLOSED, True),
-                                               ("enter", inside, "place.enter", GRIPPER_CLOSED, True),
-                                               ("lower", tcp_goal, "place.lower", GRIPPER_CLOSED, True)])
+        legs = [("across", outside, "place.carry", GRIPPER_CLOSED, True)]
+        if level_entry:  # down in front of the opening first: the body's top is lower than the transit
+            outside = np.array([outside[0], outside[1], inside[2]])
+            legs.append(("down", outside, "place.carry", GRIPPER_CLOSED, True))
+        q = self._legs(seg, top, up[-1], rot, legs + [("enter", inside, "place.enter", GRIPPER_CLOSED, True),
+                                                      ("lower", tcp_goal, "place.lower", GRIPPER_CLOSED, True)])
         seg.add("release", [q] * cfg.release_steps, GRIPPER_OPEN)
         self._legs(seg, tcp_goal, q, rot, [("retreat", inside, "place.retreat", GRIPPER_OPEN, False),
                                             ("retreat", outside, "place.retreat", GRIPPER_OPEN, False)])
@@ -362,7 +386,10 @@ class ChainExpert:
 
     # ------------------------------------------------------------------ steps
     def _kind(self) -> str:
-        return "hinged" if hasattr(self.env, "hinged_spec") else "drawer"
+        spec = getattr(self.env, "hinged_spec", None)
+        if spec is None:
+            return "drawer"
+        return "side_door" if spec.hinge in ("left", "right") else "hinged"
 
     def _append(self, primitive: str, target: str, seg: _Segment, extend: bool = False) -> None:
         start = len(self.actions)
@@ -401,7 +428,8 @@ class ChainExpert:
                 p = p + away * self.planner.pp.retreat  # the retreat keeps the hand's orientation
             item = env.item.pose.sp  # privileged: the expert grasps at the item's centre, across its y axis
             # the grasp is planned once the arm is there
-            self._then = self.planner.pick(seg, q, p, rot, item.p, item.to_transformation_matrix()[:3, 1])
+            self._then = self.planner.pick(seg, q, p, rot, item.p, item.to_transformation_matrix()[:3, 1],
+                                           high=self._kind() == "side_door")
             self._append("pick", env.item.name, seg)
         else:
             _, p, rot_now = self.planner._state()
@@ -409,7 +437,10 @@ class ChainExpert:
             rim = (frame * sapien.Pose([0.0, 0.0, float(env.receptacle_box()[1][2])])).p[2]
             held = rot_now.inv().apply(env.item.pose.sp.p - p)  # the item's centre as it is really held
             if getattr(env, "opening", "top") == "front":
-                self.planner.place_through(seg, held, env.item_spec.half_height, env.place_target(), *env.mouth())
+                side = self._kind() == "side_door"
+                self.planner.place_through(seg, held, env.item_spec.half_height, env.place_target(), *env.mouth(),
+                                           pitch_deg=self.planner.pp.side_door_pitch_deg if side else None,
+                                           level_entry=side)
             else:
                 self.planner.place(seg, held, env.item_spec.half_height, env.place_target(), rim)
             self._append("place", env.target_link.name, seg)

@@ -59,11 +59,18 @@ class HingeExpertConfig:
     # pre-push point (m): the hand goes round a door's free edge on the arm's side
     via_offsets: tuple[tuple[float, float, float], ...] = (
         (0.0, 0.0, 0.2), (0.05, 0.05, 0.2), (0.0, 0.0, 0.3), (0.1, 0.0, 0.15), (0.15, 0.0, 0.0), (0.1, 0.15, 0.0))
+    # a side door shut by a hand that starts on its inner side (a chain's, after putting an item in
+    # through the opening): the move to the pre-push pose first goes in straight lines to this far
+    # (m) beyond the door's free edge, then as far out on its outer side. None: no such lead-in
+    round_free_edge: float | None = None
 
     def __post_init__(self) -> None:
         if self.clear_door_margin is not None and not 0.0 <= self.clear_door_margin < 0.2:
             raise ValueError("HingeExpertConfig.clear_door_margin must be in [0, 0.2) m or None, "
                              f"got {self.clear_door_margin}")
+        if self.round_free_edge is not None and not 0.0 < self.round_free_edge < 0.4:
+            raise ValueError(f"HingeExpertConfig.round_free_edge must be in (0, 0.4) m or None, "
+                             f"got {self.round_free_edge}")
         if self.press_open_to is not None and not 0.0 < self.press_open_to <= 1.0:
             raise ValueError(f"HingeExpertConfig.press_open_to must be in (0, 1], got {self.press_open_to}")
         if not 0.0 <= self.lid_press_pitch_deg < 80.0:
@@ -173,6 +180,24 @@ class HingePushExpert(DrawerExpert):
                 return path
         return direct
 
+    def _round_edge(self, q0: np.ndarray, current: Rotation) -> list[np.ndarray]:
+        """Straight TCP lines (the hand's orientation kept) from where it is to ``round_free_edge``
+        beyond the side door's free edge, then as far out on its outer side: a hand inside the
+        opening reaches the outer face round the edge instead of through the door."""
+        env, c = self.env, self.hinge_config.round_free_edge
+        hinge = env.hinge_frame().p.astype(np.float64)
+        along = env.handle_pose().p.astype(np.float64) - hinge  # from the hinge toward the free edge
+        out = np.asarray(env.pull_direction(), dtype=np.float64)
+        along[2] = out[2] = 0.0
+        along, out = along / np.linalg.norm(along), out / np.linalg.norm(out)
+        start = env.agent.tcp.pose.sp.p.astype(np.float64)
+        edge = hinge + along * env.hinged_spec.size[1]
+        beyond = np.array([*(edge + along * c)[:2], start[2]])
+        outside = beyond + out * c
+        path = self._line(start, beyond, current, q0, self.hinge_config.cartesian_step, "pre_push_round")
+        return path + self._line(beyond, outside, current, path[-1], self.hinge_config.cartesian_step,
+                                 "pre_push_round")
+
     def plan(self) -> Plan:
         cfg, env = self.hinge_config, self.env
         spec = env.hinged_spec
@@ -214,7 +239,11 @@ class HingePushExpert(DrawerExpert):
         p_pre, n0 = at(theta0, cfg.pre_distance)
         rot0 = _rot_facing(n0, current)
         q_pre = self._ik(_pose(p_pre, rot0), q0, "pre_push")
-        add("pre_push", self._clear_move(q0, q_pre, p_pre, n0, rot0, theta0))
+        if cfg.round_free_edge is not None and spec.hinge in ("left", "right"):
+            lead = self._round_edge(q0, current)
+            add("pre_push", lead + self._joint_move(lead[-1], q_pre))
+        else:
+            add("pre_push", self._clear_move(q0, q_pre, p_pre, n0, rot0, theta0))
         p_touch, _ = at(theta0, 0.0)
         approach = self._line(p_pre, p_touch, rot0, q_pre, cfg.cartesian_step, "approach")
         add("approach", approach)

@@ -84,27 +84,38 @@ class HingePullConfig:
 #: a fixed finger-axis sign needs the axis at least this far out of the horizontal (|y·z|): nearer
 #: level, "up" and "down" are no longer two clearly different hands
 MIN_FINGER_TILT = 0.2
+#: a bar whose direction has at least this vertical component (cos 30°) is a side door's: the
+#: finger axis is level, and a fixed sign is read toward the door's free edge instead of up; the
+#: approach's tilt (``approach_pitch_deg``, about the bar) turns it toward the free edge, since
+#: "down" does not choose a sense about a vertical bar (it fell either way by rounding). Measured
+#: with the posture search on close_cabinet2's and close_microwave's scenes, shut, 20 seeds each:
+#: the finger axis toward the free edge 20/20 and 16/20 (away from it, the microwave 4/12: the
+#: wrist flex, joint 6, reached its limit along the arc); in the microwave chain, the object 0.15
+#: m aside, turned toward the free edge no pull failed in 20 (turned away, 7 of 20)
+VERTICAL_BAR = 0.866
 
 
-def across_bar(approach: np.ndarray, bar: np.ndarray, current: Rotation, finger_axis: float = 0.0) -> Rotation:
+def across_bar(approach: np.ndarray, bar: np.ndarray, current: Rotation, finger_axis: float = 0.0,
+               ref: np.ndarray | None = None) -> Rotation:
     """TCP orientation approaching along ``approach`` with the fingers closing across ``bar``.
 
     TCP z = approach, TCP y (the finger axis) ⟂ bar and approach. Of its two signs: with
-    ``finger_axis`` = +1 / -1 the one whose y points up / down in the world; with 0 the one whose
-    hand is nearer ``current``.
+    ``finger_axis`` = +1 / -1 the one whose y points along / against ``ref`` (default world up);
+    with 0 the one whose hand is nearer ``current``.
 
     Raises:
-        ExpertFailure: ``finger_axis`` is fixed but the axis lies within ``MIN_FINGER_TILT`` of level
-            (``finger_axis_ambiguous``).
+        ExpertFailure: ``finger_axis`` is fixed but the axis lies within ``MIN_FINGER_TILT`` of
+            perpendicular to ``ref`` (``finger_axis_ambiguous``).
     """
     z = approach / np.linalg.norm(approach)
     y0 = np.cross(bar, z)
     y0 /= np.linalg.norm(y0)
     cands = [Rotation.from_matrix(np.stack([np.cross(s * y0, z), s * y0, z], axis=1)) for s in (1.0, -1.0)]
     if finger_axis:
-        if abs(y0[2]) < MIN_FINGER_TILT:
+        along = float(y0[2]) if ref is None else float(y0 @ ref) / float(np.linalg.norm(ref))
+        if abs(along) < MIN_FINGER_TILT:
             raise ExpertFailure("finger_axis_ambiguous")
-        return cands[0] if (y0[2] > 0) == (finger_axis > 0) else cands[1]
+        return cands[0] if (along > 0) == (finger_axis > 0) else cands[1]
     return min(cands, key=lambda r: (r * current.inv()).magnitude())
 
 
@@ -162,7 +173,12 @@ class HingePullExpert(DrawerExpert):
             h = hinge.to_transformation_matrix()[:3, :3]
             back = h @ Rotation.from_euler("x", -theta0).as_matrix() @ h.T
             out, bar = back @ out, back @ bar
-        rot = across_bar(_pitched(-out, bar, cfg.approach_pitch_deg), bar, now, cfg.finger_axis)
+        ref = None  # the finger axis's sign read upward, or toward a side door's free edge
+        if abs(bar[2]) / np.linalg.norm(bar) > VERTICAL_BAR:
+            ref = handle - hinge.p
+            ref = ref - bar * (ref @ bar) / (bar @ bar)
+        rot = across_bar(_pitched(-out, bar, cfg.approach_pitch_deg, ref),
+                         bar, now, cfg.finger_axis, ref)
         back_off = -rot.as_matrix()[:, 2]  # from the handle back along the approach axis
 
         rows: list[tuple[np.ndarray, float]] = []
@@ -220,11 +236,14 @@ class HingePullExpert(DrawerExpert):
         )
 
 
-def _pitched(approach: np.ndarray, bar: np.ndarray, pitch_deg: float) -> np.ndarray:
-    """``approach`` turned about ``bar`` by ``pitch_deg`` towards world down (either sense of ``bar``)."""
+def _pitched(approach: np.ndarray, bar: np.ndarray, pitch_deg: float, toward: np.ndarray | None = None) -> np.ndarray:
+    """``approach`` turned about ``bar`` by ``pitch_deg`` towards world down (either sense of ``bar``),
+    or, given ``toward`` (about a vertical bar, where "down" does not choose), towards ``toward``."""
     a = np.deg2rad(pitch_deg)
     axis = bar / np.linalg.norm(bar)
     cands = [Rotation.from_rotvec(s * a * axis).apply(approach) for s in (1.0, -1.0)]
+    if toward is not None:
+        return max(cands, key=lambda v: float(v @ toward))
     return min(cands, key=lambda v: v[2])
 
 

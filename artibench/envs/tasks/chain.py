@@ -202,9 +202,10 @@ class ArtiChainDrawerEnv(ChainMixin, ArtiOpenDrawerEnv):
 class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
     """
     **Task Description:**
-    Open the lid of a procedural box-like object (box, toolbox, bin) or the door of an oven, pick
-    the item lying on the floor, put it into the body's cavity (dropped in through the lid's
-    opening, carried in through the door's), and (``chain_steps`` ending in ``close``) shut the lid.
+    Open the lid of a procedural box-like object (box, toolbox, bin) or the door of an oven, a
+    microwave or a cabinet, pick the item lying on the floor, put it into the body's cavity
+    (dropped in through the lid's opening, carried in through the door's), and (``chain_steps``
+    ending in ``close``) shut the lid or door.
 
     **Randomizations:**
     As ``ArtiOpenHinged-v1``, plus the item's position and yaw.
@@ -218,26 +219,40 @@ class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
     # further aside than beside a drawer cabinet: a box's front corner stands at x ≈ 0.44 m,
     # y ≈ -0.3 m, where the hand and the wrist camera struck it picking the apple (measured)
     ITEM_XY = (0.34, -0.42)
-    #: the hinges a chain can put an item in through: a lid's top opening, an oven door's front one
-    OPENINGS = {"back_top": "top", "bottom": "front"}
+    #: the hinges a chain can put an item in through: a lid's top opening, a door's front one
+    OPENINGS = {"back_top": "top", "bottom": "front", "left": "front", "right": "front"}
     #: an item put in through a door comes to rest this far behind the door's plane (m): the middle
     #: of an oven's front half (0.14 m in) was beyond the arm's reach on 3 of 6 seeds
     INSIDE_DOOR = 0.08
+    #: ... behind a side door's plane: the microwave's cavity is 0.27 m high at 0.81–1.19 m from the
+    #: base, where a hand holding the item 8 cm in was out of reach on 2 of 20 chains (0.05 m and
+    #: 0.035 m: 0 of 20; the item's centre must be 1.5 cm in, behind the front wall)
+    INSIDE_SIDE_DOOR = 0.035
     #: beside an oven, further aside and nearer the base: the open door reaches 0.5 m toward the
     #: arm. Measured (chain expert): at (0.34, -0.42) the arm reaching down for the item pressed the
     #: door to its stop (3 of 6 picks failed); at (0.26, -0.56), with the door pressed flat, the
     #: forearm (panda_link5) still met its edge on 5 of 100 picks; at (0.20, -0.58) on 2 of 100
     FRONT_ITEM_XY = (0.20, -0.58)
+    #: beside a side door, on its free edge's side (y mirrored for a right hinge): the open door
+    #: stands between its hinge side and the opening, so an item on the hinge side is carried round it
+    SIDE_ITEM_XY = (0.34, 0.42)
+    #: through a side door, the item goes in this far (m) off the opening's middle toward the free
+    #: edge: the door, open 60 %, stands 7 cm beside the middle 25 cm in front of a microwave
+    #: (20 microwave chains, before ``SIDE_DOOR_Y`` moved the object aside: 0.12 m 13/20, 0.15 m 11/20)
+    SIDE_SHIFT = 0.12
 
     def __init__(self, *args, hinged: dict | None = None, cabinet_x: float = 0.65, **kwargs):
         hinged = dict(DEFAULT_LIDDED) if hinged is None else hinged
         hinge = hinged.get("hinge", "left")
         if hinge not in self.OPENINGS:
-            raise ValueError(f"hinged.hinge: a chain puts its item in through a lid (back_top) or an oven's "
-                             f"door (bottom), got {hinge!r}")
+            raise ValueError(f"hinged.hinge: a chain puts its item in through a lid or a door "
+                             f"({sorted(self.OPENINGS)}), got {hinge!r}")
         self.opening = self.OPENINGS[hinge]
-        if self.opening == "front" and kwargs.get("item_xy") is None:
-            kwargs["item_xy"] = self.FRONT_ITEM_XY
+        # the free edge's side of a side door, body y (the body faces the robot: world y is mirrored)
+        self._side = {"left": -1.0, "right": 1.0}.get(hinge, 0.0)
+        if kwargs.get("item_xy") is None and self.opening == "front":
+            x, y = self.SIDE_ITEM_XY if self._side else self.FRONT_ITEM_XY
+            kwargs["item_xy"] = (x, -self._side * y) if self._side else (x, y)
         super().__init__(*args, hinged=hinged, cabinet_x=cabinet_x, **kwargs)
 
     def receptacle_pose(self) -> Pose:
@@ -254,13 +269,16 @@ class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
         """The middle of the cavity's front half, on its floor: the open lid leans over the back
         half; through a door, the front half is the nearer."""
         s = self.hinged_spec
-        x = s.size[0] / 4 - s.wall_thickness / 2 if self.opening == "top" else s.size[0] / 2 - self.INSIDE_DOOR
-        local = [x, 0.0, s.plinth_height + s.wall_thickness]
+        inside = self.INSIDE_SIDE_DOOR if self._side else self.INSIDE_DOOR
+        x = s.size[0] / 4 - s.wall_thickness / 2 if self.opening == "top" else s.size[0] / 2 - inside
+        local = [x, self._side * self.SIDE_SHIFT, s.plinth_height + s.wall_thickness]
         return (self.cabinet.pose.sp * sapien.Pose(local)).p
 
     def mouth(self) -> tuple[np.ndarray, np.ndarray]:
-        """World centre of the front opening (the door's plane, mid-height) and its outward normal."""
+        """World centre of the front opening (the door's plane, mid-height; off the middle toward a
+        side door's free edge by ``SIDE_SHIFT``) and its outward normal."""
         s = self.hinged_spec
         (d, _, h), z0 = s.size, s.plinth_height
         pose = self.cabinet.pose.sp
-        return (pose * sapien.Pose([d / 2, 0.0, z0 + h / 2])).p, pose.to_transformation_matrix()[:3, 0]
+        local = [d / 2, self._side * self.SIDE_SHIFT, z0 + h / 2]
+        return (pose * sapien.Pose(local)).p, pose.to_transformation_matrix()[:3, 0]

@@ -42,7 +42,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
 
     **Randomizations:**
     - the cabinet's position on the floor: x in ``cabinet_x ± placement_xy[0]``, y in
-      ``± placement_xy[1]`` (metres);
+      ``cabinet_y ± placement_xy[1]`` (metres);
     - the cabinet's yaw about +z: ``π ± placement_yaw`` (it faces the robot);
     - the robot's initial joint positions: the Panda "rest" keyframe plus uniform noise of
       ``robot_init_qpos_noise`` rad on each arm joint;
@@ -64,6 +64,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
         cabinet: dict | None = None,
         drawer_index: int = 0,
         cabinet_x: float = 0.95,  # the Panda's rest pose reaches x = 0.62: keep clear of it
+        cabinet_y: float = 0.0,
         placement_xy: tuple[float, float] = (0.04, 0.08),
         placement_yaw: float = np.deg2rad(10.0),
         robot_init_qpos_noise: float = 0.02,
@@ -83,7 +84,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
                 f"{self.cabinet_spec.n_drawers} drawers"
             )
         self.drawer_index = int(drawer_index)
-        self.cabinet_x = float(cabinet_x)
+        self.cabinet_x, self.cabinet_y = float(cabinet_x), float(cabinet_y)
         self.placement_xy = tuple(float(v) for v in placement_xy)
         self.placement_yaw = float(placement_yaw)
         self.robot_init_qpos_noise = float(robot_init_qpos_noise)
@@ -165,7 +166,7 @@ class ArtiOpenDrawerEnv(BaseEnv):
         dx = rng.uniform(-self.placement_xy[0], self.placement_xy[0])
         dy = rng.uniform(-self.placement_xy[1], self.placement_xy[1])
         dyaw = rng.uniform(-self.placement_yaw, self.placement_yaw)
-        p = np.stack([self.cabinet_x + dx, dy, np.zeros(b)], axis=-1)
+        p = np.stack([self.cabinet_x + dx, self.cabinet_y + dy, np.zeros(b)], axis=-1)
         yaw = np.pi + dyaw
         q = np.stack([np.cos(yaw / 2), np.zeros(b), np.zeros(b), np.sin(yaw / 2)], axis=-1)
         self.cabinet.set_pose(Pose.create_from_pq(p=torch.tensor(p, dtype=torch.float32),
