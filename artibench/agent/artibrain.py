@@ -44,7 +44,7 @@ from artibench.agent.steps import RUNNERS
 from artibench.agent.transfer import TransferConfig
 from artibench.agent.verifier import Verifier
 from artibench.datasets.sidecar import SidecarEvent
-from artibench.envs.experts.chain_expert import PART_EXPERTS
+from artibench.envs.experts.chain_expert import PART_EXPERTS, part_kind
 from artibench.envs.part_view import (
     capture_region,
     link_segmentation_id,
@@ -130,7 +130,7 @@ class ArtiBrainController:
     def part_expert(self, env, primitive: str) -> str:
         if self.expert and self.expert not in ("chain@1",):
             return self.expert  # a short-horizon task's own expert
-        return PART_EXPERTS[("hinged" if hasattr(env, "hinged_spec") else "drawer", primitive)]
+        return PART_EXPERTS[(part_kind(env), primitive)]
 
     def holding(self) -> bool:
         """The last action closed the gripper (an articulated step ended on its handle)."""

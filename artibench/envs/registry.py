@@ -63,14 +63,17 @@ EXPERTS = {
                                                                    min_fraction=0.05)),
     # a chain's side door (microwave, cabinet): @2's hand (the finger axis toward the free edge, the
     # approach turned 30° toward it) to 65 % of the range, the arc allowed to end from 55 % (the
-    # pushing expert below shuts it again from there; opened wider, its outer face is out of reach)
+    # pushing expert below shuts it again from there; opened wider, its outer face is out of reach);
+    # backing 14 cm off the handle (8 cm: the hand crossing to the item brushed the free edge and
+    # swung the door half shut, cabinet chain 47/50 → 48/50)
     "hinge_pull_side@1": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
-                                                                  target_fraction=0.65, min_fraction=0.55)),
+                                                                  target_fraction=0.65, min_fraction=0.55,
+                                                                  retreat=0.14)),
     # a chain's side door, shut after the item went in: the hand starts inside the opening, so its
     # move to the door's outer face goes round the free edge, 20 cm beyond it; pressed at 75 % of
     # the width from the hinge (at 60 % the pre-push pose beside a door 65° open was out of reach
-    # on 3 of 20 cabinet chains). bench/suite_experts.py: 15 cm 19 and 18 of 20, 20 cm 19/20 and
-    # 18/20, 25 cm 17/20 and 18/20 (microwave, cabinet)
+    # on 3 of 20 cabinet chains), from 6 cm off it (10 cm: out of reach beside an object standing
+    # 0.22 m aside, 5 of 50 microwave chains). docs/BENCHMARKS.md "Side-door chains"
     "hinge_push_side@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, round_free_edge=0.2,
                                                                     width_fraction=0.75, pre_distance=0.06)),
     # long-horizon chains: the part experts above for open/close, IK keyframes for pick/place

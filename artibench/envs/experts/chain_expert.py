@@ -37,6 +37,15 @@ PART_EXPERTS = {("drawer", "open"): "drawer_ik@1", ("drawer", "close"): "drawer_
 FLATTEN_EXPERT = "hinge_press_open@1"
 
 
+def part_kind(env) -> str:
+    """The object kind of ``PART_EXPERTS``' keys: ``drawer``, ``side_door`` or ``hinged`` (lids and
+    the oven's door)."""
+    spec = getattr(env, "hinged_spec", None)
+    if spec is None:
+        return "drawer"
+    return "side_door" if spec.hinge in ("left", "right") else "hinged"
+
+
 def open_follow_ups(env) -> list[str]:
     """What an opening step does after its part expert, in order: for a door hinged at its bottom,
     which opens down toward the robot (an oven's: the pull leaves it half open, its top edge where
@@ -386,10 +395,7 @@ class ChainExpert:
 
     # ------------------------------------------------------------------ steps
     def _kind(self) -> str:
-        spec = getattr(self.env, "hinged_spec", None)
-        if spec is None:
-            return "drawer"
-        return "side_door" if spec.hinge in ("left", "right") else "hinged"
+        return part_kind(self.env)
 
     def _append(self, primitive: str, target: str, seg: _Segment, extend: bool = False) -> None:
         start = len(self.actions)
