@@ -27,8 +27,9 @@ from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 
 def run_variation(spec, seeds: list[int]) -> tuple[int, collections.Counter, str]:
     """Successes, failure reasons and the wrist modes: the range of the Panda's joints 5 and 7
-    (indices 4, 6) over the plans' grasp poses. Demos in one wrist mode span well under π; two modes
-    (the hand turned 180° about its approach) span more (what a joint-space policy cannot average)."""
+    (indices 4, 6) over the plans' grasp poses (a pushing plan's first push pose). Demos in one
+    wrist mode span well under π; two modes (the hand turned 180° about its approach) span more
+    (what a joint-space policy cannot average)."""
     env = make_env(spec, obs_mode="state_dict")
     expert, reasons, wins, grasps = EXPERTS[spec.expert](), collections.Counter(), 0, []
     for seed in seeds:
@@ -37,8 +38,9 @@ def run_variation(spec, seeds: list[int]) -> tuple[int, collections.Counter, str
         if run.failure_reason:
             reasons[run.failure_reason] += 1
         plan = getattr(expert, "current_plan", None)
-        if run.steps and plan is not None and "grasp" in plan.phases:
-            grasps.append(plan.actions[plan.phases["grasp"]][[4, 6]])
+        contact = next((k for k in ("grasp", "push") if plan is not None and k in plan.phases), None)
+        if run.steps and contact:  # the hand at the part: grasping a handle, or starting to push
+            grasps.append(plan.actions[plan.phases[contact]][[4, 6]])
     env.close()
     g = np.array(grasps)
     mode = (f"j5 {g[:, 0].min():+.1f}..{g[:, 0].max():+.1f}, j7 {g[:, 1].min():+.1f}..{g[:, 1].max():+.1f}"

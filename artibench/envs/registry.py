@@ -39,6 +39,11 @@ EXPERTS = {
     "hinge_push@1": HingePushExpert,
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
     "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),
+    # the suite's lid closing (the laptop): @2 with the finger axis fixed (along world x, the hand
+    # pressing from above), so every demo holds one wrist mode: @2 picked the sign nearest the random
+    # initial hand, joint 7 at the first push -1.0..+2.5 rad over 50 seeds; fixed +1: -1.0..-0.7, -1:
+    # +2.2..+2.5, each 50/50 on train and L0 (bench/suite_experts.py)
+    "hinge_push@4": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, finger_axis=1.0)),
     # version 2, its move to the pre-push pose routed round the door where the direct move would
     # strike it (close_cabinet2@L0: 45/50 → see docs/BENCHMARKS.md)
     "hinge_push@3": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
@@ -64,11 +69,13 @@ EXPERTS = {
     # a chain's side door (microwave, cabinet): @2's hand (the finger axis toward the free edge, the
     # approach turned 30° toward it) to 65 % of the range, the arc allowed to end from 55 % (the
     # pushing expert below shuts it again from there; opened wider, its outer face is out of reach);
-    # backing 14 cm off the handle (8 cm: the hand crossing to the item brushed the free edge and
-    # swung the door half shut, cabinet chain 47/50 → 48/50)
+    # the hand turns by half the door's turn along the arc: with a fixed hand the pull dragged the
+    # bar toward one finger and the grasp was lost near 43 % open on 13 of 20 microwave and 20 of
+    # 20 cabinet chains (ManiSkill's is_grasping, as the recorder reads it); half: 0 and 6 of 20;
+    # a rigid grasp (all of the turn) left the retreat out of reach (7 and 11 of 20)
     "hinge_pull_side@1": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
                                                                   target_fraction=0.65, min_fraction=0.55,
-                                                                  retreat=0.14)),
+                                                                  hand_turn=0.5)),
     # a chain's side door, shut after the item went in: the hand starts inside the opening, so its
     # move to the door's outer face goes round the free edge, 20 cm beyond it; pressed at 75 % of
     # the width from the hinge (at 60 % the pre-push pose beside a door 65° open was out of reach

@@ -176,13 +176,15 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
         # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
         kwargs["initial_open_fraction"] = frac = 0.4 if width < 0.55 else 0.25
         # a side door's pre-push move is routed round the door where the direct move strikes it
-        env_id, expert = "ArtiCloseHinged-v1", "hinge_push@3" if hinge in ("left", "right") else "hinge_push@2"
+        # (side doors' closing plans already hold one wrist mode per task; a lid's needs its finger axis fixed)
+        env_id, expert = "ArtiCloseHinged-v1", "hinge_push@3" if hinge in ("left", "right") else "hinge_push@4"
         if hinge == "back_top":
             _, lid_depth, bottom, _ = spec.panel(joints[joint])
             if bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
                 expert = "hinge_push_tilted@1"
     else:
-        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull@2"  # one wrist mode per task, as drawer_ik@3
+        # one wrist mode per task, as drawer_ik@3; a side door's hand turns with it (the grasp holds)
+        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull_side@1" if hinge in ("left", "right") else "hinge_pull@2"
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="revolute",
                     instance=v.instance, part=v.part, category=inst.category)

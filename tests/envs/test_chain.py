@@ -136,11 +136,15 @@ def test_an_item_goes_in_through_a_side_door_which_is_then_shut(vid):
     env.reset(seed=2**30 + 5)
     u = env.unwrapped
     expert.reset(u)
-    t, info, door = 0, None, []
+    t, info, door, grasped = 0, None, [], []
     while (action := expert.act(t, None)) is not None:
         _, _, _, _, info = env.step(action)
         door.append(float(u.cabinet.get_qpos()[0, u.target_qidx]) / u.joint_limit)
+        grasped.append(bool(u.agent.is_grasping(u.target_link)[0]))
         t += 1
+    # the pull holds the handle (ManiSkill's is_grasping, as the recorder reads it) until the door is open
+    let_go = next(k for k in range(1, t) if grasped[k - 1] and not grasped[k])
+    assert door[let_go] > 0.5
     inside = u.item_in_receptacle_frame()[0].numpy()
     low, high = u.receptacle_box()
     env.close()

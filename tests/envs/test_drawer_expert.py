@@ -148,7 +148,8 @@ def grasp_poses(spec, expert_id: str, seeds) -> np.ndarray:
     for seed in seeds:
         env.reset(seed=seed)
         expert.reset(env.unwrapped)
-        out.append(expert.current_plan.actions[expert.phases["grasp"], :7])
+        phase = "grasp" if "grasp" in expert.phases else "push"  # at the handle, or the first push
+        out.append(expert.current_plan.actions[expert.phases[phase], :7])
     env.close()
     return np.array(out)
 
@@ -169,6 +170,22 @@ def test_suite_drawer_plans_hold_one_wrist_mode(vid, before, now):
     assert spec.expert == now
     assert largest_mode_gap(grasp_poses(spec, before, range(8))) > 1.5
     assert largest_mode_gap(grasp_poses(spec, now, range(8))) < 0.8
+
+
+def test_the_suite_lid_push_plans_hold_one_wrist_mode():
+    """hinge_push@2 takes the finger-axis sign nearest the random initial hand (joint 7 ≈ π apart
+    seed by seed); hinge_push@4, the suite's lid closing, fixes it."""
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.experts.hinge_expert import HingeExpertConfig
+    from artibench.envs.suite_envs import task_spec_for
+
+    suite = load_suite("artibench-s")
+    spec = task_spec_for(suite, suite.variations["close_laptop/laptop/lid"])
+    assert spec.expert == "hinge_push@4"
+    assert largest_mode_gap(grasp_poses(spec, "hinge_push@2", range(8))) > 1.5
+    assert largest_mode_gap(grasp_poses(spec, "hinge_push@4", range(8))) < 0.8
+    with pytest.raises(ValueError, match="finger_axis must be -1, 0 or \\+1"):
+        HingeExpertConfig(finger_axis=0.5)
 
 
 def test_posture_config_is_validated():

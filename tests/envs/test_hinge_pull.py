@@ -94,15 +94,17 @@ def test_a_side_doors_fixed_finger_axis_is_read_toward_its_free_edge():
 
 
 def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
-    """hinge_pull@2 on the door cabinet of close_cabinet2, shut: opened past half its range on two
-    seeds, the hand's finger axis (TCP y) at the grasp pointing from the hinge toward the handle."""
-    base = task_spec_for(SUITE, SUITE.variations["close_cabinet2/cabinet2/door"])
-    kwargs = {k: v for k, v in base.env_kwargs.items() if k != "initial_open_fraction"}
-    spec = dataclasses.replace(base, env_id="ArtiOpenHinged-v1", env_kwargs=kwargs, primitive="open",
-                               expert="hinge_pull@2")
+    """The side-door pull on the door cabinet of close_cabinet2, shut: opened past half its range on
+    two seeds without losing its grasp, the hand's finger axis (TCP y) at the grasp pointing from
+    the hinge toward the handle."""
+    suite = dataclasses.replace(SUITE, tasks={**SUITE.tasks, "close_cabinet2": dataclasses.replace(
+        SUITE.tasks["close_cabinet2"], steps=(dataclasses.replace(SUITE.tasks["close_cabinet2"].steps[0],
+                                                                  primitive="open"),))})
+    spec = task_spec_for(suite, suite.variations["close_cabinet2/cabinet2/door"])
+    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull_side@1"
     env = make_env(spec, obs_mode="state_dict")
     for seed in (11, 12):
-        expert = EXPERTS["hinge_pull@2"]()
+        expert = EXPERTS[spec.expert]()
         run = runner.run_expert(env, expert, seed)
         assert run.success and run.open_fraction > 0.5, run.failure_reason
         u = env.unwrapped

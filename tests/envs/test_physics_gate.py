@@ -62,7 +62,7 @@ def test_tall_lidded_bodies_stand_on_the_floor_and_small_ones_on_a_block():
     assert seat.env_kwargs["part"] == "seat" and seat.expert == "hinge_push_tilted@1"
     lid = task_spec_for(SUITE, SUITE.variations["open_toilet/toilet/lid"])
     assert "part" not in lid.env_kwargs and lid.expert == "hinge_pull@2"
-    assert task_spec_for(SUITE, SUITE.variations["close_laptop/laptop/lid"]).expert == "hinge_push@2"
+    assert task_spec_for(SUITE, SUITE.variations["close_laptop/laptop/lid"]).expert == "hinge_push@4"
 
 
 def test_unsupported_variations_say_why():

@@ -63,11 +63,17 @@ class HingeExpertConfig:
     # through the opening): the move to the pre-push pose first goes in straight lines to this far
     # (m) beyond the door's free edge, then as far out on its outer side. None: no such lead-in
     round_free_edge: float | None = None
+    # +1 / -1: the pushing hand's finger axis (TCP y) fixed along / against world up (world x for a
+    # lid pressed from above), so every demo of a task holds one wrist mode (as ``drawer_ik@2``);
+    # 0: the sign nearest the hand's current orientation, which the random initial pose decides
+    finger_axis: float = 0.0
 
     def __post_init__(self) -> None:
         if self.clear_door_margin is not None and not 0.0 <= self.clear_door_margin < 0.2:
             raise ValueError("HingeExpertConfig.clear_door_margin must be in [0, 0.2) m or None, "
                              f"got {self.clear_door_margin}")
+        if self.finger_axis not in (-1.0, 0.0, 1.0):
+            raise ValueError(f"HingeExpertConfig.finger_axis must be -1, 0 or +1, got {self.finger_axis}")
         if self.round_free_edge is not None and not 0.0 < self.round_free_edge < 0.4:
             raise ValueError(f"HingeExpertConfig.round_free_edge must be in (0, 0.4) m or None, "
                              f"got {self.round_free_edge}")
@@ -78,12 +84,14 @@ class HingeExpertConfig:
                              f"got {self.lid_press_pitch_deg}")
 
 
-def _rot_facing(normal: np.ndarray, current: Rotation) -> Rotation:
-    """TCP orientation approaching along ``-normal``; finger axis nearest the current one."""
+def _rot_facing(normal: np.ndarray, current: Rotation, finger_axis: float = 0.0) -> Rotation:
+    """TCP orientation approaching along ``-normal``; finger axis (TCP y) along world up (world x
+    when the approach is near vertical) with ``finger_axis`` = +1, against it with -1, and with 0
+    the sign nearest the current hand."""
     z = -normal / np.linalg.norm(normal)
     ref = np.array([0.0, 0.0, 1.0]) if abs(z[2]) < 0.9 else np.array([1.0, 0.0, 0.0])
     best = None
-    for sign in (1.0, -1.0):
+    for sign in ((finger_axis,) if finger_axis else (1.0, -1.0)):
         y = sign * (ref - z * (ref @ z))
         y /= np.linalg.norm(y)
         r = Rotation.from_matrix(np.stack([np.cross(y, z), y, z], axis=1))
@@ -237,7 +245,7 @@ class HingePushExpert(DrawerExpert):
             rows.extend(qs)
 
         p_pre, n0 = at(theta0, cfg.pre_distance)
-        rot0 = _rot_facing(n0, current)
+        rot0 = _rot_facing(n0, current, cfg.finger_axis)  # the arc then keeps its sign (nearest)
         q_pre = self._ik(_pose(p_pre, rot0), q0, "pre_push")
         if cfg.round_free_edge is not None and spec.hinge in ("left", "right"):
             lead = self._round_edge(q0, current)

@@ -68,6 +68,9 @@ class HingePullConfig:
     finger_axis: float = 0.0
     # > 0: the pre-grasp keyframe in one arm posture for every demo (``DrawerExpertConfig.posture_restarts``)
     posture_restarts: int = 0
+    # the share of the part's turn the hand follows along the arc (0: the hand keeps its grasp
+    # orientation, as on ovens and lids; 1: a rigid grasp, turning with the part)
+    hand_turn: float = 0.0
 
     def __post_init__(self) -> None:
         if self.finger_axis not in (-1.0, 0.0, 1.0):
@@ -204,7 +207,11 @@ class HingePullExpert(DrawerExpert):
         step = np.deg2rad(cfg.arc_step_deg) * (-1.0 if cfg.closing else 1.0)
         for th in np.arange(theta0, cfg.target_fraction * limit, step)[1:]:
             held = hinge * sapien.Pose(q=_rx(float(th))) * grasp_in_part
-            world = sapien.Pose(held.p, _pose(held.p, rot).q)  # the hand keeps its grasp orientation
+            if cfg.hand_turn:  # the hand turns by a share of the part's turn about the hinge
+                turned = Rotation.from_rotvec(hinge.to_transformation_matrix()[:3, 0] * cfg.hand_turn * (th - theta0))
+                world = _pose(held.p, turned * rot)
+            else:
+                world = sapien.Pose(held.p, _pose(held.p, rot).q)  # the hand keeps its grasp orientation
             q_next = self._ik_near(world, q)
             if q_next is None:
                 if (th > cfg.min_fraction * limit) if cfg.closing else (th < cfg.min_fraction * limit):
