@@ -71,7 +71,7 @@ EXPERTS = {
     # pushing expert below shuts it again from there; opened wider, its outer face is out of reach);
     # the hand turns by half the door's turn along the arc: with a fixed hand the pull dragged the
     # bar toward one finger and the grasp was lost near 43 % open on 13 of 20 microwave and 20 of
-    # 20 cabinet chains (ManiSkill's is_grasping, as the recorder reads it); half: 0 and 6 of 20;
+    # 20 cabinet chains (ManiSkill's is_grasping; bench/suite_experts.py counts it); half: 0 and 6 of 20;
     # a rigid grasp (all of the turn) left the retreat out of reach (7 and 11 of 20)
     "hinge_pull_side@1": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
                                                                   target_fraction=0.65, min_fraction=0.55,

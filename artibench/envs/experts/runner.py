@@ -20,9 +20,11 @@ class ExpertRun:
 def run_expert(env, expert, seed: int) -> ExpertRun:
     """Reset ``env`` with ``seed``, plan with ``expert`` and execute every action.
 
-    An unreachable keyframe is a failed run with the expert's reason, not an exception; a run
-    whose grasp slips (``grasp_lost``, ``item_dropped``, as ``recorder.record_episode`` judges
-    them) fails even if the part ends where the task wanted it.
+    An unreachable keyframe is a failed run with the expert's reason, not an exception. A run whose
+    grasp slips (``grasp_lost``, ``item_dropped``: the slip rules of ``recorder.record_episode``)
+    fails even if the part ends where the task wanted it: stricter than the recorder, which keeps
+    an episode that slipped but ended done as a success (a benchmark of the expert asks that its
+    grasp held).
     """
     env.reset(seed=seed)
     try:
@@ -36,8 +38,8 @@ def run_expert(env, expert, seed: int) -> ExpertRun:
     while (action := expert.act(t, None)) is not None:
         _, _, _, _, info = env.step(action)
         t += 1
-        # the recorder's slip rules, so a run fails here as its stored episode would: the part let
-        # go of before it (or, in a chain, its step) is done; a chain's item let go of outside
+        # the recorder's slip rules: the part let go of before it (or, in a chain, its step) is
+        # done; a chain's item let go of outside the receptacle
         now = bool(u.agent.is_grasping(u.target_link)[0])
         if grasping and not now and not (bool(info["success"][0]) or bool(info.get("release_ok", [False])[0])):
             slip = slip or "grasp_lost"
