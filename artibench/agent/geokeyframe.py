@@ -36,8 +36,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from artibench.agent.front_goal import FrontGoalError, front_goal, upward
-from artibench.envs.experts.chain_expert import PickPlaceConfig, PickPlacePlanner, _off_handle, _Segment, top_down
 from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
+from artibench.envs.experts.pick_place import PickPlaceConfig, PickPlacePlanner, Segment, off_handle, top_down
 from artibench.envs.part_view import labelled_points, link_segmentation_id
 
 GRIPPER_SPAN = 0.08  # m: the Panda's fingers fully open
@@ -200,7 +200,7 @@ class GeoKeyframe:
     """Rigid pick and place from what the cameras see; one instance per episode (it remembers the grasp).
 
     ``pick(env, item_name, holding_handle)`` and ``place(env, receptacle_link, others)`` are
-    generators: each yields a ``_Segment`` of actions to execute and is sent the observation once
+    generators: each yields a ``Segment`` of actions to execute and is sent the observation once
     they are done (first ``send``: the observation the step starts from); ``log`` keeps every
     intermediate (points seen, candidates, chosen grasp, place goal) for the rollout's sidecar.
     """
@@ -223,7 +223,7 @@ class GeoKeyframe:
         other = ~mine & ~np.isin(pts[:, 3], list(robot | ground))
         return pts[mine, :3], pts[other, :3], float(np.median(floor)) if len(floor) else 0.0
 
-    def _move(self, seg: _Segment, q: np.ndarray, p: np.ndarray, rot, goal: np.ndarray, phase: str) -> _Segment:
+    def _move(self, seg: Segment, q: np.ndarray, p: np.ndarray, rot, goal: np.ndarray, phase: str) -> Segment:
         """Add a straight TCP line to ``goal`` with the hand turning to point down, then a settle."""
         down = top_down(np.array([-goal[1], goal[0], 0.0]), rot)
         try:
@@ -242,10 +242,10 @@ class GeoKeyframe:
         self.log["pick"] = {}
         ids = {link_segmentation_id(env, item_name)}
         obs = yield None
-        seg = _Segment()
+        seg = Segment()
         q, p, rot = planner._state()
         if holding_handle:  # an articulated step ended holding its handle
-            away = _off_handle(env)
+            away = off_handle(env)
             try:
                 q = planner.release(seg, away)
             except ExpertFailure as exc:
@@ -254,11 +254,11 @@ class GeoKeyframe:
         if receptacle is not None and self.goal is None and getattr(env, "opening", "top") == "top":
             try:
                 self.goal, obs = yield from self._inspect(env, obs, *receptacle, GRIPPER_OPEN, seg, q, p, rot)
-                seg, (q, p, rot) = _Segment(), planner._state()
+                seg, (q, p, rot) = Segment(), planner._state()
             except GeoFailure as exc:  # from where a lid's opening left the hand: look again when placing
                 self.log["pick"]["inspect_failed"] = exc.reason
                 if "inspect" in seg.phases:  # the look was executed (its floor not found): go on from there
-                    seg, (q, p, rot) = _Segment(), planner._state()
+                    seg, (q, p, rot) = Segment(), planner._state()
         item, _, ground_z = self._split(obs, env, ids)
         surveyed = []
         for xy in cfg.survey:
@@ -268,7 +268,7 @@ class GeoKeyframe:
             # floor in front of the robot with the wrist camera, one survey pose after another
             seg = self._move(seg, q, p, rot, np.array([xy[0], xy[1], ground_z + cfg.survey_height]), "survey")
             obs = yield seg
-            seg, (q, p, rot) = _Segment(), planner._state()
+            seg, (q, p, rot) = Segment(), planner._state()
             item, _, ground_z = self._split(obs, env, ids)
             surveyed.append([*xy, len(item)])
         self.log["pick"]["survey"] = surveyed
@@ -284,7 +284,7 @@ class GeoKeyframe:
                                  / np.linalg.norm(rough[:2]))
         self.log["pick"].update(points=len(item), ground_z=round(ground_z, 4), candidates=[c.log() for c in cands])
         q, p, rot = planner._state()
-        seg, chosen = _Segment(), None
+        seg, chosen = Segment(), None
         for c in (c for c in cands if c.rejected is None):
             try:
                 plan = planner.pick(seg, q, p, rot, c.centre, c.finger_dir, "pick.pre_grasp")
@@ -300,7 +300,7 @@ class GeoKeyframe:
         self.log["pick"]["chosen"] = chosen.log()
         obs = yield seg
 
-        seg = _Segment()
+        seg = Segment()
         try:
             planner.pick_grasp(seg, *plan)
         except ExpertFailure as exc:
@@ -309,7 +309,7 @@ class GeoKeyframe:
         self.held = (plan[2].inv().apply([0.0, 0.0, chosen.centre[2] - grasp_z]), (top - ground_z) / 2)
         yield seg
 
-    def _inspect(self, env, obs: dict, receptacle_link: str, others: set[int], gripper: float, seg: _Segment,
+    def _inspect(self, env, obs: dict, receptacle_link: str, others: set[int], gripper: float, seg: Segment,
                  q: np.ndarray, p: np.ndarray, rot):
         """Look into the receptacle from above and in front with the wrist camera (after ``seg``,
         which leaves the arm at ``q``/``p``/``rot``); returns (its ``PlaceGoal``, the observation)."""
@@ -362,11 +362,11 @@ class GeoKeyframe:
         goal = self.goal
         if goal is None:  # not looked into before the pick: now, holding the item
             q, p, rot = self.planner._state()
-            goal, obs = yield from self._inspect(env, obs, receptacle_link, others, GRIPPER_CLOSED, _Segment(),
+            goal, obs = yield from self._inspect(env, obs, receptacle_link, others, GRIPPER_CLOSED, Segment(),
                                                  q, p, rot)
         reason = None
         for i, target in enumerate((goal.target, *goal.alternates)):
-            seg = _Segment()
+            seg = Segment()
             try:
                 self.planner.place(seg, self.held[0], self.held[1], target, goal.rim)
             except ExpertFailure as exc:
@@ -389,7 +389,7 @@ class GeoKeyframe:
         except FrontGoalError as exc:
             raise GeoFailure(str(exc)) from None
         self.log["place"] = {"points": len(body), **goal.log()}
-        seg = _Segment()
+        seg = Segment()
         try:
             self.planner.place_through(seg, self.held[0], self.held[1], goal.target, goal.mouth, goal.normal)
         except ExpertFailure as exc:

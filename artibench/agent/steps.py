@@ -24,8 +24,9 @@ import numpy as np
 from artibench.agent.geokeyframe import GeoFailure, receptacle_of
 from artibench.agent.verifier import PREDICATES
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
-from artibench.envs.experts.chain_expert import PickPlacePlanner, open_follow_ups, plan_follow_up
+from artibench.envs.experts.chain_expert import open_follow_ups, plan_follow_up
 from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.pick_place import PickPlacePlanner
 from artibench.envs.part_view import link_segmentation_id, object_segmentation_ids, part_link_of_joint, visible_pixels
 from artibench.memory_store.bank import MemoryBank
 

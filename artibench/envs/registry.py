@@ -76,6 +76,15 @@ EXPERTS = {
     "hinge_pull_side@1": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
                                                                   target_fraction=0.65, min_fraction=0.55,
                                                                   hand_turn=0.5)),
+    # version 2: the arc at 1° per step instead of 2° (at 2°, the 0.70 m cabinet door's load on the
+    # bar left one finger without contact force near half open, and the grasp read lost on 17 of
+    # 50 cabinet chains; at 1°, none of 20); where backing off the handle along the approach axis
+    # leaves the arm's reach (a body standing far aside), backing off turned toward the arm's base
+    # (3 of 20 cabinet chains). docs/BENCHMARKS.md "Side-door chains"
+    "hinge_pull_side@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
+                                                                  target_fraction=0.65, min_fraction=0.55,
+                                                                  hand_turn=0.5, arc_step_deg=1.0,
+                                                                  retreat_home=(0.5, 1.0, 2.0))),
     # a chain's side door, shut after the item went in: the hand starts inside the opening, so its
     # move to the door's outer face goes round the free edge, 20 cm beyond it; pressed at 75 % of
     # the width from the hinge (at 60 % the pre-push pose beside a door 65° open was out of reach

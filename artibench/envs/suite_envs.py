@@ -184,7 +184,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
                 expert = "hinge_push_tilted@1"
     else:
         # one wrist mode per task, as drawer_ik@3; a side door's hand turns with it (the grasp holds)
-        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull_side@1" if hinge in ("left", "right") else "hinge_pull@2"
+        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull_side@2" if hinge in ("left", "right") else "hinge_pull@2"
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="revolute",
                     instance=v.instance, part=v.part, category=inst.category)

@@ -10,7 +10,8 @@ from artibench.datasets.sidecar import read_sidecar
 from artibench.datasets.store import DataRoot
 from artibench.datasets.suite import load_suite
 from artibench.envs.assets.items import ItemSpec
-from artibench.envs.experts.chain_expert import ChainExpert, PickPlaceConfig
+from artibench.envs.experts.chain_expert import ChainExpert
+from artibench.envs.experts.pick_place import PickPlaceConfig
 from artibench.envs.factory import make_env
 from artibench.envs.predicates import ITEM_LIFT_M, get_predicate
 from artibench.envs.suite_envs import task_spec_for
@@ -127,9 +128,10 @@ def test_an_item_goes_into_an_oven_through_its_door_pressed_flat():
 
 @pytest.mark.parametrize("vid", ["microwave_heat_food/microwave/apple", "cabinet_store_can/cabinet2/can"])
 def test_an_item_goes_in_through_a_side_door_which_is_then_shut(vid):
-    """Side-door chains: the door pulled past half its range, the item carried in level through the
-    opening beside the free edge while the door stays open, and the door pushed shut by a hand that
-    went round its free edge (from inside the opening to the outer face)."""
+    """Side-door chains: the door pulled past half its range, the hand round the free edge of a door
+    taller than the transit height, the item carried in level through the opening beside the free
+    edge while the door stays open, and the door pushed shut by a hand that went round its free
+    edge (from inside the opening to the outer face)."""
     spec = task_spec_for(SUITE, SUITE.variations[vid])
     assert spec.env_kwargs["cabinet_y"] < 0  # left hinges: the object stands aside, toward the hinge
     env, expert = make_env(spec, obs_mode="state_dict"), ChainExpert()
@@ -151,9 +153,12 @@ def test_an_item_goes_in_through_a_side_door_which_is_then_shut(vid):
     assert u.opening == "front" and bool(info["success"][0]), expert.failure_reason
     steps = {s["primitive"]: s for s in expert.summary()["plan"]["steps"]}
     assert list(steps) == ["open", "pick", "place", "close"] and all(s["verdict"] == "met" for s in steps.values())
-    assert min(door[steps["place"]["start"]:steps["place"]["end"] + 1]) > 0.5  # not knocked shut
+    # not knocked shut on the way to the item, nor while it goes in
+    assert min(door[steps["pick"]["start"]:steps["place"]["end"] + 1]) > 0.5
     assert door[-1] < 0.05
     phases = expert.phases
+    if vid.startswith("cabinet"):  # a door taller than the transit height: round its free edge to the item
+        assert phases["open.pull"] < phases["open.round_edge"] < phases["pick.pre_grasp"]
     assert phases["place.across"] < phases["place.down"] < phases["place.enter"] < phases["place.release"]
     assert phases["place.release"] < phases["close.pre_push"] < phases["close.push"]
     assert np.all(inside >= low) and np.all(inside <= high)

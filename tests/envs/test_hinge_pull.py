@@ -101,7 +101,7 @@ def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
         SUITE.tasks["close_cabinet2"], steps=(dataclasses.replace(SUITE.tasks["close_cabinet2"].steps[0],
                                                                   primitive="open"),))})
     spec = task_spec_for(suite, suite.variations["close_cabinet2/cabinet2/door"])
-    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull_side@1"
+    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull_side@2"
     env = make_env(spec, obs_mode="state_dict")
     for seed in (11, 12):
         expert = EXPERTS[spec.expert]()

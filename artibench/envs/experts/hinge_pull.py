@@ -71,10 +71,17 @@ class HingePullConfig:
     # the share of the part's turn the hand follows along the arc (0: the hand keeps its grasp
     # orientation, as on ovens and lids; 1: a rigid grasp, turning with the part)
     hand_turn: float = 0.0
+    # where backing off the handle along the approach axis leaves the arm's reach, back off along it
+    # turned toward the arm's base by these weights in turn (``_retreat``); () = no fallback
+    retreat_home: tuple[float, ...] = ()
 
     def __post_init__(self) -> None:
         if self.finger_axis not in (-1.0, 0.0, 1.0):
             raise ValueError(f"HingePullConfig.finger_axis must be -1, 0 or +1, got {self.finger_axis}")
+        if not self.arc_step_deg > 0:
+            raise ValueError(f"HingePullConfig.arc_step_deg must be > 0, got {self.arc_step_deg}")
+        if any(not w > 0 for w in self.retreat_home):
+            raise ValueError(f"HingePullConfig.retreat_home weights must be > 0, got {self.retreat_home}")
         if self.closing:
             if not -0.1 <= self.target_fraction < self.min_fraction < 1:
                 raise ValueError(f"HingePullConfig(closing=True) needs -0.1 <= target_fraction < min_fraction < 1, "
@@ -161,6 +168,24 @@ class HingePullExpert(DrawerExpert):
                 break  # the plain seed stays in range: the nearest continuation
         return best if best_d <= self.pull_config.max_arc_jump else None
 
+    def _retreat(self, end: sapien.Pose, end_rot: Rotation, q_end: np.ndarray) -> list[np.ndarray]:
+        """Back off the released handle along the hand's approach axis; where that line leaves the
+        arm's reach, along it turned toward the arm's base by each of ``retreat_home`` in turn
+        (the approach axis plus that many times the horizontal unit vector toward the base)."""
+        cfg = self.pull_config
+        back = -end_rot.as_matrix()[:, 2]
+        home = self.env.agent.robot.pose.sp.p - end.p
+        home[2] = 0.0
+        home /= max(float(np.linalg.norm(home)), 1e-9)
+        dirs = [back] + [(back + w * home) / np.linalg.norm(back + w * home) for w in cfg.retreat_home]
+        for i, d in enumerate(dirs):
+            try:
+                return self._line(end.p, end.p + d * cfg.retreat, end_rot, q_end, cfg.cartesian_step, "retreat")
+            except ExpertFailure:
+                if i == len(dirs) - 1:
+                    raise
+        raise AssertionError("unreachable")
+
     def plan(self) -> Plan:
         cfg, env = self.pull_config, self.env
         q0 = env.agent.robot.get_qpos()[0].cpu().numpy().astype(np.float64)
@@ -226,8 +251,7 @@ class HingePullExpert(DrawerExpert):
         add("hold", [q_end] * cfg.settle_steps, GRIPPER_CLOSED)  # the arm lags its targets under load
         add("release", [q_end] * cfg.release_steps, GRIPPER_OPEN)
         end_rot = Rotation.from_quat([*end.q[1:], end.q[0]])
-        back_dir = -end_rot.as_matrix()[:, 2]  # back along the approach axis
-        back = self._line(end.p, end.p + back_dir * cfg.retreat, end_rot, q_end, cfg.cartesian_step, "retreat")
+        back = self._retreat(end, end_rot, q_end)
         add("retreat", back, GRIPPER_OPEN)
         add("settle", [back[-1]] * cfg.settle_steps, GRIPPER_OPEN)
 
