@@ -13,6 +13,10 @@ default) alone:
 * the **target**: ``inside`` m behind the floor's near edge, on the floor's lateral middle;
   the **mouth**: the front plane at that lateral offset, half way up from the floor to the top.
 
+Through a side door (a microwave's, a cabinet's) ``side_door_goal`` places it beside the middle of
+the opening's face, away from the door standing open there (the door's own labelled points), as
+the chain expert's placement does.
+
 Written here (no library finds an opening in a labelled cloud); measured on the oven chain's
 first frame after the door is pressed flat: 634 upward points in the floor layer, the front plane
 2 cm from the builder's, the target 1 cm from the chain expert's.
@@ -20,10 +24,11 @@ first frame after the door is pressed flat: 634 upward points in the floor layer
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 import open3d as o3d
+from scipy.spatial import ConvexHull
 
 
 def upward(points: np.ndarray, normal_z: float) -> np.ndarray:
@@ -49,6 +54,47 @@ class FrontGoal:
         return {"target": np.round(self.target, 4).tolist(), "mouth": np.round(self.mouth, 4).tolist(),
                 "normal": np.round(self.normal, 4).tolist(), "top": round(self.top, 4),
                 "floor_points": self.floor_points, "opening": "front"}
+
+
+def side_door_goal(body: np.ndarray, door: np.ndarray, goal: FrontGoal, shift: float, inside: float,
+                   min_points: int = 8) -> FrontGoal | None:
+    """The goal through an opening with a door standing open at its side (a microwave's, a
+    cabinet's); ``None`` where ``door`` (N, 3: the opened part's points) does not stand beside it
+    (an oven's door lies below the opening: its points span less than half the opening's height)
+    or is too little seen.
+
+    The body's footprint is the minimum-area rectangle round its points in the ground plane (a
+    box-shaped body: its sides give the object's yaw, which the base-to-middle direction of
+    ``front_goal`` misses by up to 17°, measured); the target is ``inside`` m behind the
+    rectangle's side facing the robot and ``shift`` m from its middle away from the door, on
+    ``goal``'s floor. Measured on a microwave chain's frame: 0.4 cm from the chain expert's target,
+    the facing to 0.1°. The visible floor's middle is not used: the open door hides the floor on its
+    own side, which pulls that middle toward the free edge (10 cm there).
+    """
+    if len(door) < min_points or len(body) < min_points:
+        return None
+    floor_z = float(goal.target[2])
+    if float(np.percentile(door[:, 2], 95) - np.percentile(door[:, 2], 5)) < (goal.top - floor_z) / 2:
+        return None
+    xy = body[:, :2]
+    hull = xy[ConvexHull(xy).vertices]
+    edges = np.roll(hull, -1, axis=0) - hull
+    best, axes = np.inf, None
+    for e in edges / np.linalg.norm(edges, axis=1, keepdims=True):  # rotating calipers: a side on a hull edge
+        f = np.array([-e[1], e[0]])
+        area = np.ptp(xy @ e) * np.ptp(xy @ f)
+        if area < best:
+            best, axes = area, (e, f)
+    r = -goal.normal[:2]
+    depth = max(axes, key=lambda v: abs(v @ r))  # the rectangle's axis into the opening
+    depth = depth if depth @ r > 0 else -depth
+    lateral = np.array([-depth[1], depth[0]])
+    front = float(np.percentile(xy @ depth, 1))
+    middle = float(np.mean(np.percentile(xy @ lateral, [1, 99])))
+    side = 1.0 if float(np.median(door[:, :2] @ lateral)) > middle else -1.0
+    centre = depth * front + lateral * (middle - side * shift)
+    return replace(goal, target=np.array([*(centre + depth * inside), floor_z]),
+                   mouth=np.array([*centre, (floor_z + goal.top) / 2]), normal=np.array([-depth[0], -depth[1], 0.0]))
 
 
 def front_goal(body: np.ndarray, min_points: int = 8, normal_z: float = 0.8, floor_band: float = 0.012,

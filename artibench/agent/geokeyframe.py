@@ -35,7 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from artibench.agent.front_goal import FrontGoalError, front_goal, upward
+from artibench.agent.front_goal import FrontGoalError, front_goal, side_door_goal, upward
 from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 from artibench.envs.experts.pick_place import PickPlaceConfig, PickPlacePlanner, Segment, off_handle, top_down
 from artibench.envs.part_view import labelled_points, link_segmentation_id
@@ -76,12 +76,17 @@ class GeoKeyframeConfig:
     look_backoffs: int = 4
     look_backoff: float = 0.05
     front_inside: float = 0.08  # through a front opening, the item rests this far behind the floor's near edge
+    # ... through a side door, this far from the opening's middle away from the door standing open
+    # beside it and this far behind its face, the hand entering level with it (the chain expert's
+    # measured placement: ``ArtiChainHingedEnv.SIDE_SHIFT``, ``INSIDE_SIDE_DOOR``)
+    side_door_shift: float = 0.12
+    side_door_inside: float = 0.035
     pick: PickPlaceConfig = field(default_factory=PickPlaceConfig)
 
     def __post_init__(self) -> None:
         for name in ("look_height", "survey_height", "place_look_height", "width_margin", "pad_width",
                      "pad_thickness", "floor_band", "roof_radius", "front_inside", "hand_radius", "hand_height",
-                     "look_backoff"):
+                     "look_backoff", "side_door_shift", "side_door_inside"):
             if not getattr(self, name) > 0:
                 raise ValueError(f"GeoKeyframeConfig.{name} must be > 0, got {getattr(self, name)!r}")
         if self.yaw_candidates < 2 or self.min_points < 3:
@@ -350,14 +355,15 @@ class GeoKeyframe:
                              **goal.log()}
         return goal, obs
 
-    def place(self, env, receptacle_link: str, others: set[int]):
-        """``others``: segmentation ids of the object's other parts (what may cover the floor)."""
+    def place(self, env, receptacle_link: str, others: set[int], door_link: str | None = None):
+        """``others``: segmentation ids of the object's other parts (what may cover the floor);
+        ``door_link``: the part that was opened to reach the receptacle, if it is a door or lid."""
         if self.held is None:
             raise GeoFailure("place.nothing_held: no pick before this place")
         self.planner.bind(env)
         obs = yield None
         if getattr(env, "opening", "top") == "front":
-            yield from self._place_through(env, obs, receptacle_link)
+            yield from self._place_through(env, obs, receptacle_link, door_link)
             return
         goal = self.goal
         if goal is None:  # not looked into before the pick: now, holding the item
@@ -379,19 +385,29 @@ class GeoKeyframe:
         raise GeoFailure(reason)
 
 
-    def _place_through(self, env, obs: dict, receptacle_link: str):
+    def _place_through(self, env, obs: dict, receptacle_link: str, door_link: str | None = None):
         """Into a receptacle that opens at the front: ``front_goal`` on its points in the current
-        views (the front camera sees into an oven whose door lies open), then in through the front."""
+        views (the front camera sees into an oven whose door lies open), then in through the front:
+        over a door lying open below the opening, or, beside a door standing open at its side
+        (``side_door_goal`` on ``door_link``'s points), level with the opening, away from the door."""
         cfg = self.cfg
         body, _, _ = self._split(obs, env, {link_segmentation_id(env, receptacle_link)})
         try:
             goal = front_goal(body, cfg.min_points, cfg.normal_z, cfg.floor_band, cfg.front_inside)
         except FrontGoalError as exc:
             raise GeoFailure(str(exc)) from None
-        self.log["place"] = {"points": len(body), **goal.log()}
+        side = None
+        if door_link is not None:
+            door, _, _ = self._split(obs, env, {link_segmentation_id(env, door_link)})
+            side = side_door_goal(body, door, goal, cfg.side_door_shift, cfg.side_door_inside,
+                                  min_points=cfg.min_points)
+        goal = side or goal
+        self.log["place"] = {"points": len(body), **goal.log(), "side_door": side is not None}
         seg = Segment()
         try:
-            self.planner.place_through(seg, self.held[0], self.held[1], goal.target, goal.mouth, goal.normal)
+            self.planner.place_through(seg, self.held[0], self.held[1], goal.target, goal.mouth, goal.normal,
+                                       pitch_deg=None if side is None else cfg.pick.side_door_pitch_deg,
+                                       level_entry=side is not None)
         except ExpertFailure as exc:
             raise GeoFailure(exc.reason.replace("ik_unreachable:", "place.ik_unreachable:")) from None
         self.held = self.goal = None

@@ -199,8 +199,10 @@ class RigidStep(_Runner):
                 receptacle = (receptacle_of(self.env, b.joints[then.part]).name, object_segmentation_ids(self.env))
             self.gen = b.geo.pick(self.env, name, holding_handle=b.holding(), receptacle=receptacle)
         else:
-            link = receptacle_of(self.env, b.joints[step.part]).name
-            self.gen = b.geo.place(self.env, link, object_segmentation_ids(self.env))
+            joint = self.env.cabinet.joints_map[b.joints[step.part]]
+            door = joint.child_link.name if joint.type[0] == "revolute" else None
+            self.gen = b.geo.place(self.env, receptacle_of(self.env, b.joints[step.part]).name,
+                                   object_segmentation_ids(self.env), door_link=door)
         next(self.gen)
         self._send(obs, t)
 

@@ -1,0 +1,154 @@
+"""Generating a split end to end: wall time, episodes per minute, real-time factor, where the time goes, and the floor.
+
+    python bench/generation_profile.py [--suite artibench-s] [--split train] [--episodes-per-variation 50]
+                                       [--floor-steps 60]
+
+Runs ``artibench generate`` in-process (one worker, the default on two cores) into a fresh data
+root, with timers wrapped round the stages it passes through: ManiSkill's sensor path
+(``update_render``, ``take_picture``, every texture to tensors), the rest of the env step (physics,
+controller, evaluation), point-cloud fusion, LeRobot's episode save (H.264 encode and per-feature
+statistics timed on their own), the MCAP sidecar, the physics gate, the commit (LeRobot's
+aggregation and the catalog sync) and the memory ingest.
+
+Then, in the same run and on the same machine, the floor the issue names: for the split's first
+variation's scene (the same two 128×128 cameras), a physics-only env step followed by a raw
+SAPIEN picture of each camera (``update_render``, ``take_picture``, the ``Color`` and
+``PositionSegmentation`` textures: every stored modality comes from those two). Prints the
+generation step ÷ floor (goal ≤ 1.5) and the real-time factor (simulated seconds ÷ wall seconds at
+20 Hz control).
+"""
+
+from __future__ import annotations
+
+import argparse
+import collections
+import functools
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+TIMES: collections.Counter = collections.Counter()
+CALLS: collections.Counter = collections.Counter()
+
+
+def timed(owner, name: str, key: str) -> None:
+    """Wrap ``owner.name`` so that its wall time accumulates under ``key`` (re-entrant calls count once)."""
+    fn = getattr(owner, name)
+    depth = {"n": 0}
+
+    @functools.wraps(fn)
+    def wrapper(*args, **kwargs):
+        depth["n"] += 1
+        t = time.perf_counter()
+        try:
+            return fn(*args, **kwargs)
+        finally:
+            depth["n"] -= 1
+            if depth["n"] == 0:
+                TIMES[key] += time.perf_counter() - t
+                CALLS[key] += 1
+
+    setattr(owner, name, wrapper)
+
+
+def instrument() -> None:
+    import lerobot.datasets.lerobot_dataset as lds
+    from mani_skill.envs.sapien_env import BaseEnv
+
+    import artibench.datasets.store as store
+    import artibench.envs.recorder as recorder
+    import artibench.pipelines.episodes as episodes
+    import artibench.pipelines.generate as gen
+
+    timed(BaseEnv, "step", "env step (all)")
+    timed(BaseEnv, "_get_obs_sensor_data", "sensor path (render + textures)")
+    timed(recorder, "fuse_pointcloud", "point-cloud fusion")
+    timed(episodes, "record_episode", "recording loop (all)")
+    timed(lds.LeRobotDataset, "save_episode", "LeRobot save_episode (all)")
+    timed(lds, "encode_video_frames", "  H.264 encode")
+    timed(lds, "compute_episode_stats", "  per-feature statistics")
+    timed(store, "write_sidecar", "MCAP sidecar")
+    timed(gen, "gate_variations", "physics gate")
+    timed(store.DatasetStore, "commit", "commit (aggregation + catalog)")
+    timed(gen, "ingest", "memory ingest")
+
+
+def floor_ms(spec, steps: int) -> tuple[float, float, int]:
+    """(physics-only env step, raw pictures of every camera) in ms, in ``spec``'s scene, and the camera count."""
+    from artibench.envs.factory import make_env
+
+    env = make_env(spec, obs_mode="state_dict")
+    env.reset(seed=0)
+    u = env.unwrapped
+    hold = np.concatenate([u.agent.robot.get_qpos()[0, :7].numpy(), [1.0]])
+    cams = [s.camera._render_cameras[0] for s in u.scene.sensors.values()]
+    phys = pics = 0.0
+    for k in range(steps + 5):  # 5 warm-up steps
+        t0 = time.perf_counter()
+        env.step(hold)
+        t1 = time.perf_counter()
+        u.scene.update_render(update_sensors=True, update_human_render_cameras=False)
+        for c in cams:
+            c.take_picture()
+        for c in cams:
+            c.get_picture("Color")
+            c.get_picture("PositionSegmentation")
+        t2 = time.perf_counter()
+        if k >= 5:
+            phys, pics = phys + (t1 - t0), pics + (t2 - t1)
+    env.close()
+    return phys / steps * 1e3, pics / steps * 1e3, len(cams)
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--suite", default="artibench-s")
+    ap.add_argument("--split", default="train")
+    ap.add_argument("--episodes-per-variation", type=int, default=50)
+    ap.add_argument("--floor-steps", type=int, default=60)
+    args = ap.parse_args()
+    import lerobot.datasets.lerobot_dataset  # noqa: F401  (a one-time import, not part of generation)
+
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.suite_envs import task_spec_for
+    from artibench.pipelines.generate import GenerateConfig, generate
+
+    instrument()
+    with tempfile.TemporaryDirectory() as home:
+        cfg = GenerateConfig(suite=args.suite, split=args.split, episodes_per_variation=args.episodes_per_variation,
+                             home=Path(home), workers=1)
+        t = time.perf_counter()
+        summary = generate(cfg)
+        wall = time.perf_counter() - t
+    suite = load_suite(args.suite)
+    first = next(v for v in suite.variations.values() if v.split == args.split)
+    phys, pics, n_cams = floor_ms(task_spec_for(suite, suite.variations[first.id]), args.floor_steps)
+
+    frames = summary.frames
+    sim_s = frames / 20.0
+    print(f"\n{args.suite}/{args.split}, {args.episodes_per_variation} episodes per variation: "
+          f"{summary.attempted} attempted, {summary.stored_episodes} stored, {frames} frames")
+    print(f"wall time                          {wall:9.1f} s")
+    print(f"episodes per minute                {summary.attempted / wall * 60:9.2f}")
+    print(f"real-time factor                   {sim_s / wall:9.3f}   ({sim_s:.0f} simulated s at 20 Hz)")
+    print("\nwhere the time goes (share of the wall time):")
+    for key in ("recording loop (all)", "env step (all)", "sensor path (render + textures)", "point-cloud fusion",
+                "LeRobot save_episode (all)", "  H.264 encode", "  per-feature statistics", "MCAP sidecar",
+                "physics gate", "commit (aggregation + catalog)", "memory ingest"):
+        print(f"  {key:34s} {TIMES[key]:8.1f} s  {100 * TIMES[key] / wall:5.1f} %  ({CALLS[key]} calls)")
+    # the recording loop's frames: every stored frame was one env step with both cameras rendered
+    step_ms = TIMES["recording loop (all)"] / max(frames, 1) * 1e3
+    whole_ms = wall / max(frames, 1) * 1e3
+    floor = phys + pics
+    print(f"\nfloor, same scene and {n_cams} cameras: physics-only env step {phys:.2f} ms + raw pictures "
+          f"{pics:.2f} ms = {floor:.2f} ms per step")
+    print(f"generation step, recording loop    {step_ms:8.2f} ms per frame  = {step_ms / floor:.2f}× the floor")
+    print(f"generation step, whole pipeline    {whole_ms:8.2f} ms per frame  = {whole_ms / floor:.2f}× the floor "
+          "(goal ≤ 1.5)")
+    print(f"real-time factor at the floor      {50.0 / floor:8.3f}   (20 Hz control: 50 ms of simulated time per step)")
+
+
+if __name__ == "__main__":
+    main()
