@@ -36,6 +36,12 @@ EXPERTS = {
     # posture nearest rest): one wrist mode per task (@1 split its demos in two; bench/suite_experts.py)
     "drawer_close_ik@2": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16)),
+    # @2 letting go of the handle once the drawer is shut: under novel placements the bottom drawer
+    # was levered back open by the closed fingers on 2 of 50 seeds (47/50 → 49/50, its training
+    # variation 49/50 either way; docs/BENCHMARKS.md)
+    "drawer_close_ik@3": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
+                                                                  finger_axis=-1.0, posture_restarts=16,
+                                                                  release_at_end=True)),
     "hinge_push@1": HingePushExpert,
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
     "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),

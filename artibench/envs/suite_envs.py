@@ -99,7 +99,7 @@ def _open_drawer(suite: Suite, v: Variation) -> TaskSpec:
 
 @register_simulator("drawer_cabinet", "close")
 def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
-    return _drawer_spec(suite, v, "ArtiCloseDrawer-v1", "drawer_close_ik@2", "close")
+    return _drawer_spec(suite, v, "ArtiCloseDrawer-v1", "drawer_close_ik@3", "close")
 
 
 #: where the object's front face stands (world x, m) by hinge. Side doors keep the body centre at

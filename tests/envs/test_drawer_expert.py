@@ -156,7 +156,7 @@ def grasp_poses(spec, expert_id: str, seeds) -> np.ndarray:
 
 @pytest.mark.parametrize(("vid", "before", "now"), [
     ("open_drawer/drawer/top", "drawer_ik@1", "drawer_ik@3"),
-    ("close_drawer/drawer/top", "drawer_close_ik@1", "drawer_close_ik@2"),
+    ("close_drawer/drawer/top", "drawer_close_ik@1", "drawer_close_ik@3"),
 ])
 def test_suite_drawer_plans_hold_one_wrist_mode(vid, before, now):
     """The suite's drawer experts before (free finger-axis sign) alternate between wrist modes seed by
@@ -197,3 +197,27 @@ def test_posture_config_is_validated():
         DrawerExpertConfig(posture=(0.0, 1.0))
     with pytest.raises(ValueError, match="posture_restarts must be >= 0"):
         DrawerExpertConfig(posture_restarts=-1)
+
+
+def test_closing_lets_go_of_the_shut_drawer_which_then_stays_shut():
+    """A manifest seed of close_drawer/drawer/bottom@L0 where version 2's closed fingers levered the
+    shut drawer back open (it ends 6–7 % open, the predicate asks for under 5 %); version 3 opens
+    the fingers once the push is over and the drawer stays shut."""
+    from artibench.datasets.splits import build_manifest
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.factory import make_env
+    from artibench.envs.suite_envs import task_spec_for
+
+    suite = load_suite("artibench-s")
+    vid, seed = "close_drawer/drawer/bottom@L0", 1105921695
+    assert seed in [r.episode_seed for r in build_manifest(suite, 0, 50, 50).rows if r.variation == vid]
+    spec = task_spec_for(suite, suite.variations[vid])
+    env = make_env(spec, obs_mode="state_dict")
+    before = runner.run_expert(env, EXPERTS["drawer_close_ik@2"](), seed)
+    expert = EXPERTS["drawer_close_ik@3"]()
+    now = runner.run_expert(env, expert, seed)
+    env.close()
+    assert not before.success and before.open_fraction > 0.05
+    assert now.success and now.open_fraction < 0.05, now.failure_reason
+    plan = expert.current_plan
+    assert np.all(plan.actions[plan.phases["settle"]:, 7] > 0) and np.all(plan.actions[plan.phases["push"], 7] < 0)

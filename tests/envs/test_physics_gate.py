@@ -85,7 +85,7 @@ def test_unsupported_variations_say_why():
 def test_drawer_parts_map_to_their_joint():
     spec = task_spec_for(SUITE, SUITE.variations["close_drawer/drawer/middle"])
     assert spec.env_id == "ArtiCloseDrawer-v1" and spec.env_kwargs["drawer_index"] == 1
-    assert spec.level == "L1" and spec.expert == "drawer_close_ik@2"
+    assert spec.level == "L1" and spec.expert == "drawer_close_ik@3"
     l0 = task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top@L0"])
     assert l0.env_kwargs["distractors"] == 2 and l0.env_kwargs["placement_yaw"] > spec.env_kwargs["placement_yaw"]
     # the 0.80 m cabinet stands further back (yawed, its corner met the rest pose's fingers)

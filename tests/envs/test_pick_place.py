@@ -124,3 +124,21 @@ def test_bad_pull_settings_name_the_field(kwargs, match):
 def test_bad_round_edge_settings_name_the_field():
     with pytest.raises(ValueError, match="side_round_out"):
         dataclasses.replace(PickPlaceConfig(), side_round_out=0.0)
+
+
+def test_a_pick_from_a_folded_arm_goes_up_first():
+    """A manifest seed of drawer_tidy_and_close where opening the bottom drawer leaves the arm
+    folded near its elbow and wrist limits: the pick's turning sweep toward the item has no IK
+    there (it failed as ``ik_unreachable:pick.pre_grasp``); it now goes straight up to the transit
+    height first, and the chain completes."""
+    from artibench.envs.experts.chain_expert import ChainExpert
+    from artibench.envs.experts.runner import run_expert
+
+    vid, seed = "drawer_tidy_and_close/drawer/bottom/eraser", 1854826358
+    assert seed in [r.episode_seed for r in build_manifest(SUITE, 0, 50, 50).rows if r.variation == vid]
+    env = make_env(task_spec_for(SUITE, SUITE.variations[vid]), obs_mode="state_dict")
+    expert = ChainExpert()
+    run = run_expert(env, expert, seed)
+    env.close()
+    assert run.success, run.failure_reason
+    assert [s["verdict"] for s in expert.steps] == ["met"] * 4

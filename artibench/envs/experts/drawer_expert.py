@@ -64,6 +64,10 @@ class DrawerExpertConfig:
     posture_restarts: int = 0
     # the 7 arm joints that "nearest" is measured to (Euclidean, rad); None: the rest pose
     posture: tuple[float, ...] | None = None
+    # the fingers open while the arm holds still at the end (``settle``), the hand where the push
+    # left it: closing a drawer, fingers still closed on the handle once it met its stop levered
+    # it 4–5 % back open (measured on a bottom drawer: 1.9 % → 6.6 % in the last 6 steps)
+    release_at_end: bool = False
 
     def __post_init__(self) -> None:
         if self.posture is not None and len(self.posture) != 7:
@@ -286,7 +290,7 @@ class DrawerExpert:
         move = "pull" if travel > 0 else "push"
         pull_qs = self._line(handle, end, rot, approach[-1], cfg.pull_step, move)
         add(move, pull_qs, GRIPPER_CLOSED)
-        add("settle", [pull_qs[-1]] * cfg.settle_steps, GRIPPER_CLOSED)
+        add("settle", [pull_qs[-1]] * cfg.settle_steps, GRIPPER_OPEN if cfg.release_at_end else GRIPPER_CLOSED)
 
         actions = np.array([np.concatenate([q[:7], [g]]) for q, g in rows], dtype=np.float32)
         n_traj = len(pull_qs) + 1

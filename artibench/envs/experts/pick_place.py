@@ -253,7 +253,15 @@ class PickPlacePlanner(DrawerExpert):
         if not options:
             raise ExpertFailure(f"ik_unreachable:{name}")
         _, rot, q_can = min(options, key=lambda o: o[0])
-        to_item = lead + self._sweep(tcp_p, above, tcp_rot, rot, q, name, cfg.transit_tolerance)
+        try:
+            to_item = lead + self._sweep(tcp_p, above, tcp_rot, rot, q, name, cfg.transit_tolerance)
+        except ExpertFailure:
+            # from an arm folded near its elbow and wrist limits (a bottom drawer's handle: joints 4
+            # and 5 within 0.3 rad of their ranges' ends) the turning sweep has no IK on its first
+            # centimetres; straight up to the transit height instead, the hand as it is, then in
+            # joint space to the pick's posture over the item (measured: 2 of 50 bottom-drawer chains)
+            up = np.array([tcp_p[0], tcp_p[1], max(tcp_p[2], cfg.transit_max_z)])
+            to_item = lead + self._sweep(tcp_p, up, tcp_rot, tcp_rot, q, name, cfg.transit_tolerance)
         to_item += self._joint_move(to_item[-1], q_can)
         if above[2] > hover[2]:
             to_item += self._line(above, hover, rot, to_item[-1], self.config.cartesian_step, name)
