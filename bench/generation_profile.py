@@ -1,21 +1,21 @@
 """Generating a split end to end: wall time, episodes per minute, real-time factor, where the time goes, and the floor.
 
     python bench/generation_profile.py [--suite artibench-s] [--split train] [--episodes-per-variation 50]
-                                       [--floor-steps 60]
+                                       [--floor-steps 30]
 
 Runs ``artibench generate`` in-process (one worker, the default on two cores) into a fresh data
 root, with timers wrapped round the stages it passes through: ManiSkill's sensor path
-(``update_render``, ``take_picture``, every texture to tensors), the rest of the env step (physics,
-controller, evaluation), point-cloud fusion, LeRobot's episode save (H.264 encode and per-feature
-statistics timed on their own), the MCAP sidecar, the physics gate, the commit (LeRobot's
-aggregation and the catalog sync) and the memory ingest.
+(``update_render``, ``take_picture``, every texture to tensors), the env step, point-cloud fusion,
+LeRobot's episode save (its H.264 encoding runs in LeRobot's encoder processes inside it; its
+per-feature statistics are timed on their own), the MCAP sidecar, the physics gate, the commit
+(LeRobot's aggregation and the catalog sync) and the memory ingest.
 
-Then, in the same run and on the same machine, the floor the issue names: for the split's first
-variation's scene (the same two 128×128 cameras), a physics-only env step followed by a raw
-SAPIEN picture of each camera (``update_render``, ``take_picture``, the ``Color`` and
-``PositionSegmentation`` textures: every stored modality comes from those two). Prints the
-generation step ÷ floor (goal ≤ 1.5) and the real-time factor (simulated seconds ÷ wall seconds at
-20 Hz control).
+Then, in the same run and on the same machine, the floor the issue names: in each generated
+variation's scene (the same two 128×128 cameras), weighted by the frames recorded there, a
+physics-only env step followed by a raw SAPIEN picture of each camera (``update_render``,
+``take_picture``, the ``Color`` and ``PositionSegmentation`` textures: every stored modality comes
+from those two). Prints the generation step ÷ floor (goal ≤ 1.5) and the real-time factor
+(simulated seconds ÷ wall seconds at 20 Hz control).
 """
 
 from __future__ import annotations
@@ -31,6 +31,7 @@ import numpy as np
 
 TIMES: collections.Counter = collections.Counter()
 CALLS: collections.Counter = collections.Counter()
+FRAMES: collections.Counter = collections.Counter()  # recorded frames per variation
 
 
 def timed(owner, name: str, key: str) -> None:
@@ -66,8 +67,16 @@ def instrument() -> None:
     timed(BaseEnv, "_get_obs_sensor_data", "sensor path (render + textures)")
     timed(recorder, "fuse_pointcloud", "point-cloud fusion")
     timed(episodes, "record_episode", "recording loop (all)")
+    record = episodes.record_episode
+
+    @functools.wraps(record)
+    def counted(env, controller, seed, variation, *args, **kwargs):  # frames per variation, for the floor's weights
+        ep = record(env, controller, seed, variation, *args, **kwargs)
+        FRAMES[variation] += ep.num_frames
+        return ep
+
+    episodes.record_episode = counted
     timed(lds.LeRobotDataset, "save_episode", "LeRobot save_episode (all)")
-    timed(lds, "encode_video_frames", "  H.264 encode")
     timed(lds, "compute_episode_stats", "  per-feature statistics")
     timed(store, "write_sidecar", "MCAP sidecar")
     timed(gen, "gate_variations", "physics gate")
@@ -107,7 +116,7 @@ def main() -> None:
     ap.add_argument("--suite", default="artibench-s")
     ap.add_argument("--split", default="train")
     ap.add_argument("--episodes-per-variation", type=int, default=50)
-    ap.add_argument("--floor-steps", type=int, default=60)
+    ap.add_argument("--floor-steps", type=int, default=30, help="floor steps per variation's scene")
     args = ap.parse_args()
     import lerobot.datasets.lerobot_dataset  # noqa: F401  (a one-time import, not part of generation)
 
@@ -123,8 +132,12 @@ def main() -> None:
         summary = generate(cfg)
         wall = time.perf_counter() - t
     suite = load_suite(args.suite)
-    first = next(v for v in suite.variations.values() if v.split == args.split)
-    phys, pics, n_cams = floor_ms(task_spec_for(suite, suite.variations[first.id]), args.floor_steps)
+    # the floor in every generated variation's own scene, weighted by the frames recorded there
+    # (scenes differ: a lidded box renders faster than a three-drawer cabinet)
+    phys = pics = 0.0
+    for vid, n in FRAMES.items():
+        p, q, n_cams = floor_ms(task_spec_for(suite, suite.variations[vid]), args.floor_steps)
+        phys, pics = phys + p * n / sum(FRAMES.values()), pics + q * n / sum(FRAMES.values())
 
     frames = summary.frames
     sim_s = frames / 20.0
@@ -135,15 +148,15 @@ def main() -> None:
     print(f"real-time factor                   {sim_s / wall:9.3f}   ({sim_s:.0f} simulated s at 20 Hz)")
     print("\nwhere the time goes (share of the wall time):")
     for key in ("recording loop (all)", "env step (all)", "sensor path (render + textures)", "point-cloud fusion",
-                "LeRobot save_episode (all)", "  H.264 encode", "  per-feature statistics", "MCAP sidecar",
+                "LeRobot save_episode (all)", "  per-feature statistics", "MCAP sidecar",
                 "physics gate", "commit (aggregation + catalog)", "memory ingest"):
         print(f"  {key:34s} {TIMES[key]:8.1f} s  {100 * TIMES[key] / wall:5.1f} %  ({CALLS[key]} calls)")
     # the recording loop's frames: every stored frame was one env step with both cameras rendered
     step_ms = TIMES["recording loop (all)"] / max(frames, 1) * 1e3
     whole_ms = wall / max(frames, 1) * 1e3
     floor = phys + pics
-    print(f"\nfloor, same scene and {n_cams} cameras: physics-only env step {phys:.2f} ms + raw pictures "
-          f"{pics:.2f} ms = {floor:.2f} ms per step")
+    print(f"\nfloor, the same {len(FRAMES)} scenes and {n_cams} cameras (weighted by frames): physics-only env step "
+          f"{phys:.2f} ms + raw pictures {pics:.2f} ms = {floor:.2f} ms per step")
     print(f"generation step, recording loop    {step_ms:8.2f} ms per frame  = {step_ms / floor:.2f}× the floor")
     print(f"generation step, whole pipeline    {whole_ms:8.2f} ms per frame  = {whole_ms / floor:.2f}× the floor "
           "(goal ≤ 1.5)")
