@@ -58,6 +58,7 @@ def instrument() -> None:
     import lerobot.datasets.lerobot_dataset as lds
     from mani_skill.envs.sapien_env import BaseEnv
 
+    import artibench.datasets.episode_stats as episode_stats
     import artibench.datasets.store as store
     import artibench.envs.recorder as recorder
     import artibench.pipelines.episodes as episodes
@@ -77,7 +78,7 @@ def instrument() -> None:
 
     episodes.record_episode = counted
     timed(lds.LeRobotDataset, "save_episode", "LeRobot save_episode (all)")
-    timed(lds, "compute_episode_stats", "  per-feature statistics")
+    timed(episode_stats, "episode_stats", "  per-feature statistics")
     timed(store, "write_sidecar", "MCAP sidecar")
     timed(gen, "gate_variations", "physics gate")
     timed(store.DatasetStore, "commit", "commit (aggregation + catalog)")
@@ -135,9 +136,10 @@ def main() -> None:
     # the floor in every generated variation's own scene, weighted by the frames recorded there
     # (scenes differ: a lidded box renders faster than a three-drawer cabinet)
     phys = pics = 0.0
+    total = sum(FRAMES.values())
     for vid, n in FRAMES.items():
         p, q, n_cams = floor_ms(task_spec_for(suite, suite.variations[vid]), args.floor_steps)
-        phys, pics = phys + p * n / sum(FRAMES.values()), pics + q * n / sum(FRAMES.values())
+        phys, pics = phys + p * n / total, pics + q * n / total
 
     frames = summary.frames
     sim_s = frames / 20.0

@@ -429,3 +429,10 @@ def receptacle_of(env, joint_name: str):
     joint = env.cabinet.joints_map[joint_name]
     return joint.child_link if joint.type[0] == "prismatic" else joint.parent_link
 
+
+def door_of(env, joint_name: str) -> str | None:
+    """The link name of a part that swings out of the way of its receptacle's opening (a door or
+    lid: revolute), else None (a drawer is the receptacle itself)."""
+    joint = env.cabinet.joints_map[joint_name]
+    return joint.child_link.name if joint.type[0] == "revolute" else None
+

@@ -21,7 +21,7 @@ import time
 
 import numpy as np
 
-from artibench.agent.geokeyframe import GeoFailure, receptacle_of
+from artibench.agent.geokeyframe import GeoFailure, door_of, receptacle_of
 from artibench.agent.verifier import PREDICATES
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
 from artibench.envs.experts.chain_expert import open_follow_ups, plan_follow_up
@@ -199,10 +199,9 @@ class RigidStep(_Runner):
                 receptacle = (receptacle_of(self.env, b.joints[then.part]).name, object_segmentation_ids(self.env))
             self.gen = b.geo.pick(self.env, name, holding_handle=b.holding(), receptacle=receptacle)
         else:
-            joint = self.env.cabinet.joints_map[b.joints[step.part]]
-            door = joint.child_link.name if joint.type[0] == "revolute" else None
-            self.gen = b.geo.place(self.env, receptacle_of(self.env, b.joints[step.part]).name,
-                                   object_segmentation_ids(self.env), door_link=door)
+            joint = b.joints[step.part]
+            self.gen = b.geo.place(self.env, receptacle_of(self.env, joint).name,
+                                   object_segmentation_ids(self.env), door_link=door_of(self.env, joint))
         next(self.gen)
         self._send(obs, t)
 

@@ -100,6 +100,18 @@ def _rot_facing(normal: np.ndarray, current: Rotation, finger_axis: float = 0.0)
     return best
 
 
+def free_edge(env) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """A side door's free edge: (``edge``: the point on it at the hinge's height, world;
+    ``along``: the horizontal unit vector from the hinge toward it; ``out``: the horizontal unit
+    normal of the door's outer face, at the door's current angle)."""
+    hinge = env.hinge_frame().p.astype(np.float64)
+    along = env.handle_pose().p.astype(np.float64) - hinge
+    out = np.asarray(env.pull_direction(), dtype=np.float64)
+    along[2] = out[2] = 0.0
+    along, out = along / np.linalg.norm(along), out / np.linalg.norm(out)
+    return hinge + along * env.hinged_spec.size[1], along, out
+
+
 class HingePushExpert(DrawerExpert):
     """Implements ``Controller`` for ``ArtiCloseHinged-v1`` (IK helpers shared with DrawerExpert)."""
 
@@ -193,13 +205,8 @@ class HingePushExpert(DrawerExpert):
         beyond the side door's free edge, then as far out on its outer side: a hand inside the
         opening reaches the outer face round the edge instead of through the door."""
         env, c = self.env, self.hinge_config.round_free_edge
-        hinge = env.hinge_frame().p.astype(np.float64)
-        along = env.handle_pose().p.astype(np.float64) - hinge  # from the hinge toward the free edge
-        out = np.asarray(env.pull_direction(), dtype=np.float64)
-        along[2] = out[2] = 0.0
-        along, out = along / np.linalg.norm(along), out / np.linalg.norm(out)
+        edge, along, out = free_edge(env)
         start = env.agent.tcp.pose.sp.p.astype(np.float64)
-        edge = hinge + along * env.hinged_spec.size[1]
         beyond = np.array([*(edge + along * c)[:2], start[2]])
         outside = beyond + out * c
         path = self._line(start, beyond, current, q0, self.hinge_config.cartesian_step, "pre_push_round")

@@ -178,13 +178,12 @@ class HingePullExpert(DrawerExpert):
         home[2] = 0.0
         home /= max(float(np.linalg.norm(home)), 1e-9)
         dirs = [back] + [(back + w * home) / np.linalg.norm(back + w * home) for w in cfg.retreat_home]
-        for i, d in enumerate(dirs):
+        for d in dirs[:-1]:
             try:
                 return self._line(end.p, end.p + d * cfg.retreat, end_rot, q_end, cfg.cartesian_step, "retreat")
             except ExpertFailure:
-                if i == len(dirs) - 1:
-                    raise
-        raise AssertionError("unreachable")
+                pass
+        return self._line(end.p, end.p + dirs[-1] * cfg.retreat, end_rot, q_end, cfg.cartesian_step, "retreat")
 
     def plan(self) -> Plan:
         cfg, env = self.pull_config, self.env

@@ -18,6 +18,7 @@ import sapien
 from scipy.spatial.transform import Rotation, Slerp
 
 from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, DrawerExpert, ExpertFailure, pose_from
+from artibench.envs.experts.hinge_expert import free_edge
 
 
 @dataclass(frozen=True)
@@ -197,12 +198,8 @@ class PickPlacePlanner(DrawerExpert):
         cfg, spec = self.pp, env.hinged_spec
         q, p, rot = self._state()
         top = float(env.cabinet.pose.sp.p[2]) + spec.plinth_height + spec.size[2]
-        hinge = env.hinge_frame().p.astype(np.float64)
-        along = env.handle_pose().p.astype(np.float64) - hinge  # from the hinge toward the free edge
-        out = np.asarray(env.pull_direction(), dtype=np.float64)
-        along[2] = out[2] = 0.0
-        along, out = along / np.linalg.norm(along), out / np.linalg.norm(out)
-        edge = hinge + along * (env.hinged_spec.size[1] + cfg.side_round_edge)
+        edge, along, out = free_edge(env)
+        edge = edge + along * cfg.side_round_edge
         off = max(float((p - edge) @ out), cfg.side_round_out)
         beyond = np.array([*(edge + out * off)[:2], p[2]])
         inside = np.array([*(edge - out * cfg.side_round_out)[:2], p[2]])
