@@ -7,9 +7,11 @@ import numpy as np
 import pyarrow.parquet as pq
 import pytest
 from lerobot.datasets.compute_stats import compute_episode_stats
+from PIL import Image
 
 from artibench.datasets import features as F
-from artibench.datasets.episode_stats import episode_stats, vector_stats
+from artibench.datasets.episode_stats import episode_stats, image_stats, vector_stats
+from artibench.datasets.lerobot_io import load_dataset
 
 ROOT = "datasets/quickstart/open_drawer"
 NUMERIC = [F.OBS_STATE, F.ACTION, F.OBS_POINTCLOUD, F.SUCCESS, "timestamp", "frame_index"]
@@ -77,6 +79,39 @@ def test_the_dataset_stores_lerobots_statistics_of_its_frames(recorded):
                 np.testing.assert_array_equal(stored, want[key][name].astype(np.float64), err_msg=f"{key}/{name}")
 
 
+def write_frames(folder, frames) -> list[str]:
+    """PNG files of uint8 (H, W, 3) frames, the way LeRobot stages an episode's camera frames."""
+    folder.mkdir(parents=True)
+    paths = []
+    for i, frame in enumerate(frames):
+        paths.append(str(folder / f"frame-{i:06d}.png"))
+        Image.fromarray(frame).save(paths[-1])
+    return paths
+
+
+def test_camera_frames_get_lerobots_statistics_to_the_bit(generated, tmp_path):
+    """The first episode's frames of both cameras, staged as PNG files as ``save_episode`` sees them."""
+    home, _ = generated
+    ds = load_dataset(home / ROOT, "artibench/quickstart__open_drawer")
+    features = ds.meta.features
+    cameras = [k for k in features if features[k]["dtype"] == "video"]
+    assert len(cameras) == 2
+    n = int(ds.meta.episodes["dataset_to_index"][0])
+    for cam in cameras:
+        frames = [(ds[i][cam].numpy().transpose(1, 2, 0) * 255).round().astype(np.uint8) for i in range(n)]
+        paths = write_frames(tmp_path / cam, frames)
+        for some in (paths, paths[:40], paths[:2]):  # LeRobot samples 100 of longer episodes
+            assert_same(lerobot_stats({cam: some}, features), ours({cam: some}, features))
+
+
+@pytest.mark.parametrize("low,high", [(0, 256), (100, 104), (7, 8)])
+def test_synthetic_frames_match_lerobot(low, high, tmp_path):
+    frames = np.random.default_rng(low).integers(low, high, size=(12, 24, 32, 3)).astype(np.uint8)
+    features = {"v": {"dtype": "image", "shape": (24, 32, 3), "names": None}}
+    paths = write_frames(tmp_path / "v", frames)
+    assert_same(lerobot_stats({"v": paths}, features), ours({"v": paths}, features))
+
+
 RNG = np.random.default_rng(0)
 CASES = {
     "constant columns": np.full((50, 8), 0.5, np.float32),
@@ -110,3 +145,9 @@ def test_other_features_are_left_to_lerobot():
 def test_vector_stats_names_what_it_cannot_take(bad):
     with pytest.raises(ValueError, match=rf"got {bad.dtype} \({', '.join(map(str, bad.shape))},?\)"):
         vector_stats(bad)
+
+
+@pytest.mark.parametrize("bad", [np.zeros((2, 3, 4, 4), np.float32), np.zeros((3, 4, 4), np.uint8)])
+def test_image_stats_names_what_it_cannot_take(bad):
+    with pytest.raises(ValueError, match=rf"uint8 \(N, C, H, W\) frames are needed, got {bad.dtype}"):
+        image_stats(bad)
