@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import logging
 import os
+import shutil
 import warnings
 from pathlib import Path
 
@@ -100,8 +101,42 @@ def write_episode_dataset(
         quiet_libav()
 
 
-def aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
-    """Concatenate finalized datasets (in order) into a new dataset at ``dest``."""
+#: sources merged at a time. LeRobot's aggregation appends every source to the destination's
+#: current files by reading, concatenating and rewriting them, so merging N one-episode datasets in
+#: one call costs O(N²) bytes; merging groups, then the groups, keeps every destination small
+#: (``bench/commit_scaling.py``: 200 episodes 2.3 s each in one call, 0.9 s in groups of 8).
+GROUP = 8
+
+
+def aggregate(sources: list[Path], dest: Path, repo_id: str, group: int = GROUP) -> None:
+    """Concatenate finalized datasets (in order) into a new dataset at ``dest``.
+
+    More than ``group`` sources are merged ``group`` at a time into temporary datasets beside
+    ``dest`` (``<dest>-merge<level>/``, removed at the end), and those the same way, until one call
+    merges the rest into ``dest``: the same episodes, frames and indices in the same order."""
+    if group < 2:
+        raise ValueError(f"aggregate: group must be >= 2, got {group}")
+    parts, dest, levels = [Path(s) for s in sources], Path(dest), []
+    try:
+        while len(parts) > group:
+            work = dest.with_name(f"{dest.name}-merge{len(levels)}")
+            shutil.rmtree(work, ignore_errors=True)
+            work.mkdir(parents=True)
+            levels.append(work)
+            merged = []
+            for i in range(0, len(parts), group):
+                merged.append(work / f"{i // group:06d}")
+                _aggregate(parts[i:i + group], merged[-1], repo_id)
+            if len(levels) > 1:  # the level below is merged into this one
+                shutil.rmtree(levels[-2], ignore_errors=True)
+            parts = merged
+        _aggregate(parts, dest, repo_id)
+    finally:
+        for work in levels:
+            shutil.rmtree(work, ignore_errors=True)
+
+
+def _aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
     from lerobot.datasets.aggregate import aggregate_datasets
 
     # aggregate_datasets logs every file it copies at INFO; keep the user's console readable
