@@ -158,10 +158,11 @@ class DatasetStore:
     def _remove_debris(self) -> None:
         for p in self.staging.glob(".tmp-*"):
             shutil.rmtree(p, ignore_errors=True)
-        flat = self.name.replace("/", "__")
+        # this dataset's versions only (``new_version_dirs``' names): "s/train-2"'s also start "s__train-"
+        mine = re.compile(rf"^(\.tmp-)?{re.escape(self.name.replace('/', '__'))}-\d{{8}}T\d{{6}}-\d{{9}}(-merge\d+)?$")
         current = self.link.resolve() if self.link.is_symlink() else None
-        for p in self.root.versions_dir.glob(f"{flat}-*"):
-            if p.resolve() != current:
+        for p in self.root.versions_dir.glob("*"):
+            if mine.match(p.name) and p.resolve() != current:  # unfinished, or replaced but not removed
                 shutil.rmtree(p, ignore_errors=True)
 
     # ------------------------------------------------------------------ reading

@@ -70,15 +70,34 @@ def test_staged_episodes_survive_a_kill_and_debris_is_removed(tmp_path):
     with _store(tmp_path) as store:
         rec, frames, side = _episode(0)
         store.stage(rec, frames, side)
-    # what a killed run leaves: a half-written staging folder and an unfinished version folder
+    # what a killed run leaves: a half-written staging folder, a version being merged (and its
+    # merge groups), a version renamed into place whose link was not swapped yet
     (tmp_path / "staging/s/train/.tmp-deadbeef-123").mkdir()
-    (tmp_path / "datasets/.versions").mkdir(parents=True)
-    (tmp_path / "datasets/.versions/s__train-orphan").mkdir()
+    versions = tmp_path / "datasets/.versions"
+    debris = [".tmp-s__train-20260101T000000-123456789", ".tmp-s__train-20260101T000000-123456789-merge0",
+              "s__train-20260101T000001-000000001"]
+    for name in debris:
+        (versions / name).mkdir(parents=True)
     with _store(tmp_path) as store, DataRoot(tmp_path).catalog() as cat:
         assert [r.seed for _, r in store.staged()] == [0]
         assert not (tmp_path / "staging/s/train/.tmp-deadbeef-123").exists()
-        assert not (tmp_path / "datasets/.versions/s__train-orphan").exists()
+        assert not any((versions / name).exists() for name in debris)
         assert store.commit(cat).stored_episodes == 1
+
+
+def test_debris_removal_keeps_a_dataset_whose_name_extends_this_one(tmp_path):
+    """"s/train-2"'s versions also start "s__train-": opening "s/train" must not touch them."""
+    with DatasetStore(DataRoot(tmp_path), "s/train-2", FEATS, fps=20) as other, DataRoot(tmp_path).catalog() as cat:
+        rec, frames, side = _episode(0)
+        other.stage(rec, frames, side)
+        kept = other.commit(cat).version
+    (tmp_path / "datasets/.versions/.tmp-s__train-2-20260101T000000-123456789").mkdir()
+    with _store(tmp_path):
+        pass
+    assert (tmp_path / "datasets/.versions" / kept).is_dir()
+    assert (tmp_path / "datasets/.versions/.tmp-s__train-2-20260101T000000-123456789").is_dir()
+    ds = LeRobotDataset("artibench/s__train-2", root=tmp_path / "datasets/s/train-2")
+    assert ds.num_episodes == 1
 
 
 def test_manifest_is_the_source_of_truth(tmp_path):
