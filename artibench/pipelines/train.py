@@ -50,6 +50,7 @@ class TrainConfig:
     n_action_steps: int | None = None  # model override: actions executed per chunk
     num_inference_steps: int | None = None  # model override: DDIM steps at inference
     n_points: int | None = None  # model override: points fed to PointNet
+    contact_frame: bool | None = None  # model override: cloud and hand offsets from the contact point
     steps: int = 6000  # optimisation steps in all (a resumed run continues to this number)
     batch_size: int = 48
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
@@ -91,7 +92,8 @@ class TrainConfig:
         self.model_config()  # a bad override fails here, naming the field
 
     def model_config(self) -> ArtiDiffusionConfig:
-        overrides = {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points")
+        overrides = {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points",
+                                    "contact_frame")
                      if (v := getattr(self, k)) is not None}
         return make_config(self.policy, self.preset, **overrides)
 

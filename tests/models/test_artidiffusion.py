@@ -136,3 +136,43 @@ def test_first_points_needs_enough_points():
     assert torch.equal(first_points(cloud, 4), cloud.reshape(1, 10, 6)[:, :4])
     with pytest.raises(ValueError, match="has 10 points; the model needs 20"):
         first_points(cloud, 20)
+
+
+def test_contact_frame_needs_the_affordance():
+    with pytest.raises(ValueError, match="contact_frame=True needs use_affordance=True"):
+        make_config("dp", "tiny", contact_frame=True)
+    assert not make_config("dp", "tiny").contact_frame
+
+
+def test_contact_frame_reads_offsets_from_the_contact_point():
+    """With the world-frame inputs zeroed, PointNet and the state MLP see only offsets from the contact
+    point: moving the cloud, the hand and the contact point together leaves their features unchanged,
+    while moving the contact point alone changes them."""
+    from artibench.models.artidiffusion.modeling import TCP_XYZ
+
+    cfg = make_config("artidiffusion", "tiny", contact_frame=True)
+    torch.manual_seed(0)
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    assert policy.pointnet.point_mlp[0].in_features == 9
+    assert policy.state_encoder[0].in_features == 16 + 3
+    with torch.no_grad():
+        policy.pointnet.point_mlp[0].weight[:, :6] = 0.0
+        policy.state_encoder[0].weight[:, :16] = 0.0
+    batch = _batch(cfg, B=2)
+
+    def features(b):
+        n = cfg.pointnet_dims[-1] + cfg.state_dims[-1]
+        return policy.encode(b)[:, :n]
+
+    shift = torch.tensor([0.3, -0.2, 0.1])
+    moved = dict(batch)
+    cloud = batch[F.OBS_POINTCLOUD].reshape(2, 1, -1, 6).clone()
+    cloud[..., :3] += shift
+    moved[F.OBS_POINTCLOUD] = cloud
+    state = batch[F.OBS_STATE].clone()
+    state[..., TCP_XYZ] += shift
+    moved[F.OBS_STATE] = state
+    moved[F.AFFORDANCE_CONTACT] = batch[F.AFFORDANCE_CONTACT] + shift
+    assert torch.allclose(features(batch), features(moved), atol=1e-5)
+    contact_only = dict(batch, **{F.AFFORDANCE_CONTACT: batch[F.AFFORDANCE_CONTACT] + shift})
+    assert not torch.allclose(features(batch), features(contact_only), atol=1e-3)

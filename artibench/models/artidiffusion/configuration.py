@@ -31,6 +31,10 @@ class ArtiDiffusionConfig:
     action_dim: int = len(ACTION_NAMES)  # action width
     n_points: int = 512  # points fed to PointNet, subsampled from the stored cloud
     traj_len: int = 16  # post-contact trajectory waypoints, resampled by arc length
+    # True: PointNet also sees every point's offset from the contact point and the state MLP the hand's
+    # (in CONTACT_SCALE units), so the condition says where the target part is relative to the hand.
+    # artidiffusion only; checkpoints from before the field existed load as False
+    contact_frame: bool = False
 
     # --- encoders
     pointnet_dims: tuple[int, ...] = (64, 128, 256)  # shared per-point MLP widths; max-pooled
@@ -77,6 +81,8 @@ class ArtiDiffusionConfig:
              f"down_dims={self.down_dims} must be multiples of n_groups={self.n_groups}")
         need(self.traj_dim % self.traj_heads == 0,
              f"traj_dim={self.traj_dim} must be a multiple of traj_heads={self.traj_heads}")
+        need(self.use_affordance or not self.contact_frame,
+             "contact_frame=True needs use_affordance=True (the dp baseline has no contact point)")
         need(self.num_inference_steps <= self.num_train_timesteps,
              f"num_inference_steps={self.num_inference_steps} must be <= num_train_timesteps="
              f"{self.num_train_timesteps}")
@@ -131,7 +137,9 @@ def make_config(policy: str, preset: str = "default", **overrides) -> ArtiDiffus
         raise ValueError(f"unknown policy {policy!r}; known: {sorted(POLICIES)}")
     if preset not in PRESETS:
         raise ValueError(f"unknown model preset {preset!r}; known: {sorted(PRESETS)}")
-    return replace(PRESETS[preset], use_affordance=POLICIES[policy], **overrides)
+    base = replace(PRESETS[preset], use_affordance=POLICIES[policy],
+                   contact_frame=PRESETS[preset].contact_frame and POLICIES[policy])
+    return replace(base, **overrides)
 
 
 @dataclass(frozen=True)

@@ -25,7 +25,8 @@ def mlp(in_dim: int, dims: tuple[int, ...], final_activation: bool = True) -> nn
 class PointNetEncoder(nn.Module):
     """PointNet: a shared per-point MLP, then a max over points.
 
-    Input (B, N, 6) = xyz (world, m) + rgb in [0, 1]; output (B, dims[-1]).
+    Input (B, N, in_channels): xyz (world, m) + rgb in [0, 1], then any per-point extras (the
+    offsets from the contact point in the contact frame); output (B, dims[-1]).
     LayerNorm after each hidden width keeps the max-pooled feature well scaled whatever the
     cloud's extent (the original uses BatchNorm, which misbehaves with batch size 1 at inference).
     """

@@ -11,6 +11,9 @@ Batch contract (``compute_loss`` and ``sample_actions``), tensors float32:
     affordance.contact_point (B, 3)           artidiffusion only
     affordance.trajectory    (B, L, 3)        artidiffusion only
 
+With ``contact_frame`` PointNet reads (B·To, N, 9) = xyz + rgb + (xyz − contact) / CONTACT_SCALE and
+the state MLP Ds + 3 inputs, the last three (tcp − contact) / CONTACT_SCALE.
+
 The denoiser is LeRobot's ``DiffusionConditionalUnet1d`` (1-D temporal U-Net, FiLM conditioning in
 every residual block, sinusoidal diffusion-step embedding); DDPM training noise and DDIM / DDPM
 sampling are diffusers' schedulers. The four encoders are ``encoders.py``.
@@ -35,6 +38,11 @@ from artibench.models.artidiffusion.encoders import PointNetEncoder, TrajectoryE
 from artibench.models.artidiffusion.processor import MinMaxNormalizer, affordance_arrays, first_points
 
 SAMPLERS = ("ddim", "ddpm")
+#: the hand's position inside observation.state
+TCP_XYZ = slice(F_.STATE_NAMES.index("tcp_x"), F_.STATE_NAMES.index("tcp_z") + 1)
+#: metres per unit of the contact-frame offsets: a 1 cm offset reads 0.1 and a 50 cm one 5, a range
+#: the first linear layers pass at their initial scale (raw metres would need weights ~10x larger)
+CONTACT_SCALE = 0.1
 
 
 def _unet_config(cfg: ArtiDiffusionConfig) -> SimpleNamespace:
@@ -55,8 +63,9 @@ class ArtiDiffusionPolicy(nn.Module):
                              f" action dims; the config expects {config.state_dim} / {config.action_dim}")
         self.config, self.normalization = config, normalization
         self.normalizer = MinMaxNormalizer(normalization)
-        self.pointnet = PointNetEncoder(config.pointnet_dims)
-        self.state_encoder = mlp(config.state_dim, config.state_dims)
+        extra = 3 if config.contact_frame else 0  # the offsets from the contact point
+        self.pointnet = PointNetEncoder(config.pointnet_dims, in_channels=6 + extra)
+        self.state_encoder = mlp(config.state_dim + extra, config.state_dims)
         if config.use_affordance:
             self.contact_encoder = mlp(3, config.contact_dims)
             self.trajectory_encoder = TrajectoryEncoder(config.traj_len, config.traj_dim, config.traj_layers,
@@ -78,6 +87,11 @@ class ArtiDiffusionPolicy(nn.Module):
         if To != cfg.n_obs_steps:
             raise ValueError(f"{F_.OBS_STATE} has {To} observation steps; the model expects {cfg.n_obs_steps}")
         cloud = first_points(batch[F_.OBS_POINTCLOUD], cfg.n_points)  # (B, To, N, 6)
+        if cfg.contact_frame:
+            contact = batch[F_.AFFORDANCE_CONTACT][:, None]  # (B, 1, 3)
+            tcp = batch[F_.OBS_STATE][..., TCP_XYZ]  # (B, To, 3), world frame (not normalised)
+            cloud = torch.cat([cloud, (cloud[..., :3] - contact[:, None]) / CONTACT_SCALE], dim=-1)
+            state = torch.cat([state, (tcp - contact) / CONTACT_SCALE], dim=-1)
         per_step = torch.cat([self.pointnet(cloud.flatten(0, 1)).reshape(B, To, -1),
                               self.state_encoder(state)], dim=-1)
         parts = [per_step.flatten(1)]
