@@ -226,7 +226,8 @@ def train(cfg: TrainConfig) -> TrainSummary:
     if cfg.resume:
         state = load_train_state(ckpt_root)
         stored = json.loads((run_dir / "train_config.json").read_text())
-        if stored["train"]["policy"] != cfg.policy or stored["model"] != json.loads(model_cfg.to_json()):
+        # compared as configs, so a run stored before a field existed compares with that field's default
+        if stored["train"]["policy"] != cfg.policy or ArtiDiffusionConfig.from_dict(stored["model"]) != model_cfg:
             raise ValueError(f"run {run_id!r} was trained with another policy/model config; resume it with the "
                              f"same flags (stored in {run_dir / 'train_config.json'})")
         from artibench.models.checkpoint import load_policy

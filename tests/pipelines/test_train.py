@@ -101,6 +101,25 @@ def test_resume_after_sigkill_continues_exactly(home):
     assert steps == list(range(5, 41, 5))  # no duplicate or missing line across the kill
 
 
+def test_a_run_stored_before_a_model_field_existed_resumes(home):
+    """Runs trained before ``contact_frame`` existed store no such key; they resume with its default,
+    while a resume that asks for another model config is still refused."""
+    common = ["--steps", "6", "--save-every", "3", "--log-every", "3", "--run-id", "legacy"]
+    first = subprocess.run(_cli(home, *common), capture_output=True, text=True)
+    assert first.returncode == 0, first.stderr[-2000:]
+    run = home / "runs" / "legacy"
+    for path in [run / "train_config.json", *run.glob("checkpoints/step-*/config.json")]:
+        doc = json.loads(path.read_text())
+        assert doc["model"].pop("contact_frame") is False
+        path.write_text(json.dumps(doc))
+    longer = ["--steps", "9", *common[2:]]
+    refused = subprocess.run(_cli(home, *longer, "--resume", "--contact-frame", "True"), capture_output=True, text=True)
+    assert refused.returncode != 0 and "another policy/model config" in refused.stderr
+    resumed = subprocess.run(_cli(home, *longer, "--resume"), capture_output=True, text=True)
+    assert resumed.returncode == 0, resumed.stderr[-2000:]
+    assert "resumed at step 6" in resumed.stdout and load_train_state(run)["step"] == 9
+
+
 def test_dp_baseline_trains(home):
     s = train(TrainConfig(policy="dp", preset="tiny", steps=5, batch_size=4, run_id="dp", num_workers=0,
                           home=home, progress=False, wandb_mode="disabled"))

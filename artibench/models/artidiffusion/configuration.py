@@ -108,12 +108,13 @@ class ArtiDiffusionConfig:
 
     @classmethod
     def from_dict(cls, data: dict) -> ArtiDiffusionConfig:
-        """Build from a stored dict; unknown keys are an error naming them."""
+        """Build from a stored dict (JSON lists become the tuples the fields hold); unknown keys are an
+        error naming them, and missing ones take their defaults (configs stored before a field existed)."""
         known = {f.name for f in fields(cls)}
         unknown = sorted(set(data) - known)
         if unknown:
             raise ValueError(f"ArtiDiffusionConfig: unknown field(s) {unknown}")
-        return cls(**data)
+        return cls(**{k: tuple(v) if isinstance(v, list) else v for k, v in data.items()})
 
 
 BETA_SCHEDULES = {"linear", "scaled_linear", "squaredcos_cap_v2"}
