@@ -111,7 +111,7 @@ def load_policy(path: Path, device: str = "cpu"):
 
     ckpt = resolve_checkpoint(path)
     doc = read_checkpoint_config(ckpt)
-    policy = ArtiDiffusionPolicy(ArtiDiffusionConfig.from_dict(_tuples(doc["model"])),
+    policy = ArtiDiffusionPolicy(ArtiDiffusionConfig.from_dict(doc["model"]),
                                  Normalization(**doc["normalization"]))
     policy.load_state_dict(load_file(str(ckpt / WEIGHTS), device=device))
     return policy.to(device).eval()
@@ -124,8 +124,3 @@ def load_train_state(path: Path) -> dict:
     if not f.is_file():
         raise FileNotFoundError(f"{ckpt} holds no {TRAIN_STATE}: it cannot be resumed from")
     return torch.load(f, map_location="cpu", weights_only=False)
-
-
-def _tuples(model: dict) -> dict:
-    """JSON turns the config's tuples into lists; the dataclass wants tuples."""
-    return {k: tuple(v) if isinstance(v, list) else v for k, v in model.items()}
