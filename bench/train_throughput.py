@@ -2,6 +2,7 @@
 
     python bench/train_throughput.py --home H [--dataset quickstart/open_drawer] [--preset default]
                                      [--batch-size 64] [--steps 20] [--num-workers 1] [--threads 1]
+                                     [--set n_points=256 pointnet_dims=64,128]
 
 Measures the optimisation step (forward, backward, AdamW) two ways over the same number of steps:
 with batches from the real loader (LeRobot's dataset + delta windows + the affordance join, in a
@@ -36,6 +37,17 @@ def steps_time(policy, opt, batches, steps: int) -> float:
     return (time.perf_counter() - start) / steps
 
 
+def parse_overrides(items: list[str]) -> dict:
+    """``field=value`` strings → model-config overrides (a comma makes a tuple of ints)."""
+    out = {}
+    for item in items:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise SystemExit(f"--set {item!r}: expected FIELD=VALUE")
+        out[key] = tuple(int(v) for v in value.split(",")) if "," in value else int(value)
+    return out
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--home", type=Path, required=True)
@@ -46,9 +58,11 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--num-workers", type=int, default=1)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--set", nargs="*", default=[], metavar="FIELD=VALUE",
+                    help="model overrides, e.g. n_points=256 pointnet_dims=64,128")
     args = ap.parse_args()
     torch.set_num_threads(args.threads)
-    cfg = make_config(args.policy, args.preset)
+    cfg = make_config(args.policy, args.preset, **parse_overrides(args.set))
     root = DataRoot(args.home)
     data = PolicyDataset(root.dataset_path(args.dataset), args.home, cfg)
     policy = ArtiDiffusionPolicy(cfg, data.normalization())

@@ -4,7 +4,7 @@ joined with each episode's affordance from its MCAP sidecar.
 One item (To = ``n_obs_steps``, H = ``horizon``, M stored points, L = ``traj_len``)::
 
     observation.state        (To, Ds)     frames t-To+1 … t (LeRobot repeats the first frame at an episode start)
-    observation.pointcloud   (To, M * 6)
+    observation.pointcloud   (To, N * 6)  the first N = ``n_points`` of the M stored points, flat
     action                   (H, Da)      actions t-To+1 … t+H-To (the last one repeats past the episode end)
     action_is_pad            (H,) bool    True where LeRobot padded past the episode's ends
     episode_index            ()           the LeRobot episode index
@@ -36,29 +36,58 @@ POLICY_KEYS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.ACTION, "action_is_pad", "episod
 
 
 class _FramesOnly(LeRobotDataset):
-    """LeRobot's dataset, its windows and padding unchanged, with two input-speed changes:
+    """LeRobot's dataset, its windows and padding unchanged, with input-speed changes:
 
     * no video decoding: ArtiDiffusion reads no camera, and decoding two video frames per sample
       would cost more than the model step it feeds;
     * Arrow → torch through ``datasets``' own torch formatter instead of LeRobot's per-row
       ``torch.tensor(python list)`` transform: a 1024-point cloud is 6144 floats per frame, and the
-      list path was measured at ~22 ms per sample (the loader, not the model, bounded training).
+      list path was measured at ~22 ms per sample (the loader, not the model, bounded training);
+    * the windowed streams (state, cloud, action) are read from zero-copy numpy views of the
+      memory-mapped Arrow columns, and the row read that precedes the windows skips them: each
+      ``hf_dataset[key]`` builds a ``datasets`` column object (a deep copy of the features), which
+      was 2.5 of the 3.8 ms per sample once the model got faster (bench/train_throughput.py).
     """
 
     def load_hf_dataset(self):
         hf = super().load_hf_dataset()
         hf.reset_format()
-        hf.set_format("torch")
+        windowed = set(self.delta_timestamps or ())
+        hf.set_format("torch", columns=[c for c in hf.column_names if c not in windowed])
+        self._views = {key: _ColumnViews(hf, key) for key in windowed}
         return hf
 
     def _query_hf_dataset(self, query_indices: dict[str, list[int]]) -> dict:
-        # LeRobot's version, minus its torch.stack: the torch formatter already returns (len(q), …)
         rel = self._absolute_to_relative_idx
-        return {key: self.hf_dataset[key][q if rel is None else [rel[i] for i in q]]
+        return {key: torch.from_numpy(self._views[key].rows(q if rel is None else [rel[i] for i in q]))
                 for key, q in query_indices.items() if key not in self.meta.video_keys}
 
     def _query_videos(self, query_timestamps, ep_idx):  # noqa: D401 - LeRobot's hook
         return {}
+
+
+class _ColumnViews:
+    """Rows of one fixed-size-list float column as numpy, without copying the memory-mapped table.
+
+    ``rows(r)`` → (len(r), width) float32 for logical rows ``r`` of the ``datasets.Dataset``.
+    """
+
+    def __init__(self, hf, key: str):
+        if hf._indices is not None:  # a filtered view: map logical rows to the table's rows
+            self._index = np.asarray(hf._indices.column(0).to_numpy())
+        else:
+            self._index = None
+        column = hf.data.column(key)
+        self.chunks = [c.flatten().to_numpy(zero_copy_only=False).reshape(len(c), -1) for c in column.chunks
+                       if len(c)]
+        self.starts = np.cumsum([0] + [len(c) for c in self.chunks])
+
+    def rows(self, rows: list[int]) -> np.ndarray:
+        r = np.asarray(rows, dtype=np.int64)
+        if self._index is not None:
+            r = self._index[r]
+        which = np.searchsorted(self.starts, r, side="right") - 1
+        return np.stack([self.chunks[c][i - self.starts[c]] for c, i in zip(which, r, strict=True)])
 
 
 def delta_timestamps(config: ArtiDiffusionConfig, fps: int) -> dict[str, list[float]]:
@@ -123,6 +152,9 @@ class PolicyDataset(Dataset):
     def __getitem__(self, idx: int) -> dict[str, torch.Tensor]:
         item = self.lerobot[idx]
         out = {k: item[k] for k in POLICY_KEYS}
+        # only the prefix the model reads (clouds are stored farthest-point ordered, M * 6 flat):
+        # shipping all M points to the training process would cost M / n_points times the copy
+        out[F.OBS_POINTCLOUD] = out[F.OBS_POINTCLOUD][..., : self.config.n_points * 6]
         if self.config.use_affordance:
             contact, traj = self.affordance[int(item["episode_index"])]
             out[F.AFFORDANCE_CONTACT] = torch.from_numpy(contact)

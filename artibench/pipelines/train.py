@@ -91,11 +91,30 @@ class TrainConfig:
             validate_name(self.run_id.lower())
         self.model_config()  # a bad override fails here, naming the field
 
+    def model_overrides(self) -> dict:
+        """The model fields this config sets explicitly (the rest come from the preset)."""
+        return {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points",
+                               "contact_frame")
+                if (v := getattr(self, k)) is not None}
+
     def model_config(self) -> ArtiDiffusionConfig:
-        overrides = {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points",
-                                    "contact_frame")
-                     if (v := getattr(self, k)) is not None}
-        return make_config(self.policy, self.preset, **overrides)
+        return make_config(self.policy, self.preset, **self.model_overrides())
+
+    def resumed_model_config(self, stored: dict, path: Path) -> ArtiDiffusionConfig:
+        """The model config a resume continues with: the stored run's, read from ``path``.
+
+        The stored config wins over the preset's current values, so a run resumes after the preset's
+        defaults change; explicit overrides, the policy and the preset must agree with the stored run.
+        Fields missing from the stored config (runs stored before they existed) take their defaults.
+        """
+        model = ArtiDiffusionConfig.from_dict(stored["model"])
+        clash = {k: (getattr(model, k), v) for k, v in self.model_overrides().items() if getattr(model, k) != v}
+        train = stored["train"]
+        if clash or train["policy"] != self.policy or train.get("preset", "default") != self.preset:
+            asked = ", ".join(f"{k}={v!r} (stored {old!r})" for k, (old, v) in clash.items())
+            raise ValueError(f"run {self.run_id!r} was trained with another policy/model config"
+                             f"{': ' + asked if asked else ''}; resume it with the same flags (stored in {path})")
+        return model
 
 
 @dataclass
@@ -214,7 +233,11 @@ def train(cfg: TrainConfig) -> TrainSummary:
         resolve_checkpoint(ckpt_root)  # FileNotFoundError naming what is missing
     elif run_dir.exists():
         raise FileExistsError(f"run {run_id!r} already exists at {run_dir}; pass --resume to continue it")
-    model_cfg = cfg.model_config()
+    stored_path = run_dir / "train_config.json"
+    if cfg.resume:
+        model_cfg = cfg.resumed_model_config(json.loads(stored_path.read_text()), stored_path)
+    else:
+        model_cfg = cfg.model_config()
     dataset_dir = root.dataset_path(cfg.dataset)
     data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
     torch.manual_seed(cfg.seed)
@@ -225,11 +248,6 @@ def train(cfg: TrainConfig) -> TrainSummary:
     start = 0
     if cfg.resume:
         state = load_train_state(ckpt_root)
-        stored = json.loads((run_dir / "train_config.json").read_text())
-        # compared as configs, so a run stored before a field existed compares with that field's default
-        if stored["train"]["policy"] != cfg.policy or ArtiDiffusionConfig.from_dict(stored["model"]) != model_cfg:
-            raise ValueError(f"run {run_id!r} was trained with another policy/model config; resume it with the "
-                             f"same flags (stored in {run_dir / 'train_config.json'})")
         from artibench.models.checkpoint import load_policy
 
         policy.load_state_dict(load_policy(ckpt_root, cfg.device).state_dict())
@@ -239,7 +257,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
     full_config = {"train": json.loads(json.dumps(asdict(cfg), default=str)), "model": json.loads(model_cfg.to_json()),
                    "dataset_dir": str(dataset_dir.resolve()), "episodes": data.num_episodes, "samples": len(data)}
     run_dir.mkdir(parents=True, exist_ok=True)
-    write_bytes_atomic(run_dir / "train_config.json", json.dumps(full_config, indent=2).encode())
+    write_bytes_atomic(stored_path, json.dumps(full_config, indent=2).encode())
     metrics_path = run_dir / "metrics.jsonl"
     _truncate_metrics(metrics_path, start)
     with root.catalog() as catalog:

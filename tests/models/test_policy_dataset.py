@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 import torch
+from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from artibench.datasets import features as F
 from artibench.datasets.lerobot_io import load_dataset
@@ -10,7 +11,7 @@ from artibench.datasets.sidecar import read_affordance
 from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion import make_config
 from artibench.models.artidiffusion.processor import resample_trajectory
-from artibench.models.policy_dataset import PolicyDataset
+from artibench.models.policy_dataset import PolicyDataset, _FramesOnly, delta_timestamps
 
 
 def test_items_are_lerobot_windows_with_the_episode_affordance(generated):
@@ -24,6 +25,8 @@ def test_items_are_lerobot_windows_with_the_episode_affordance(generated):
     assert item[F.OBS_STATE].shape == (2, 16) and item[F.ACTION].shape == (8, 8)
     assert torch.equal(item[F.OBS_STATE][1], raw[t][F.OBS_STATE])
     assert torch.equal(item[F.OBS_STATE][0], raw[t - 1][F.OBS_STATE])
+    # the cloud is cut to the prefix the model reads (n_points of the stored points)
+    assert torch.equal(item[F.OBS_POINTCLOUD][1], raw[t][F.OBS_POINTCLOUD][: cfg.n_points * 6])
     # the window starts at the oldest observation step: action index 1 is the action at frame t
     assert torch.equal(item[F.ACTION][1], raw[t][F.ACTION])
     assert torch.equal(item[F.ACTION][7], raw[t + 6][F.ACTION])
@@ -36,6 +39,21 @@ def test_items_are_lerobot_windows_with_the_episode_affordance(generated):
     np.testing.assert_allclose(item[F.AFFORDANCE_TRAJECTORY].numpy(), resample_trajectory(aff["trajectory"], 8))
     norm = data.normalization()
     np.testing.assert_allclose(norm.action_max, raw.meta.stats[F.ACTION]["max"], rtol=1e-6)
+
+
+def test_windows_match_stock_lerobot_on_an_episode_subset(generated):
+    """The column views (zero-copy Arrow reads) give LeRobot's own windows, padding included, when only
+    some episodes are loaded (LeRobot's absolute → relative row mapping)."""
+    home, summary = generated
+    cfg = make_config("artidiffusion", "tiny", n_obs_steps=2, horizon=8, n_action_steps=4)
+    windows = delta_timestamps(cfg, PolicyDataset(summary.dataset_path, home, cfg).fps)
+    stock = LeRobotDataset("artibench/x", root=summary.dataset_path, episodes=[1], delta_timestamps=windows)
+    fast = _FramesOnly("artibench/x", root=summary.dataset_path, episodes=[1], delta_timestamps=windows)
+    assert len(fast) == len(stock) > 0
+    for i in range(len(stock)):
+        want, got = stock[i], fast[i]
+        for key in (F.OBS_STATE, F.OBS_POINTCLOUD, F.ACTION, "action_is_pad", "episode_index"):
+            assert torch.equal(got[key], want[key]), (i, key)
 
 
 def test_dp_needs_no_affordance_and_bad_inputs_are_named(generated, tmp_path):

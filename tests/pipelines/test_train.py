@@ -120,6 +120,20 @@ def test_a_run_stored_before_a_model_field_existed_resumes(home):
     assert "resumed at step 6" in resumed.stdout and load_train_state(run)["step"] == 9
 
 
+def test_a_resume_continues_with_the_stored_model_config(home):
+    """A resume keeps the run's own model config when the preset's values differ (as after a change
+    of the defaults); an explicit override that disagrees with the stored run is refused, naming it."""
+    common = dict(preset="tiny", batch_size=4, num_workers=0, home=home, progress=False, wandb_mode="disabled",
+                  save_every=2, run_id="stored")
+    first = train(TrainConfig(steps=2, n_points=64, **common))
+    assert json.loads((first.checkpoint / "config.json").read_text())["model"]["n_points"] == 64
+    with pytest.raises(ValueError, match=r"another policy/model config: n_points=32 \(stored 64\)"):
+        train(TrainConfig(steps=4, n_points=32, resume=True, **common))
+    resumed = train(TrainConfig(steps=4, resume=True, **common))  # the preset says 128; the run says 64
+    assert resumed.steps == 4 and resumed.start_step == 2
+    assert json.loads((resumed.checkpoint / "config.json").read_text())["model"]["n_points"] == 64
+
+
 def test_dp_baseline_trains(home):
     s = train(TrainConfig(policy="dp", preset="tiny", steps=5, batch_size=4, run_id="dp", num_workers=0,
                           home=home, progress=False, wandb_mode="disabled"))

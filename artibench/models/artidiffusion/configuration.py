@@ -29,7 +29,7 @@ class ArtiDiffusionConfig:
     n_action_steps: int = 8  # actions executed from each predicted chunk before re-planning
     state_dim: int = len(STATE_NAMES)  # observation.state width
     action_dim: int = len(ACTION_NAMES)  # action width
-    n_points: int = 512  # points fed to PointNet, subsampled from the stored cloud
+    n_points: int = 256  # points fed to PointNet: the stored cloud's farthest-point-ordered prefix
     traj_len: int = 16  # post-contact trajectory waypoints, resampled by arc length
     # True: PointNet also sees every point's offset from the contact point and the state MLP the hand's
     # (in CONTACT_SCALE units), so the condition says where the target part is relative to the hand.
@@ -37,7 +37,9 @@ class ArtiDiffusionConfig:
     contact_frame: bool = False
 
     # --- encoders
-    pointnet_dims: tuple[int, ...] = (64, 128, 256)  # shared per-point MLP widths; max-pooled
+    # shared per-point MLP widths, max-pooled. PointNet over 512 points at (64, 128, 256) was half of
+    # a training step; this size and n_points=256 train 2.1x more samples per second (docs/BENCHMARKS.md)
+    pointnet_dims: tuple[int, ...] = (64, 128)
     state_dims: tuple[int, ...] = (64, 64)
     contact_dims: tuple[int, ...] = (64, 64)
     traj_dim: int = 64  # Transformer width
