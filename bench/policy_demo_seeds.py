@@ -44,6 +44,20 @@ def demos_by_variation(root: DataRoot, dataset: str, per: int, only: list[str]) 
     return out
 
 
+class MeasuredController(PolicyController):
+    """A ``PolicyController`` that also keeps the scene's oracle contact point, whether or not the
+    policy is given it (``dp`` is not), so the closest approach is measured for every policy."""
+
+    def __init__(self, *args, oracle, **kwargs):
+        super().__init__(*args, **kwargs)
+        self.oracle, self.contact = oracle, None
+
+    def reset(self, env) -> None:
+        super().reset(env)
+        given = self.affordance
+        self.contact = np.asarray((given if given is not None else self.oracle(env))["contact_point"])
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--home", type=Path, required=True)
@@ -67,13 +81,14 @@ def main() -> None:
     for variation, records in demos.items():
         spec = task_spec_for(suite, suite.variations[variation])
         env = make_env(spec)
-        source = oracle_affordance(spec) if policy.config.use_affordance else None
-        controller = PolicyController(policy, source, recorder, args.max_steps)
+        oracle = oracle_affordance(spec)
+        controller = MeasuredController(policy, oracle if policy.config.use_affordance else None, recorder,
+                                        args.max_steps, oracle=oracle)
         for r in records:
             ep = record_episode(env, controller, r.seed, spec.variation, spec.level, recorder)
-            contact = np.asarray(controller.affordance["contact_point"]) if controller.affordance else None
-            approach = (np.linalg.norm(np.asarray(ep.frames[F.OBS_STATE])[:, TCP_XYZ] - contact, axis=1).min()
-                        if contact is not None and ep.num_frames else float("nan"))
+            approach = (np.linalg.norm(np.asarray(ep.frames[F.OBS_STATE])[:, TCP_XYZ] - controller.contact,
+                                       axis=1).min() if controller.contact is not None and ep.num_frames
+                        else float("nan"))
             wins, total = wins + bool(ep.success), total + 1
             print(f"{variation:34s} {r.seed:>10d}  {'success' if ep.success else ep.failure_reason:24s} "
                   f"frames {ep.num_frames:3d}  closest approach {approach:.3f} m", flush=True)

@@ -51,7 +51,9 @@ class TrainConfig:
     num_inference_steps: int | None = None  # model override: DDIM steps at inference
     n_points: int | None = None  # model override: points fed to PointNet
     contact_frame: bool | None = None  # model override: cloud and hand offsets from the contact point
-    steps: int = 6000  # optimisation steps in all (a resumed run continues to this number)
+    # optimisation steps in all (a resumed run continues to this number); 13000 × 48 samples is 46 min
+    # and 37 epochs on ArtiBench-S's 180-demo training split here (docs/BENCHMARKS.md, "A faster default")
+    steps: int = 13000
     batch_size: int = 48
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
     weight_decay: float = 1e-6
