@@ -63,4 +63,4 @@ def test_dp_needs_no_affordance_and_bad_inputs_are_named(generated, tmp_path):
     with pytest.raises(FileNotFoundError, match="holds no committed ArtiBench dataset"):
         PolicyDataset(tmp_path, home, make_config("dp", "tiny"))
     with pytest.raises(ValueError, match="clouds hold 256 points; the model config asks n_points=512"):
-        PolicyDataset(summary.dataset_path, home, make_config("dp", "default"))
+        PolicyDataset(summary.dataset_path, home, make_config("dp", "default", n_points=512))
