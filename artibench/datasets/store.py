@@ -39,6 +39,9 @@ from artibench.datasets.features import Feature
 from artibench.datasets.lerobot_io import aggregate, write_episode_dataset
 from artibench.datasets.sidecar import SidecarData, write_sidecar
 
+#: seconds a writer waits for the dataset lock before it calls the dataset busy
+LOCK_WAIT_S = 10.0
+
 NAME_RE = re.compile(r"^[a-z0-9][a-z0-9_\-]*(/[a-z0-9][a-z0-9_\-]*)?$")
 MANIFEST = Path("artibench") / "episodes.jsonl"
 REPO_ORG = "artibench"
@@ -142,11 +145,18 @@ class DatasetStore:
     def __enter__(self) -> DatasetStore:
         self.staging.mkdir(parents=True, exist_ok=True)
         self._lock_file = open(self.staging / ".lock", "w")
-        try:
-            fcntl.flock(self._lock_file, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            self._lock_file.close()
-            raise RuntimeError(f"dataset {self.name!r} is being written by another process") from None
+        # a writer that was just killed can leave the lock held for a moment (a process of its tree
+        # that still has the file open): wait a little before calling the dataset busy
+        deadline = time.monotonic() + LOCK_WAIT_S
+        while True:
+            try:
+                fcntl.flock(self._lock_file, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                break
+            except BlockingIOError:
+                if time.monotonic() >= deadline:
+                    self._lock_file.close()
+                    raise RuntimeError(f"dataset {self.name!r} is being written by another process") from None
+                time.sleep(0.1)
         self._remove_debris()
         return self
 
