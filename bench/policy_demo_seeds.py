@@ -2,6 +2,7 @@
 
     python bench/policy_demo_seeds.py --home H --checkpoint RUN [--dataset artibench-s/train]
                                       [--suite artibench-s] [--episodes 2] [--max-steps 200] [--only PATTERN ...]
+                                      [--sampler ddim|ddpm] [--num-steps K] [--n-action-steps N]
 
 ``bench/policy_fit.py`` asks whether the policy reproduces its training frames open loop; this asks
 whether it succeeds closed loop on the very scenes it was trained on: the first ``--episodes`` demos
@@ -14,6 +15,7 @@ approach to the contact point (m). Nothing is stored.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import fnmatch
 from pathlib import Path
 
@@ -67,11 +69,17 @@ def main() -> None:
     ap.add_argument("--episodes", type=int, default=2, help="demos per variation")
     ap.add_argument("--max-steps", type=int, default=200)
     ap.add_argument("--only", nargs="*", default=[], help="variation patterns (fnmatch)")
+    ap.add_argument("--sampler", default="ddim", choices=["ddim", "ddpm"])
+    ap.add_argument("--num-steps", type=int, default=None, help="denoising steps (default: the model's)")
+    ap.add_argument("--n-action-steps", type=int, default=None,
+                    help="actions executed per chunk (default: the model's); an inference-time choice")
     args = ap.parse_args()
 
     torch.set_num_threads(1)
     root = DataRoot(args.home)
     policy = load_policy(resolve_checkpoint(args.checkpoint))
+    if args.n_action_steps is not None:  # validated by the config's own checks
+        policy.config = dataclasses.replace(policy.config, n_action_steps=args.n_action_steps)
     demos = demos_by_variation(root, args.dataset, args.episodes, args.only)
     suite = load_suite(args.suite)
     recorder = RecorderConfig(n_points=int(read_checkpoint_config(resolve_checkpoint(args.checkpoint))["meta"]
@@ -83,7 +91,8 @@ def main() -> None:
         env = make_env(spec)
         oracle = oracle_affordance(spec)
         controller = MeasuredController(policy, oracle if policy.config.use_affordance else None, recorder,
-                                        args.max_steps, oracle=oracle)
+                                        args.max_steps, sampler=args.sampler, num_steps=args.num_steps,
+                                        oracle=oracle)
         for r in records:
             ep = record_episode(env, controller, r.seed, spec.variation, spec.level, recorder)
             approach = (np.linalg.norm(np.asarray(ep.frames[F.OBS_STATE])[:, TCP_XYZ] - controller.contact,

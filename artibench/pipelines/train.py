@@ -8,6 +8,11 @@ Writes under ``<data root>/runs/<run_id>/``::
     checkpoints/          see ``models/checkpoint.py`` (kill-safe; ``last`` names the newest)
     wandb/                the W&B run (offline by default: ``wandb sync runs/<run_id>/wandb/offline-run-*``)
 
+Weight averaging: with ``ema`` (the default) the checkpoints' ``model.safetensors`` hold an
+exponential moving average of the weights (diffusers' ``EMAModel``, decay warm-up with power 0.75 up
+to 0.9999, as in Diffusion Policy), which is what evaluation loads; the raw weights and the average's
+state are in ``train_state.pt`` for resuming.
+
 Determinism and resume: the sample order is a per-epoch permutation seeded by (seed, epoch) and the
 diffusion noise of step s is seeded by (seed, s), so a run killed and resumed from a checkpoint
 continues exactly where the checkpoint stood: same batches, same noise, restored optimizer and
@@ -58,6 +63,7 @@ class TrainConfig:
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
     weight_decay: float = 1e-6
     warmup_steps: int = 100
+    ema: bool | None = None  # average the weights (EMA, as Diffusion Policy); None: on, or the stored run's on resume
     seed: int = 0  # seeds the weights, the sample order and the diffusion noise
     save_every: int = 500  # steps between checkpoints (a kill loses at most this many)
     log_every: int = 25
@@ -92,6 +98,15 @@ class TrainConfig:
         if self.run_id is not None:
             validate_name(self.run_id.lower())
         self.model_config()  # a bad override fails here, naming the field
+
+    def resumed_ema(self, stored: dict, path: Path) -> bool:
+        """Whether a resumed run averages its weights: as it was trained (runs stored before the
+        option existed did not); an explicit ``ema`` that disagrees is refused."""
+        was = bool(stored["train"].get("ema", False))
+        if self.ema is not None and self.ema != was:
+            raise ValueError(f"run {self.run_id!r} was trained with ema={was}, not {self.ema}; resume it without "
+                             f"--ema (stored in {path})")
+        return was
 
     def model_overrides(self) -> dict:
         """The model fields this config sets explicitly (the rest come from the preset)."""
@@ -179,6 +194,30 @@ def _to_device(batch: dict, device: str) -> dict:
     return {k: v.to(device) if isinstance(v, torch.Tensor) else v for k, v in batch.items()}
 
 
+def _make_ema(policy: torch.nn.Module, state: dict | None):
+    """diffusers' ``EMAModel`` over the policy's parameters (Diffusion Policy's settings), restored from
+    ``state`` when resuming."""
+    from diffusers.training_utils import EMAModel
+
+    ema = EMAModel(policy.parameters(), decay=0.9999, min_decay=0.0, update_after_step=0, use_ema_warmup=True,
+                   inv_gamma=1.0, power=0.75, foreach=True)
+    if state is not None:
+        ema.load_state_dict(state)
+    return ema
+
+
+def _save_averaged(ckpt_root: Path, policy: torch.nn.Module, ema, step: int, train_state: dict, meta: dict) -> None:
+    """A checkpoint whose weights are the average; the raw weights and the EMA state go to the train state."""
+    raw = {k: v.detach().clone().cpu() for k, v in policy.state_dict().items()}
+    params = list(policy.parameters())
+    ema.store(params)
+    ema.copy_to(params)
+    try:
+        save_checkpoint(ckpt_root, policy, step, {**train_state, "model": raw, "ema": ema.state_dict()}, meta)
+    finally:
+        ema.restore(params)
+
+
 def _start_wandb(cfg: TrainConfig, run_id: str, run_dir: Path, full_config: dict):
     mode = cfg.wandb_mode or os.environ.get("WANDB_MODE") or "offline"
     if mode == "disabled":
@@ -237,9 +276,10 @@ def train(cfg: TrainConfig) -> TrainSummary:
         raise FileExistsError(f"run {run_id!r} already exists at {run_dir}; pass --resume to continue it")
     stored_path = run_dir / "train_config.json"
     if cfg.resume:
-        model_cfg = cfg.resumed_model_config(json.loads(stored_path.read_text()), stored_path)
+        stored = json.loads(stored_path.read_text())
+        model_cfg, use_ema = cfg.resumed_model_config(stored, stored_path), cfg.resumed_ema(stored, stored_path)
     else:
-        model_cfg = cfg.model_config()
+        model_cfg, use_ema = cfg.model_config(), cfg.ema is not False
     dataset_dir = root.dataset_path(cfg.dataset)
     data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
     torch.manual_seed(cfg.seed)
@@ -252,11 +292,15 @@ def train(cfg: TrainConfig) -> TrainSummary:
         state = load_train_state(ckpt_root)
         from artibench.models.checkpoint import load_policy
 
-        policy.load_state_dict(load_policy(ckpt_root, cfg.device).state_dict())
+        # with EMA the checkpoint's weights are the average; the raw ones are in the train state
+        raw = state["model"] if "model" in state else load_policy(ckpt_root, cfg.device).state_dict()
+        policy.load_state_dict(raw)
         optimizer.load_state_dict(state["optimizer"])
         lr_sched.load_state_dict(state["lr_scheduler"])
         start = int(state["step"])
-    full_config = {"train": json.loads(json.dumps(asdict(cfg), default=str)), "model": json.loads(model_cfg.to_json()),
+    ema = _make_ema(policy, state.get("ema") if cfg.resume else None) if use_ema else None
+    train_fields = {**json.loads(json.dumps(asdict(cfg), default=str)), "ema": use_ema}
+    full_config = {"train": train_fields, "model": json.loads(model_cfg.to_json()),
                    "dataset_dir": str(dataset_dir.resolve()), "episodes": data.num_episodes, "samples": len(data)}
     run_dir.mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(stored_path, json.dumps(full_config, indent=2).encode())
@@ -287,6 +331,8 @@ def train(cfg: TrainConfig) -> TrainSummary:
                 torch.nn.utils.clip_grad_norm_(policy.parameters(), 10.0)
                 optimizer.step()
                 lr_sched.step()
+                if ema is not None:
+                    ema.step(policy.parameters())
                 step += 1
                 n_log += cfg.batch_size
                 loss_value = float(loss.detach())
@@ -303,7 +349,10 @@ def train(cfg: TrainConfig) -> TrainSummary:
                     t_log, n_log = time.time(), 0
                 if step % cfg.save_every == 0 or step == cfg.steps:
                     train_state = {"optimizer": optimizer.state_dict(), "lr_scheduler": lr_sched.state_dict()}
-                    save_checkpoint(ckpt_root, policy, step, train_state, meta)
+                    if ema is None:
+                        save_checkpoint(ckpt_root, policy, step, train_state, meta)
+                    else:
+                        _save_averaged(ckpt_root, policy, ema, step, train_state, meta)
         status = "finished"
     finally:
         bar.close()

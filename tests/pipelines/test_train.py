@@ -10,11 +10,12 @@ import time
 from pathlib import Path
 
 import pytest
-from safetensors.torch import load_file
+import torch
+from safetensors.torch import load_file, save_file
 
 from artibench.cli import main
 from artibench.datasets.catalog import Catalog
-from artibench.models.checkpoint import load_train_state, resolve_checkpoint
+from artibench.models.checkpoint import load_policy, load_train_state, resolve_checkpoint
 from artibench.pipelines.train import TrainConfig, train
 from tests.conftest import tree_digest
 
@@ -111,13 +112,23 @@ def test_a_run_stored_before_a_model_field_existed_resumes(home):
     for path in [run / "train_config.json", *run.glob("checkpoints/step-*/config.json")]:
         doc = json.loads(path.read_text())
         assert doc["model"].pop("contact_frame") is False
+        if "train" in doc:  # nor the weight averaging: such runs trained without it
+            doc["train"].pop("ema")
         path.write_text(json.dumps(doc))
+    for step_dir in run.glob("checkpoints/step-*"):  # their train state held no raw weights or average
+        state = torch.load(step_dir / "train_state.pt", weights_only=False)
+        save_file(state.pop("model"), str(step_dir / "model.safetensors"))
+        state.pop("ema")
+        torch.save(state, step_dir / "train_state.pt")
     longer = ["--steps", "9", *common[2:]]
     refused = subprocess.run(_cli(home, *longer, "--resume", "--contact-frame", "True"), capture_output=True, text=True)
     assert refused.returncode != 0 and "another policy/model config" in refused.stderr
+    refused = subprocess.run(_cli(home, *longer, "--resume", "--ema", "True"), capture_output=True, text=True)
+    assert refused.returncode != 0 and "trained with ema=False" in refused.stderr
     resumed = subprocess.run(_cli(home, *longer, "--resume"), capture_output=True, text=True)
     assert resumed.returncode == 0, resumed.stderr[-2000:]
     assert "resumed at step 6" in resumed.stdout and load_train_state(run)["step"] == 9
+    assert "ema" not in load_train_state(run)
 
 
 def test_a_resume_continues_with_the_stored_model_config(home):
@@ -132,6 +143,24 @@ def test_a_resume_continues_with_the_stored_model_config(home):
     resumed = train(TrainConfig(steps=4, resume=True, **common))  # the preset says 128; the run says 64
     assert resumed.steps == 4 and resumed.start_step == 2
     assert json.loads((resumed.checkpoint / "config.json").read_text())["model"]["n_points"] == 64
+
+
+def test_ema_checkpoints_hold_the_average_and_leave_training_unchanged(home):
+    """The average is what the checkpoint holds; the raw weights it was averaged from are the very
+    weights a run without averaging reaches (averaging never feeds back into training)."""
+    common = dict(preset="tiny", steps=12, batch_size=4, num_workers=0, home=home, progress=False,
+                  wandb_mode="disabled", save_every=6)
+    plain = train(TrainConfig(run_id="no-ema", ema=False, **common))
+    averaged = train(TrainConfig(run_id="ema", **common))  # on by default
+    raw = load_file(str(plain.checkpoint / "model.safetensors"))
+    state = load_train_state(averaged.run_dir)
+    assert json.loads((averaged.run_dir / "train_config.json").read_text())["train"]["ema"] is True
+    assert "ema" not in load_train_state(plain.run_dir) and state["ema"]["optimization_step"] == 12
+    assert all((state["model"][k] == raw[k]).all() for k in raw), "averaging changed the trained weights"
+    avg = load_file(str(averaged.checkpoint / "model.safetensors"))
+    names = [n for n, _ in load_policy(averaged.checkpoint).named_parameters()]
+    assert all((avg[n] == s).all() for n, s in zip(names, state["ema"]["shadow_params"], strict=True))
+    assert any(not (avg[n] == raw[n]).all() for n in names), "the checkpoint holds the raw weights"
 
 
 def test_dp_baseline_trains(home):
