@@ -1,12 +1,16 @@
 """The commit protocol: staged episodes are durable, commits are atomic, debris is removed."""
 
 import json
+import subprocess
+import sys
+import time
 
 import numpy as np
 import pytest
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from artibench.datasets import features as F
+from artibench.datasets import store as store_mod
 from artibench.datasets.episode import EpisodeRecord, episode_uid
 from artibench.datasets.sidecar import SidecarData, sha256_file
 from artibench.datasets.store import DataRoot, DatasetStore, validate_name
@@ -112,10 +116,38 @@ def test_manifest_is_the_source_of_truth(tmp_path):
         assert [r.uid for r in cat.episodes("s/train")] == [rec.uid]
 
 
-def test_one_writer_at_a_time(tmp_path):
+def test_one_writer_at_a_time(tmp_path, monkeypatch):
+    monkeypatch.setattr(store_mod, "LOCK_WAIT_S", 0.5)  # the refusal comes after the wait
     with _store(tmp_path):
         with pytest.raises(RuntimeError, match="another process"):
             _store(tmp_path).__enter__()
+
+
+def test_a_lock_released_within_the_wait_is_taken_and_a_held_one_is_refused(tmp_path, monkeypatch):
+    """A writer that lets go of the lock within ``LOCK_WAIT_S`` (a just-killed job's last process)
+    does not make the dataset busy; one that keeps holding it does, once the wait is over."""
+    monkeypatch.setattr(store_mod, "LOCK_WAIT_S", 4.0)
+    lock = DataRoot(tmp_path).staging_path("s/train") / ".lock"
+    lock.parent.mkdir(parents=True)
+    holder = ("import fcntl, sys, time; f = open(sys.argv[1], 'w'); fcntl.flock(f, fcntl.LOCK_EX); "
+              "print('held', flush=True); time.sleep(float(sys.argv[2]))")
+    for hold_s, taken in ((1.0, True), (30.0, False)):
+        proc = subprocess.Popen([sys.executable, "-c", holder, str(lock), str(hold_s)], stdout=subprocess.PIPE,
+                                text=True)
+        try:
+            assert proc.stdout.readline().strip() == "held"
+            start = time.monotonic()
+            if taken:
+                with _store(tmp_path):
+                    waited = time.monotonic() - start
+                assert 0.5 < waited < 4.0, f"waited {waited:.2f} s for a lock held 1 s"
+            else:
+                with pytest.raises(RuntimeError, match="being written by another process"):
+                    _store(tmp_path).__enter__()
+                assert time.monotonic() - start >= 4.0 and proc.poll() is None
+        finally:
+            proc.kill()
+            proc.wait()
 
 
 def test_dataset_names_are_validated():
