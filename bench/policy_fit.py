@@ -3,9 +3,12 @@
     python bench/policy_fit.py --home H --checkpoint RUN [RUN ...] [--dataset quickstart/open_drawer] [--every 97]
 
 For every ``--every``-th training sample, samples one chunk (DDIM, seed 0) from the stored
-observation and affordance and prints the mean absolute joint-target error over the executed
-``n_action_steps`` (radians, 7 arm joints). A policy that cannot reproduce its own training frames
-open-loop will not succeed closed-loop; this separates "does not fit" from "does not generalise".
+observation and affordance and prints, over the executed ``n_action_steps``, the mean absolute
+joint-target error (radians, 7 arm joints) and the distance between the hand poses the executed
+and the demonstrated targets put the hand in (cm, by forward kinematics). For a hand-space policy
+(``action_space="tcp"``) the executed targets are its chunk after inverse kinematics, as in a rollout.
+A policy that cannot reproduce its own training frames open-loop will not succeed closed-loop; this
+separates "does not fit" from "does not generalise".
 """
 
 from __future__ import annotations
@@ -20,6 +23,7 @@ from artibench.datasets import features as F
 from artibench.datasets.store import DataRoot
 from artibench.models.checkpoint import load_policy, resolve_checkpoint
 from artibench.models.policy_dataset import PolicyDataset
+from artibench.models.tcp_actions import kinematics, tcp_to_joint
 
 INPUTS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.AFFORDANCE_CONTACT, F.AFFORDANCE_TRAJECTORY)
 
@@ -37,15 +41,27 @@ def main() -> None:
         policy = load_policy(ck)
         cfg = policy.config
         data = PolicyDataset(root.dataset_path(args.dataset), args.home, cfg)
-        errs = []
+        errs, hand = [], []
+        kin = kinematics()
         for t in range(0, len(data), args.every):
             item = data[t]
             batch = {k: v[None] for k, v in item.items() if k in INPUTS}
-            chunk = policy.sample_actions(batch, generator=torch.Generator().manual_seed(0))[0]
+            chunk = policy.sample_actions(batch, generator=torch.Generator().manual_seed(0))[0].numpy()
             start = cfg.n_obs_steps - 1
             sl = slice(start, start + cfg.n_action_steps)
-            errs.append((chunk[sl, :7] - item[F.ACTION][sl, :7]).abs().mean().item())
-        print(f"{resolve_checkpoint(ck)}: mean |joint error| {np.mean(errs):.4f} rad, p90 {np.percentile(errs, 90):.4f}"
+            state = item[F.OBS_STATE][-1].numpy()
+            demo = item[F.ACTION][sl].numpy()
+            if cfg.action_space == "tcp":
+                contact = item[F.AFFORDANCE_CONTACT].numpy() if cfg.use_affordance else np.zeros(3)
+                done, demo = tcp_to_joint(chunk[sl], state, contact, kin), demo[:, 10:17]
+            else:
+                done = chunk[sl]
+            errs.append(np.abs(done[:, :7] - demo[:, :7]).mean())
+            fingers = np.tile(state[7:9], (len(demo), 1))
+            a, b = (kin.fk(np.concatenate([q[:, :7], fingers], axis=1))[:, :3, 3] for q in (done, demo))
+            hand.append(np.linalg.norm(a - b, axis=1).mean() * 100)
+        print(f"{resolve_checkpoint(ck)}: mean |joint error| {np.mean(errs):.4f} rad,"
+              f" p90 {np.percentile(errs, 90):.4f}; hand {np.mean(hand):.2f} cm, p90 {np.percentile(hand, 90):.2f}"
               f" over {len(errs)} training samples")
 
 

@@ -5,7 +5,8 @@ One item (To = ``n_obs_steps``, H = ``horizon``, M stored points, L = ``traj_len
 
     observation.state        (To, Ds)     frames t-To+1 … t (LeRobot repeats the first frame at an episode start)
     observation.pointcloud   (To, N * 6)  the first N = ``n_points`` of the M stored points, flat
-    action                   (H, Da)      actions t-To+1 … t+H-To (the last one repeats past the episode end)
+    action                   (H, Da')     actions t-To+1 … t+H-To (the last one repeats past the episode end), in
+                                          the model's action space (hand space: converted once, at load)
     action_is_pad            (H,) bool    True where LeRobot padded past the episode's ends
     episode_index            ()           the LeRobot episode index
     affordance.contact_point (3,)         artidiffusion only: the demonstration's own contact point
@@ -30,6 +31,7 @@ from artibench.datasets.sidecar import read_affordance
 from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
 from artibench.models.artidiffusion.processor import affordance_arrays
+from artibench.models.tcp_actions import joint_to_tcp
 
 # the streams a policy reads; LeRobot also returns index/timestamp/task bookkeeping we drop
 POLICY_KEYS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.ACTION, "action_is_pad", "episode_index")
@@ -141,6 +143,25 @@ class PolicyDataset(Dataset):
         if points < config.n_points:
             raise ValueError(f"{dataset_dir}: clouds hold {points} points; the model config asks n_points="
                              f"{config.n_points}")
+        self._action_range: tuple[np.ndarray, np.ndarray] | None = None
+        if config.action_space == "tcp":
+            self._to_hand_space()
+
+    def _to_hand_space(self) -> None:
+        """Replace the action column the windows read by its hand-space conversion (every table row at
+        once, so a window reads converted rows exactly as it read stored ones, padding included)."""
+        hf, views = self.lerobot.hf_dataset, self.lerobot._views
+        state = np.concatenate(views[F.OBS_STATE].chunks)
+        action = np.concatenate(views[F.ACTION].chunks)
+        episode = np.asarray(hf.data.column("episode_index").to_numpy())
+        contact = np.zeros((len(episode), 3))
+        for ep, (point, _traj) in self.affordance.items():  # dp (no affordance): world-frame positions
+            contact[episode == ep] = point
+        hand = joint_to_tcp(state, action, contact)
+        kept = np.isin(episode, [r.episode_index for r in self.records])
+        self._action_range = hand[kept].min(axis=0), hand[kept].max(axis=0)
+        out = views[F.ACTION]
+        out.chunks = [hand[a:b] for a, b in zip(out.starts[:-1], out.starts[1:], strict=True)]
 
     @property
     def num_episodes(self) -> int:
@@ -162,11 +183,15 @@ class PolicyDataset(Dataset):
         return out
 
     def normalization(self) -> Normalization:
-        """Min/max of state and action over the dataset (LeRobot's stored statistics)."""
+        """Min/max of state and action over the dataset (LeRobot's stored statistics; hand-space actions:
+        over the converted rows of the episodes trained on)."""
         stats = self.lerobot.meta.stats
 
         def vals(key: str, which: str) -> list[float]:
             return [float(v) for v in np.asarray(stats[key][which], dtype=np.float64).ravel()]
 
-        return Normalization(vals(F.OBS_STATE, "min"), vals(F.OBS_STATE, "max"),
-                             vals(F.ACTION, "min"), vals(F.ACTION, "max"))
+        if self._action_range is None:
+            act_lo, act_hi = vals(F.ACTION, "min"), vals(F.ACTION, "max")
+        else:
+            act_lo, act_hi = ([float(v) for v in a] for a in self._action_range)
+        return Normalization(vals(F.OBS_STATE, "min"), vals(F.OBS_STATE, "max"), act_lo, act_hi)

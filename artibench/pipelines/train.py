@@ -56,6 +56,8 @@ class TrainConfig:
     num_inference_steps: int | None = None  # model override: DDIM steps at inference
     n_points: int | None = None  # model override: points fed to PointNet
     contact_frame: bool | None = None  # model override: cloud and hand offsets from the contact point
+    # model override: joint (predict joint targets) | tcp (the hand's target pose too; IK at inference)
+    action_space: Literal["joint", "tcp"] | None = None
     # optimisation steps in all (a resumed run continues to this number); 13000 × 48 samples is 46 min
     # and 37 epochs on ArtiBench-S's 180-demo training split here (docs/BENCHMARKS.md, "A faster default")
     steps: int = 13000
@@ -111,7 +113,7 @@ class TrainConfig:
     def model_overrides(self) -> dict:
         """The model fields this config sets explicitly (the rest come from the preset)."""
         return {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points",
-                               "contact_frame")
+                               "contact_frame", "action_space")
                 if (v := getattr(self, k)) is not None}
 
     def model_config(self) -> ArtiDiffusionConfig:

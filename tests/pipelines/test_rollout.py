@@ -7,10 +7,15 @@ import pytest
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from artibench.agent.controllers import oracle_affordance
+from artibench.datasets import features as F
+from artibench.datasets.lerobot_io import load_dataset
 from artibench.datasets.store import DataRoot, DatasetExistsError
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
+from artibench.models.checkpoint import read_checkpoint_config
+from artibench.models.tcp_actions import kinematics
 from artibench.pipelines.rollout import RolloutConfig, rollout
+from artibench.pipelines.train import TrainConfig, train
 from tests.conftest import tree_digest
 
 
@@ -22,6 +27,22 @@ def test_rollout_runs_the_policy_closed_loop(trained):
     lines = [json.loads(ln) for ln in s.results_path.read_text().splitlines()]
     assert lines[0]["seed"] == 100_000 and lines[0]["affordance"] == "oracle"
     assert "0/1" in s.render() and s.run_id in s.render()
+
+
+def test_a_hand_space_policy_stores_its_space_and_acts_through_joint_targets(home):
+    """``--action-space tcp``: the checkpoint describes its 17-wide actions, and a rollout sends the
+    simulator joint targets (inverse kinematics of the predicted poses) within the arm's limits."""
+    run = train(TrainConfig(preset="tiny", steps=2, batch_size=4, run_id="tcp", num_workers=0, home=home,
+                            progress=False, wandb_mode="disabled", action_space="tcp")).run_dir
+    doc = read_checkpoint_config(run)
+    assert doc["model"]["action_space"] == "tcp" and len(doc["normalization"]["action_min"]) == 17
+    s = rollout(RolloutConfig(checkpoint=run, episodes=1, max_steps=8, progress=False))
+    (row,) = s.episodes
+    assert row["frames"] == 8
+    actions = np.stack([f[F.ACTION].numpy() for f in load_dataset(s.dataset_path, "artibench/x")])
+    assert actions.shape == (8, 8)
+    lo, hi = kinematics()._limits[:7].T
+    assert np.all((actions[:, :7] >= lo - 1e-6) & (actions[:, :7] <= hi + 1e-6))
 
 
 def test_rollouts_are_stored_like_demonstrations(rolled_out):

@@ -16,6 +16,7 @@ import json
 from dataclasses import asdict, dataclass, field, fields, replace
 
 from artibench.datasets.features import ACTION_NAMES, STATE_NAMES
+from artibench.models.tcp_actions import TCP_ACTION_DIM
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,11 @@ class ArtiDiffusionConfig:
     # (in CONTACT_SCALE units), so the condition says where the target part is relative to the hand.
     # artidiffusion only; checkpoints from before the field existed load as False
     contact_frame: bool = False
+    # what a chunk's actions are: "joint" (the stored joint targets + gripper, action_dim wide) or "tcp"
+    # (the hand's target pose + gripper, TCP_ACTION_DIM wide, models/tcp_actions.py): converted from the
+    # stored joint targets by forward kinematics for training and back by inverse kinematics at inference.
+    # Checkpoints from before the field existed load as "joint"
+    action_space: str = "joint"
 
     # --- encoders
     # shared per-point MLP widths, max-pooled. PointNet over 512 points at (64, 128, 256) was half of
@@ -85,6 +91,8 @@ class ArtiDiffusionConfig:
              f"traj_dim={self.traj_dim} must be a multiple of traj_heads={self.traj_heads}")
         need(self.use_affordance or not self.contact_frame,
              "contact_frame=True needs use_affordance=True (the dp baseline has no contact point)")
+        need(self.action_space in ACTION_SPACES,
+             f"action_space={self.action_space!r} is not one of {sorted(ACTION_SPACES)}")
         need(self.num_inference_steps <= self.num_train_timesteps,
              f"num_inference_steps={self.num_inference_steps} must be <= num_train_timesteps="
              f"{self.num_train_timesteps}")
@@ -96,6 +104,11 @@ class ArtiDiffusionConfig:
     @property
     def policy_name(self) -> str:
         return "artidiffusion" if self.use_affordance else "dp"
+
+    @property
+    def output_dim(self) -> int:
+        """Width of one predicted action: ``action_dim`` in joint space, TCP_ACTION_DIM (17) in hand space."""
+        return ACTION_SPACES[self.action_space] or self.action_dim
 
     @property
     def global_cond_dim(self) -> int:
@@ -120,6 +133,8 @@ class ArtiDiffusionConfig:
 
 
 BETA_SCHEDULES = {"linear", "scaled_linear", "squaredcos_cap_v2"}
+#: action space → predicted width (None: the dataset's action width); models/tcp_actions.py for "tcp"
+ACTION_SPACES: dict[str, int | None] = {"joint": None, "tcp": TCP_ACTION_DIM}
 
 #: named model sizes; ``policy`` (artidiffusion | dp) is applied on top with ``make_config``
 PRESETS: dict[str, ArtiDiffusionConfig] = {
@@ -147,7 +162,8 @@ def make_config(policy: str, preset: str = "default", **overrides) -> ArtiDiffus
 
 @dataclass(frozen=True)
 class Normalization:
-    """Min/max of the streams normalised to [-1, 1] (state and action), stored in the checkpoint."""
+    """Min/max of the streams normalised to [-1, 1] (state and action, in the model's action space),
+    stored in the checkpoint."""
 
     state_min: list[float] = field(default_factory=list)
     state_max: list[float] = field(default_factory=list)

@@ -6,7 +6,8 @@ M stored points per cloud, L trajectory waypoints.
 Batch contract (``compute_loss`` and ``sample_actions``), tensors float32:
     observation.state        (B, To, Ds)
     observation.pointcloud   (B, To, M * 6) or (B, To, M, 6)
-    action                   (B, H, Da)       training only; index 0 is the action at obs step 0
+    action                   (B, H, Da')      training only; index 0 is the action at obs step 0; Da' =
+                                              ``output_dim``, in the model's action space
     action_is_pad            (B, H) bool      optional; padded steps are left out of the loss
     affordance.contact_point (B, 3)           artidiffusion only
     affordance.trajectory    (B, L, 3)        artidiffusion only
@@ -36,6 +37,7 @@ from artibench.datasets import features as F_
 from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
 from artibench.models.artidiffusion.encoders import PointNetEncoder, TrajectoryEncoder, mlp
 from artibench.models.artidiffusion.processor import MinMaxNormalizer, affordance_arrays, first_points
+from artibench.models.tcp_actions import tcp_to_joint
 
 SAMPLERS = ("ddim", "ddpm")
 #: the hand's position inside observation.state
@@ -50,7 +52,7 @@ def _unet_config(cfg: ArtiDiffusionConfig) -> SimpleNamespace:
     return SimpleNamespace(
         diffusion_step_embed_dim=cfg.diffusion_step_embed_dim, down_dims=cfg.down_dims,
         kernel_size=cfg.kernel_size, n_groups=cfg.n_groups, use_film_scale_modulation=cfg.use_film_scale_modulation,
-        action_feature=SimpleNamespace(shape=(cfg.action_dim,)))
+        action_feature=SimpleNamespace(shape=(cfg.output_dim,)))
 
 
 class ArtiDiffusionPolicy(nn.Module):
@@ -58,9 +60,9 @@ class ArtiDiffusionPolicy(nn.Module):
 
     def __init__(self, config: ArtiDiffusionConfig, normalization: Normalization):
         super().__init__()
-        if len(normalization.state_min) != config.state_dim or len(normalization.action_min) != config.action_dim:
+        if len(normalization.state_min) != config.state_dim or len(normalization.action_min) != config.output_dim:
             raise ValueError(f"normalization has {len(normalization.state_min)} state / {len(normalization.action_min)}"
-                             f" action dims; the config expects {config.state_dim} / {config.action_dim}")
+                             f" action dims; the config expects {config.state_dim} / {config.output_dim}")
         self.config, self.normalization = config, normalization
         self.normalizer = MinMaxNormalizer(normalization)
         extra = 3 if config.contact_frame else 0  # the offsets from the contact point
@@ -123,7 +125,8 @@ class ArtiDiffusionPolicy(nn.Module):
     @torch.no_grad()
     def sample_actions(self, batch: dict[str, Tensor], sampler: str = "ddim", num_steps: int | None = None,
                        generator: torch.Generator | None = None) -> Tensor:
-        """Denoise a full chunk, (B, H, Da), unnormalised (joint targets + gripper).
+        """Denoise a full chunk, (B, H, output_dim), unnormalised, in the model's action space (joint
+        targets + gripper, or hand poses + gripper: models/tcp_actions.py).
 
         Args:
             sampler: ``ddim`` (deterministic, eta = 0) or ``ddpm`` (stochastic, all K steps by default).
@@ -139,7 +142,7 @@ class ArtiDiffusionPolicy(nn.Module):
             raise ValueError(f"num_steps={steps} must be in [1, {cfg.num_train_timesteps}]")
         cond = self.encode(batch)
         B, device = cond.shape[0], cond.device
-        x = torch.randn((B, cfg.horizon, cfg.action_dim), generator=generator, device=device)
+        x = torch.randn((B, cfg.horizon, cfg.output_dim), generator=generator, device=device)
         scheduler = self.samplers[sampler]
         scheduler.set_timesteps(steps)
         for t in scheduler.timesteps:
@@ -156,7 +159,8 @@ class ArtiDiffusionPolicy(nn.Module):
     @torch.no_grad()
     def predict_action(self, observation: dict, sampler: str = "ddim", num_steps: int | None = None,
                        seed: int = 0) -> np.ndarray:
-        """One observation → the next ``n_action_steps`` actions, (n_action_steps, Da) float32.
+        """One observation → the next ``n_action_steps`` joint-target actions, (n_action_steps, Da) float32
+        (in either action space: a hand-space chunk is converted by inverse kinematics).
 
         Args:
             observation: the current frame, unbatched: ``observation.state`` (Ds,),
@@ -184,4 +188,8 @@ class ArtiDiffusionPolicy(nn.Module):
         gen = torch.Generator(device=device).manual_seed(seed)
         chunk = self.sample_actions(batch, sampler=sampler, num_steps=num_steps, generator=gen)[0]
         start = cfg.n_obs_steps - 1  # the chunk starts at the oldest observation step
-        return chunk[start: start + cfg.n_action_steps].cpu().numpy().astype(np.float32)
+        chunk = chunk[start: start + cfg.n_action_steps].cpu().numpy().astype(np.float32)
+        if cfg.action_space == "tcp":  # hand poses → joint targets, seeded at the arm's joints now
+            contact = batch[F_.AFFORDANCE_CONTACT][0].cpu().numpy() if cfg.use_affordance else np.zeros(3)
+            chunk = tcp_to_joint(chunk, frame[F_.OBS_STATE].numpy(), contact)
+        return chunk
