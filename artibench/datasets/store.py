@@ -41,6 +41,8 @@ from artibench.datasets.sidecar import SidecarData, write_sidecar
 
 #: seconds a writer waits for the dataset lock before it calls the dataset busy
 LOCK_WAIT_S = 10.0
+#: the lock files this process holds (POSIX locks do not exclude their own process)
+_HELD: set[Path] = set()
 
 NAME_RE = re.compile(r"^[a-z0-9][a-z0-9_\-]*(/[a-z0-9][a-z0-9_\-]*)?$")
 MANIFEST = Path("artibench") / "episodes.jsonl"
@@ -140,28 +142,45 @@ class DatasetStore:
         self.link = root.dataset_path(name)
         self.staging = root.staging_path(name)
         self._lock_file = None
+        self._lock_path: Path | None = None
 
     # ------------------------------------------------------------------ lifecycle
     def __enter__(self) -> DatasetStore:
+        """Take the dataset's writer lock: a POSIX record lock (``lockf``) on ``staging/.lock``.
+
+        Not ``flock``: a ``flock`` belongs to the open file, which forked children share, and
+        LeRobot's ``save_episode`` forks video-encoder processes (``ProcessPoolExecutor``). A
+        writer killed mid-save left its lock held by those orphans for longer than the wait
+        (test_generate_crash). A POSIX lock belongs to the process alone and dies with it. It
+        does not exclude the same process, so a process's own holders are kept in ``_HELD``,
+        checked before the file is opened (closing any descriptor of the file would drop the lock).
+        """
+        lock = (self.staging / ".lock").resolve()
+        if lock in _HELD:
+            raise RuntimeError(f"dataset {self.name!r} is being written by another process (this one)")
         self.staging.mkdir(parents=True, exist_ok=True)
-        self._lock_file = open(self.staging / ".lock", "w")
-        # a writer that was just killed can leave the lock held for a moment (a process of its tree
-        # that still has the file open): wait a little before calling the dataset busy
+        self._lock_file = open(lock, "w")
+        # a writer that was just killed can leave the lock held for a moment: wait a little before
+        # calling the dataset busy
         deadline = time.monotonic() + LOCK_WAIT_S
         while True:
             try:
-                fcntl.flock(self._lock_file, fcntl.LOCK_EX | fcntl.LOCK_NB)
+                fcntl.lockf(self._lock_file, fcntl.LOCK_EX | fcntl.LOCK_NB)
                 break
-            except BlockingIOError:
+            except OSError:  # EACCES or EAGAIN: held by another process
                 if time.monotonic() >= deadline:
                     self._lock_file.close()
+                    self._lock_file = None
                     raise RuntimeError(f"dataset {self.name!r} is being written by another process") from None
                 time.sleep(0.1)
+        _HELD.add(lock)
+        self._lock_path = lock
         self._remove_debris()
         return self
 
     def __exit__(self, *exc) -> None:
         if self._lock_file is not None:
+            _HELD.discard(self._lock_path)
             self._lock_file.close()
             self._lock_file = None
 

@@ -1,6 +1,8 @@
 """The commit protocol: staged episodes are durable, commits are atomic, debris is removed."""
 
 import json
+import os
+import signal
 import subprocess
 import sys
 import time
@@ -123,13 +125,37 @@ def test_one_writer_at_a_time(tmp_path, monkeypatch):
             _store(tmp_path).__enter__()
 
 
+def test_the_lock_is_not_inherited_by_forked_children(tmp_path, monkeypatch):
+    """A child forked while a store is open (LeRobot's video encoders are) does not keep the dataset
+    locked once its parent is gone: the lock is the writer process's own."""
+    monkeypatch.setattr(store_mod, "LOCK_WAIT_S", 0.5)
+    code = ("import os, sys, time; from pathlib import Path; from artibench.datasets.store import DataRoot, "
+            "DatasetStore; s = DatasetStore(DataRoot(Path(sys.argv[1])), 's/train', {}, 20).__enter__(); "
+            "pid = os.fork()\n"
+            "if pid == 0: time.sleep(30); os._exit(0)\n"
+            "print(pid, flush=True); time.sleep(30)")
+    proc = subprocess.Popen([sys.executable, "-c", code, str(tmp_path)], stdout=subprocess.PIPE, text=True)
+    child = int(proc.stdout.readline())
+    try:
+        with pytest.raises(RuntimeError, match="another process"):  # the writer is alive: busy
+            _store(tmp_path).__enter__()
+        proc.kill()
+        proc.wait()
+        os.kill(child, 0)  # the forked child still lives, with the lock file open ...
+        with _store(tmp_path):  # ... and the dataset is free
+            pass
+    finally:
+        proc.kill()
+        os.kill(child, signal.SIGKILL)
+
+
 def test_a_lock_released_within_the_wait_is_taken_and_a_held_one_is_refused(tmp_path, monkeypatch):
     """A writer that lets go of the lock within ``LOCK_WAIT_S`` (a just-killed job's last process)
     does not make the dataset busy; one that keeps holding it does, once the wait is over."""
     monkeypatch.setattr(store_mod, "LOCK_WAIT_S", 4.0)
     lock = DataRoot(tmp_path).staging_path("s/train") / ".lock"
     lock.parent.mkdir(parents=True)
-    holder = ("import fcntl, sys, time; f = open(sys.argv[1], 'w'); fcntl.flock(f, fcntl.LOCK_EX); "
+    holder = ("import fcntl, sys, time; f = open(sys.argv[1], 'w'); fcntl.lockf(f, fcntl.LOCK_EX); "
               "print('held', flush=True); time.sleep(float(sys.argv[2]))")
     for hold_s, taken in ((1.0, True), (30.0, False)):
         proc = subprocess.Popen([sys.executable, "-c", holder, str(lock), str(hold_s)], stdout=subprocess.PIPE,
