@@ -189,7 +189,7 @@ class ArtiDiffusionPolicy(nn.Module):
         chunk = self.sample_actions(batch, sampler=sampler, num_steps=num_steps, generator=gen)[0]
         start = cfg.n_obs_steps - 1  # the chunk starts at the oldest observation step
         chunk = chunk[start: start + cfg.n_action_steps].cpu().numpy().astype(np.float32)
-        if cfg.action_space == "tcp":  # hand poses → joint targets, seeded at the arm's joints now
+        if cfg.action_space == "tcp":  # hand poses → joint targets (IK seeded at the predicted joints)
             contact = batch[F_.AFFORDANCE_CONTACT][0].cpu().numpy() if cfg.use_affordance else np.zeros(3)
             chunk = tcp_to_joint(chunk, frame[F_.OBS_STATE].numpy(), contact)
         return chunk
