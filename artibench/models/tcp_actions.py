@@ -102,7 +102,7 @@ class PandaKinematics:
 
 @lru_cache(maxsize=1)
 def kinematics() -> PandaKinematics:
-    """The process's one kinematics model (loading the description takes ~0.1 s)."""
+    """The process's one kinematics model, built on first use (it imports ManiSkill for its asset path)."""
     return PandaKinematics()
 
 
