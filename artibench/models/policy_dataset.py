@@ -84,6 +84,16 @@ class _ColumnViews:
                        if len(c)]
         self.starts = np.cumsum([0] + [len(c) for c in self.chunks])
 
+    def table(self) -> np.ndarray:
+        """Every row of the table, in table order, (rows, width) (a copy)."""
+        return np.concatenate(self.chunks)
+
+    def replace(self, table_rows: np.ndarray) -> None:
+        """Serve ``table_rows`` (one row per row of the table, in table order) instead of the column."""
+        if len(table_rows) != self.starts[-1]:
+            raise ValueError(f"a replacement column needs {self.starts[-1]} rows, got {len(table_rows)}")
+        self.chunks = [table_rows[a:b] for a, b in zip(self.starts[:-1], self.starts[1:], strict=True)]
+
     def rows(self, rows: list[int]) -> np.ndarray:
         r = np.asarray(rows, dtype=np.int64)
         if self._index is not None:
@@ -151,8 +161,7 @@ class PolicyDataset(Dataset):
         """Replace the action column the windows read by its hand-space conversion (every table row at
         once, so a window reads converted rows exactly as it read stored ones, padding included)."""
         hf, views = self.lerobot.hf_dataset, self.lerobot._views
-        state = np.concatenate(views[F.OBS_STATE].chunks)
-        action = np.concatenate(views[F.ACTION].chunks)
+        state, action = views[F.OBS_STATE].table(), views[F.ACTION].table()
         episode = np.asarray(hf.data.column("episode_index").to_numpy())
         contact = np.zeros((len(episode), 3))
         for ep, (point, _traj) in self.affordance.items():  # dp (no affordance): world-frame positions
@@ -160,8 +169,7 @@ class PolicyDataset(Dataset):
         hand = joint_to_tcp(state, action, contact)
         kept = np.isin(episode, [r.episode_index for r in self.records])
         self._action_range = hand[kept].min(axis=0), hand[kept].max(axis=0)
-        out = views[F.ACTION]
-        out.chunks = [hand[a:b] for a, b in zip(out.starts[:-1], out.starts[1:], strict=True)]
+        views[F.ACTION].replace(hand)
 
     @property
     def num_episodes(self) -> int:

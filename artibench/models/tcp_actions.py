@@ -34,6 +34,7 @@ from __future__ import annotations
 from functools import lru_cache
 
 import numpy as np
+from scipy.spatial.transform import Rotation
 
 from artibench.datasets import features as F
 
@@ -108,14 +109,9 @@ def kinematics() -> PandaKinematics:
 
 # ---------------------------------------------------------------- rotation and pose helpers
 def quat_to_matrix(q: np.ndarray) -> np.ndarray:
-    """(N, 4) unit quaternions (w, x, y, z) → (N, 3, 3)."""
+    """(N, 4) quaternions (w, x, y, z, ManiSkill's order; normalised here) → (N, 3, 3), by scipy."""
     q = np.asarray(q, dtype=np.float64)
-    q = q / np.linalg.norm(q, axis=-1, keepdims=True)
-    w, x, y, z = q.T
-    return np.stack([
-        np.stack([1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)], -1),
-        np.stack([2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)], -1),
-        np.stack([2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)], -1)], axis=-2)
+    return Rotation.from_quat(q[:, [1, 2, 3, 0]]).as_matrix()  # scipy's order is (x, y, z, w)
 
 
 def rot6d(R: np.ndarray) -> np.ndarray:
