@@ -6,7 +6,8 @@ For every ``--every``-th training sample, samples one chunk (DDIM, seed 0) from 
 observation and affordance and prints, over the executed ``n_action_steps``, the mean absolute
 joint-target error (radians, 7 arm joints) and the distance between the hand poses the executed
 and the demonstrated targets put the hand in (cm, by forward kinematics). For a hand-space policy
-(``action_space="tcp"``) the executed targets are its chunk after inverse kinematics, as in a rollout.
+(``action_space="tcp"``) the executed targets are its chunk after inverse kinematics, as in a rollout;
+for relative actions (``"delta"``) its offsets added to the current joints.
 A policy that cannot reproduce its own training frames open-loop will not succeed closed-loop; this
 separates "does not fit" from "does not generalise".
 """
@@ -23,7 +24,8 @@ from artibench.datasets import features as F
 from artibench.datasets.store import DataRoot
 from artibench.models.checkpoint import load_policy, resolve_checkpoint
 from artibench.models.policy_dataset import PolicyDataset
-from artibench.models.tcp_actions import kinematics, tcp_to_joint
+from artibench.models.relative_actions import to_absolute
+from artibench.models.tcp_actions import kinematics
 
 INPUTS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.AFFORDANCE_CONTACT, F.AFFORDANCE_TRAJECTORY)
 
@@ -51,11 +53,12 @@ def main() -> None:
             sl = slice(start, start + cfg.n_action_steps)
             state = item[F.OBS_STATE][-1].numpy()
             demo = item[F.ACTION][sl].numpy()
+            contact = item[F.AFFORDANCE_CONTACT].numpy() if cfg.use_affordance else np.zeros(3)
+            done = policy.joint_targets(chunk[sl], state, contact)
             if cfg.action_space == "tcp":
-                contact = item[F.AFFORDANCE_CONTACT].numpy() if cfg.use_affordance else np.zeros(3)
-                done, demo = tcp_to_joint(chunk[sl], state, contact, kin), demo[:, 10:17]
-            else:
-                done = chunk[sl]
+                demo = demo[:, 10:17]
+            elif cfg.action_space == "delta":
+                demo = to_absolute(demo, state)
             errs.append(np.abs(done[:, :7] - demo[:, :7]).mean())
             fingers = np.tile(state[7:9], (len(demo), 1))
             a, b = (kin.fk(np.concatenate([q[:, :7], fingers], axis=1))[:, :3, 3] for q in (done, demo))

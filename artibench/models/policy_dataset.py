@@ -31,6 +31,7 @@ from artibench.datasets.sidecar import read_affordance
 from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
 from artibench.models.artidiffusion.processor import affordance_arrays
+from artibench.models.relative_actions import relative_range, to_relative
 from artibench.models.tcp_actions import joint_to_tcp
 
 # the streams a policy reads; LeRobot also returns index/timestamp/task bookkeeping we drop
@@ -156,6 +157,12 @@ class PolicyDataset(Dataset):
         self._action_range: tuple[np.ndarray, np.ndarray] | None = None
         if config.action_space == "tcp":
             self._to_hand_space()
+        elif config.action_space == "delta":
+            views = self.lerobot._views
+            episode = np.asarray(self.lerobot.hf_dataset.data.column("episode_index").to_numpy())
+            kept_rows = np.isin(episode, [r.episode_index for r in kept])
+            self._action_range = relative_range(views[F.OBS_STATE].table(), views[F.ACTION].table(), episode,
+                                                kept_rows, config.n_obs_steps, config.horizon)
 
     def _to_hand_space(self) -> None:
         """Replace the action column the windows read by its hand-space conversion (every table row at
@@ -181,6 +188,8 @@ class PolicyDataset(Dataset):
     def __getitem__(self, idx: int) -> dict[str, torch.Tensor]:
         item = self.lerobot[idx]
         out = {k: item[k] for k in POLICY_KEYS}
+        if self.config.action_space == "delta":  # offsets from the window's current joints
+            out[F.ACTION] = torch.from_numpy(to_relative(out[F.ACTION].numpy(), out[F.OBS_STATE][-1].numpy()))
         # only the prefix the model reads (clouds are stored farthest-point ordered, M * 6 flat):
         # shipping all M points to the training process would cost M / n_points times the copy
         out[F.OBS_POINTCLOUD] = out[F.OBS_POINTCLOUD][..., : self.config.n_points * 6]
@@ -192,7 +201,7 @@ class PolicyDataset(Dataset):
 
     def normalization(self) -> Normalization:
         """Min/max of state and action over the dataset (LeRobot's stored statistics; hand-space actions:
-        over the converted rows of the episodes trained on)."""
+        over the converted rows of the episodes trained on; relative actions: over every window's)."""
         stats = self.lerobot.meta.stats
 
         def vals(key: str, which: str) -> list[float]:

@@ -64,6 +64,11 @@ class PandaKinematics:
         self._limits = np.array([[float(limits[n].get("lower")), float(limits[n].get("upper"))]
                                  for n in F.PANDA_JOINTS])  # (9, 2)
 
+    @property
+    def limits(self) -> np.ndarray:
+        """(9, 2) lower and upper position limits of the joints, observation.state's order (a copy)."""
+        return self._limits.copy()
+
     def fk(self, q: np.ndarray) -> np.ndarray:
         """(N, 9) joint positions → (N, 4, 4) TCP poses in the base frame."""
         out = np.empty((len(q), 4, 4))

@@ -57,7 +57,8 @@ class TrainConfig:
     n_points: int | None = None  # model override: points fed to PointNet
     contact_frame: bool | None = None  # model override: cloud and hand offsets from the contact point
     # model override: joint (predict joint targets) | tcp (the hand's target pose too; IK at inference)
-    action_space: Literal["joint", "tcp"] | None = None
+    # | delta (joint targets as offsets from the current joints)
+    action_space: Literal["joint", "tcp", "delta"] | None = None
     # optimisation steps in all (a resumed run continues to this number); 13000 × 48 samples is 46 min
     # and 37 epochs on ArtiBench-S's 180-demo training split here (docs/BENCHMARKS.md, "A faster default")
     steps: int = 13000

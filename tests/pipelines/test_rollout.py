@@ -29,13 +29,15 @@ def test_rollout_runs_the_policy_closed_loop(trained):
     assert "0/1" in s.render() and s.run_id in s.render()
 
 
-def test_a_hand_space_policy_stores_its_space_and_acts_through_joint_targets(home):
-    """``--action-space tcp``: the checkpoint describes its 17-wide actions, and a rollout sends the
-    simulator joint targets (inverse kinematics of the predicted poses) within the arm's limits."""
-    run = train(TrainConfig(preset="tiny", steps=2, batch_size=4, run_id="tcp", num_workers=0, home=home,
-                            progress=False, wandb_mode="disabled", action_space="tcp")).run_dir
+@pytest.mark.parametrize("space, width", [("tcp", 17), ("delta", 8)])
+def test_a_policy_in_another_action_space_stores_it_and_acts_through_joint_targets(home, space, width):
+    """``--action-space tcp`` / ``delta``: the checkpoint describes its actions (17-wide hand poses,
+    8-wide offsets), and a rollout sends the simulator joint targets (inverse kinematics of the
+    predicted poses, offsets added to the joints) within the arm's limits."""
+    run = train(TrainConfig(preset="tiny", steps=2, batch_size=4, run_id=space, num_workers=0, home=home,
+                            progress=False, wandb_mode="disabled", action_space=space)).run_dir
     doc = read_checkpoint_config(run)
-    assert doc["model"]["action_space"] == "tcp" and len(doc["normalization"]["action_min"]) == 17
+    assert doc["model"]["action_space"] == space and len(doc["normalization"]["action_min"]) == width
     s = rollout(RolloutConfig(checkpoint=run, episodes=1, max_steps=8, progress=False))
     (row,) = s.episodes
     assert row["frames"] == 8

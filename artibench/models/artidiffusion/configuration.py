@@ -36,9 +36,10 @@ class ArtiDiffusionConfig:
     # (in CONTACT_SCALE units), so the condition says where the target part is relative to the hand.
     # artidiffusion only; checkpoints from before the field existed load as False
     contact_frame: bool = False
-    # what a chunk's actions are: "joint" (the stored joint targets + gripper, action_dim wide) or "tcp"
-    # (the hand's target pose + gripper, TCP_ACTION_DIM wide, models/tcp_actions.py): converted from the
-    # stored joint targets by forward kinematics for training and back by inverse kinematics at inference.
+    # what a chunk's actions are: "joint" (the stored joint targets + gripper, action_dim wide), "tcp"
+    # (the hand's target pose + gripper, TCP_ACTION_DIM wide, models/tcp_actions.py: converted from the
+    # stored joint targets by forward kinematics for training and back by inverse kinematics at inference)
+    # or "delta" (the joint targets as offsets from the current joints, models/relative_actions.py).
     # Checkpoints from before the field existed load as "joint"
     action_space: str = "joint"
 
@@ -133,8 +134,9 @@ class ArtiDiffusionConfig:
 
 
 BETA_SCHEDULES = {"linear", "scaled_linear", "squaredcos_cap_v2"}
-#: action space → predicted width (None: the dataset's action width); models/tcp_actions.py for "tcp"
-ACTION_SPACES: dict[str, int | None] = {"joint": None, "tcp": TCP_ACTION_DIM}
+#: action space → predicted width (None: the dataset's action width); models/tcp_actions.py for "tcp",
+#: models/relative_actions.py for "delta"
+ACTION_SPACES: dict[str, int | None] = {"joint": None, "tcp": TCP_ACTION_DIM, "delta": None}
 
 #: named model sizes; ``policy`` (artidiffusion | dp) is applied on top with ``make_config``
 PRESETS: dict[str, ArtiDiffusionConfig] = {

@@ -37,7 +37,8 @@ from artibench.datasets import features as F_
 from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
 from artibench.models.artidiffusion.encoders import PointNetEncoder, TrajectoryEncoder, mlp
 from artibench.models.artidiffusion.processor import MinMaxNormalizer, affordance_arrays, first_points
-from artibench.models.tcp_actions import tcp_to_joint
+from artibench.models.relative_actions import to_absolute
+from artibench.models.tcp_actions import kinematics, tcp_to_joint
 
 SAMPLERS = ("ddim", "ddpm")
 #: the hand's position inside observation.state
@@ -160,7 +161,7 @@ class ArtiDiffusionPolicy(nn.Module):
     def predict_action(self, observation: dict, sampler: str = "ddim", num_steps: int | None = None,
                        seed: int = 0) -> np.ndarray:
         """One observation → the next ``n_action_steps`` joint-target actions, (n_action_steps, Da) float32
-        (in either action space: a hand-space chunk is converted by inverse kinematics).
+        (in every action space: ``joint_targets`` converts the chunk).
 
         Args:
             observation: the current frame, unbatched: ``observation.state`` (Ds,),
@@ -189,7 +190,17 @@ class ArtiDiffusionPolicy(nn.Module):
         chunk = self.sample_actions(batch, sampler=sampler, num_steps=num_steps, generator=gen)[0]
         start = cfg.n_obs_steps - 1  # the chunk starts at the oldest observation step
         chunk = chunk[start: start + cfg.n_action_steps].cpu().numpy().astype(np.float32)
-        if cfg.action_space == "tcp":  # hand poses → joint targets (IK seeded at the predicted joints)
-            contact = batch[F_.AFFORDANCE_CONTACT][0].cpu().numpy() if cfg.use_affordance else np.zeros(3)
-            chunk = tcp_to_joint(chunk, frame[F_.OBS_STATE].numpy(), contact)
-        return chunk
+        contact = batch[F_.AFFORDANCE_CONTACT][0].cpu().numpy() if cfg.use_affordance else np.zeros(3)
+        return self.joint_targets(chunk, frame[F_.OBS_STATE].numpy(), contact)
+
+    def joint_targets(self, chunk: np.ndarray, state: np.ndarray, contact: np.ndarray) -> np.ndarray:
+        """A chunk in the model's action space, (n, output_dim) → the controller's joint targets + gripper,
+        (n, Da) float32: hand poses by inverse kinematics (seeded at the predicted joints), offsets
+        added to the current joints (and held within the arm's limits). ``state`` (Ds,) is the
+        current frame; ``contact`` (3,) the contact point (zeros without an affordance)."""
+        space = self.config.action_space
+        if space == "tcp":
+            return tcp_to_joint(chunk, state, contact)
+        if space == "delta":
+            return to_absolute(chunk, state, kinematics().limits[:7])
+        return np.asarray(chunk, dtype=np.float32)
