@@ -5,8 +5,9 @@ chunk taken at frame ``t``, ``a[t+k][:7] − q[t][:7]`` for the seven arm joints
 as stored: the same (8,) width as the dataset's actions. The stored action stream and the
 ``pd_joint_pos`` controller are unchanged; the offsets are added back at inference.
 
-Why: the stored targets lead the arm by up to ~0.15 rad while it moves (the PD controller's lag,
-about 2.5 frames of motion, measured on the suite's demos), and min/max normalisation of absolute
+Why: while the arm moves, the stored targets lead it by a median 0.15 rad (norm over the seven
+joints, p90 0.22; the PD controller's lag, 2.5 frames of motion; measured over the 14 346 moving
+frames of ArtiBench-S's 180-demo training split), and min/max normalisation of absolute
 targets spreads each joint's whole workspace (several radians) over [−1, 1]. The suite policy of
 run ``ad-tcp`` under-predicted that lead on its own training frames (its first executed target's
 lead projected on the demonstrated one: median 0.80; docs/BENCHMARKS.md), and a lead too short on
