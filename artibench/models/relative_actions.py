@@ -15,6 +15,10 @@ every chunk is an approach too slow. Offsets from the current joints span only t
 one chunk, so the same normalised error is several times fewer radians. This is the relative
 action representation of Chi et al., "Universal Manipulation Interface" (2024).
 
+Measured on that split (docs/BENCHMARKS.md, "Relative actions"): the first step's lead ratio is
+0.89 against the joint-space policy's 0.85, and the openings on the demos' own scenes are 4/12
+against its 5/12, so the option is off by default.
+
 Written here: LeRobot's dataset returns absolute windows and its normalisation is per stored
 column, while these offsets depend on the window's current frame.
 """
