@@ -158,25 +158,27 @@ class PolicyDataset(Dataset):
         if config.action_space == "tcp":
             self._to_hand_space()
         elif config.action_space == "delta":
-            views = self.lerobot._views
-            episode = np.asarray(self.lerobot.hf_dataset.data.column("episode_index").to_numpy())
-            kept_rows = np.isin(episode, [r.episode_index for r in kept])
-            self._action_range = relative_range(views[F.OBS_STATE].table(), views[F.ACTION].table(), episode,
-                                                kept_rows, config.n_obs_steps, config.horizon)
+            state, action, episode, kept_rows = self._table()
+            self._action_range = relative_range(state, action, episode, kept_rows, config.n_obs_steps,
+                                                config.horizon)
+
+    def _table(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+        """Every table row's state, action and episode index, and whether its episode is trained on."""
+        views = self.lerobot._views
+        episode = np.asarray(self.lerobot.hf_dataset.data.column("episode_index").to_numpy())
+        kept = np.isin(episode, [r.episode_index for r in self.records])
+        return views[F.OBS_STATE].table(), views[F.ACTION].table(), episode, kept
 
     def _to_hand_space(self) -> None:
         """Replace the action column the windows read by its hand-space conversion (every table row at
         once, so a window reads converted rows exactly as it read stored ones, padding included)."""
-        hf, views = self.lerobot.hf_dataset, self.lerobot._views
-        state, action = views[F.OBS_STATE].table(), views[F.ACTION].table()
-        episode = np.asarray(hf.data.column("episode_index").to_numpy())
+        state, action, episode, kept = self._table()
         contact = np.zeros((len(episode), 3))
         for ep, (point, _traj) in self.affordance.items():  # dp (no affordance): world-frame positions
             contact[episode == ep] = point
         hand = joint_to_tcp(state, action, contact)
-        kept = np.isin(episode, [r.episode_index for r in self.records])
         self._action_range = hand[kept].min(axis=0), hand[kept].max(axis=0)
-        views[F.ACTION].replace(hand)
+        self.lerobot._views[F.ACTION].replace(hand)
 
     @property
     def num_episodes(self) -> int:
