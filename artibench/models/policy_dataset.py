@@ -73,9 +73,15 @@ class _ColumnViews:
     """Rows of one fixed-size-list float column as numpy, without copying the memory-mapped table.
 
     ``rows(r)`` → (len(r), width) float32 for logical rows ``r`` of the ``datasets.Dataset``.
+
+    Pickled (a DataLoader worker under the ``spawn`` start method, macOS' and Windows' default), a
+    view of the stored column travels as its ``datasets.Dataset``, which pickles its memory-mapped
+    table by file path, and is rebuilt on arrival: pickling the arrays would copy the column (413 MB
+    of clouds for ArtiBench-S's training split, measured). A replaced column travels as its rows.
     """
 
     def __init__(self, hf, key: str):
+        self._hf, self._key, self._replaced = hf, key, False
         if hf._indices is not None:  # a filtered view: map logical rows to the table's rows
             self._index = np.asarray(hf._indices.column(0).to_numpy())
         else:
@@ -94,6 +100,18 @@ class _ColumnViews:
         if len(table_rows) != self.starts[-1]:
             raise ValueError(f"a replacement column needs {self.starts[-1]} rows, got {len(table_rows)}")
         self.chunks = [table_rows[a:b] for a, b in zip(self.starts[:-1], self.starts[1:], strict=True)]
+        self._replaced = True
+
+    def __getstate__(self) -> dict:
+        if self._replaced:
+            return self.__dict__
+        return {"_hf": self._hf, "_key": self._key}
+
+    def __setstate__(self, state: dict) -> None:
+        if "chunks" in state:
+            self.__dict__.update(state)
+        else:
+            self.__init__(state["_hf"], state["_key"])
 
     def rows(self, rows: list[int]) -> np.ndarray:
         r = np.asarray(rows, dtype=np.int64)

@@ -1,9 +1,12 @@
 """The training view reads LeRobot's windows and joins each episode's own affordance."""
 
+import pickle
+
 import numpy as np
 import pytest
 import torch
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
+from torch.utils.data import DataLoader
 
 from artibench.datasets import features as F
 from artibench.datasets.lerobot_io import load_dataset
@@ -64,3 +67,20 @@ def test_dp_needs_no_affordance_and_bad_inputs_are_named(generated, tmp_path):
         PolicyDataset(tmp_path, home, make_config("dp", "tiny"))
     with pytest.raises(ValueError, match="clouds hold 256 points; the model config asks n_points=512"):
         PolicyDataset(summary.dataset_path, home, make_config("dp", "default", n_points=512))
+
+
+@pytest.mark.parametrize("space", ["joint", "tcp"])
+def test_a_spawned_loader_worker_reads_the_same_items_without_copying_the_columns(generated, space):
+    """Under the ``spawn`` start method (macOS' default) the dataset is pickled into each worker: the
+    stored columns travel as the memory-mapped dataset, not as arrays; a converted one as its rows."""
+    home, summary = generated
+    cfg = make_config("artidiffusion", "tiny", n_obs_steps=2, horizon=8, n_action_steps=4, action_space=space)
+    data = PolicyDataset(summary.dataset_path, home, cfg)
+    column_bytes = sum(c.nbytes for c in data.lerobot._views[F.OBS_POINTCLOUD].chunks)
+    assert len(pickle.dumps(data)) < column_bytes / 4
+    loader = DataLoader(data, batch_size=6, shuffle=False, num_workers=1, multiprocessing_context="spawn")
+    got = next(iter(loader))
+    for i in range(6):
+        want = data[i]
+        for key, value in want.items():
+            assert torch.equal(got[key][i], value), (space, i, key)
