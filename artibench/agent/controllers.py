@@ -61,14 +61,21 @@ class PolicyController:
         if t >= self.max_steps or (t > 0 and bool(self.env.evaluate()["success"][0])):
             return None  # stop once the task's predicate holds, like ManiSkill's evaluation
         if not self.queue:
-            observation = {F.OBS_STATE: robot_state(obs),
-                           F.OBS_POINTCLOUD: fuse_pointcloud(obs, self.env, self.recorder, self.ground)}
+            observation = self._observation(obs)
             if self.affordance is not None:
                 observation["affordance"] = self.affordance
             start = time.perf_counter()
             self.queue = list(self.policy.predict_action(observation, self.sampler, self.num_steps, seed=t))
             self.chunk_ms.append((time.perf_counter() - start) * 1000)
+        elif len(self.queue) < self.policy.config.n_obs_steps:
+            # a frame the next chunk's condition holds (the last n_obs_steps - 1 before it): the
+            # training windows are consecutive frames; fusing only these saves the other frames' fusion
+            self.policy.observe(self._observation(obs))
         return self.queue.pop(0)
+
+    def _observation(self, obs: dict) -> dict:
+        return {F.OBS_STATE: robot_state(obs),
+                F.OBS_POINTCLOUD: fuse_pointcloud(obs, self.env, self.recorder, self.ground)}
 
     def summary(self) -> dict:
         """The sidecar's plan (one policy step over the whole episode) and the affordance it was given."""

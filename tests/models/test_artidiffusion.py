@@ -96,6 +96,15 @@ def test_predict_action_contract_and_history():
     assert chunk.shape == (4, 8) and chunk.dtype == np.float32
     policy.reset()
     assert np.array_equal(policy.predict_action(obs, seed=3), chunk)
+    # a frame passed to observe() is in the next condition, as one passed to predict_action is
+    earlier = {**obs, F.OBS_STATE: np.full(16, 0.5, np.float32)}
+    policy.reset()
+    policy.observe(earlier)
+    after_observe = policy.predict_action(obs, seed=3)
+    policy.reset()
+    policy.predict_action(earlier)
+    assert np.array_equal(policy.predict_action(obs, seed=3), after_observe)
+    assert not np.array_equal(after_observe, chunk)
     with pytest.raises(ValueError, match="needs observation\\['affordance'\\]"):
         policy.predict_action({k: v for k, v in obs.items() if k != "affordance"})
 

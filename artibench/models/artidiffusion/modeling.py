@@ -157,6 +157,25 @@ class ArtiDiffusionPolicy(nn.Module):
         """Forget the observation history (call at every episode start)."""
         self._history.clear()
 
+    def observe(self, observation: dict) -> None:
+        """Add a frame to the history without sampling: a frame a chunk's action was executed on.
+
+        Training windows hold consecutive frames (LeRobot's ``delta_timestamps``), so with
+        ``n_obs_steps`` > 1 every frame between two chunks must pass through here (or through
+        ``predict_action``); else the condition would hold frames ``n_action_steps`` apart. Only
+        ``observation.state`` and ``observation.pointcloud`` are read.
+        """
+        self._push(observation)
+
+    def _push(self, observation: dict) -> dict[str, Tensor]:
+        frame = {k: torch.as_tensor(np.asarray(observation[k], dtype=np.float32))
+                 for k in (F_.OBS_STATE, F_.OBS_POINTCLOUD)}
+        if not self._history:
+            self._history.extend([frame] * self.config.n_obs_steps)
+        else:
+            self._history.append(frame)
+        return frame
+
     @torch.no_grad()
     def predict_action(self, observation: dict, sampler: str = "ddim", num_steps: int | None = None,
                        seed: int = 0) -> np.ndarray:
@@ -167,17 +186,13 @@ class ArtiDiffusionPolicy(nn.Module):
             observation: the current frame, unbatched: ``observation.state`` (Ds,),
                 ``observation.pointcloud`` (M, 6) or (M * 6,), and for artidiffusion an
                 ``affordance`` dict with ``contact_point`` (3,) and ``trajectory`` (K, 3), world frame.
-                The last ``n_obs_steps`` frames passed since ``reset`` form the condition (the first
-                frame is repeated until there are enough, as LeRobot's padding does).
+                The last ``n_obs_steps`` frames passed since ``reset`` (here or to ``observe``) form
+                the condition (the first frame is repeated until there are enough, as LeRobot's
+                padding does).
             seed: seeds the initial noise, so a given history always gives the same chunk.
         """
         cfg = self.config
-        frame = {k: torch.as_tensor(np.asarray(observation[k], dtype=np.float32))
-                 for k in (F_.OBS_STATE, F_.OBS_POINTCLOUD)}
-        if not self._history:
-            self._history.extend([frame] * cfg.n_obs_steps)
-        else:
-            self._history.append(frame)
+        frame = self._push(observation)
         device = next(self.parameters()).device
         batch = {k: torch.stack([h[k] for h in self._history])[None].to(device) for k in frame}
         if cfg.use_affordance:

@@ -1,0 +1,49 @@
+"""The policy controller gives a multi-frame policy the consecutive frames its training windows held."""
+
+import numpy as np
+import torch
+
+from artibench.agent.controllers import PolicyController
+from artibench.datasets import features as F
+from artibench.datasets.tasks import get_task
+from artibench.envs.factory import make_env
+from artibench.envs.recorder import RecorderConfig, robot_state
+from artibench.models.artidiffusion import Normalization, make_config
+from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy
+
+NORM = Normalization([-3.0] * 16, [3.0] * 16, [-3.0] * 8, [3.0] * 8)
+
+
+def test_the_condition_of_every_chunk_holds_the_frames_just_before_it():
+    """``n_obs_steps`` = 3, 4 actions per chunk: each chunk after the first is conditioned on the two
+    frames before its own (as LeRobot's observation window at training), not on the frames the
+    earlier chunks started from."""
+    cfg = make_config("dp", "tiny", n_obs_steps=3, horizon=8, n_action_steps=4)
+    torch.manual_seed(0)
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    conditions: list[list[np.ndarray]] = []
+    predict = policy.predict_action
+
+    def recording(observation, *args, **kwargs):
+        chunk = predict(observation, *args, **kwargs)
+        conditions.append([h[F.OBS_STATE].numpy().copy() for h in policy._history])
+        return chunk
+
+    policy.predict_action = recording
+    env = make_env(get_task("open_drawer"))
+    try:
+        obs, _ = env.reset(seed=0)
+        ctl = PolicyController(policy, None, RecorderConfig(n_points=cfg.n_points), max_steps=9)
+        ctl.reset(env.unwrapped)
+        states = []
+        for t in range(9):
+            states.append(robot_state(obs).astype(np.float32))
+            action = ctl.act(t, obs)
+            obs, *_ = env.step(action)
+    finally:
+        env.close()
+    assert len(conditions) == 3  # chunks planned at frames 0, 4 and 8
+    np.testing.assert_array_equal(np.stack(conditions[0]), np.stack([states[0]] * 3))  # LeRobot's start padding
+    for chunk, t in ((1, 4), (2, 8)):
+        np.testing.assert_array_equal(np.stack(conditions[chunk]), np.stack(states[t - 2: t + 1]))
+    assert not np.array_equal(states[3], states[4])  # the arm moved: the frames are told apart
