@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import signal
 import sys
 from pathlib import Path
 from typing import Annotated, Literal
@@ -133,8 +134,24 @@ def doctor_cmd(cfg: Annotated[DoctorConfig, Flags]) -> None:
     print(doctor(cfg).render())
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM (``kill``, a batch scheduler's stop) delivered as Ctrl-C is: the pipelines' cleanup
+    runs (staged episodes committed, the catalog run marked ``killed``, W&B closed) instead of the
+    process vanishing with its run left ``running``."""
+
+    def __init__(self, signum: int):
+        super().__init__(f"signal {signum}")
+        self.signum = signum
+
+
+def _terminate(signum: int, _frame) -> None:
+    raise Terminated(signum)
+
+
 def main(argv: list[str] | None = None) -> int:
-    """Entry point of the console script. Returns the exit code."""
+    """Entry point of the console script. Returns the exit code (128 + the signal's number when
+    stopped by SIGINT or SIGTERM)."""
+    signal.signal(signal.SIGTERM, _terminate)
     commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
                 "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
                 "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd,
@@ -146,6 +163,11 @@ def main(argv: list[str] | None = None) -> int:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"artibench: error: {msg}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as exc:
+        signum = getattr(exc, "signum", signal.SIGINT)
+        print(f"artibench: stopped by {signal.Signals(signum).name}; what finished is kept "
+              "(the same command with --resume continues)", file=sys.stderr)
+        return 128 + signum
     return 0
 
 

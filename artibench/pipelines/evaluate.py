@@ -221,6 +221,9 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 bar.update(len(outcomes))
                 bar.set_postfix(success=f"{wins}/{new}")
             status = "finished"
+        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
+            status = "killed"
+            raise
         finally:
             close_eval_scene()
             bar.close()

@@ -161,6 +161,9 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
                 ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, f"{name}:{ckpt}")
                 store.stage(record, ep.frames if ep.num_frames else None, ep.sidecar)
             status = "finished"
+        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
+            status = "killed"
+            raise
         finally:
             env.close()
             with root.catalog() as catalog:

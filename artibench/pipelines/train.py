@@ -357,6 +357,9 @@ def train(cfg: TrainConfig) -> TrainSummary:
                     else:
                         _save_averaged(ckpt_root, policy, ema, step, train_state, meta)
         status = "finished"
+    except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
+        status = "killed"
+        raise
     finally:
         bar.close()
         seconds = time.time() - started

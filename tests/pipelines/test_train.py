@@ -102,6 +102,27 @@ def test_resume_after_sigkill_continues_exactly(home):
     assert steps == list(range(5, 41, 5))  # no duplicate or missing line across the kill
 
 
+def test_sigterm_marks_the_run_killed_and_keeps_its_checkpoints(home):
+    """``kill`` (SIGTERM) stops a run as Ctrl-C does: the catalog says ``killed``, not ``running``;
+    the exit code is 128 + 15; the checkpoints stay and ``--resume`` continues from the last."""
+    proc = subprocess.Popen(_cli(home, "--steps", "100000", "--save-every", "10", "--run-id", "termed"),
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    last = home / "runs" / "termed" / "checkpoints" / "last"
+    deadline = time.time() + 240
+    while time.time() < deadline and not (last.is_file() and last.read_text().strip() >= "step-00000010"):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGTERM)
+    _, err = proc.communicate(timeout=120)
+    assert proc.returncode == 128 + signal.SIGTERM, err[-2000:]
+    assert "stopped by SIGTERM" in err
+    with Catalog(home / "catalog.duckdb", read_only=True) as cat:
+        ((status, finished, metrics),) = cat.query("SELECT status, finished_at, metrics FROM runs "
+                                                   "WHERE run_id = 'termed'")
+    assert status == "killed" and finished is not None
+    assert 10 <= json.loads(metrics)["steps"] < 100000
+    assert load_train_state(home / "runs" / "termed")["step"] >= 10
+
+
 def test_a_run_stored_before_a_model_field_existed_resumes(home):
     """Runs trained before ``contact_frame`` existed store no such key; they resume with its default,
     while a resume that asks for another model config is still refused."""
