@@ -166,7 +166,7 @@ def main(argv: list[str] | None = None) -> int:
     except KeyboardInterrupt as exc:
         signum = getattr(exc, "signum", signal.SIGINT)
         print(f"artibench: stopped by {signal.Signals(signum).name}; what finished is kept "
-              "(the same command with --resume continues)", file=sys.stderr)
+              "(generate, train, eval and rollout continue with --resume)", file=sys.stderr)
         return 128 + signum
     return 0
 
