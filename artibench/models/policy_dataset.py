@@ -205,6 +205,15 @@ class PolicyDataset(Dataset):
     def __len__(self) -> int:
         return len(self.lerobot)
 
+    def sample_variations(self) -> list[str]:
+        """The variation id of every sample's episode, in sample order (what ``--oversample`` matches)."""
+        hf = self.lerobot.hf_dataset
+        episode = np.asarray(hf.data.column("episode_index").to_numpy())
+        if hf._indices is not None:  # a filtered view: its logical rows are these table rows
+            episode = episode[np.asarray(hf._indices.column(0).to_numpy())]
+        by_episode = {r.episode_index: r.variation for r in self.records}
+        return [by_episode[int(e)] for e in episode]
+
     def __getitem__(self, idx: int) -> dict[str, torch.Tensor]:
         item = self.lerobot[idx]
         out = {k: item[k] for k in POLICY_KEYS}

@@ -13,7 +13,8 @@ exponential moving average of the weights (diffusers' ``EMAModel``, decay warm-u
 to 0.9999, as in Diffusion Policy), which is what evaluation loads; the raw weights and the average's
 state are in ``train_state.pt`` for resuming.
 
-Determinism and resume: the sample order is a per-epoch permutation seeded by (seed, epoch) and the
+Determinism and resume: the sample order is a per-epoch permutation seeded by (seed, epoch)
+(``pipelines/sampling.py``; ``oversample`` repeats chosen variations' samples within it) and the
 diffusion noise of step s is seeded by (seed, s), so a run killed and resumed from a checkpoint
 continues exactly where the checkpoint stood: same batches, same noise, restored optimizer and
 LR-scheduler state. Steps after the last checkpoint are redone (at most ``save_every``).
@@ -31,7 +32,7 @@ from typing import Literal
 
 import torch
 from diffusers.optimization import get_scheduler
-from torch.utils.data import DataLoader, Sampler
+from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 from artibench.datasets.atomic import write_bytes_atomic
@@ -39,6 +40,7 @@ from artibench.datasets.store import DataRoot, default_home, validate_name
 from artibench.models.artidiffusion.configuration import POLICIES, PRESETS, ArtiDiffusionConfig, make_config
 from artibench.models.checkpoint import load_train_state, resolve_checkpoint, save_checkpoint
 from artibench.models.policy_dataset import PolicyDataset
+from artibench.pipelines.sampling import EpochSampler, parse_oversample, sample_repeats
 
 WANDB_MODES = ("offline", "online", "disabled")
 
@@ -66,6 +68,9 @@ class TrainConfig:
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
     weight_decay: float = 1e-6
     warmup_steps: int = 100
+    # PATTERN=K: each sample of a variation matching PATTERN (fnmatch over variation ids, e.g. 'open_*')
+    # appears K times per epoch; the first matching rule wins (pipelines/sampling.py)
+    oversample: tuple[str, ...] = ()
     ema: bool | None = None  # average the weights (EMA, as Diffusion Policy); None: on, or the stored run's on resume
     seed: int = 0  # seeds the weights, the sample order and the diffusion noise
     save_every: int = 500  # steps between checkpoints (a kill loses at most this many)
@@ -101,6 +106,16 @@ class TrainConfig:
         if self.run_id is not None:
             validate_name(self.run_id.lower())
         self.model_config()  # a bad override fails here, naming the field
+        parse_oversample(self.oversample)
+
+    def resumed_oversample(self, stored: dict, path: Path) -> tuple[str, ...]:
+        """The stored run's oversampling (the sample order depends on it); a different explicit one
+        is refused."""
+        was = tuple(stored["train"].get("oversample", ()))
+        if self.oversample and tuple(self.oversample) != was:
+            raise ValueError(f"run {self.run_id!r} was trained with oversample={list(was)}, not "
+                             f"{list(self.oversample)}; resume it without --oversample (stored in {path})")
+        return was
 
     def resumed_ema(self, stored: dict, path: Path) -> bool:
         """Whether a resumed run averages its weights: as it was trained (runs stored before the
@@ -170,27 +185,6 @@ class TrainSummary:
             lines.append(f"wandb       {self.wandb_dir}   (upload: wandb sync {self.wandb_dir})")
         lines.append(f"roll out    artibench rollout --checkpoint {self.run_dir}")
         return "\n".join(lines)
-
-
-class EpochSampler(Sampler[int]):
-    """Sample indices forever: epoch e is ``randperm(n)`` seeded by (seed, e); starts at sample ``start``.
-
-    Deterministic in (n, seed, start), which is what lets a resumed run see the batches it would have seen.
-    """
-
-    def __init__(self, n: int, seed: int, start: int = 0):
-        self.n, self.seed, self.start = n, seed, start
-
-    def __iter__(self):
-        epoch, offset = divmod(self.start, self.n)
-        while True:
-            g = torch.Generator().manual_seed(self.seed * 1_000_003 + epoch)
-            perm = torch.randperm(self.n, generator=g).tolist()
-            yield from perm[offset:]
-            epoch, offset = epoch + 1, 0
-
-    def __len__(self) -> int:  # effectively infinite; DataLoader only needs a number
-        return 2**31 - 1
 
 
 def _to_device(batch: dict, device: str) -> dict:
@@ -281,10 +275,12 @@ def train(cfg: TrainConfig) -> TrainSummary:
     if cfg.resume:
         stored = json.loads(stored_path.read_text())
         model_cfg, use_ema = cfg.resumed_model_config(stored, stored_path), cfg.resumed_ema(stored, stored_path)
+        oversample = cfg.resumed_oversample(stored, stored_path)
     else:
-        model_cfg, use_ema = cfg.model_config(), cfg.ema is not False
+        model_cfg, use_ema, oversample = cfg.model_config(), cfg.ema is not False, tuple(cfg.oversample)
     dataset_dir = root.dataset_path(cfg.dataset)
     data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
+    repeats = sample_repeats(data.sample_variations(), oversample) if oversample else None
     torch.manual_seed(cfg.seed)
     policy = ArtiDiffusionPolicy(model_cfg, data.normalization()).to(cfg.device)
     optimizer = torch.optim.AdamW(policy.parameters(), lr=cfg.lr, betas=(0.95, 0.999), eps=1e-8,
@@ -302,9 +298,11 @@ def train(cfg: TrainConfig) -> TrainSummary:
         lr_sched.load_state_dict(state["lr_scheduler"])
         start = int(state["step"])
     ema = _make_ema(policy, state.get("ema") if cfg.resume else None) if use_ema else None
-    train_fields = {**json.loads(json.dumps(asdict(cfg), default=str)), "ema": use_ema}
+    train_fields = {**json.loads(json.dumps(asdict(cfg), default=str)), "ema": use_ema, "oversample": list(oversample)}
+    sampler = EpochSampler(len(data), cfg.seed, start * cfg.batch_size, repeats)
     full_config = {"train": train_fields, "model": json.loads(model_cfg.to_json()),
-                   "dataset_dir": str(dataset_dir.resolve()), "episodes": data.num_episodes, "samples": len(data)}
+                   "dataset_dir": str(dataset_dir.resolve()), "episodes": data.num_episodes, "samples": len(data),
+                   "epoch_samples": sampler.epoch_length}
     run_dir.mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(stored_path, json.dumps(full_config, indent=2).encode())
     metrics_path = run_dir / "metrics.jsonl"
@@ -313,8 +311,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
         catalog.start_run(run_id, "train", json.dumps(full_config), str(run_dir.relative_to(home)))
     wb = _start_wandb(cfg, run_id, run_dir, full_config)
 
-    loader = DataLoader(data, batch_size=cfg.batch_size, sampler=EpochSampler(len(data), cfg.seed,
-                        start * cfg.batch_size), num_workers=cfg.num_workers, drop_last=True,
+    loader = DataLoader(data, batch_size=cfg.batch_size, sampler=sampler, num_workers=cfg.num_workers, drop_last=True,
                         persistent_workers=cfg.num_workers > 0, prefetch_factor=4 if cfg.num_workers else None)
     meta = {"run_id": run_id, "dataset": cfg.dataset, "dataset_dir": full_config["dataset_dir"],
             "cloud_points": data.cloud_points}

@@ -192,6 +192,20 @@ def test_dp_baseline_trains(home):
     assert doc["policy"] == "dp" and doc["model"]["use_affordance"] is False
 
 
+def test_oversampling_repeats_a_variations_samples_and_resumes_with_them(home):
+    kw = dict(preset="tiny", batch_size=4, run_id="over", num_workers=0, home=home, progress=False,
+              wandb_mode="disabled")
+    s = train(TrainConfig(steps=2, oversample=("open_*=3",), **kw))
+    stored = json.loads((s.run_dir / "train_config.json").read_text())
+    assert stored["train"]["oversample"] == ["open_*=3"]
+    assert stored["epoch_samples"] == 3 * stored["samples"] == 3 * s.samples
+    with pytest.raises(ValueError, match=r"was trained with oversample=\['open_\*=3'\], not \['open_\*=2'\]"):
+        train(TrainConfig(steps=3, resume=True, oversample=("open_*=2",), **kw))
+    resumed = train(TrainConfig(steps=3, resume=True, **kw))  # without the flag: the stored rule
+    assert resumed.steps == 3
+    assert json.loads((s.run_dir / "train_config.json").read_text())["train"]["oversample"] == ["open_*=3"]
+
+
 def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
     with pytest.raises(ValueError, match="TrainConfig.steps must be >= 1"):
         TrainConfig(steps=0)
@@ -206,4 +220,9 @@ def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
     assert "no checkpoint at" in capsys.readouterr().err
     assert main(["train", "--run-id", "dp", "--home", str(home), "--preset", "tiny"]) == 2
     assert "already exists" in capsys.readouterr().err
+    assert main(["train", "--run-id", "none", "--home", str(home), "--preset", "tiny", "--oversample",
+                 "close_*=2"]) == 2
+    assert "'close_*' matches no variation of the dataset" in capsys.readouterr().err
+    assert main(["train", "--home", str(home), "--preset", "tiny", "--oversample", "open_*=two"]) == 2
+    assert "'open_*=two' is not PATTERN=K" in capsys.readouterr().err
     assert tree_digest(home) == before

@@ -157,17 +157,15 @@ class ArtiDiffusionPolicy(nn.Module):
         """Forget the observation history (call at every episode start)."""
         self._history.clear()
 
-    def observe(self, observation: dict) -> None:
-        """Add a frame to the history without sampling: a frame a chunk's action was executed on.
+    def observe(self, observation: dict) -> dict[str, Tensor]:
+        """Add a frame to the history without sampling (a frame a chunk's action was executed on);
+        returns the frame as stored.
 
         Training windows hold consecutive frames (LeRobot's ``delta_timestamps``), so with
         ``n_obs_steps`` > 1 every frame between two chunks must pass through here (or through
-        ``predict_action``); else the condition would hold frames ``n_action_steps`` apart. Only
-        ``observation.state`` and ``observation.pointcloud`` are read.
+        ``predict_action``, which calls it); else the condition would hold frames ``n_action_steps``
+        apart. Only ``observation.state`` and ``observation.pointcloud`` are read.
         """
-        self._push(observation)
-
-    def _push(self, observation: dict) -> dict[str, Tensor]:
         frame = {k: torch.as_tensor(np.asarray(observation[k], dtype=np.float32))
                  for k in (F_.OBS_STATE, F_.OBS_POINTCLOUD)}
         if not self._history:
@@ -192,7 +190,7 @@ class ArtiDiffusionPolicy(nn.Module):
             seed: seeds the initial noise, so a given history always gives the same chunk.
         """
         cfg = self.config
-        frame = self._push(observation)
+        frame = self.observe(observation)
         device = next(self.parameters()).device
         batch = {k: torch.stack([h[k] for h in self._history])[None].to(device) for k in frame}
         if cfg.use_affordance:
