@@ -213,12 +213,13 @@ def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
         TrainConfig(preset="tiny", horizon=7)
     with pytest.raises(ValueError, match="--resume needs --run-id"):
         TrainConfig(resume=True)
+    (home / "runs" / "taken").mkdir(parents=True, exist_ok=True)  # a run of that id exists
     before = tree_digest(home)
     assert main(["train", "--dataset", "quickstart/nope", "--home", str(home), "--wandb-mode", "disabled"]) == 2
     assert "holds no committed ArtiBench dataset" in capsys.readouterr().err
     assert main(["train", "--run-id", "ghost", "--resume", "--home", str(home)]) == 2
     assert "no checkpoint at" in capsys.readouterr().err
-    assert main(["train", "--run-id", "dp", "--home", str(home), "--preset", "tiny"]) == 2
+    assert main(["train", "--run-id", "taken", "--home", str(home), "--preset", "tiny"]) == 2
     assert "already exists" in capsys.readouterr().err
     assert main(["train", "--run-id", "none", "--home", str(home), "--preset", "tiny", "--oversample",
                  "close_*=2"]) == 2
