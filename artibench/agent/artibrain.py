@@ -19,7 +19,9 @@ Per episode (a ``Controller`` of ``envs.recorder.record_episode``):
    then the episode ends with ``step_failed:<primitive>`` (or the planner's own reason, e.g.
    ``pick.not_seen``). Every step met: done.
 
-``motion="expert"`` swaps ArtiDiffusion for the part's scripted expert: a reference that isolates
+``motion="approach"`` moves the arm to the transferred pre-grasp pose by keyframes before
+ArtiDiffusion takes over (``steps.ApproachStep``): keyframes for free-space motion, the policy for
+the contact-rich part. ``motion="expert"`` swaps ArtiDiffusion for the part's scripted expert: a reference that isolates
 the reasoner, GeoKeyframe and the verifier from the policy (it needs no checkpoint).
 
 Ablations (the paper's): ``reasoner`` — no plan: the agent acts on the part that is most visible
@@ -81,7 +83,10 @@ class ArtiBrainConfig:
     segmenter: str = "sim"
     k: int = 3  # memory entries retrieved; the ones after the first serve the retries
     retries: int = 1  # verifier-triggered retries of a step (articulated: the next entry; pick: a new grasp)
-    motion: str = "policy"  # articulated steps by ArtiDiffusion, or "expert": the part's scripted expert
+    # articulated steps by ArtiDiffusion ("policy"), by a keyframe approach then ArtiDiffusion ("approach"),
+    # or by the part's scripted expert ("expert", a reference)
+    motion: str = "policy"
+    approach_retract: float = 0.10  # metres the hand backs out of the body before the approach's joint move
     transfer: TransferConfig = field(default_factory=TransferConfig)
     geo: GeoKeyframeConfig = field(default_factory=GeoKeyframeConfig)
     ablate: tuple[str, ...] = ()
@@ -96,6 +101,8 @@ class ArtiBrainConfig:
         bad = [a for a in self.ablate if a not in ABLATIONS]
         if bad:
             raise ValueError(f"ArtiBrainConfig.ablate: {bad} not in {list(ABLATIONS)}")
+        if not self.approach_retract >= 0:
+            raise ValueError(f"ArtiBrainConfig.approach_retract must be >= 0 m, got {self.approach_retract!r}")
         if self.k < 1 or self.retries < 0 or self.retries >= self.k:
             raise ValueError(f"ArtiBrainConfig needs k >= 1 and 0 <= retries < k, got k={self.k}, "
                              f"retries={self.retries}")
@@ -167,8 +174,9 @@ class ArtiBrainController:
         self.timing = {"reason_ms": 0.0, "retrieve_ms": 0.0, "transfer_ms": 0.0, "geo_ms": 0.0}
         self.log: dict = {"ablate": list(self.cfg.ablate), "motion": self.cfg.motion}
         self.affordance = self.current = self.last_action = self.failure_reason = None
+        self.keyframes: dict = {}
         self.verifier, self.geo = Verifier(), GeoKeyframe(self.cfg.geo)
-        if self.policy_ctl is None and self.cfg.motion == "policy":
+        if self.policy_ctl is None and self.cfg.motion != "expert":
             raise AgentFailure("no_policy: articulated steps by the policy need a checkpoint")
         obs = env.get_obs()
         self.plan = self._plan(obs, env)
@@ -203,6 +211,7 @@ class ArtiBrainController:
         policy_ms = float(np.sum(ctl.chunk_ms)) if ctl is not None and ctl.chunk_ms else 0.0
         plan = {"phases": dict(getattr(self, "phases", {})), "controller": "artibrain", **getattr(self, "log", {}),
                 "steps": [dict(s) for s in getattr(self, "step_logs", [])],
+                "keyframes": dict(getattr(self, "keyframes", {})),
                 "verifier": list(getattr(getattr(self, "verifier", None), "history", [])),
                 "timing": {**{k: round(v, 2) for k, v in getattr(self, "timing", {}).items()},
                            "policy_ms": round(policy_ms, 2)}}

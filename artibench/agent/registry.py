@@ -64,7 +64,7 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
     from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 
     motion = ctx.extras.get("motion", "policy")
-    policy = ctx.policy() if motion == "policy" or ctx.checkpoint is not None else None
+    policy = ctx.policy() if motion != "expert" or ctx.checkpoint is not None else None
     if policy is not None and not policy.config.use_affordance:
         raise ValueError("--agent artibrain needs an affordance-conditioned checkpoint (policy artidiffusion), "
                          f"{ctx.checkpoint} is {policy.config.policy_name}")
@@ -88,6 +88,9 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
 #: agent name → factory(context, spec) → controller
 AGENTS: dict[str, Callable[[AgentContext, TaskSpec], object]] = {"expert": _expert, "policy": _policy,
                                                                  "artibrain": _artibrain}
+
+#: artibrain's sources of articulated motion (``agent.steps.RUNNERS``): every one but ``expert`` runs the policy
+MOTIONS = ("policy", "approach", "expert")
 
 #: agents that need a checkpoint
 NEEDS_CHECKPOINT = {"policy", "artibrain"}

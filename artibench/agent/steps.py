@@ -9,6 +9,12 @@ action every frame (``act``) until it returns ``None``; by then it has asked the
   the best one's contact and trajectory onto the part, run the policy; the step is met as soon as
   its condition holds; when an attempt's frame budget is spent unmet, the next entry is
   transferred and the policy retries (bounded).
+* ``ApproachStep`` — the same, with a keyframe approach first (``motion="approach"``): the best
+  entry's pre-grasp keyframe (its source plan's, in the source scene) is moved onto the part as the
+  contact point was (``transfer.transfer_pose``), and the arm goes there as the part's expert
+  would (a straight retreat, then a joint-space move in the task's posture); ArtiDiffusion then
+  takes over for the contact-rich motion (grasp, pull). Free-space motion by keyframes, contact by
+  the policy: the policy's measured shortfall is the approach (docs/BENCHMARKS.md).
 * ``ScriptedStep`` — the part's scripted expert instead of the policy (``motion="expert"``): a
   reference that isolates the rest of the agent (plan, rigid steps, verifier) from the policy.
 * ``RigidStep`` — GeoKeyframe pick or place (``geokeyframe.py``); an unmet pick is planned again
@@ -20,12 +26,13 @@ from __future__ import annotations
 import time
 
 import numpy as np
+import sapien
 
 from artibench.agent.geokeyframe import GeoFailure, door_of, receptacle_of
 from artibench.agent.verifier import PREDICATES
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
 from artibench.envs.experts.chain_expert import open_follow_ups, plan_follow_up
-from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.drawer_expert import GRIPPER_OPEN, ExpertFailure
 from artibench.envs.experts.pick_place import PickPlacePlanner
 from artibench.envs.part_view import link_segmentation_id, object_segmentation_ids, part_link_of_joint, visible_pixels
 from artibench.memory_store.bank import MemoryBank
@@ -102,8 +109,9 @@ class ArticulatedStep(_Runner):
 
         b, hit = self.brain, self.hits[rank]
         start = time.perf_counter()
-        source = read_json_topic(b.root.path / hit.entry.cloud_ref.split("#", 1)[0], "/part/cloud")
-        result = transfer_affordance(np.asarray(source["points"], dtype=np.float32).reshape(-1, 3),
+        self.source_sidecar = b.root.path / hit.entry.cloud_ref.split("#", 1)[0]
+        source = read_json_topic(self.source_sidecar, "/part/cloud")
+        self.result = result = transfer_affordance(np.asarray(source["points"], dtype=np.float32).reshape(-1, 3),
                                      hit.entry.contact_point_world, hit.entry.trajectory, self.view["cloud"],
                                      b.cfg.transfer)
         b.timing["transfer_ms"] += (time.perf_counter() - start) * 1000
@@ -115,6 +123,9 @@ class ArticulatedStep(_Runner):
         b.policy_ctl.reset(self.env)  # reads ``b.current``
         phase = f"{self.step.primitive} {self.step.part}: attempt {rank + 1} (memory {hit.entry.uid[:8]})"
         b.phases[phase] = self.start
+
+    def _motion(self, t: int, obs: dict) -> np.ndarray | None:
+        return self.brain.policy_ctl.act(t, obs)
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         if t > self.start and self._holds(self.env):
@@ -130,11 +141,56 @@ class ArticulatedStep(_Runner):
             self.brain.events.append(SidecarEvent(t, "retry", {"step": self.step.primitive, "attempt": self.attempt + 1,
                                                                "entry": self.hits[self.attempt].entry.uid},
                                                   level="WARNING"))
-        action = self.brain.policy_ctl.act(t, obs)
+        action = self._motion(t, obs)
         if action is None:  # the policy controller stops once the task's predicate holds
             self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
             self.failure = None if self.met else f"step_failed:{self.step.primitive}"
         return action
+
+
+class ApproachStep(ArticulatedStep):
+    """``ArticulatedStep`` with a keyframe approach to the transferred pre-grasp pose before the policy.
+
+    An entry whose source plan has no ``pre_grasp`` keyframe (a closing's push, a rollout entry), or
+    whose transferred pre-grasp has no IK solution, is acted on by the policy alone; the log says why.
+    """
+
+    def _transfer(self, rank: int) -> None:
+        from artibench.agent.transfer import transfer_pose
+        from artibench.envs.registry import EXPERTS
+
+        super()._transfer(rank)
+        self.queue: list[np.ndarray] = []
+        keyframe = read_json_topic(self.source_sidecar, "/plan").get("keyframes", {}).get("pre_grasp")
+        entry = {"rank": rank, "frames": 0}
+        if self.brain.k == 0:  # the sidecar's plan keeps the keyframe of the attempt its affordance is from
+            self.brain.keyframes = {}
+        if keyframe is None:
+            entry["skipped"] = "no pre_grasp keyframe in the source plan"
+        else:
+            b = self.brain
+            p, q = transfer_pose(np.asarray(keyframe, dtype=np.float64), self.result)
+            traj = self.result.trajectory
+            away = traj[min(1, len(traj) - 1)] - traj[0]  # the part's first motion: out of the body
+            expert = EXPERTS[b.part_expert(self.env, self.step.primitive)]()
+            expert.bind(self.env)
+            try:
+                qs = expert.move_to(sapien.Pose(p, q), away, b.cfg.approach_retract, "approach")
+            except ExpertFailure as exc:
+                entry["skipped"] = exc.reason
+            else:
+                self.queue = [np.concatenate([x[:7], [GRIPPER_OPEN]]).astype(np.float32) for x in qs]
+                entry.update(frames=len(self.queue), pre_grasp=[*p.tolist(), *q.tolist()])
+                if b.k == 0:
+                    b.keyframes = {"pre_grasp": entry["pre_grasp"]}
+                b.phases[f"{self.step.primitive} {self.step.part}: approach {rank + 1}"] = self.start
+                b.phases[f"{self.step.primitive} {self.step.part}: policy {rank + 1}"] = self.start + len(self.queue)
+        self.log.setdefault("approach", []).append(entry)
+
+    def _motion(self, t: int, obs: dict) -> np.ndarray | None:
+        if self.queue:
+            return self.queue.pop(0)
+        return self.brain.policy_ctl.act(t, obs)
 
 
 class ScriptedStep(_Runner):
@@ -251,4 +307,5 @@ class RigidStep(_Runner):
 
 #: primitive → runner class, by the articulated motion's source
 RUNNERS = {"policy": {"open": ArticulatedStep, "close": ArticulatedStep, "pick": RigidStep, "place": RigidStep},
+           "approach": {"open": ApproachStep, "close": ApproachStep, "pick": RigidStep, "place": RigidStep},
            "expert": {"open": ScriptedStep, "close": ScriptedStep, "pick": RigidStep, "place": RigidStep}}

@@ -113,6 +113,19 @@ def _apply(transform: np.ndarray, points: np.ndarray) -> np.ndarray:
     return pts @ transform[:3, :3].T + transform[:3, 3]
 
 
+def transfer_pose(pose: np.ndarray, result: TransferResult) -> tuple[np.ndarray, np.ndarray]:
+    """A source-scene hand pose (7,) = xyz + quaternion (w, x, y, z) → the target scene, moved as the
+    contact point was (registration, then the contact correction): (position (3,), quaternion
+    (w, x, y, z) (4,)). The source episode's pre-grasp keyframe, for the keyframe approach."""
+    from scipy.spatial.transform import Rotation
+
+    pose = np.asarray(pose, dtype=np.float64).reshape(7)
+    p = _apply(result.transform, pose[:3])[0] + result.contact_correction
+    rot = Rotation.from_matrix(result.transform[:3, :3]) * Rotation.from_quat([*pose[4:], pose[3]])
+    x, y, z, w = rot.as_quat()
+    return p, np.array([w, x, y, z])
+
+
 def transfer_affordance(source_cloud: np.ndarray, contact_point: np.ndarray, trajectory: np.ndarray,
                         target_cloud: np.ndarray, cfg: TransferConfig | None = None) -> TransferResult:
     """Map a contact point (3,) and trajectory (N, 3) from a source part onto a target part.

@@ -25,7 +25,7 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from artibench.agent.registry import AGENTS, GROWS_MEMORY, NEEDS_CHECKPOINT
+from artibench.agent.registry import AGENTS, GROWS_MEMORY, MOTIONS, NEEDS_CHECKPOINT
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS, episode_features
 from artibench.datasets.splits import build_manifest, write_manifest
@@ -52,7 +52,9 @@ class EvalConfig:
     ablate: tuple[str, ...] = ()  # artibrain ablations: reasoner, segmentation
     retries: int = 1  # artibrain: verifier-triggered retries per articulated step
     reasoner: str = "rules"  # artibrain: rules (offline) | openai (ARTIBENCH_LLM_* environment, docs/EVALUATION.md)
-    motion: str = "policy"  # artibrain's articulated steps: policy (ArtiDiffusion) | expert (scripted reference)
+    # artibrain's articulated steps: policy (ArtiDiffusion) | approach (a keyframe approach to the transferred
+    # pre-grasp, then ArtiDiffusion) | expert (scripted reference)
+    motion: str = "policy"
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -76,11 +78,11 @@ class EvalConfig:
     def __post_init__(self) -> None:
         if self.agent not in AGENTS:
             raise ValueError(f"EvalConfig.agent={self.agent!r} is not one of {sorted(AGENTS)}")
-        if self.motion not in ("policy", "expert"):
-            raise ValueError(f"EvalConfig.motion={self.motion!r} is not policy | expert")
+        if self.motion not in MOTIONS:
+            raise ValueError(f"EvalConfig.motion={self.motion!r} is not one of {' | '.join(MOTIONS)}")
         if self.motion != "policy" and self.agent != "artibrain":
             raise ValueError(f"--motion applies to --agent artibrain, not {self.agent!r}")
-        if self.agent in NEEDS_CHECKPOINT and self.checkpoint is None and self.motion == "policy":
+        if self.agent in NEEDS_CHECKPOINT and self.checkpoint is None and self.motion != "expert":
             raise ValueError(f"--agent {self.agent} needs --checkpoint <run dir or checkpoint dir>")
         bad = [lv for lv in self.levels if lv not in LEVELS]
         if bad or not self.levels:
@@ -233,7 +235,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 records = store.manifest()
                 # verified articulated successes join the memory (idempotent); a scripted-motion
                 # reference acted with the experts' affordances, not the agent's: it does not
-                if cfg.agent in GROWS_MEMORY and cfg.motion == "policy":
+                if cfg.agent in GROWS_MEMORY and cfg.motion != "expert":
                     memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
                 table = results_for_run(records, manifest, cfg.seeds, cfg.episodes,
                                         label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=cfg.levels)

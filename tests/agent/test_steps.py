@@ -34,3 +34,11 @@ def test_an_open_step_finds_opening_entries_behind_many_nearer_closing_ones(tmp_
     closing = retrieve_for_primitive(bank, q, embedder, "revolute", "close", primitive_of, k=3)
     assert [h.entry.uid for h in closing] == ["close00", "close01", "close02"]
     cat.close()
+
+
+def test_every_motion_the_cli_accepts_has_its_runners():
+    from artibench.agent.registry import MOTIONS
+    from artibench.agent.steps import RUNNERS
+
+    assert set(MOTIONS) == set(RUNNERS)
+    assert all(set(r) == {"open", "close", "pick", "place"} for r in RUNNERS.values())

@@ -90,3 +90,21 @@ def test_the_verifier_catches_a_deliberately_failed_step():
             v.check(env.unwrapped, PlanStep("pick", "pen", None, None, {"predicate": "item_grasped"}), None, 12)
     finally:
         env.close()
+
+
+def test_a_pose_moves_with_the_registration_and_the_contact_correction():
+    from scipy.spatial.transform import Rotation
+
+    from artibench.agent.transfer import TransferResult, transfer_pose
+
+    turn = Rotation.from_euler("z", 30, degrees=True)
+    transform = np.eye(4)
+    transform[:3, :3], transform[:3, 3] = turn.as_matrix(), [0.1, -0.2, 0.05]
+    result = TransferResult(np.zeros(3), np.zeros((2, 3)), transform, 1.0, 0.0, "ransac",
+                            np.array([0.0, 0.01, 0.0]), 0.0)
+    hand = Rotation.from_euler("xy", [90, 20], degrees=True)
+    x, y, z, w = hand.as_quat()
+    p, q = transfer_pose(np.array([0.5, 0.0, 0.3, w, x, y, z]), result)
+    np.testing.assert_allclose(p, turn.apply([0.5, 0.0, 0.3]) + [0.1, -0.19, 0.05], atol=1e-12)
+    got = Rotation.from_quat([*q[1:], q[0]])
+    assert (got * (turn * hand).inv()).magnitude() < 1e-9

@@ -221,3 +221,29 @@ def test_closing_lets_go_of_the_shut_drawer_which_then_stays_shut():
     assert now.success and now.open_fraction < 0.05, now.failure_reason
     plan = expert.current_plan
     assert np.all(plan.actions[plan.phases["settle"]:, 7] > 0) and np.all(plan.actions[plan.phases["push"], 7] < 0)
+
+
+@pytest.mark.parametrize(("vid", "retract"), [("open_drawer/drawer/top", "retract_distance"),
+                                             ("open_oven/oven3/door", None)])
+def test_move_to_plans_the_experts_own_approach(vid, retract):
+    """``move_to`` (the agent's keyframe approach) given the expert's own pre-grasp keyframe, pull
+    direction and retreat gives exactly the joint targets of the expert's retract + pre_grasp phases."""
+    import sapien
+
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.factory import make_env
+    from artibench.envs.suite_envs import task_spec_for
+
+    suite = load_suite("artibench-s")
+    spec = task_spec_for(suite, suite.variations[vid])
+    env, expert = make_env(spec, obs_mode="state_dict"), EXPERTS[spec.expert]()
+    env.reset(seed=3)
+    expert.reset(env.unwrapped)
+    plan = expert.current_plan
+    pre = plan.keyframes["pre_grasp"]
+    dist = getattr(expert.config, retract) if retract else expert.pull_config.retract_distance
+    rows = expert.move_to(sapien.Pose(pre[:3], pre[3:]), env.unwrapped.pull_direction(), dist, "approach")
+    env.close()
+    want = plan.actions[: plan.phases["grasp"], :7]
+    assert len(rows) == len(want) > 10
+    np.testing.assert_allclose(np.array(rows)[:, :7], want, atol=1e-5)

@@ -236,6 +236,21 @@ class DrawerExpert:
                 best, best_d = q, d
         return best if best is not None else self._ik(world_pose, q_init, name)
 
+    def move_to(self, pose: sapien.Pose, away: np.ndarray, retract: float, name: str) -> list[np.ndarray]:
+        """Joint targets (9,) from the current state to ``pose`` (world), planned as this expert plans its
+        own approach: the hand backs ``retract`` m along ``away`` in a straight line, then a joint-space
+        move to the IK solution in the task's posture (``posture_restarts``). Call ``bind`` first.
+
+        Raises:
+            ExpertFailure: ``ik_unreachable:<name>.retract`` or ``<name>.pre_grasp``.
+        """
+        q0 = self.env.agent.robot.get_qpos()[0].cpu().numpy().astype(np.float64)
+        tcp0 = self.env.agent.tcp.pose.sp
+        start, rot0 = tcp0.p.astype(np.float64), Rotation.from_quat([*tcp0.q[1:], tcp0.q[0]])
+        away = np.asarray(away, dtype=np.float64) / max(float(np.linalg.norm(away)), 1e-9)
+        back = self._line(start, start + away * retract, rot0, q0, self.config.cartesian_step, f"{name}.retract")
+        return back + self._joint_move(back[-1], self._ik_posture(pose, back[-1], f"{name}.pre_grasp"))
+
     def _line(self, start: np.ndarray, end: np.ndarray, rot: Rotation, q: np.ndarray,
               step: float, name: str) -> list[np.ndarray]:
         n = max(1, int(np.ceil(np.linalg.norm(end - start) / step)))
