@@ -87,6 +87,9 @@ class ArtiBrainConfig:
     # or by the part's scripted expert ("expert", a reference)
     motion: str = "policy"
     approach_retract: float = 0.10  # metres the hand backs out of the body before the approach's joint move
+    # where the keyframe approach hands over to the policy: at the transferred grasp (the contact; the
+    # policy closes the hand and pulls) or 10 cm before it (the policy also does the last approach)
+    approach_to: str = "grasp"
     transfer: TransferConfig = field(default_factory=TransferConfig)
     geo: GeoKeyframeConfig = field(default_factory=GeoKeyframeConfig)
     ablate: tuple[str, ...] = ()
@@ -101,6 +104,8 @@ class ArtiBrainConfig:
         bad = [a for a in self.ablate if a not in ABLATIONS]
         if bad:
             raise ValueError(f"ArtiBrainConfig.ablate: {bad} not in {list(ABLATIONS)}")
+        if self.approach_to not in ("grasp", "pre_grasp"):
+            raise ValueError(f"ArtiBrainConfig.approach_to={self.approach_to!r} is not grasp | pre_grasp")
         if not self.approach_retract >= 0:
             raise ValueError(f"ArtiBrainConfig.approach_retract must be >= 0 m, got {self.approach_retract!r}")
         if self.k < 1 or self.retries < 0 or self.retries >= self.k:

@@ -79,6 +79,7 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
              else scene_of(suite, spec.instance))
     cfg = ArtiBrainConfig(reasoner=ctx.extras.get("reasoner", "rules"), ablate=tuple(ctx.extras.get("ablate", ())),
                           retries=int(ctx.extras.get("retries", 1)), motion=motion,
+                          approach_to=ctx.extras.get("approach_to", "grasp"),
                           k=max(3, int(ctx.extras.get("retries", 1)) + 1))
     return ArtiBrainController(policy, cfg, suite, scene, {p.id: p.joint for p in inst.parts}, spec.articulation,
                                ctx.extras["root"], ctx.cache["embedder"], ctx.recorder, ctx.max_steps,

@@ -161,12 +161,14 @@ class ApproachStep(ArticulatedStep):
 
         super()._transfer(rank)
         self.queue: list[np.ndarray] = []
-        keyframe = read_json_topic(self.source_sidecar, "/plan").get("keyframes", {}).get("pre_grasp")
-        entry = {"rank": rank, "frames": 0}
+        keyframes = read_json_topic(self.source_sidecar, "/plan").get("keyframes", {})
+        keyframe, grasp = keyframes.get("pre_grasp"), keyframes.get("grasp")
+        to_grasp = self.brain.cfg.approach_to == "grasp"
+        entry = {"rank": rank, "frames": 0, "to": self.brain.cfg.approach_to}
         if self.brain.k == 0:  # the sidecar's plan keeps the keyframe of the attempt its affordance is from
             self.brain.keyframes = {}
-        if keyframe is None:
-            entry["skipped"] = "no pre_grasp keyframe in the source plan"
+        if keyframe is None or (to_grasp and grasp is None):
+            entry["skipped"] = "no pre_grasp/grasp keyframe in the source plan"
         else:
             b = self.brain
             p, q = transfer_pose(np.asarray(keyframe, dtype=np.float64), self.result)
@@ -174,15 +176,19 @@ class ApproachStep(ArticulatedStep):
             away = traj[min(1, len(traj) - 1)] - traj[0]  # the part's first motion: out of the body
             expert = EXPERTS[b.part_expert(self.env, self.step.primitive)]()
             expert.bind(self.env)
+            # on to the contact: the grasp keyframe's position, moved as the pre-grasp was
+            then = transfer_pose(np.asarray(grasp, dtype=np.float64), self.result)[0] if to_grasp else None
             try:
-                qs = expert.move_to(sapien.Pose(p, q), away, b.cfg.approach_retract, "approach")
+                qs = expert.move_to(sapien.Pose(p, q), away, b.cfg.approach_retract, "approach", then=then)
             except ExpertFailure as exc:
                 entry["skipped"] = exc.reason
             else:
                 self.queue = [np.concatenate([x[:7], [GRIPPER_OPEN]]).astype(np.float32) for x in qs]
                 entry.update(frames=len(self.queue), pre_grasp=[*p.tolist(), *q.tolist()])
+                if then is not None:
+                    entry["grasp"] = [*then.tolist(), *q.tolist()]
                 if b.k == 0:
-                    b.keyframes = {"pre_grasp": entry["pre_grasp"]}
+                    b.keyframes = {k: entry[k] for k in ("pre_grasp", "grasp") if k in entry}
                 b.phases[f"{self.step.primitive} {self.step.part}: approach {rank + 1}"] = self.start
                 b.phases[f"{self.step.primitive} {self.step.part}: policy {rank + 1}"] = self.start + len(self.queue)
         self.log.setdefault("approach", []).append(entry)

@@ -44,13 +44,15 @@ class AgentSetup:
     retries: int
     reasoner: str
     motion: str = "policy"
+    approach_to: str = "grasp"
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
                            recorder=RecorderConfig(n_points=self.n_points), max_steps=self.max_steps,
                            affordance=self.affordance)
         ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
-                          retries=self.retries, reasoner=self.reasoner, motion=self.motion)
+                          retries=self.retries, reasoner=self.reasoner, motion=self.motion,
+                          approach_to=self.approach_to)
         return ctx
 
 

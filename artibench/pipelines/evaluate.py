@@ -55,6 +55,7 @@ class EvalConfig:
     # artibrain's articulated steps: policy (ArtiDiffusion) | approach (a keyframe approach to the transferred
     # pre-grasp, then ArtiDiffusion) | expert (scripted reference)
     motion: str = "policy"
+    approach_to: str = "grasp"  # --motion approach: hand over to the policy at the transferred grasp | pre_grasp
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -80,6 +81,8 @@ class EvalConfig:
             raise ValueError(f"EvalConfig.agent={self.agent!r} is not one of {sorted(AGENTS)}")
         if self.motion not in MOTIONS:
             raise ValueError(f"EvalConfig.motion={self.motion!r} is not one of {' | '.join(MOTIONS)}")
+        if self.approach_to not in ("grasp", "pre_grasp"):
+            raise ValueError(f"EvalConfig.approach_to={self.approach_to!r} is not grasp | pre_grasp")
         if self.motion != "policy" and self.agent != "artibrain":
             raise ValueError(f"--motion applies to --agent artibrain, not {self.agent!r}")
         if self.agent in NEEDS_CHECKPOINT and self.checkpoint is None and self.motion != "expert":
@@ -203,7 +206,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     wb = _start_wandb(cfg, run_id, run_dir)
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
-                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion)
+                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile

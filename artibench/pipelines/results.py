@@ -241,6 +241,7 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
                    + (f" --motion {conf['motion']}" if conf.get("motion", "policy") != "policy" else "")
+                   + (f" --approach-to {conf.get('approach_to', 'grasp')}" if conf.get("motion") == "approach" else "")
                    + f" --run-id {run_id}")
             lines.append(f"| {run_id} | {conf['agent']} | `{cmd}` | {conf['seeds']} × {conf['episodes']} | "
                          f"{conf['suite_sha256'][:12]} | {conf['split_seed']} / {msha[:12]} | {', '.join(preds)} | "

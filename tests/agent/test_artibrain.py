@@ -12,10 +12,10 @@ from artibench.pipelines.evaluate import EvalConfig, evaluate
 VARIATION = "open_drawer/drawer/middle"  # L1: a part no demonstration used
 
 
-def run(trained, run_id, max_steps=16, **kw):
+def run(trained, run_id, max_steps=16, levels=("L1",), only=(VARIATION,), **kw):
     home = trained.parent.parent
-    s = evaluate(EvalConfig(agent="artibrain", checkpoint=trained, levels=("L1",), seeds=1, episodes=1,
-                            only=(VARIATION,), max_steps=max_steps, run_id=run_id, home=home, wandb_mode="disabled",
+    s = evaluate(EvalConfig(agent="artibrain", checkpoint=trained, levels=levels, seeds=1, episodes=1,
+                            only=only, max_steps=max_steps, run_id=run_id, home=home, wandb_mode="disabled",
                             progress=False, **kw))
     root = DataRoot(home)
     with root.catalog(read_only=True) as c:
@@ -79,25 +79,30 @@ def test_verified_rollout_successes_join_the_memory_as_rollouts(tmp_path):
     assert rows == [("rollout", "exp")] * len(added)
 
 
-def test_the_approach_motion_brings_the_hand_to_the_transferred_pre_grasp_before_the_policy(trained):
+def test_the_approach_motion_brings_the_hand_to_the_transferred_grasp_before_the_policy(trained):
     import numpy as np
     import pyarrow.parquet as pq
 
-    _, rec, side, _ = run(trained, "ab-appr", max_steps=120, motion="approach")
+    # L0, the training drawer of the quickstart demos the memory holds
+    _, rec, side, _ = run(trained, "ab-appr", max_steps=120, motion="approach", levels=("L0",),
+                          only=("open_drawer/drawer/top@L0",))
     plan = side.plan
     assert plan["motion"] == "approach"
     (step,) = plan["steps"]
     first = step["approach"][0]
     assert "skipped" not in first and first["frames"] > 10
-    assert plan["phases"]["open middle: approach 1"] == 0
-    assert plan["phases"]["open middle: policy 1"] == first["frames"]
+    assert plan["phases"]["open top: approach 1"] == 0
+    assert plan["phases"]["open top: policy 1"] == first["frames"]
     # the keyframe of the attempt the sidecar's affordance is from (the last), for the memory entry it may become
     assert plan["keyframes"]["pre_grasp"] == step["approach"][-1]["pre_grasp"] != first["pre_grasp"]
     assert [a["rank"] for a in step["approach"]] == [t["rank"] for t in step["transfer"]]  # every attempt
-    # where the policy takes over, the hand stands at the transferred pre-grasp (the arm lags its
-    # targets by a few frames of motion: measured 1.6 cm on an L0 drawer)
+    assert first["to"] == "grasp"
+    # the hand passes the transferred pre-grasp, then is on its way in to the grasp where the policy
+    # takes over (as in the demos the arm lags its targets there, a few cm, while the hand closes)
     home = trained.parent.parent
     (path,) = (home / "datasets" / "eval" / "ab-appr" / "data").rglob("*.parquet")
-    state = np.stack(pq.read_table(path).column("observation.state").to_numpy(zero_copy_only=False))
-    hand = state[first["frames"], 9:12]
-    assert np.linalg.norm(hand - np.asarray(first["pre_grasp"][:3])) < 0.03
+    hand = np.stack(pq.read_table(path).column("observation.state").to_numpy(zero_copy_only=False))[:, 9:12]
+    pre, grasp = np.asarray(first["pre_grasp"][:3]), np.asarray(first["grasp"][:3])
+    assert np.linalg.norm(hand[: first["frames"]] - pre, axis=1).min() < 0.03
+    assert np.linalg.norm(hand[first["frames"]] - grasp) < np.linalg.norm(pre - grasp) - 0.02
+

@@ -242,8 +242,31 @@ def test_move_to_plans_the_experts_own_approach(vid, retract):
     plan = expert.current_plan
     pre = plan.keyframes["pre_grasp"]
     dist = getattr(expert.config, retract) if retract else expert.pull_config.retract_distance
-    rows = expert.move_to(sapien.Pose(pre[:3], pre[3:]), env.unwrapped.pull_direction(), dist, "approach")
+    pose, away = sapien.Pose(pre[:3], pre[3:]), env.unwrapped.pull_direction()
+    rows = expert.move_to(pose, away, dist, "approach")
+    on = expert.move_to(pose, away, dist, "approach", then=plan.keyframes["grasp"][:3])  # and in to the handle
     env.close()
     want = plan.actions[: plan.phases["grasp"], :7]
     assert len(rows) == len(want) > 10
     np.testing.assert_allclose(np.array(rows)[:, :7], want, atol=1e-5)
+    # the line in: the same rows but where the keyframes' float32 rounding puts the 10 cm line a hair
+    # over 10 waypoints (one more); it ends on the same joints
+    want = plan.actions[: plan.phases["close"], :7]
+    assert abs(len(on) - len(want)) <= 1 and len(on) > len(rows) + 5
+    np.testing.assert_allclose(np.array(on)[: len(rows), :7], want[: len(rows)], atol=1e-5)
+    np.testing.assert_allclose(on[-1][:7], want[-1], atol=1e-3)
+
+
+def test_move_to_refuses_a_goal_out_of_reach():
+    import sapien
+
+    env = gym.make("ArtiOpenDrawer-v1", obs_mode="state_dict", control_mode="pd_joint_pos")
+    env.reset(seed=0)
+    expert = EXPERTS["drawer_ik@3"]()
+    expert.bind(env.unwrapped)
+    tcp = env.unwrapped.agent.tcp.pose.sp
+    near = sapien.Pose(tcp.p + np.array([0.05, 0.0, 0.0]), tcp.q)
+    assert len(expert.move_to(near, np.array([-1.0, 0, 0]), 0.05, "approach")) > 5
+    with pytest.raises(ExpertFailure, match="ik_unreachable:approach.grasp"):
+        expert.move_to(near, np.array([-1.0, 0, 0]), 0.05, "approach", then=tcp.p + np.array([2.0, 0.0, 0.0]))
+    env.close()

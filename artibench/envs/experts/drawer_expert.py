@@ -236,20 +236,42 @@ class DrawerExpert:
                 best, best_d = q, d
         return best if best is not None else self._ik(world_pose, q_init, name)
 
-    def move_to(self, pose: sapien.Pose, away: np.ndarray, retract: float, name: str) -> list[np.ndarray]:
+    def move_to(self, pose: sapien.Pose, away: np.ndarray, retract: float, name: str,
+                then: np.ndarray | None = None) -> list[np.ndarray]:
         """Joint targets (9,) from the current state to ``pose`` (world), planned as this expert plans its
         own approach: the hand backs ``retract`` m along ``away`` in a straight line, then a joint-space
-        move to the IK solution in the task's posture (``posture_restarts``). Call ``bind`` first.
+        move to the IK solution in the task's posture (``posture_restarts``); with ``then`` (3,), on in a
+        straight line to that position, the hand's rotation kept (the expert's ``grasp`` phase). Call
+        ``bind`` first.
 
         Raises:
-            ExpertFailure: ``ik_unreachable:<name>.retract`` or ``<name>.pre_grasp``.
+            ExpertFailure: ``ik_unreachable:<name>.retract``, ``<name>.pre_grasp`` or ``<name>.grasp``;
+                also when the IK converged only outside the joint ranges and, clamped as ``_ik`` does,
+                leaves the hand more than ``reach_tolerance`` from the goal (measured: 13.7 cm, a level
+                hand at a middle drawer).
         """
         q0 = self.env.agent.robot.get_qpos()[0].cpu().numpy().astype(np.float64)
         tcp0 = self.env.agent.tcp.pose.sp
         start, rot0 = tcp0.p.astype(np.float64), Rotation.from_quat([*tcp0.q[1:], tcp0.q[0]])
         away = np.asarray(away, dtype=np.float64) / max(float(np.linalg.norm(away)), 1e-9)
         back = self._line(start, start + away * retract, rot0, q0, self.config.cartesian_step, f"{name}.retract")
-        return back + self._joint_move(back[-1], self._ik_posture(pose, back[-1], f"{name}.pre_grasp"))
+        q_pre = self._ik_posture(pose, back[-1], f"{name}.pre_grasp")
+        rows = back + self._joint_move(back[-1], q_pre)
+        self._check_reach(q_pre, pose.p, f"{name}.pre_grasp")
+        if then is None:
+            return rows
+        rot = Rotation.from_quat([*pose.q[1:], pose.q[0]])
+        line = self._line(np.asarray(pose.p, dtype=np.float64), np.asarray(then, dtype=np.float64), rot, q_pre,
+                          self.config.cartesian_step, f"{name}.grasp")
+        self._check_reach(line[-1], then, f"{name}.grasp")
+        return rows + line
+
+    def _check_reach(self, q: np.ndarray, goal, name: str, reach_tolerance: float = 0.02) -> None:
+        """ExpertFailure unless joint targets ``q`` put the TCP within ``reach_tolerance`` m of ``goal`` (world)."""
+        self._pm.compute_forward_kinematics(np.asarray(q, dtype=np.float64))
+        tcp = self.env.agent.robot.pose.sp * self._pm.get_link_pose(self._tcp_index)
+        if np.linalg.norm(np.asarray(tcp.p) - np.asarray(goal, dtype=np.float64)) > reach_tolerance:
+            raise ExpertFailure(f"ik_unreachable:{name}")
 
     def _line(self, start: np.ndarray, end: np.ndarray, rot: Rotation, q: np.ndarray,
               step: float, name: str) -> list[np.ndarray]:
