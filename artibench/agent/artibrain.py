@@ -19,10 +19,12 @@ Per episode (a ``Controller`` of ``envs.recorder.record_episode``):
    then the episode ends with ``step_failed:<primitive>`` (or the planner's own reason, e.g.
    ``pick.not_seen``). Every step met: done.
 
-``motion="approach"`` moves the arm to the transferred pre-grasp pose by keyframes before
-ArtiDiffusion takes over (``steps.ApproachStep``): keyframes for free-space motion, the policy for
-the contact-rich part. ``motion="expert"`` swaps ArtiDiffusion for the part's scripted expert: a reference that isolates
-the reasoner, GeoKeyframe and the verifier from the policy (it needs no checkpoint).
+``motion="approach"`` (the default) moves the arm by keyframes to the transferred pre-grasp pose,
+then in a straight line to the transferred grasp, before ArtiDiffusion takes over
+(``steps.ApproachStep``): keyframes for free-space motion, the policy for the contact-rich part.
+``motion="policy"`` has ArtiDiffusion act from the episode's first frame. ``motion="expert"``
+swaps ArtiDiffusion for the part's scripted expert: a reference that isolates the reasoner,
+GeoKeyframe and the verifier from the policy (it needs no checkpoint).
 
 Ablations (the paper's): ``reasoner`` — no plan: the agent acts on the part that is most visible
 (it cannot tell which part the instruction means, nor that items are to be moved);
@@ -83,9 +85,9 @@ class ArtiBrainConfig:
     segmenter: str = "sim"
     k: int = 3  # memory entries retrieved; the ones after the first serve the retries
     retries: int = 1  # verifier-triggered retries of a step (articulated: the next entry; pick: a new grasp)
-    # articulated steps by ArtiDiffusion ("policy"), by a keyframe approach then ArtiDiffusion ("approach"),
-    # or by the part's scripted expert ("expert", a reference)
-    motion: str = "policy"
+    # articulated steps by a keyframe approach then ArtiDiffusion ("approach", the default), by ArtiDiffusion
+    # from the start ("policy"), or by the part's scripted expert ("expert", a reference)
+    motion: str = "approach"
     approach_retract: float = 0.10  # metres the hand backs out of the body before the approach's joint move
     # where the keyframe approach hands over to the policy: at the transferred grasp (the contact; the
     # policy closes the hand and pulls) or 10 cm before it (the policy also does the last approach)

@@ -63,7 +63,7 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
     from artibench.agent.reasoner import scene_from_variation, scene_of
     from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 
-    motion = ctx.extras.get("motion", "policy")
+    motion = ctx.extras.get("motion", DEFAULT_MOTION)
     policy = ctx.policy() if motion != "expert" or ctx.checkpoint is not None else None
     if policy is not None and not policy.config.use_affordance:
         raise ValueError("--agent artibrain needs an affordance-conditioned checkpoint (policy artidiffusion), "
@@ -92,6 +92,9 @@ AGENTS: dict[str, Callable[[AgentContext, TaskSpec], object]] = {"expert": _expe
 
 #: artibrain's sources of articulated motion (``agent.steps.RUNNERS``): every one but ``expert`` runs the policy
 MOTIONS = ("policy", "approach", "expert")
+#: artibrain's motion unless one is named: keyframes to the transferred grasp, then the policy
+#: (openings 11/16 against 3/16 with the policy alone, docs/BENCHMARKS.md "ArtiBrain with a keyframe approach")
+DEFAULT_MOTION = "approach"
 
 #: agents that need a checkpoint
 NEEDS_CHECKPOINT = {"policy", "artibrain"}

@@ -19,13 +19,13 @@ from __future__ import annotations
 
 import json
 import os
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from datetime import UTC, datetime
 from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from artibench.agent.registry import AGENTS, GROWS_MEMORY, MOTIONS, NEEDS_CHECKPOINT
+from artibench.agent.registry import AGENTS, DEFAULT_MOTION, GROWS_MEMORY, MOTIONS, NEEDS_CHECKPOINT
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS, episode_features
 from artibench.datasets.splits import build_manifest, write_manifest
@@ -41,6 +41,12 @@ from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 from artibench.pipelines.results import ResultsTable, method_label, results_for_run, write_results
 
+#: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
+ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to")
+#: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
+#: mix two methods (levels may grow; workers, executor, logging and the data root may change)
+EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "suite", "seeds", "episodes",
+                  "split_seed", "only", "checkpoint", "affordance", "max_steps", "n_points")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
@@ -52,9 +58,9 @@ class EvalConfig:
     ablate: tuple[str, ...] = ()  # artibrain ablations: reasoner, segmentation
     retries: int = 1  # artibrain: verifier-triggered retries per articulated step
     reasoner: str = "rules"  # artibrain: rules (offline) | openai (ARTIBENCH_LLM_* environment, docs/EVALUATION.md)
-    # artibrain's articulated steps: policy (ArtiDiffusion) | approach (a keyframe approach to the transferred
-    # pre-grasp, then ArtiDiffusion) | expert (scripted reference)
-    motion: str = "policy"
+    # artibrain's articulated steps: approach (the default: a keyframe approach to the transferred grasp, then
+    # ArtiDiffusion) | policy (ArtiDiffusion from the start) | expert (scripted reference); other agents: policy
+    motion: str | None = None
     approach_to: str = "grasp"  # --motion approach: hand over to the policy at the transferred grasp | pre_grasp
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
@@ -79,6 +85,8 @@ class EvalConfig:
     def __post_init__(self) -> None:
         if self.agent not in AGENTS:
             raise ValueError(f"EvalConfig.agent={self.agent!r} is not one of {sorted(AGENTS)}")
+        if self.motion is None:
+            self.motion = DEFAULT_MOTION if self.agent == "artibrain" else "policy"
         if self.motion not in MOTIONS:
             raise ValueError(f"EvalConfig.motion={self.motion!r} is not one of {' | '.join(MOTIONS)}")
         if self.approach_to not in ("grasp", "pre_grasp"):
@@ -169,6 +177,30 @@ def plan_episodes(cfg: EvalConfig, home: Path):
     return jobs, unsupported, path, manifest
 
 
+def resumed_levels(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[str, ...]:
+    """The levels of run ``run_id`` resumed with ``cfg``: its stored ones and ``cfg.levels``, in level
+    order (a resume may add levels: the new ones run, the finished ones are kept).
+
+    Raises:
+        ValueError: ``cfg`` differs from the stored run in a field of ``EPISODE_FIELDS``; the message
+            names each such field with both values. Nothing is written.
+    """
+    with root.catalog(read_only=True) as catalog:
+        rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = 'eval'", [run_id])
+    if not rows:  # killed before its catalog row was written: nothing to compare with
+        return tuple(cfg.levels)
+    stored, now = json.loads(rows[0][0]), json.loads(json.dumps(asdict(cfg), default=str))
+    defaults = {f.name: f.default for f in fields(EvalConfig)}
+    if "motion" not in stored or stored["motion"] is None:  # runs from before motion had a default per agent
+        stored["motion"] = "policy"
+    diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in EPISODE_FIELDS
+            if json.loads(json.dumps(stored.get(k, defaults[k]), default=str)) != now[k]]
+    if diff:
+        raise ValueError(f"--resume {run_id}: the run was made with other settings, its episodes would not be one "
+                         f"method's: {'; '.join(diff)}. Pass the stored values, or a new --run-id")
+    return tuple(lv for lv in LEVELS if lv in set(stored.get("levels", ())) | set(cfg.levels))
+
+
 def _start_wandb(cfg: EvalConfig, run_id: str, run_dir: Path):
     if cfg.wandb_mode == "disabled":
         return None
@@ -198,8 +230,10 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     if store.exists() and not cfg.resume:
         raise DatasetExistsError(f"evaluation {run_id!r} already exists at {store.link}; pass --resume to "
                                  "continue it, or another --run-id")
+    levels = resumed_levels(cfg, root, run_id) if cfg.resume and store.exists() else tuple(cfg.levels)
     run_dir.mkdir(parents=True, exist_ok=True)
-    config = {**json.loads(json.dumps(asdict(cfg), default=str)), "run_id": run_id, "dataset": dataset,
+    config = {**json.loads(json.dumps(asdict(cfg), default=str)), "levels": list(levels), "run_id": run_id,
+              "dataset": dataset,
               "manifest": str(manifest_path), "manifest_sha256": manifest.sha256,
               "suite_sha256": manifest.suite_sha256, "unsupported": unsupported}
     (run_dir / "eval_config.json").write_text(json.dumps(config, indent=2))
@@ -241,7 +275,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 if cfg.agent in GROWS_MEMORY and cfg.motion != "expert":
                     memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
                 table = results_for_run(records, manifest, cfg.seeds, cfg.episodes,
-                                        label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=cfg.levels)
+                                        label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=levels)
                 catalog.finish_run(run_id, status, {**table.metrics(), "not_simulated": sorted(set(unsupported))})
     write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
     if wb is not None:

@@ -39,7 +39,7 @@ from artibench.agent.registry import AGENTS, NEEDS_CHECKPOINT
 from artibench.datasets.features import LEVELS
 from artibench.datasets.suite import Suite, SuiteError, load_suite
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
-from artibench.pipelines.evaluate import EvalConfig
+from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig
 from artibench.pipelines.generate import GenerateConfig
 from artibench.pipelines.train import TrainConfig
 
@@ -200,7 +200,7 @@ def load_experiment(path: Path | str) -> Experiment:
                 raise ExperimentError(f"{path}: [evaluate].methods: {m!r} needs a policy, but there is no [train]")
         for m in methods:
             extra = {"checkpoint": Path("checkpoint")} if m in NEEDS_CHECKPOINT else {}
-            values = {k: v for k, v in ev.items() if m == "artibrain" or k not in ("ablate", "retries", "reasoner")}
+            values = {k: v for k, v in ev.items() if m == "artibrain" or k not in ARTIBRAIN_ONLY}
             _check_config(path, "evaluate", values, agent=m, suite=suite.name, split_seed=split_seed, **extra)
         _check_levels(path, suite, ev)
     return Experiment(path, name, suite, split_seed, gen, train, ev, methods)

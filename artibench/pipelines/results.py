@@ -20,6 +20,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats as st
 
+from artibench.agent.registry import DEFAULT_MOTION
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import LEVELS
@@ -131,11 +132,11 @@ class ResultsTable:
         write_bytes_atomic(path, buf.getvalue())
 
 
-def method_label(agent: str, motion: str = "policy", ablate: tuple[str, ...] | list[str] = ()) -> str:
-    """A results column's name: the agent, with what sets its variant apart (a scripted-motion
-    reference or an ablation must not pass for the agent itself)."""
+def method_label(agent: str, motion: str = DEFAULT_MOTION, ablate: tuple[str, ...] | list[str] = ()) -> str:
+    """A results column's name: the agent, with what sets its variant apart (artibrain's motion
+    unless it is the default one, an ablation: neither must pass for the agent itself)."""
     label = agent
-    if motion != "policy":
+    if agent == "artibrain" and motion != DEFAULT_MOTION:
         label += f" ({motion} motion)"
     if ablate:
         label += " w/o " + "+".join(ablate)
@@ -180,6 +181,15 @@ def write_results(table: ResultsTable, out_dir: Path, title: str) -> None:
 
 
 # ---------------------------------------------------------------------------- across runs
+def _artibrain_flags(conf: dict) -> str:
+    """An artibrain run's settings as flags, every one spelled out: a default may change, the run does not."""
+    if conf["agent"] != "artibrain":
+        return ""
+    motion = conf.get("motion") or "policy"  # runs from before --motion stored none: ArtiDiffusion alone
+    to = f" --approach-to {conf.get('approach_to', 'grasp')}" if motion == "approach" else ""
+    return f" --motion {motion}{to} --retries {conf.get('retries', 1)} --reasoner {conf.get('reasoner', 'rules')}"
+
+
 @dataclass
 class ResultsConfig:
     """Merge evaluation runs from the catalog into one level × method table."""
@@ -211,7 +221,7 @@ def results(cfg: ResultsConfig) -> str:
             conf["unsupported"] = sorted(set(conf.get("unsupported", []))
                                          | set(json.loads(rows[0][2] or "{}").get("not_simulated", [])))
             confs[run_id] = (conf, rows[0][1])
-        labels = {run_id: method_label(conf["agent"], conf.get("motion", "policy"), conf.get("ablate", ()))
+        labels = {run_id: method_label(conf["agent"], conf.get("motion") or "policy", conf.get("ablate", ()))
                   for run_id, (conf, _) in confs.items()}
         for run_id, (conf, status) in confs.items():
             suite = load_suite(conf["suite"])
@@ -240,8 +250,9 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --checkpoint {conf['checkpoint']}" if conf.get("checkpoint") else "")
                    + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
-                   + (f" --motion {conf['motion']}" if conf.get("motion", "policy") != "policy" else "")
-                   + (f" --approach-to {conf.get('approach_to', 'grasp')}" if conf.get("motion") == "approach" else "")
+                   + _artibrain_flags(conf) + f" --max-steps {conf.get('max_steps', 200)}"
+                   + (f" --affordance {conf['affordance']}" if conf.get("affordance", "oracle") != "oracle" else "")
+                   + (f" --n-points {conf['n_points']}" if conf.get("n_points") else "")
                    + f" --run-id {run_id}")
             lines.append(f"| {run_id} | {conf['agent']} | `{cmd}` | {conf['seeds']} × {conf['episodes']} | "
                          f"{conf['suite_sha256'][:12]} | {conf['split_seed']} / {msha[:12]} | {', '.join(preds)} | "

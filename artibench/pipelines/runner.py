@@ -45,7 +45,7 @@ from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import DataRoot, default_home
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 from artibench.models.checkpoint import resolve_checkpoint
-from artibench.pipelines.evaluate import EvalConfig, evaluate
+from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig, evaluate
 from artibench.pipelines.experiment import Experiment, load_experiment
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.generate import GenerateConfig, check_writable, generate
@@ -53,7 +53,6 @@ from artibench.pipelines.memory import MemorySyncConfig, sync_memory
 from artibench.pipelines.results import ResultsConfig, results
 from artibench.pipelines.train import TrainConfig, train
 
-ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner")
 SCALE_FIELDS = ("workers", "executor", "ray_address")  # how generation and evaluation run, not what they produce
 
 

@@ -12,11 +12,12 @@ from artibench.pipelines.evaluate import EvalConfig, evaluate
 VARIATION = "open_drawer/drawer/middle"  # L1: a part no demonstration used
 
 
-def run(trained, run_id, max_steps=16, levels=("L1",), only=(VARIATION,), **kw):
+def run(trained, run_id, max_steps=16, levels=("L1",), only=(VARIATION,), motion="policy", **kw):
+    """One artibrain episode; ``motion`` "policy" (not the default "approach"): ArtiDiffusion from frame 0."""
     home = trained.parent.parent
     s = evaluate(EvalConfig(agent="artibrain", checkpoint=trained, levels=levels, seeds=1, episodes=1,
                             only=only, max_steps=max_steps, run_id=run_id, home=home, wandb_mode="disabled",
-                            progress=False, **kw))
+                            progress=False, motion=motion, **kw))
     root = DataRoot(home)
     with root.catalog(read_only=True) as c:
         (rec,) = c.episodes(f"eval/{run_id}")

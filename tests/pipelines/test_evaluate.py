@@ -21,8 +21,11 @@ VARIATION = "close_drawer/drawer/middle"  # L1, simulated, the quickest expert e
 
 
 def test_a_method_is_named_with_its_variant():
-    assert method_label("artibrain") == "artibrain"
+    assert method_label("artibrain", "approach") == "artibrain"  # the default motion
+    assert method_label("artibrain", "policy") == "artibrain (policy motion)"
     assert method_label("artibrain", "expert") == "artibrain (expert motion)"
+    assert method_label("expert") == "expert" and method_label("policy") == "policy"
+    assert EvalConfig(agent="artibrain", checkpoint="c").motion == "approach" and EvalConfig().motion == "policy"
     assert method_label("artibrain", ablate=("reasoner", "segmentation")) == "artibrain w/o reasoner+segmentation"
 
 
@@ -64,7 +67,8 @@ def test_results_regenerates_the_table_from_the_catalog_with_provenance(expert_e
     text = results(ResultsConfig(run=("ev",), out=tmp_path / "RESULTS.md", home=home))
     assert text == s.table.markdown()
     doc = (tmp_path / "RESULTS.md").read_text()
-    assert "artibench eval --agent expert" in doc and "prismatic_closed@1" in doc and "--run-id ev" in doc
+    assert "artibench eval --agent expert" in doc and "prismatic_closed@1" in doc
+    assert "--max-steps 200 --run-id ev" in doc
     assert (tmp_path / "RESULTS.csv").is_file() and (tmp_path / "RESULTS.png").is_file()
     with pytest.raises(KeyError, match="no evaluation run 'nope'"):
         results(ResultsConfig(run=("nope",), home=home))
@@ -104,6 +108,29 @@ def test_a_killed_evaluation_resumes_without_repeating_or_dropping(tmp_path):
         if r.uid in staged:  # (the catalog's TIMESTAMP drops the UTC offset the record carries)
             stamp = datetime.fromisoformat(staged[r.uid]).replace(tzinfo=None)
             assert datetime.fromisoformat(r.created_at) == stamp
+
+
+def test_a_resume_keeps_the_runs_settings_and_may_add_levels(tmp_path):
+    home = tmp_path / "home"
+    only = (VARIATION, "close_drawer/drawer/top@L0")  # an L1 and an L0 variation
+
+    def ev(**kw):
+        return evaluate(EvalConfig(**{"agent": "expert", "levels": ("L1",), "seeds": 1, "episodes": 1, "only": only,
+                                      "run_id": "r", "home": home, "wandb_mode": "disabled", "progress": False, **kw}))
+
+    assert ev().new_episodes == 1  # the L1 variation only
+    before = tree_digest(home / "datasets"), (home / "runs" / "r" / "eval_config.json").read_bytes()
+    with pytest.raises(ValueError, match=r"--resume r: .*max_steps \(stored 200, now 150\)"):
+        ev(resume=True, max_steps=150)
+    with pytest.raises(ValueError, match=r"seeds \(stored 1, now 2\)"):
+        ev(resume=True, levels=("L0",), seeds=2)
+    assert (tree_digest(home / "datasets"), (home / "runs" / "r" / "eval_config.json").read_bytes()) == before
+    s = ev(resume=True, levels=("L0",), workers=2)  # a new level: only its episodes run; workers may change
+    assert s.new_episodes == 1 and s.episodes == 2
+    assert [s.table.cell(lv, "expert").episodes for lv in ("L0", "L1")] == [1, 1]
+    with DataRoot(home).catalog(read_only=True) as c:
+        (conf,) = c.query("SELECT config FROM runs WHERE run_id = 'r'")[0]
+    assert json.loads(conf)["levels"] == ["L0", "L1"]  # so `artibench results` shows both
 
 
 def test_a_policy_evaluation_stores_its_failures_for_inspection(trained, tmp_path):
