@@ -44,6 +44,7 @@ import numpy as np
 from artibench.agent.controllers import PolicyController
 from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
 from artibench.agent.reasoner import REASONERS, SUCCESS, PlanStep, SceneObject, Ungroundable, make_reasoner
+from artibench.agent.registry import APPROACH_TARGETS
 from artibench.agent.steps import RUNNERS
 from artibench.agent.transfer import TransferConfig
 from artibench.agent.verifier import Verifier
@@ -92,6 +93,8 @@ class ArtiBrainConfig:
     # where the keyframe approach hands over to the policy: at the transferred grasp (the contact; the
     # policy closes the hand and pulls) or 10 cm before it (the policy also does the last approach)
     approach_to: str = "grasp"
+    # retrieve only the demonstrations and this run's own rollouts (None: every memory entry)
+    memory_run: str | None = None
     transfer: TransferConfig = field(default_factory=TransferConfig)
     geo: GeoKeyframeConfig = field(default_factory=GeoKeyframeConfig)
     ablate: tuple[str, ...] = ()
@@ -106,8 +109,8 @@ class ArtiBrainConfig:
         bad = [a for a in self.ablate if a not in ABLATIONS]
         if bad:
             raise ValueError(f"ArtiBrainConfig.ablate: {bad} not in {list(ABLATIONS)}")
-        if self.approach_to not in ("grasp", "pre_grasp"):
-            raise ValueError(f"ArtiBrainConfig.approach_to={self.approach_to!r} is not grasp | pre_grasp")
+        if self.approach_to not in APPROACH_TARGETS:
+            raise ValueError(f"ArtiBrainConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
         if not self.approach_retract >= 0:
             raise ValueError(f"ArtiBrainConfig.approach_retract must be >= 0 m, got {self.approach_retract!r}")
         if self.k < 1 or self.retries < 0 or self.retries >= self.k:
@@ -179,7 +182,7 @@ class ArtiBrainController:
         self.env, self.k, self.runner = env, -1, None
         self.events, self.phases, self.step_logs = [], {}, []
         self.timing = {"reason_ms": 0.0, "retrieve_ms": 0.0, "transfer_ms": 0.0, "geo_ms": 0.0}
-        self.log: dict = {"ablate": list(self.cfg.ablate), "motion": self.cfg.motion}
+        self.log: dict = {"ablate": list(self.cfg.ablate), "motion": self.cfg.motion, "memory_run": self.cfg.memory_run}
         self.affordance = self.current = self.last_action = self.failure_reason = None
         self.keyframes: dict = {}
         self.verifier, self.geo = Verifier(), GeoKeyframe(self.cfg.geo)

@@ -80,6 +80,7 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
     cfg = ArtiBrainConfig(reasoner=ctx.extras.get("reasoner", "rules"), ablate=tuple(ctx.extras.get("ablate", ())),
                           retries=int(ctx.extras.get("retries", 1)), motion=motion,
                           approach_to=ctx.extras.get("approach_to", "grasp"),
+                          memory_run=ctx.extras.get("run_id") if ctx.extras.get("memory_scope") == "run" else None,
                           k=max(3, int(ctx.extras.get("retries", 1)) + 1))
     return ArtiBrainController(policy, cfg, suite, scene, {p.id: p.joint for p in inst.parts}, spec.articulation,
                                ctx.extras["root"], ctx.cache["embedder"], ctx.recorder, ctx.max_steps,
@@ -95,6 +96,12 @@ MOTIONS = ("policy", "approach", "expert")
 #: artibrain's motion unless one is named: keyframes to the transferred grasp, then the policy
 #: (openings 11/16 against 3/16 with the policy alone, docs/BENCHMARKS.md "ArtiBrain with a keyframe approach")
 DEFAULT_MOTION = "approach"
+#: artibrain's APPROACH_TARGETS: where the keyframe approach hands over to the policy
+APPROACH_TARGETS = ("grasp", "pre_grasp")
+#: which memory entries an evaluation retrieves: ``run`` the demonstrations and its own verified
+#: rollouts (runs in one data root stay independent: an ablation does not draw on the full agent's
+#: growth), ``all`` every entry of the bank (memory accumulated over evaluations)
+MEMORY_SCOPES = ("run", "all")
 
 #: agents that need a checkpoint
 NEEDS_CHECKPOINT = {"policy", "artibrain"}

@@ -57,16 +57,18 @@ class _Runner:
 
 
 def retrieve_for_primitive(bank: MemoryBank, embedding, embedder, bucket: str, primitive: str, primitive_of,
-                           k: int) -> list:
+                           k: int, run: str | None = None) -> list:
     """The ``k`` entries of ``bucket`` most similar to ``embedding`` whose task did ``primitive``
     (``primitive_of(task)``; ``None`` counts as any): an entry that did the other motion (closing,
-    for an open step) would move the part backwards. The query widens (×4) until ``k`` remain or the
-    bucket is exhausted: measured, the 12 nearest of a revolute bucket holding 100 closing and 40
-    opening demos were all closing ones for an oven, and a fixed 4·k left the open step nothing."""
+    for an open step) would move the part backwards. With ``run``, only demonstrations and that
+    run's own rollouts count. The query widens (×4) until ``k`` remain or the bucket is exhausted:
+    measured, the 12 nearest of a revolute bucket holding 100 closing and 40 opening demos were all
+    closing ones for an oven, and a fixed 4·k left the open step nothing."""
     n = 4 * k
     while True:
         hits = bank.query(embedding, embedder.name, embedder.version, bucket, n)
-        kept = [h for h in hits if primitive_of(h.entry.task) in (None, primitive)]
+        kept = [h for h in hits if primitive_of(h.entry.task) in (None, primitive)
+                and (run is None or h.entry.origin == "demo" or h.entry.source_run == run)]
         if len(kept) >= k or len(hits) < n:
             return kept[:k]
         n *= 4
@@ -91,7 +93,7 @@ class ArticulatedStep(_Runner):
         with b.root.catalog(read_only=True) as catalog:
             embedding = b.embedder.embed(self.view["crop"], self.view["cloud"])
             self.hits = retrieve_for_primitive(MemoryBank(catalog), embedding, b.embedder, b.articulation,
-                                               self.step.primitive, b.primitive_of, cfg.k)
+                                               self.step.primitive, b.primitive_of, cfg.k, cfg.memory_run)
         b.timing["retrieve_ms"] += (time.perf_counter() - start) * 1000
         self.log.update(controller="artidiffusion", link=self.link.name, view=view, pixels=pixels,
                         segmentation_ids=self.view["segmentation_ids"], transfer=[],

@@ -45,6 +45,7 @@ class AgentSetup:
     reasoner: str
     motion: str = "policy"
     approach_to: str = "grasp"
+    memory_scope: str = "run"
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
@@ -52,7 +53,7 @@ class AgentSetup:
                            affordance=self.affordance)
         ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
                           retries=self.retries, reasoner=self.reasoner, motion=self.motion,
-                          approach_to=self.approach_to)
+                          approach_to=self.approach_to, memory_scope=self.memory_scope, run_id=self.run_id)
         return ctx
 
 

@@ -25,7 +25,15 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from artibench.agent.registry import AGENTS, DEFAULT_MOTION, GROWS_MEMORY, MOTIONS, NEEDS_CHECKPOINT
+from artibench.agent.registry import (
+    AGENTS,
+    APPROACH_TARGETS,
+    DEFAULT_MOTION,
+    GROWS_MEMORY,
+    MEMORY_SCOPES,
+    MOTIONS,
+    NEEDS_CHECKPOINT,
+)
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS, episode_features
 from artibench.datasets.splits import build_manifest, write_manifest
@@ -42,10 +50,11 @@ from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 from artibench.pipelines.results import ResultsTable, method_label, results_for_run, write_results
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
-ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to")
+ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope")
 #: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
-EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "suite", "seeds", "episodes",
+EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "suite", "seeds",
+                  "episodes",
                   "split_seed", "only", "checkpoint", "affordance", "max_steps", "n_points")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
@@ -62,6 +71,8 @@ class EvalConfig:
     # ArtiDiffusion) | policy (ArtiDiffusion from the start) | expert (scripted reference); other agents: policy
     motion: str | None = None
     approach_to: str = "grasp"  # --motion approach: hand over to the policy at the transferred grasp | pre_grasp
+    # artibrain's retrieval: run (the demonstrations and this run's verified rollouts) | all (every memory entry)
+    memory_scope: str = "run"
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -89,8 +100,10 @@ class EvalConfig:
             self.motion = DEFAULT_MOTION if self.agent == "artibrain" else "policy"
         if self.motion not in MOTIONS:
             raise ValueError(f"EvalConfig.motion={self.motion!r} is not one of {' | '.join(MOTIONS)}")
-        if self.approach_to not in ("grasp", "pre_grasp"):
-            raise ValueError(f"EvalConfig.approach_to={self.approach_to!r} is not grasp | pre_grasp")
+        if self.approach_to not in APPROACH_TARGETS:
+            raise ValueError(f"EvalConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
+        if self.memory_scope not in MEMORY_SCOPES:
+            raise ValueError(f"EvalConfig.memory_scope={self.memory_scope!r} is not {' | '.join(MEMORY_SCOPES)}")
         if self.motion != "policy" and self.agent != "artibrain":
             raise ValueError(f"--motion applies to --agent artibrain, not {self.agent!r}")
         if self.agent in NEEDS_CHECKPOINT and self.checkpoint is None and self.motion != "expert":
@@ -240,7 +253,8 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     wb = _start_wandb(cfg, run_id, run_dir)
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
-                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to)
+                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
+                       cfg.memory_scope)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile

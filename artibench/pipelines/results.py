@@ -187,7 +187,9 @@ def _artibrain_flags(conf: dict) -> str:
         return ""
     motion = conf.get("motion") or "policy"  # runs from before --motion stored none: ArtiDiffusion alone
     to = f" --approach-to {conf.get('approach_to', 'grasp')}" if motion == "approach" else ""
-    return f" --motion {motion}{to} --retries {conf.get('retries', 1)} --reasoner {conf.get('reasoner', 'rules')}"
+    # a run from before --memory-scope retrieved from every entry of its root
+    return (f" --motion {motion}{to} --retries {conf.get('retries', 1)} --reasoner {conf.get('reasoner', 'rules')}"
+            f" --memory-scope {conf.get('memory_scope', 'all')}")
 
 
 @dataclass

@@ -34,6 +34,7 @@ def test_the_plan_retrieval_transfer_and_verdicts_are_logged(full):
     _, rec, side, _ = full
     plan = side.plan
     assert plan["controller"] == "artibrain" and plan["motion"] == "policy"
+    assert plan["memory_run"] == "ab"  # retrieval sees the demonstrations and this run's rollouts only
     assert plan["reasoner"]["steps"][0] == {"primitive": "open", "target": "drawer", "part": "middle", "item": None,
                                             "success": {"predicate": "part_open", "part": "middle"}}
     (step,) = plan["steps"]  # a short-horizon task: one articulated step
