@@ -36,6 +36,7 @@ from artibench.agent.registry import (
 )
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS, episode_features
+from artibench.datasets.provenance import code_version
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.suite import load_suite
@@ -190,9 +191,10 @@ def plan_episodes(cfg: EvalConfig, home: Path):
     return jobs, unsupported, path, manifest
 
 
-def resumed_levels(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[str, ...]:
-    """The levels of run ``run_id`` resumed with ``cfg``: its stored ones and ``cfg.levels``, in level
-    order (a resume may add levels: the new ones run, the finished ones are kept).
+def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ...], list[str]]:
+    """The levels and code versions of run ``run_id`` resumed with ``cfg``: its stored levels and
+    ``cfg.levels``, in level order (a resume may add levels: the new ones run, the finished ones are
+    kept), and the code versions its episodes came from (this one appended if it is new).
 
     Raises:
         ValueError: ``cfg`` differs from the stored run in a field of ``EPISODE_FIELDS``; the message
@@ -201,7 +203,7 @@ def resumed_levels(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[str, .
     with root.catalog(read_only=True) as catalog:
         rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = 'eval'", [run_id])
     if not rows:  # killed before its catalog row was written: nothing to compare with
-        return tuple(cfg.levels)
+        return tuple(cfg.levels), [code_version()]
     stored, now = json.loads(rows[0][0]), json.loads(json.dumps(asdict(cfg), default=str))
     defaults = {f.name: f.default for f in fields(EvalConfig)}
     if "motion" not in stored or stored["motion"] is None:  # runs from before motion had a default per agent
@@ -211,7 +213,10 @@ def resumed_levels(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[str, .
     if diff:
         raise ValueError(f"--resume {run_id}: the run was made with other settings, its episodes would not be one "
                          f"method's: {'; '.join(diff)}. Pass the stored values, or a new --run-id")
-    return tuple(lv for lv in LEVELS if lv in set(stored.get("levels", ())) | set(cfg.levels))
+    codes = list(stored.get("code", ["not recorded"]))  # runs from before the code was recorded
+    if code_version() not in codes:
+        codes.append(code_version())
+    return tuple(lv for lv in LEVELS if lv in set(stored.get("levels", ())) | set(cfg.levels)), codes
 
 
 def _start_wandb(cfg: EvalConfig, run_id: str, run_dir: Path):
@@ -243,9 +248,11 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     if store.exists() and not cfg.resume:
         raise DatasetExistsError(f"evaluation {run_id!r} already exists at {store.link}; pass --resume to "
                                  "continue it, or another --run-id")
-    levels = resumed_levels(cfg, root, run_id) if cfg.resume and store.exists() else tuple(cfg.levels)
+    levels, codes = resumed(cfg, root, run_id) if cfg.resume and store.exists() else (tuple(cfg.levels),
+                                                                                        [code_version()])
     run_dir.mkdir(parents=True, exist_ok=True)
-    config = {**json.loads(json.dumps(asdict(cfg), default=str)), "levels": list(levels), "run_id": run_id,
+    config = {**json.loads(json.dumps(asdict(cfg), default=str)), "levels": list(levels), "code": codes,
+              "run_id": run_id,
               "dataset": dataset,
               "manifest": str(manifest_path), "manifest_sha256": manifest.sha256,
               "suite_sha256": manifest.suite_sha256, "unsupported": unsupported}

@@ -245,7 +245,7 @@ def results(cfg: ResultsConfig) -> str:
                  + f" --out {out}` (from the catalog; code {code_version()}).", "", text, "",
                  "Cells: success rate in %, mean ± 95 % CI (Student's t) over evaluation seeds, "
                  "(successes/episodes).", "", "| run | agent | command | seeds × episodes | suite sha256 | "
-                 "split seed / manifest sha256 | predicates | status |", "|---|---|---|---|---|---|---|---|"]
+                 "split seed / manifest sha256 | predicates | code | status |", "|---|---|---|---|---|---|---|---|---|"]
         for run_id, conf, status, preds, msha in provenance:
             cmd = (f"artibench eval --agent {conf['agent']} --suite {conf['suite']} --levels {' '.join(conf['levels'])}"
                    f" --seeds {conf['seeds']} --episodes {conf['episodes']} --split-seed {conf['split_seed']}"
@@ -258,7 +258,7 @@ def results(cfg: ResultsConfig) -> str:
                    + f" --run-id {run_id}")
             lines.append(f"| {run_id} | {conf['agent']} | `{cmd}` | {conf['seeds']} × {conf['episodes']} | "
                          f"{conf['suite_sha256'][:12]} | {conf['split_seed']} / {msha[:12]} | {', '.join(preds)} | "
-                         f"{status} |")
+                         f"{', '.join(conf.get('code', ['not recorded']))} | {status} |")
         unsupported = sorted({v for _, conf, *_ in provenance for v in conf.get("unsupported", [])})
         if unsupported:
             lines += ["", f"Not simulated (yet, or refused by the physics gate), so not in the table "

@@ -11,6 +11,7 @@ from datetime import datetime
 import numpy as np
 import pytest
 
+from artibench.datasets.provenance import code_version
 from artibench.datasets.store import DataRoot, DatasetExistsError
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
@@ -69,6 +70,7 @@ def test_results_regenerates_the_table_from_the_catalog_with_provenance(expert_e
     doc = (tmp_path / "RESULTS.md").read_text()
     assert "artibench eval --agent expert" in doc and "prismatic_closed@1" in doc
     assert "--max-steps 200 --run-id ev" in doc
+    assert f"| {code_version()} | finished |" in doc  # the code the run's episodes came from
     assert (tmp_path / "RESULTS.csv").is_file() and (tmp_path / "RESULTS.png").is_file()
     with pytest.raises(KeyError, match="no evaluation run 'nope'"):
         results(ResultsConfig(run=("nope",), home=home))
@@ -131,6 +133,7 @@ def test_a_resume_keeps_the_runs_settings_and_may_add_levels(tmp_path):
     with DataRoot(home).catalog(read_only=True) as c:
         (conf,) = c.query("SELECT config FROM runs WHERE run_id = 'r'")[0]
     assert json.loads(conf)["levels"] == ["L0", "L1"]  # so `artibench results` shows both
+    assert json.loads(conf)["code"] == [code_version()]  # one code version made every episode
 
 
 def test_a_policy_evaluation_stores_its_failures_for_inspection(trained, tmp_path):
