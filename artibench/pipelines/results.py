@@ -110,13 +110,17 @@ class ResultsTable:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        fig, ax = plt.subplots(figsize=(1.6 + 1.4 * max(len(self.levels), 1), 3.6))
+        fig, ax = plt.subplots(figsize=(4.2 + 1.4 * max(len(self.levels), 1), 3.6))
         width = 0.8 / max(len(self.methods), 1)
         for i, m in enumerate(self.methods):
             cells = [self.cell(lv, m) for lv in self.levels]
             x = np.arange(len(self.levels)) + (i - (len(self.methods) - 1) / 2) * width
-            ax.bar(x, [100 * c.mean if c and c.episodes else 0 for c in cells], width, label=m,
-                   yerr=[0 if c is None or np.isnan(c.ci95) else 100 * c.ci95 for c in cells], capsize=3)
+            means = np.array([100 * c.mean if c and c.episodes else 0 for c in cells])
+            half = np.array([0 if c is None or np.isnan(c.ci95) else 100 * c.ci95 for c in cells])
+            # drawn clipped to 0-100 % (a t interval over 2 seeds spans hundreds of points); the
+            # table and the CSV keep the interval itself
+            err = np.stack([np.minimum(half, means), np.minimum(half, 100 - means)])
+            ax.bar(x, means, width, label=m, yerr=err, capsize=3)
             for xi, c in zip(x, cells, strict=True):
                 if c is None or not c.episodes:
                     ax.text(xi, 2, "not run", rotation=90, ha="center", va="bottom", fontsize=8, color="grey")
@@ -124,7 +128,7 @@ class ResultsTable:
         ax.set_ylim(0, 105)
         ax.set_ylabel("success rate (%)")
         ax.set_title(title, fontsize=9)
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0)  # beside, not over, the bars
         fig.tight_layout()
         buf = io.BytesIO()
         fig.savefig(buf, format="png", dpi=120)
