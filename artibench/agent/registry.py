@@ -96,7 +96,7 @@ MOTIONS = ("policy", "approach", "expert")
 #: artibrain's motion unless one is named: keyframes to the transferred grasp, then the policy
 #: (openings 11/16 against 3/16 with the policy alone, docs/BENCHMARKS.md "ArtiBrain with a keyframe approach")
 DEFAULT_MOTION = "approach"
-#: artibrain's APPROACH_TARGETS: where the keyframe approach hands over to the policy
+#: where artibrain's keyframe approach hands over to the policy (``--approach-to``)
 APPROACH_TARGETS = ("grasp", "pre_grasp")
 #: which memory entries an evaluation retrieves: ``run`` the demonstrations and its own verified
 #: rollouts (runs in one data root stay independent: an ablation does not draw on the full agent's

@@ -55,8 +55,7 @@ ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "mem
 #: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "suite", "seeds",
-                  "episodes",
-                  "split_seed", "only", "checkpoint", "affordance", "max_steps", "n_points")
+                  "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps", "n_points")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
