@@ -44,7 +44,7 @@ import numpy as np
 from artibench.agent.controllers import PolicyController
 from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
 from artibench.agent.reasoner import REASONERS, SUCCESS, PlanStep, SceneObject, Ungroundable, make_reasoner
-from artibench.agent.registry import APPROACH_TARGETS
+from artibench.agent.registry import APPROACH_TARGETS, DEFAULT_PLACE_OPEN
 from artibench.agent.steps import RUNNERS
 from artibench.agent.transfer import TransferConfig
 from artibench.agent.verifier import Verifier
@@ -93,6 +93,11 @@ class ArtiBrainConfig:
     # where the keyframe approach hands over to the policy: at the transferred grasp (the contact; the
     # policy closes the hand and pulls) or 10 cm before it (the policy also does the last approach)
     approach_to: str = "grasp"
+    # an open step whose part a later step puts an item into goes on until this fraction of the part's
+    # range (an item placed into a drawer half open was dropped in front of it), or until the part
+    # stalls for ``place_open_frames`` frames. None: every opening ends when its condition holds
+    place_open: float | None = DEFAULT_PLACE_OPEN
+    place_open_frames: int = 30
     # retrieve only the demonstrations and this run's own rollouts (None: every memory entry)
     memory_run: str | None = None
     transfer: TransferConfig = field(default_factory=TransferConfig)
@@ -111,6 +116,10 @@ class ArtiBrainConfig:
             raise ValueError(f"ArtiBrainConfig.ablate: {bad} not in {list(ABLATIONS)}")
         if self.approach_to not in APPROACH_TARGETS:
             raise ValueError(f"ArtiBrainConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
+        if self.place_open is not None and not 0.0 < self.place_open <= 1.0:
+            raise ValueError(f"ArtiBrainConfig.place_open must be in (0, 1] or None, got {self.place_open!r}")
+        if self.place_open_frames < 1:
+            raise ValueError(f"ArtiBrainConfig.place_open_frames must be >= 1, got {self.place_open_frames!r}")
         if not self.approach_retract >= 0:
             raise ValueError(f"ArtiBrainConfig.approach_retract must be >= 0 m, got {self.approach_retract!r}")
         if self.k < 1 or self.retries < 0 or self.retries >= self.k:

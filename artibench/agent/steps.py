@@ -14,7 +14,11 @@ action every frame (``act``) until it returns ``None``; by then it has asked the
   contact point was (``transfer.transfer_pose``), and the arm goes there as the part's expert
   would (a straight retreat, then a joint-space move in the task's posture); ArtiDiffusion then
   takes over for the contact-rich motion (grasp, pull). Free-space motion by keyframes, contact by
-  the policy: the policy's measured shortfall is the approach (docs/BENCHMARKS.md).
+  the policy: the policy's measured shortfall is the approach (docs/BENCHMARKS.md). A push (a lid
+  or door shut by its face) that follows another step goes to the entry's pre-push pose instead:
+  the hand starts where that step left it (over an item just put in), not where demos start.
+* An opening that a later step puts an item into is pulled on to ``ArtiBrainConfig.place_open``
+  of the part's range (or until the part stalls), not just to its condition.
 * ``ScriptedStep`` — the part's scripted expert instead of the policy (``motion="expert"``): a
   reference that isolates the rest of the agent (plan, rigid steps, verifier) from the policy.
 * ``RigidStep`` — GeoKeyframe pick or place (``geokeyframe.py``); an unmet pick is planned again
@@ -29,13 +33,16 @@ import numpy as np
 import sapien
 
 from artibench.agent.geokeyframe import GeoFailure, door_of, receptacle_of
-from artibench.agent.verifier import PREDICATES
+from artibench.agent.verifier import PREDICATES, part_state
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
 from artibench.envs.experts.chain_expert import open_follow_ups, plan_follow_up
-from artibench.envs.experts.drawer_expert import GRIPPER_OPEN, ExpertFailure
+from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 from artibench.envs.experts.pick_place import PickPlacePlanner
 from artibench.envs.part_view import link_segmentation_id, object_segmentation_ids, part_link_of_joint, visible_pixels
 from artibench.memory_store.bank import MemoryBank
+
+#: the open fraction a wide opening must gain within ``place_open_frames`` to keep going
+PLACE_OPEN_GAIN = 0.01
 
 
 class _Runner:
@@ -74,6 +81,22 @@ def retrieve_for_primitive(bank: MemoryBank, embedding, embedder, bucket: str, p
         n *= 4
 
 
+def approach_keyframes(keyframes: dict, approach_to: str, later: bool) -> tuple[str, list | None, list | None]:
+    """Where ``ApproachStep`` takes the hand, from a source plan's ``keyframes``: ``(to, keyframe,
+    grasp)`` — ``("grasp", pre_grasp, grasp)``, ``("pre_grasp", pre_grasp, None)`` (``approach_to``),
+    or, for a step ``later`` than the plan's first whose source pushed (no ``pre_grasp``, a
+    ``pre_push``), ``("pre_push", pre_push, None)``: a step after another starts where that one left
+    the hand (a close: over the item just put in), not at the rest pose the demos start from, so
+    the arm goes to the pre-push pose and the policy makes the approach and the push. ``keyframe``
+    is ``None`` when the plan has none of these (the policy acts alone)."""
+    pre, grasp = keyframes.get("pre_grasp"), keyframes.get("grasp")
+    if pre is None and later and keyframes.get("pre_push") is not None:
+        return "pre_push", keyframes["pre_push"], None
+    if pre is None or (approach_to == "grasp" and grasp is None):
+        return approach_to, None, None
+    return approach_to, pre, grasp if approach_to == "grasp" else None
+
+
 class ArticulatedStep(_Runner):
     """ArtiDiffusion on a transferred affordance; ``brain`` is the ``ArtiBrainController``."""
 
@@ -104,7 +127,17 @@ class ArticulatedStep(_Runner):
             raise AgentFailure(f"memory_empty: no {b.articulation} entry for {self.step.primitive} by embedder "
                                f"{b.embedder.name}")
         self.start = t
+        self.aim(t)
         self._transfer(0)
+
+    def aim(self, t: int) -> None:
+        """How far to open (``wide_to``, logged as ``place_open``): ``cfg.place_open`` when a later
+        step of the plan places an item into this step's part, else ``None`` (the condition)."""
+        b = self.brain
+        into = any(s.primitive == "place" and s.part == self.step.part for s in b.plan[b.k + 1:])
+        self.wide_to = b.cfg.place_open if into and self.step.primitive == "open" else None
+        self.best, self.best_t = -1.0, t
+        self.log["place_open"] = self.wide_to
 
     def _transfer(self, rank: int) -> None:
         from artibench.agent.transfer import transfer_affordance
@@ -129,11 +162,28 @@ class ArticulatedStep(_Runner):
     def _motion(self, t: int, obs: dict) -> np.ndarray | None:
         return self.brain.policy_ctl.act(t, obs)
 
+    def _wide_enough(self, t: int) -> bool:
+        """The step's condition holds: is the part open enough to end the step? Yes, unless a later
+        step of the plan puts an item into it (``ArtiBrainConfig.place_open``): then the policy goes
+        on pulling until that fraction of the range, or until the part has gained under
+        ``PLACE_OPEN_GAIN`` in ``place_open_frames`` frames (a drawer at its stop, a hand slipping)."""
+        if self.wide_to is None:
+            return True
+        fraction = part_state(self.env, self.joint, self.step.primitive)["open_fraction"]
+        if fraction >= self.wide_to:
+            return True
+        if fraction > self.best + PLACE_OPEN_GAIN:
+            self.best, self.best_t = fraction, t
+        return t - self.best_t >= self.brain.cfg.place_open_frames
+
     def act(self, t: int, obs: dict) -> np.ndarray | None:
-        if t > self.start and self._holds(self.env):
+        if t > self.start and self._holds(self.env) and self._wide_enough(t):
             self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
             return None
         if t - self.start >= self.brain.budget:
+            if self._holds(self.env):  # opened, not as wide as a place would like: still met
+                self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
+                return None
             self._verdict(self.env, t, attempt=self.attempt + 1)
             if self.attempt + 1 > self.brain.cfg.retries or self.attempt + 1 >= len(self.hits):
                 self.failure = f"step_failed:{self.step.primitive}"
@@ -164,29 +214,34 @@ class ApproachStep(ArticulatedStep):
         super()._transfer(rank)
         self.queue: list[np.ndarray] = []
         keyframes = read_json_topic(self.source_sidecar, "/plan").get("keyframes", {})
-        keyframe, grasp = keyframes.get("pre_grasp"), keyframes.get("grasp")
-        to_grasp = self.brain.cfg.approach_to == "grasp"
-        entry = {"rank": rank, "frames": 0, "to": self.brain.cfg.approach_to}
+        later = self.brain.k > 0
+        to, keyframe, grasp = approach_keyframes(keyframes, self.brain.cfg.approach_to, later)
+        entry = {"rank": rank, "frames": 0, "to": to}
         if self.brain.k == 0:  # the sidecar's plan keeps the keyframe of the attempt its affordance is from
             self.brain.keyframes = {}
-        if keyframe is None or (to_grasp and grasp is None):
-            entry["skipped"] = "no pre_grasp/grasp keyframe in the source plan"
+        if keyframe is None:
+            entry["skipped"] = "no pre_grasp/grasp keyframe in the source plan" + (" (nor pre_push)" if later else "")
         else:
             b = self.brain
             p, q = transfer_pose(np.asarray(keyframe, dtype=np.float64), self.result)
             traj = self.result.trajectory
-            away = traj[min(1, len(traj) - 1)] - traj[0]  # the part's first motion: out of the body
+            # the hand backs off first: out of the part's body along its first motion (an opening), or
+            # straight up off the receptacle a place left it over (a step after another)
+            away = np.array([0.0, 0.0, 1.0]) if later else traj[min(1, len(traj) - 1)] - traj[0]
             expert = EXPERTS[b.part_expert(self.env, self.step.primitive)]()
             expert.bind(self.env)
             # on to the contact: the grasp keyframe's position, moved as the pre-grasp was
-            then = transfer_pose(np.asarray(grasp, dtype=np.float64), self.result)[0] if to_grasp else None
+            then = transfer_pose(np.asarray(grasp, dtype=np.float64), self.result)[0] if grasp is not None else None
             try:
                 qs = expert.move_to(sapien.Pose(p, q), away, b.cfg.approach_retract, "approach", then=then)
             except ExpertFailure as exc:
                 entry["skipped"] = exc.reason
             else:
-                self.queue = [np.concatenate([x[:7], [GRIPPER_OPEN]]).astype(np.float32) for x in qs]
-                entry.update(frames=len(self.queue), pre_grasp=[*p.tolist(), *q.tolist()])
+                push = to == "pre_push"  # the push experts move with the fingers closed
+                hand = GRIPPER_CLOSED if push else GRIPPER_OPEN
+                self.queue = [np.concatenate([x[:7], [hand]]).astype(np.float32) for x in qs]
+                entry.update({"frames": len(self.queue),
+                              "pre_push" if push else "pre_grasp": [*p.tolist(), *q.tolist()]})
                 if then is not None:
                     entry["grasp"] = [*then.tolist(), *q.tolist()]
                 if b.k == 0:

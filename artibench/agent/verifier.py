@@ -34,7 +34,7 @@ class Verdict:
     evidence: dict = field(default_factory=dict)
 
 
-def _part_state(env, joint: str, primitive: str) -> dict:
+def part_state(env, joint: str, primitive: str) -> dict:
     """The step's versioned predicate applied to ``joint`` (the step's part) of the scene's object:
     a chain's own per-step predicate (its ``open`` and its ``close`` differ), else the task's."""
     import torch
@@ -53,7 +53,7 @@ def _part_state(env, joint: str, primitive: str) -> dict:
 
 def _part_check(name: str) -> Callable:
     def check(env, step, joint: str) -> Verdict:
-        state = _part_state(env, joint, step.primitive)
+        state = part_state(env, joint, step.primitive)
         key = env.step_keys[step.primitive] if hasattr(env, "step_keys") else env.predicate.key
         return Verdict(state.pop("met"), name, {"joint": joint, **state, "predicate_version": key})
 

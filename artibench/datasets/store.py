@@ -126,6 +126,19 @@ class CommitResult:
     new_episodes: int
 
 
+@dataclass(frozen=True)
+class PendingVersion:
+    """A merged version not yet swapped in (``DatasetStore.prepare``)."""
+
+    tmp: Path  # the merged dataset, under its temporary name
+    final: Path
+    version: str
+    current: Path | None  # the version it replaces
+    records: list[EpisodeRecord]
+    new_episodes: int
+    cleared: list[Path]  # the staging folders it accounts for (removed once it is installed)
+
+
 class DatasetStore:
     """Stages and commits the episodes of one dataset. Holds an exclusive lock while open.
 
@@ -251,6 +264,13 @@ class DatasetStore:
             catalog: an open read-write catalog, synced at the end.
             overwrite: start from nothing instead of the current version.
         """
+        return self.install(self.prepare(overwrite), catalog)
+
+    def prepare(self, overwrite: bool = False) -> PendingVersion:
+        """Step 2 of the commit: the merged new version, still under its temporary name. It needs no
+        catalog, so a caller holds the catalog's lock only for ``install`` (the merge of many
+        episodes takes minutes: measured, 72 rollouts about 3 min, which other processes of the
+        root would otherwise spend waiting for the catalog). Call it holding this dataset's lock."""
         base = [] if overwrite else self.manifest()
         staged = [(d, r) for d, r in self.staged() if r.uid not in {b.uid for b in base}]
         current = self.link.resolve() if self.link.is_symlink() else None
@@ -277,14 +297,18 @@ class DatasetStore:
             stored = rec.episode_index is not None
             records.append(replace(rec, episode_index=index if stored else None))
             index += stored
-        self._install(tmp, final, version, records, catalog)
-        for d, _ in self.staged():
+        return PendingVersion(tmp, final, version, current, records, len(staged), [d for d, _ in self.staged()])
+
+    def install(self, pending: PendingVersion, catalog: Catalog) -> CommitResult:
+        """Steps 3-5 of the commit: swap ``pending`` in, sync ``catalog``, remove what it merged."""
+        self._install(pending.tmp, pending.final, pending.version, pending.records, catalog)
+        for d in pending.cleared:  # the merged episodes, and any already in the base
             shutil.rmtree(d, ignore_errors=True)
-        if current is not None and current != final:
-            shutil.rmtree(current, ignore_errors=True)
-        stored = [r for r in records if r.episode_index is not None]
-        return CommitResult(self.link, version, len(stored), len(records),
-                            sum(r.frames for r in stored), len(staged))
+        if pending.current is not None and pending.current != pending.final:
+            shutil.rmtree(pending.current, ignore_errors=True)
+        stored = [r for r in pending.records if r.episode_index is not None]
+        return CommitResult(self.link, pending.version, len(stored), len(pending.records),
+                            sum(r.frames for r in stored), pending.new_episodes)
 
     def new_version_dirs(self) -> tuple[Path, Path, str]:
         """(temporary dir, final dir, version name) for a new version of this dataset."""

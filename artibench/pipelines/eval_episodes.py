@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from artibench.agent.registry import AgentContext, make_agent
+from artibench.agent.registry import DEFAULT_PLACE_OPEN, AgentContext, make_agent
 from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.datasets.suite import load_suite
@@ -46,6 +46,7 @@ class AgentSetup:
     motion: str = "policy"
     approach_to: str = "grasp"
     memory_scope: str = "run"
+    place_open: float | None = DEFAULT_PLACE_OPEN
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
@@ -53,7 +54,8 @@ class AgentSetup:
                            affordance=self.affordance)
         ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
                           retries=self.retries, reasoner=self.reasoner, motion=self.motion,
-                          approach_to=self.approach_to, memory_scope=self.memory_scope, run_id=self.run_id)
+                          approach_to=self.approach_to, memory_scope=self.memory_scope, run_id=self.run_id,
+                          place_open=self.place_open)
         return ctx
 
 

@@ -29,6 +29,7 @@ from artibench.agent.registry import (
     AGENTS,
     APPROACH_TARGETS,
     DEFAULT_MOTION,
+    DEFAULT_PLACE_OPEN,
     GROWS_MEMORY,
     MEMORY_SCOPES,
     MOTIONS,
@@ -48,14 +49,15 @@ from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
-from artibench.pipelines.results import ResultsTable, method_label, results_for_run, write_results
+from artibench.pipelines.results import LEGACY_SETTINGS, ResultsTable, method_label, results_for_run, write_results
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
-ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope")
+ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open")
 #: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
-EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "suite", "seeds",
-                  "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps", "n_points")
+EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
+                  "suite", "seeds", "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps",
+                  "n_points")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
@@ -73,6 +75,9 @@ class EvalConfig:
     approach_to: str = "grasp"  # --motion approach: hand over to the policy at the transferred grasp | pre_grasp
     # artibrain's retrieval: run (the demonstrations and this run's verified rollouts) | all (every memory entry)
     memory_scope: str = "run"
+    # artibrain: an opening that a later step places an item into goes on to this fraction of the part's
+    # range (its condition asks 0.5); None: it ends when its condition holds (ArtiBrainConfig.place_open)
+    place_open: float | None = DEFAULT_PLACE_OPEN
     suite: str = "artibench-s"
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -102,6 +107,8 @@ class EvalConfig:
             raise ValueError(f"EvalConfig.motion={self.motion!r} is not one of {' | '.join(MOTIONS)}")
         if self.approach_to not in APPROACH_TARGETS:
             raise ValueError(f"EvalConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
+        if self.place_open is not None and not 0.0 < self.place_open <= 1.0:
+            raise ValueError(f"EvalConfig.place_open must be in (0, 1] or None, got {self.place_open!r}")
         if self.memory_scope not in MEMORY_SCOPES:
             raise ValueError(f"EvalConfig.memory_scope={self.memory_scope!r} is not {' | '.join(MEMORY_SCOPES)}")
         if self.motion != "policy" and self.agent != "artibrain":
@@ -205,9 +212,12 @@ def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ..
         return tuple(cfg.levels), [code_version()]
     stored, now = json.loads(rows[0][0]), json.loads(json.dumps(asdict(cfg), default=str))
     defaults = {f.name: f.default for f in fields(EvalConfig)}
-    if "motion" not in stored or stored["motion"] is None:  # runs from before motion had a default per agent
-        stored["motion"] = "policy"
-    diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in EPISODE_FIELDS
+    for k, v in LEGACY_SETTINGS.items():  # a run from before a setting existed ran as it was then
+        if stored.get(k) is None:
+            stored[k] = v
+    # another agent ignores artibrain's settings: they do not split its run
+    keys = [k for k in EPISODE_FIELDS if cfg.agent == "artibrain" or k not in ARTIBRAIN_ONLY]
+    diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in keys
             if json.loads(json.dumps(stored.get(k, defaults[k]), default=str)) != now[k]]
     if diff:
         raise ValueError(f"--resume {run_id}: the run was made with other settings, its episodes would not be one "
@@ -260,7 +270,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
                        recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
-                       cfg.memory_scope)
+                       cfg.memory_scope, cfg.place_open)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile
@@ -286,9 +296,12 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         finally:
             close_eval_scene()
             bar.close()
+            # what finished is kept, even when a later episode crashed; merged before the catalog is
+            # opened, so other runs of the root are not kept waiting for it meanwhile
+            pending = store.prepare() if store.staged() else None
             with root.catalog() as catalog:
-                if store.staged():  # what finished is kept, even when a later episode crashed
-                    store.commit(catalog)
+                if pending is not None:
+                    store.install(pending, catalog)
                 records = store.manifest()
                 # verified articulated successes join the memory (idempotent); a scripted-motion
                 # reference acted with the experts' affordances, not the agent's: it does not

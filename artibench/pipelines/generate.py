@@ -245,9 +245,11 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         finally:
             close_scene()
             bar.close()
+        # the merge runs before the catalog is opened: other runs of the root are not kept waiting for it
+        pending = store.prepare(overwrite=cfg.overwrite) if todo or store.staged() or cfg.overwrite else None
         with root.catalog() as catalog:
-            if todo or store.staged() or cfg.overwrite:
-                result = store.commit(catalog, overwrite=cfg.overwrite)
+            if pending is not None:
+                result = store.install(pending, catalog)
                 stored, frames = result.stored_episodes, result.frames
             else:
                 committed = [r for r in store.manifest() if r.episode_index is not None]

@@ -185,15 +185,20 @@ def write_results(table: ResultsTable, out_dir: Path, title: str) -> None:
 
 
 # ---------------------------------------------------------------------------- across runs
+#: how a run from before a setting existed ran (its stored config lacks the field, or holds None):
+#: artibrain acted by the policy alone, retrieved from every memory entry, ended each opening at its condition
+LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None}
+
+
 def _artibrain_flags(conf: dict) -> str:
     """An artibrain run's settings as flags, every one spelled out: a default may change, the run does not."""
     if conf["agent"] != "artibrain":
         return ""
-    motion = conf.get("motion") or "policy"  # runs from before --motion stored none: ArtiDiffusion alone
+    conf = {**conf, **{k: v for k, v in LEGACY_SETTINGS.items() if conf.get(k) is None}}
+    motion = conf["motion"]
     to = f" --approach-to {conf.get('approach_to', 'grasp')}" if motion == "approach" else ""
-    # a run from before --memory-scope retrieved from every entry of its root
     return (f" --motion {motion}{to} --retries {conf.get('retries', 1)} --reasoner {conf.get('reasoner', 'rules')}"
-            f" --memory-scope {conf.get('memory_scope', 'all')}")
+            f" --memory-scope {conf['memory_scope']} --place-open {conf.get('place_open')}")
 
 
 @dataclass

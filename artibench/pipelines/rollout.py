@@ -166,9 +166,11 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
             raise
         finally:
             env.close()
+            # what finished is kept, even when a later episode crashed (merged outside the catalog's lock)
+            pending = store.prepare() if store.staged() else None
             with root.catalog() as catalog:
-                if store.staged():  # what finished is kept, even when a later episode crashed
-                    store.commit(catalog)
+                if pending is not None:
+                    store.install(pending, catalog)
                 records = [r for r in store.manifest() if r.seed in seeds]
                 rows = [{"seed": r.seed, "success": r.success, "failure_reason": r.failure_reason,
                          "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid} for r in records]

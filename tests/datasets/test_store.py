@@ -72,6 +72,23 @@ def test_stage_commit_append(tmp_path):
     assert store.staged() == []
 
 
+def test_a_merged_version_needs_no_catalog_and_is_invisible_until_installed(tmp_path):
+    root = DataRoot(tmp_path)
+    with _store(tmp_path) as store:
+        for seed in (0, 1):
+            store.stage(*_episode(seed))
+        pending = store.prepare()  # the long merge: the catalog is not open, other processes may take it
+        assert pending.tmp.is_dir() and pending.new_episodes == 2
+        assert not (tmp_path / "datasets/s/train").exists() and len(store.staged()) == 2
+        with root.catalog() as cat:
+            assert cat.episodes("s/train") == []
+            result = store.install(pending, cat)
+            rows = cat.episodes("s/train")
+    assert (result.stored_episodes, result.new_episodes) == (2, 2) and not pending.tmp.exists()
+    assert [r.seed for r in rows] == [0, 1] and store.staged() == []
+    assert LeRobotDataset(store.repo_id, root=tmp_path / "datasets/s/train").num_episodes == 2
+
+
 def test_staged_episodes_survive_a_kill_and_debris_is_removed(tmp_path):
     with _store(tmp_path) as store:
         rec, frames, side = _episode(0)

@@ -6,6 +6,7 @@ import signal
 import subprocess
 import sys
 import time
+from dataclasses import asdict, replace
 from datetime import datetime
 
 import numpy as np
@@ -127,13 +128,30 @@ def test_a_resume_keeps_the_runs_settings_and_may_add_levels(tmp_path):
     with pytest.raises(ValueError, match=r"seeds \(stored 1, now 2\)"):
         ev(resume=True, levels=("L0",), seeds=2)
     assert (tree_digest(home / "datasets"), (home / "runs" / "r" / "eval_config.json").read_bytes()) == before
-    s = ev(resume=True, levels=("L0",), workers=2)  # a new level: only its episodes run; workers may change
+    # a new level: only its episodes run; workers may change, and artibrain's settings do not split an expert run
+    s = ev(resume=True, levels=("L0",), workers=2, place_open=None, memory_scope="all")
     assert s.new_episodes == 1 and s.episodes == 2
     assert [s.table.cell(lv, "expert").episodes for lv in ("L0", "L1")] == [1, 1]
     with DataRoot(home).catalog(read_only=True) as c:
         (conf,) = c.query("SELECT config FROM runs WHERE run_id = 'r'")[0]
     assert json.loads(conf)["levels"] == ["L0", "L1"]  # so `artibench results` shows both
     assert json.loads(conf)["code"] == [code_version()]  # one code version made every episode
+
+
+def test_a_run_stored_before_a_setting_existed_resumes_only_as_it_ran(tmp_path):
+    from artibench.pipelines.evaluate import resumed
+
+    root = DataRoot(tmp_path / "home")
+    cfg = EvalConfig(agent="artibrain", motion="expert", levels=("L4",), run_id="old", home=root.path)
+    legacy = {k: v for k, v in json.loads(json.dumps(asdict(cfg), default=str)).items()
+              if k not in ("place_open", "memory_scope", "code")}  # as a run of the fifteenth session stored it
+    with root.catalog() as c:
+        c.start_run("old", "eval", json.dumps(legacy), "runs/old")
+    with pytest.raises(ValueError, match=r"memory_scope \(stored 'all', now 'run'\); "
+                                         r"place_open \(stored None, now 0.7\)"):
+        resumed(replace(cfg, resume=True), root, "old")
+    levels, codes = resumed(replace(cfg, resume=True, place_open=None, memory_scope="all"), root, "old")
+    assert levels == ("L4",) and codes == ["not recorded", code_version()]
 
 
 def test_a_policy_evaluation_stores_its_failures_for_inspection(trained, tmp_path):
