@@ -31,6 +31,18 @@ def test_a_method_is_named_with_its_variant():
     assert method_label("artibrain", ablate=("reasoner", "segmentation")) == "artibrain w/o reasoner+segmentation"
 
 
+def test_an_artibrain_runs_command_spells_out_every_setting_as_it_ran():
+    from artibench.pipelines.results import _artibrain_flags
+
+    now = json.loads(json.dumps(asdict(EvalConfig(agent="artibrain", checkpoint="c")), default=str))
+    assert _artibrain_flags(now) == (" --motion approach --approach-to grasp --retries 1 --reasoner rules"
+                                     " --memory-scope run --place-open 0.7")
+    legacy = {"agent": "artibrain", "motion": None, "retries": 1}  # stored before these settings existed
+    assert _artibrain_flags(legacy) == (" --motion policy --retries 1 --reasoner rules --memory-scope all"
+                                        " --place-open None")
+    assert _artibrain_flags({"agent": "expert"}) == ""
+
+
 def test_confidence_interval_is_students_t_over_seeds():
     r = LevelResult("L0", "m", [0.5, 1.0, 0.75], 12, 9)
     assert r.mean == pytest.approx(0.75)
