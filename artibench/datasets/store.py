@@ -13,8 +13,9 @@ Layout of a data root (``ARTIBENCH_HOME``, default ``~/.artibench``)::
 
 Commit protocol (each step leaves the root consistent if the process dies right after it):
   1. ``stage``: an episode is written under a temporary name and renamed into ``staging/``;
-  2. ``commit``: the current version and the staged episodes are merged by LeRobot's
-     ``aggregate_datasets`` into a new version folder (temporary name, then renamed);
+  2. ``commit`` = ``prepare`` (the current version and the staged episodes are merged by LeRobot's
+     ``aggregate_datasets`` into a new version folder under a temporary name; no catalog needed)
+     then ``install`` (the folder is renamed, steps 3-5);
   3. the ``datasets/<name>`` symlink is replaced atomically (``os.replace``);
   4. the catalog is synced from the new manifest in one transaction;
   5. merged staging folders and the old version are removed.
