@@ -273,7 +273,8 @@ class DatasetStore:
         episodes takes minutes: measured, 72 rollouts about 3 min, which other processes of the
         root would otherwise spend waiting for the catalog). Call it holding this dataset's lock."""
         base = [] if overwrite else self.manifest()
-        staged = [(d, r) for d, r in self.staged() if r.uid not in {b.uid for b in base}]
+        everything = self.staged()
+        staged = [(d, r) for d, r in everything if r.uid not in {b.uid for b in base}]
         current = self.link.resolve() if self.link.is_symlink() else None
         tmp, final, version = self.new_version_dirs()
 
@@ -298,7 +299,7 @@ class DatasetStore:
             stored = rec.episode_index is not None
             records.append(replace(rec, episode_index=index if stored else None))
             index += stored
-        return PendingVersion(tmp, final, version, current, records, len(staged), [d for d, _ in self.staged()])
+        return PendingVersion(tmp, final, version, current, records, len(staged), [d for d, _ in everything])
 
     def install(self, pending: PendingVersion, catalog: Catalog) -> CommitResult:
         """Steps 3-5 of the commit: swap ``pending`` in, sync ``catalog``, remove what it merged."""

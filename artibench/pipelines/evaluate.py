@@ -49,7 +49,7 @@ from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
-from artibench.pipelines.results import LEGACY_SETTINGS, ResultsTable, method_label, results_for_run, write_results
+from artibench.pipelines.results import ResultsTable, as_ran, method_label, results_for_run, write_results
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
 ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open")
@@ -210,11 +210,9 @@ def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ..
         rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = 'eval'", [run_id])
     if not rows:  # killed before its catalog row was written: nothing to compare with
         return tuple(cfg.levels), [code_version()]
-    stored, now = json.loads(rows[0][0]), json.loads(json.dumps(asdict(cfg), default=str))
+    # a run from before a setting existed is compared as it ran then
+    stored, now = as_ran(json.loads(rows[0][0])), json.loads(json.dumps(asdict(cfg), default=str))
     defaults = {f.name: f.default for f in fields(EvalConfig)}
-    for k, v in LEGACY_SETTINGS.items():  # a run from before a setting existed ran as it was then
-        if stored.get(k) is None:
-            stored[k] = v
     # another agent ignores artibrain's settings: they do not split its run
     keys = [k for k in EPISODE_FIELDS if cfg.agent == "artibrain" or k not in ARTIBRAIN_ONLY]
     diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in keys

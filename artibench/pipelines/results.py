@@ -190,11 +190,16 @@ def write_results(table: ResultsTable, out_dir: Path, title: str) -> None:
 LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None}
 
 
+def as_ran(conf: dict) -> dict:
+    """A stored run config with every ``LEGACY_SETTINGS`` field it lacks (or holds as None) as it ran."""
+    return {**conf, **{k: v for k, v in LEGACY_SETTINGS.items() if conf.get(k) is None}}
+
+
 def _artibrain_flags(conf: dict) -> str:
     """An artibrain run's settings as flags, every one spelled out: a default may change, the run does not."""
     if conf["agent"] != "artibrain":
         return ""
-    conf = {**conf, **{k: v for k, v in LEGACY_SETTINGS.items() if conf.get(k) is None}}
+    conf = as_ran(conf)
     motion = conf["motion"]
     to = f" --approach-to {conf.get('approach_to', 'grasp')}" if motion == "approach" else ""
     return (f" --motion {motion}{to} --retries {conf.get('retries', 1)} --reasoner {conf.get('reasoner', 'rules')}"
