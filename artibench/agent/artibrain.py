@@ -22,7 +22,9 @@ Per episode (a ``Controller`` of ``envs.recorder.record_episode``):
 ``motion="approach"`` (the default) moves the arm by keyframes to the transferred pre-grasp pose,
 then in a straight line to the transferred grasp, before ArtiDiffusion takes over
 (``steps.ApproachStep``): keyframes for free-space motion, the policy for the contact-rich part.
-``motion="policy"`` has ArtiDiffusion act from the episode's first frame. ``motion="expert"``
+``motion="policy"`` has ArtiDiffusion act from the episode's first frame. ``motion="trajectory"``
+follows the transferred trajectory by keyframes after the approach (``trajectory_step.py``; the
+policy acts only where there is no grasp to follow from). ``motion="expert"``
 swaps ArtiDiffusion for the part's scripted expert: a reference that isolates the reasoner,
 GeoKeyframe and the verifier from the policy (it needs no checkpoint).
 
@@ -44,8 +46,9 @@ import numpy as np
 from artibench.agent.controllers import PolicyController
 from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
 from artibench.agent.reasoner import REASONERS, SUCCESS, PlanStep, SceneObject, Ungroundable, make_reasoner
-from artibench.agent.registry import APPROACH_TARGETS, DEFAULT_PLACE_OPEN
-from artibench.agent.steps import RUNNERS
+from artibench.agent.registry import APPROACH_TARGETS, DEFAULT_PLACE_OPEN, DEFAULT_RERANK
+from artibench.agent.steps import ApproachStep, ArticulatedStep, RigidStep, ScriptedStep
+from artibench.agent.trajectory_step import TrajectoryStep
 from artibench.agent.transfer import TransferConfig
 from artibench.agent.verifier import Verifier
 from artibench.datasets.sidecar import SidecarEvent
@@ -59,6 +62,11 @@ from artibench.envs.part_view import (
 )
 
 ABLATIONS = ("reasoner", "segmentation")
+#: primitive → step runner class, by the articulated motion's source (``ArtiBrainConfig.motion``)
+RUNNERS = {"policy": {"open": ArticulatedStep, "close": ArticulatedStep, "pick": RigidStep, "place": RigidStep},
+           "approach": {"open": ApproachStep, "close": ApproachStep, "pick": RigidStep, "place": RigidStep},
+           "trajectory": {"open": TrajectoryStep, "close": TrajectoryStep, "pick": RigidStep, "place": RigidStep},
+           "expert": {"open": ScriptedStep, "close": ScriptedStep, "pick": RigidStep, "place": RigidStep}}
 MOTIONS = tuple(RUNNERS)
 
 
@@ -87,7 +95,8 @@ class ArtiBrainConfig:
     k: int = 3  # memory entries retrieved; the ones after the first serve the retries
     retries: int = 1  # verifier-triggered retries of a step (articulated: the next entry; pick: a new grasp)
     # articulated steps by a keyframe approach then ArtiDiffusion ("approach", the default), by ArtiDiffusion
-    # from the start ("policy"), or by the part's scripted expert ("expert", a reference)
+    # from the start ("policy"), by the keyframe approach then the transferred trajectory itself, no policy
+    # ("trajectory", ``trajectory_step.py``), or by the part's scripted expert ("expert", a reference)
     motion: str = "approach"
     approach_retract: float = 0.10  # metres the hand backs out of the body before the approach's joint move
     # where the keyframe approach hands over to the policy: at the transferred grasp (the contact; the
@@ -98,6 +107,10 @@ class ArtiBrainConfig:
     # stalls for ``place_open_frames`` frames. None: every opening ends when its condition holds
     place_open: float | None = DEFAULT_PLACE_OPEN
     place_open_frames: int = 30
+    # retrieve ``rerank × k`` entries by embedding, transfer each and keep the ``k`` with the highest
+    # registration fitness (the embedding of a crop can rank an oven door above a box lid; the part's
+    # shape tells them apart). 1: the embedding's order alone
+    rerank: int = DEFAULT_RERANK
     # retrieve only the demonstrations and this run's own rollouts (None: every memory entry)
     memory_run: str | None = None
     transfer: TransferConfig = field(default_factory=TransferConfig)
@@ -122,6 +135,8 @@ class ArtiBrainConfig:
             raise ValueError(f"ArtiBrainConfig.place_open_frames must be >= 1, got {self.place_open_frames!r}")
         if not self.approach_retract >= 0:
             raise ValueError(f"ArtiBrainConfig.approach_retract must be >= 0 m, got {self.approach_retract!r}")
+        if self.rerank < 1:
+            raise ValueError(f"ArtiBrainConfig.rerank must be >= 1, got {self.rerank!r}")
         if self.k < 1 or self.retries < 0 or self.retries >= self.k:
             raise ValueError(f"ArtiBrainConfig needs k >= 1 and 0 <= retries < k, got k={self.k}, "
                              f"retries={self.retries}")

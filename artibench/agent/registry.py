@@ -81,6 +81,7 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
                           retries=int(ctx.extras.get("retries", 1)), motion=motion,
                           approach_to=ctx.extras.get("approach_to", "grasp"),
                           place_open=ctx.extras.get("place_open", DEFAULT_PLACE_OPEN),
+                          rerank=int(ctx.extras.get("rerank", DEFAULT_RERANK)),
                           memory_run=ctx.extras.get("run_id") if ctx.extras.get("memory_scope") == "run" else None,
                           k=max(3, int(ctx.extras.get("retries", 1)) + 1))
     return ArtiBrainController(policy, cfg, suite, scene, {p.id: p.joint for p in inst.parts}, spec.articulation,
@@ -92,14 +93,18 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
 AGENTS: dict[str, Callable[[AgentContext, TaskSpec], object]] = {"expert": _expert, "policy": _policy,
                                                                  "artibrain": _artibrain}
 
-#: artibrain's sources of articulated motion (``agent.steps.RUNNERS``): every one but ``expert`` runs the policy
-MOTIONS = ("policy", "approach", "expert")
+#: artibrain's sources of articulated motion (``agent.artibrain.RUNNERS``): every one but ``expert`` runs the
+#: policy (``trajectory`` only where it has no transferred grasp to follow the trajectory from)
+MOTIONS = ("policy", "approach", "trajectory", "expert")
 #: artibrain's motion unless one is named: keyframes to the transferred grasp, then the policy
 #: (openings 11/16 against 3/16 with the policy alone, docs/BENCHMARKS.md "ArtiBrain with a keyframe approach")
 DEFAULT_MOTION = "approach"
 #: how far (a fraction of the part's range) artibrain opens a part that a later step puts an item into
 #: (``--place-open``; the condition asks 0.5): the experts open drawers to 0.75, doors and lids to 0.6-0.7
 DEFAULT_PLACE_OPEN = 0.7
+#: how many times ``k`` memory entries artibrain retrieves by embedding before it keeps the ``k`` that
+#: register best onto the part (``--rerank``; 1: the embedding's order alone)
+DEFAULT_RERANK = 1
 #: where artibrain's keyframe approach hands over to the policy (``--approach-to``)
 APPROACH_TARGETS = ("grasp", "pre_grasp")
 #: which memory entries an evaluation retrieves: ``run`` the demonstrations and its own verified

@@ -116,8 +116,10 @@ class ArticulatedStep(_Runner):
         with b.root.catalog(read_only=True) as catalog:
             embedding = b.embedder.embed(self.view["crop"], self.view["cloud"])
             self.hits = retrieve_for_primitive(MemoryBank(catalog), embedding, b.embedder, b.articulation,
-                                               self.step.primitive, b.primitive_of, cfg.k, cfg.memory_run)
+                                               self.step.primitive, b.primitive_of, cfg.k * cfg.rerank,
+                                               cfg.memory_run)
         b.timing["retrieve_ms"] += (time.perf_counter() - start) * 1000
+        self.transfers: dict[str, object] = {}  # entry uid → its TransferResult onto this part
         self.log.update(controller="artidiffusion", link=self.link.name, view=view, pixels=pixels,
                         segmentation_ids=self.view["segmentation_ids"], transfer=[],
                         retrieval=[{"rank": i, "entry": h.entry.uid, "similarity": round(h.similarity, 5),
@@ -126,9 +128,40 @@ class ArticulatedStep(_Runner):
         if not self.hits:
             raise AgentFailure(f"memory_empty: no {b.articulation} entry for {self.step.primitive} by embedder "
                                f"{b.embedder.name}")
+        if cfg.rerank > 1:
+            self._rerank()
         self.start = t
         self.aim(t)
         self._transfer(0)
+
+    def _rerank(self) -> None:
+        """Keep the ``k`` hits whose part registers best onto the target part (ICP fitness, then the
+        embedding's order): every hit is transferred once, its result kept for the attempt that uses
+        it. The log's ``rerank`` lists each candidate's fitness in the embedding's order."""
+        fitness = []
+        for hit in self.hits:
+            try:
+                fitness.append(self._transfer_result(hit).fitness)
+            except ValueError:  # a source cloud too small to register: last
+                fitness.append(-1.0)
+        order = sorted(range(len(self.hits)), key=lambda i: (-fitness[i], i))[:self.brain.cfg.k]
+        self.log["rerank"] = [{"entry": h.entry.uid, "task": h.entry.task, "fitness": round(f, 4)}
+                              for h, f in zip(self.hits, fitness, strict=True)]
+        self.hits = [self.hits[i] for i in order]
+
+    def _transfer_result(self, hit):
+        """``hit``'s affordance transferred onto the part (computed once per entry and step)."""
+        from artibench.agent.transfer import transfer_affordance
+
+        if hit.entry.uid not in self.transfers:
+            start = time.perf_counter()
+            sidecar = self.brain.root.path / hit.entry.cloud_ref.split("#", 1)[0]
+            source = read_json_topic(sidecar, "/part/cloud")
+            self.transfers[hit.entry.uid] = transfer_affordance(
+                np.asarray(source["points"], dtype=np.float32).reshape(-1, 3), hit.entry.contact_point_world,
+                hit.entry.trajectory, self.view["cloud"], self.brain.cfg.transfer)
+            self.brain.timing["transfer_ms"] += (time.perf_counter() - start) * 1000
+        return self.transfers[hit.entry.uid]
 
     def aim(self, t: int) -> None:
         """How far to open (``wide_to``, logged as ``place_open``): ``cfg.place_open`` when a later
@@ -140,16 +173,9 @@ class ArticulatedStep(_Runner):
         self.log["place_open"] = self.wide_to
 
     def _transfer(self, rank: int) -> None:
-        from artibench.agent.transfer import transfer_affordance
-
         b, hit = self.brain, self.hits[rank]
-        start = time.perf_counter()
         self.source_sidecar = b.root.path / hit.entry.cloud_ref.split("#", 1)[0]
-        source = read_json_topic(self.source_sidecar, "/part/cloud")
-        self.result = result = transfer_affordance(np.asarray(source["points"], dtype=np.float32).reshape(-1, 3),
-                                     hit.entry.contact_point_world, hit.entry.trajectory, self.view["cloud"],
-                                     b.cfg.transfer)
-        b.timing["transfer_ms"] += (time.perf_counter() - start) * 1000
+        self.result = result = self._transfer_result(hit)
         b.current = {"frame": "world", "contact_point": result.contact_point.tolist(),
                      "trajectory": result.trajectory.tolist(), "source_entry": hit.entry.uid}
         if b.k == 0:  # the sidecar keeps the affordance the first step acted on last
@@ -176,6 +202,17 @@ class ArticulatedStep(_Runner):
             self.best, self.best_t = fraction, t
         return t - self.best_t >= self.brain.cfg.place_open_frames
 
+    def _retry(self, t: int) -> bool:
+        """Start the next attempt from frame ``t`` on the next retrieved entry; False when none is left."""
+        if self.attempt + 1 > self.brain.cfg.retries or self.attempt + 1 >= len(self.hits):
+            return False
+        self.attempt, self.start = self.attempt + 1, t
+        self._transfer(self.attempt)
+        self.brain.events.append(SidecarEvent(t, "retry", {"step": self.step.primitive, "attempt": self.attempt + 1,
+                                                           "entry": self.hits[self.attempt].entry.uid},
+                                              level="WARNING"))
+        return True
+
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         if t > self.start and self._holds(self.env) and self._wide_enough(t):
             self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
@@ -185,14 +222,9 @@ class ArticulatedStep(_Runner):
                 self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
                 return None
             self._verdict(self.env, t, attempt=self.attempt + 1)
-            if self.attempt + 1 > self.brain.cfg.retries or self.attempt + 1 >= len(self.hits):
+            if not self._retry(t):
                 self.failure = f"step_failed:{self.step.primitive}"
                 return None
-            self.attempt, self.start = self.attempt + 1, t
-            self._transfer(self.attempt)
-            self.brain.events.append(SidecarEvent(t, "retry", {"step": self.step.primitive, "attempt": self.attempt + 1,
-                                                               "entry": self.hits[self.attempt].entry.uid},
-                                                  level="WARNING"))
         action = self._motion(t, obs)
         if action is None:  # the policy controller stops once the task's predicate holds
             self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
@@ -213,6 +245,7 @@ class ApproachStep(ArticulatedStep):
 
         super()._transfer(rank)
         self.queue: list[np.ndarray] = []
+        self.approach_end, self.approach_expert = None, None  # the arm's joints at the approach's end, its planner
         keyframes = read_json_topic(self.source_sidecar, "/plan").get("keyframes", {})
         later = self.brain.k > 0
         to, keyframe, grasp = approach_keyframes(keyframes, self.brain.cfg.approach_to, later)
@@ -240,6 +273,7 @@ class ApproachStep(ArticulatedStep):
                 push = to == "pre_push"  # the push experts move with the fingers closed
                 hand = GRIPPER_CLOSED if push else GRIPPER_OPEN
                 self.queue = [np.concatenate([x[:7], [hand]]).astype(np.float32) for x in qs]
+                self.approach_end, self.approach_expert = qs[-1], expert
                 entry.update({"frames": len(self.queue),
                               "pre_push" if push else "pre_grasp": [*p.tolist(), *q.tolist()]})
                 if then is not None:
@@ -366,9 +400,3 @@ class RigidStep(_Runner):
             return self.act(t, obs)
         self.failure = f"step_failed:{self.step.primitive}"
         return None
-
-
-#: primitive → runner class, by the articulated motion's source
-RUNNERS = {"policy": {"open": ArticulatedStep, "close": ArticulatedStep, "pick": RigidStep, "place": RigidStep},
-           "approach": {"open": ApproachStep, "close": ApproachStep, "pick": RigidStep, "place": RigidStep},
-           "expert": {"open": ScriptedStep, "close": ScriptedStep, "pick": RigidStep, "place": RigidStep}}

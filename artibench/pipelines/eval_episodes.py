@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from artibench.agent.registry import DEFAULT_PLACE_OPEN, AgentContext, make_agent
+from artibench.agent.registry import DEFAULT_PLACE_OPEN, DEFAULT_RERANK, AgentContext, make_agent
 from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.datasets.suite import load_suite
@@ -47,6 +47,7 @@ class AgentSetup:
     approach_to: str = "grasp"
     memory_scope: str = "run"
     place_open: float | None = DEFAULT_PLACE_OPEN
+    rerank: int = DEFAULT_RERANK
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
@@ -55,7 +56,7 @@ class AgentSetup:
         ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
                           retries=self.retries, reasoner=self.reasoner, motion=self.motion,
                           approach_to=self.approach_to, memory_scope=self.memory_scope, run_id=self.run_id,
-                          place_open=self.place_open)
+                          place_open=self.place_open, rerank=self.rerank)
         return ctx
 
 

@@ -30,6 +30,7 @@ from artibench.agent.registry import (
     APPROACH_TARGETS,
     DEFAULT_MOTION,
     DEFAULT_PLACE_OPEN,
+    DEFAULT_RERANK,
     GROWS_MEMORY,
     MEMORY_SCOPES,
     MOTIONS,
@@ -52,11 +53,11 @@ from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 from artibench.pipelines.results import ResultsTable, as_ran, method_label, results_for_run, write_results
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
-ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open")
+ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open", "rerank")
 #: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
-                  "suite", "seeds", "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps",
+                  "rerank", "suite", "seeds", "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps",
                   "n_points")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
@@ -70,16 +71,20 @@ class EvalConfig:
     retries: int = 1  # artibrain: verifier-triggered retries per articulated step
     reasoner: str = "rules"  # artibrain: rules (offline) | openai (ARTIBENCH_LLM_* environment, docs/EVALUATION.md)
     # artibrain's articulated steps: approach (the default: a keyframe approach to the transferred grasp, then
-    # ArtiDiffusion) | policy (ArtiDiffusion from the start) | expert (scripted reference); other agents: policy
+    # ArtiDiffusion) | policy (ArtiDiffusion from the start) | trajectory (the approach, then the transferred
+    # trajectory by keyframes, no policy) | expert (scripted reference); other agents: policy
     motion: str | None = None
-    approach_to: str = "grasp"  # --motion approach: hand over to the policy at the transferred grasp | pre_grasp
+    approach_to: str = "grasp"  # --motion approach|trajectory: where the keyframe approach ends: grasp | pre_grasp
     # artibrain's retrieval: run (the demonstrations and this run's verified rollouts) | all (every memory entry)
     memory_scope: str = "run"
     # artibrain: an opening that a later step places an item into goes on to this fraction of the part's
     # range (its condition asks 0.5); None: it ends when its condition holds (ArtiBrainConfig.place_open)
     place_open: float | None = DEFAULT_PLACE_OPEN
-    suite: str = "artibench-s"
-    levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")
+    # artibrain: retrieve this many times the entries it keeps, keep those that register best onto the part
+    # (1: the embedding's order alone; ArtiBrainConfig.rerank)
+    rerank: int = DEFAULT_RERANK
+    suite: str = "artibench-s"  # the suite whose test split is evaluated
+    levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")  # the generalization levels to evaluate
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
     episodes: int = 2  # episodes per variation and evaluation seed
     split_seed: int = 0  # the split manifest's seed
@@ -109,6 +114,8 @@ class EvalConfig:
             raise ValueError(f"EvalConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
         if self.place_open is not None and not 0.0 < self.place_open <= 1.0:
             raise ValueError(f"EvalConfig.place_open must be in (0, 1] or None, got {self.place_open!r}")
+        if self.rerank < 1:
+            raise ValueError(f"EvalConfig.rerank must be >= 1, got {self.rerank!r}")
         if self.memory_scope not in MEMORY_SCOPES:
             raise ValueError(f"EvalConfig.memory_scope={self.memory_scope!r} is not {' | '.join(MEMORY_SCOPES)}")
         if self.motion != "policy" and self.agent != "artibrain":
@@ -268,7 +275,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
                        recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
-                       cfg.memory_scope, cfg.place_open)
+                       cfg.memory_scope, cfg.place_open, cfg.rerank)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile

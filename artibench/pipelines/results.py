@@ -187,7 +187,7 @@ def write_results(table: ResultsTable, out_dir: Path, title: str) -> None:
 # ---------------------------------------------------------------------------- across runs
 #: how a run from before a setting existed ran (its stored config lacks the field, or holds None):
 #: artibrain acted by the policy alone, retrieved from every memory entry, ended each opening at its condition
-LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None}
+LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None, "rerank": 1}
 
 
 def as_ran(conf: dict) -> dict:
@@ -201,9 +201,9 @@ def _artibrain_flags(conf: dict) -> str:
         return ""
     conf = as_ran(conf)
     motion = conf["motion"]
-    to = f" --approach-to {conf.get('approach_to', 'grasp')}" if motion == "approach" else ""
+    to = f" --approach-to {conf.get('approach_to', 'grasp')}" if motion in ("approach", "trajectory") else ""
     return (f" --motion {motion}{to} --retries {conf.get('retries', 1)} --reasoner {conf.get('reasoner', 'rules')}"
-            f" --memory-scope {conf['memory_scope']} --place-open {conf.get('place_open')}")
+            f" --memory-scope {conf['memory_scope']} --place-open {conf.get('place_open')} --rerank {conf['rerank']}")
 
 
 @dataclass

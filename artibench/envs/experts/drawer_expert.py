@@ -266,6 +266,38 @@ class DrawerExpert:
         self._check_reach(line[-1], then, f"{name}.grasp")
         return rows + line
 
+    def follow(self, points: np.ndarray, q_wxyz, q_init: np.ndarray, max_jump: float = 0.35) -> list[np.ndarray]:
+        """Joint targets (9,) along world positions ``points`` (N, 3), the hand's rotation ``q_wxyz``
+        kept, in steps of at most ``cartesian_step`` m, each IK seeded at the previous solution.
+        Stops at the first position with no solution within ``max_jump`` rad of the previous one on
+        every arm joint (a jump to another arm configuration would swing a held part): returns the
+        reachable prefix, possibly empty. Call ``bind`` first."""
+        root = self.env.agent.robot.pose.sp.inv()
+        lo, hi = self._qlimits[:7, 0], self._qlimits[:7, 1]
+        q = np.asarray(q_init, dtype=np.float64)
+        at = self.tcp_position(q)
+        out: list[np.ndarray] = []
+        for goal in np.asarray(points, dtype=np.float64):
+            n = max(1, int(np.ceil(np.linalg.norm(goal - at) / self.config.cartesian_step)))
+            for i in range(1, n + 1):
+                target = root * sapien.Pose(at + (goal - at) * i / n, q_wxyz)
+                sol, ok, _ = self._pm.compute_inverse_kinematics(
+                    self._tcp_index, target, initial_qpos=q, active_qmask=self._mask,
+                    max_iterations=self.config.ik_iterations)
+                sol = np.asarray(sol, dtype=np.float64)
+                sol[:7] = np.clip(sol[:7], lo, hi)  # as ``_ik``: the target the PD controller would hold
+                if not ok or float(np.abs(sol[:7] - q[:7]).max()) > max_jump:
+                    return out
+                q = sol
+                out.append(q)
+            at = goal
+        return out
+
+    def tcp_position(self, q: np.ndarray) -> np.ndarray:
+        """World TCP position (3,) of joint configuration ``q`` (forward kinematics). Call ``bind`` first."""
+        self._pm.compute_forward_kinematics(np.asarray(q, dtype=np.float64))
+        return np.asarray((self.env.agent.robot.pose.sp * self._pm.get_link_pose(self._tcp_index)).p, dtype=np.float64)
+
     def _check_reach(self, q: np.ndarray, goal, name: str, reach_tolerance: float = 0.02) -> None:
         """ExpertFailure unless joint targets ``q`` put the TCP within ``reach_tolerance`` m of ``goal`` (world)."""
         self._pm.compute_forward_kinematics(np.asarray(q, dtype=np.float64))
