@@ -121,15 +121,16 @@ class ArticulatedStep(_Runner):
         b.timing["retrieve_ms"] += (time.perf_counter() - start) * 1000
         self.transfers: dict[str, object] = {}  # entry uid → its TransferResult onto this part
         self.log.update(controller="artidiffusion", link=self.link.name, view=view, pixels=pixels,
-                        segmentation_ids=self.view["segmentation_ids"], transfer=[],
-                        retrieval=[{"rank": i, "entry": h.entry.uid, "similarity": round(h.similarity, 5),
-                                    "variation": h.entry.variation, "object": h.entry.object, "part": h.entry.part,
-                                    "task": h.entry.task} for i, h in enumerate(self.hits)])
+                        segmentation_ids=self.view["segmentation_ids"], transfer=[])
+        if self.hits and cfg.rerank > 1:
+            self._rerank()
+        # the entries the attempts use, in order (after a re-rank: by registration fitness)
+        self.log["retrieval"] = [{"rank": i, "entry": h.entry.uid, "similarity": round(h.similarity, 5),
+                                  "variation": h.entry.variation, "object": h.entry.object, "part": h.entry.part,
+                                  "task": h.entry.task} for i, h in enumerate(self.hits)]
         if not self.hits:
             raise AgentFailure(f"memory_empty: no {b.articulation} entry for {self.step.primitive} by embedder "
                                f"{b.embedder.name}")
-        if cfg.rerank > 1:
-            self._rerank()
         self.start = t
         self.aim(t)
         self._transfer(0)

@@ -108,3 +108,29 @@ def test_the_approach_motion_brings_the_hand_to_the_transferred_grasp_before_the
     assert np.linalg.norm(hand[: first["frames"]] - pre, axis=1).min() < 0.03
     assert np.linalg.norm(hand[first["frames"]] - grasp) < np.linalg.norm(pre - grasp) - 0.02
 
+
+
+def test_the_trajectory_motion_follows_the_transferred_trajectory_without_the_policy(trained):
+    # L0, the training drawer of the quickstart demos; every retrieved entry is transferred and the
+    # ones that register best are kept (--rerank 2)
+    _, rec, side, _ = run(trained, "ab-traj", max_steps=200, motion="trajectory", levels=("L0",),
+                          only=("open_drawer/drawer/top@L0",), rerank=2)
+    plan = side.plan
+    assert plan["motion"] == "trajectory"
+    (step,) = plan["steps"]
+    first = step["approach"][0]
+    assert "skipped" not in first and first["to"] == "grasp"
+    traj = first["trajectory"]
+    assert traj["points"] > 5 and traj["reached"] > 0.5 and traj["frames"] > traj["points"]
+    assert plan["phases"]["open top: trajectory 1"] == first["frames"]
+    assert not any(": policy" in name for name in plan["phases"])  # the policy never acted
+    assert plan["timing"]["policy_ms"] == 0.0
+    # the candidates ranked by registration, then the best ones kept in order of fitness
+    ranked = step["rerank"]
+    assert {r["entry"] for r in step["retrieval"]} <= {r["entry"] for r in ranked}
+    fitness = {r["entry"]: r["fitness"] for r in ranked}
+    kept = [fitness[r["entry"]] for r in step["retrieval"]]
+    assert kept == sorted(kept, reverse=True) and kept[0] == max(fitness.values())
+    # the drawer is pulled open by the transferred trajectory: verified, as the episode's outcome
+    assert rec.success, rec.failure_reason
+    assert plan["verifier"][0]["met"] and plan["verifier"][0]["open_fraction"] >= 0.5

@@ -270,3 +270,38 @@ def test_move_to_refuses_a_goal_out_of_reach():
     with pytest.raises(ExpertFailure, match="ik_unreachable:approach.grasp"):
         expert.move_to(near, np.array([-1.0, 0, 0]), 0.05, "approach", then=tcp.p + np.array([2.0, 0.0, 0.0]))
     env.close()
+
+
+@pytest.mark.parametrize("vid", ["open_drawer/drawer/top", "open_oven/oven3/door"])
+def test_follow_retraces_the_experts_own_pull_and_opens_the_part(vid):
+    """``follow`` (the agent's trajectory motion) along the expert's own post-contact trajectory, the
+    grasp's rotation kept, gives joint targets whose hand lies on that trajectory; sent after the
+    expert's approach and grasp, they open the part as the expert's pull does. A goal out of reach
+    ends the path where the arm can still follow."""
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.factory import make_env
+    from artibench.envs.suite_envs import task_spec_for
+
+    suite = load_suite("artibench-s")
+    spec = task_spec_for(suite, suite.variations[vid])
+    env, expert = make_env(spec, obs_mode="state_dict"), EXPERTS[spec.expert]()
+    env.reset(seed=3)
+    expert.reset(env.unwrapped)
+    plan = expert.current_plan
+    grasped = plan.actions[: plan.phases["pull"]]  # the approach, the grasp and the fingers closed
+    q_grasp = np.concatenate([grasped[-1, :7], [0.04, 0.04]]).astype(np.float64)
+    rotation = plan.keyframes["grasp"][3:]
+    path = expert.follow(plan.trajectory[1:], rotation, q_grasp)
+    assert len(path) >= len(plan.trajectory) - 1
+    hands = np.array([expert.tcp_position(q) for q in path])
+    assert np.linalg.norm(hands[-1] - plan.trajectory[-1]) < 0.005
+    assert np.linalg.norm(hands[:, None] - plan.trajectory[None], axis=2).min(axis=1).max() < 0.01  # on the line/arc
+    for a in grasped:
+        env.step(a)
+    for q in path + [path[-1]] * 5:  # the arm lags its targets under load: a few frames to catch up
+        info = env.step(np.concatenate([q[:7], [-1.0]]).astype(np.float32))[4]
+    opened = float(info["open_fraction"][0])
+    far = expert.follow(hands[-1:] + np.array([[0.0, 0.0, 2.0]]), rotation, path[-1])
+    env.close()
+    assert opened >= 0.5, opened
+    assert len(far) < 200  # 2 m up in 1 cm steps: the arm stops well short
