@@ -238,6 +238,8 @@ class ApproachStep(ArticulatedStep):
 
     An entry whose source plan has no ``pre_grasp`` keyframe (a closing's push, a rollout entry), or
     whose transferred pre-grasp has no IK solution, is acted on by the policy alone; the log says why.
+    Where the straight retreat has no IK (a retry: the last attempt left the hand against the part),
+    the joint-space move starts where the hand is (``retract`` in the log says so).
     """
 
     def _transfer(self, rank: int) -> None:
@@ -267,7 +269,14 @@ class ApproachStep(ArticulatedStep):
             # on to the contact: the grasp keyframe's position, moved as the pre-grasp was
             then = transfer_pose(np.asarray(grasp, dtype=np.float64), self.result)[0] if grasp is not None else None
             try:
-                qs = expert.move_to(sapien.Pose(p, q), away, b.cfg.approach_retract, "approach", then=then)
+                try:
+                    qs = expert.move_to(sapien.Pose(p, q), away, b.cfg.approach_retract, "approach", then=then)
+                except ExpertFailure as exc:
+                    if not exc.reason.endswith(".retract"):
+                        raise
+                    # no straight way back (a retry: the hand ends the last attempt up against the part)
+                    qs = expert.move_to(sapien.Pose(p, q), away, 0.0, "approach", then=then)
+                    entry["retract"] = f"none: {exc.reason}"
             except ExpertFailure as exc:
                 entry["skipped"] = exc.reason
             else:

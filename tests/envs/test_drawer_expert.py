@@ -269,6 +269,12 @@ def test_move_to_refuses_a_goal_out_of_reach():
     assert len(expert.move_to(near, np.array([-1.0, 0, 0]), 0.05, "approach")) > 5
     with pytest.raises(ExpertFailure, match="ik_unreachable:approach.grasp"):
         expert.move_to(near, np.array([-1.0, 0, 0]), 0.05, "approach", then=tcp.p + np.array([2.0, 0.0, 0.0]))
+    # a retreat out of reach is named as such; without one, the joint move starts where the hand is
+    # (what the agent's approach falls back on)
+    with pytest.raises(ExpertFailure, match="ik_unreachable:approach.retract"):
+        expert.move_to(near, np.array([-1.0, 0, 0]), 2.0, "approach")
+    direct = expert.move_to(near, np.array([-1.0, 0, 0]), 0.0, "approach")
+    assert 1 <= len(direct) and np.linalg.norm(expert.tcp_position(direct[-1]) - near.p) < 0.01
     env.close()
 
 
