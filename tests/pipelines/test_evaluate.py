@@ -26,6 +26,7 @@ def test_a_method_is_named_with_its_variant():
     assert method_label("artibrain", "approach") == "artibrain"  # the default motion
     assert method_label("artibrain", "policy") == "artibrain (policy motion)"
     assert method_label("artibrain", "expert") == "artibrain (expert motion)"
+    assert method_label("artibrain", "trajectory") == "artibrain (trajectory motion)"
     assert method_label("expert") == "expert" and method_label("policy") == "policy"
     assert EvalConfig(agent="artibrain", checkpoint="c").motion == "approach" and EvalConfig().motion == "policy"
     assert method_label("artibrain", ablate=("reasoner", "segmentation")) == "artibrain w/o reasoner+segmentation"
@@ -36,10 +37,16 @@ def test_an_artibrain_runs_command_spells_out_every_setting_as_it_ran():
 
     now = json.loads(json.dumps(asdict(EvalConfig(agent="artibrain", checkpoint="c")), default=str))
     assert _artibrain_flags(now) == (" --motion approach --approach-to grasp --retries 1 --reasoner rules"
-                                     " --memory-scope run --place-open 0.7")
+                                     " --memory-scope run --place-open 0.7 --rerank 1")
+    traj = json.loads(json.dumps(asdict(EvalConfig(agent="artibrain", checkpoint="c", motion="trajectory", rerank=10)),
+                                 default=str))
+    assert _artibrain_flags(traj) == (" --motion trajectory --approach-to grasp --retries 1 --reasoner rules"
+                                      " --memory-scope run --place-open 0.7 --rerank 10")
     legacy = {"agent": "artibrain", "motion": None, "retries": 1}  # stored before these settings existed
     assert _artibrain_flags(legacy) == (" --motion policy --retries 1 --reasoner rules --memory-scope all"
-                                        " --place-open None")
+                                        " --place-open None --rerank 1")
+    with pytest.raises(ValueError, match="rerank"):
+        EvalConfig(agent="artibrain", checkpoint="c", rerank=0)
     assert _artibrain_flags({"agent": "expert"}) == ""
 
 
@@ -156,7 +163,7 @@ def test_a_run_stored_before_a_setting_existed_resumes_only_as_it_ran(tmp_path):
     root = DataRoot(tmp_path / "home")
     cfg = EvalConfig(agent="artibrain", motion="expert", levels=("L4",), run_id="old", home=root.path)
     legacy = {k: v for k, v in json.loads(json.dumps(asdict(cfg), default=str)).items()
-              if k not in ("place_open", "memory_scope", "code")}  # as a run of the fifteenth session stored it
+              if k not in ("place_open", "memory_scope", "rerank", "code")}  # as a fifteenth-session run stored it
     with root.catalog() as c:
         c.start_run("old", "eval", json.dumps(legacy), "runs/old")
     with pytest.raises(ValueError, match=r"memory_scope \(stored 'all', now 'run'\); "
