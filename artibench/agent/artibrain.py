@@ -209,6 +209,7 @@ class ArtiBrainController:
         self.log: dict = {"ablate": list(self.cfg.ablate), "motion": self.cfg.motion, "memory_run": self.cfg.memory_run}
         self.affordance = self.current = self.last_action = self.failure_reason = None
         self.keyframes: dict = {}
+        self.opened: dict = {}  # part → how a trajectory step opened it (``trajectory_step.Opening``)
         self.verifier, self.geo = Verifier(), GeoKeyframe(self.cfg.geo)
         if self.policy_ctl is None and self.cfg.motion != "expert":
             raise AgentFailure("no_policy: articulated steps by the policy need a checkpoint")

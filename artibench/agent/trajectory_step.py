@@ -25,11 +25,13 @@ method of its own (no learned motion), reported beside the policy's numbers, not
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from scipy.spatial.transform import Rotation
 
 from artibench.agent.steps import ApproachStep
-from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN
+from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 
 #: frames the fingers take to close on the handle, the arm to catch up at the end, the fingers to open
 CLOSE_FRAMES, HOLD_FRAMES, RELEASE_FRAMES = 10, 5, 8
@@ -37,10 +39,32 @@ CLOSE_FRAMES, HOLD_FRAMES, RELEASE_FRAMES = 10, 5, 8
 RETREAT = 0.08
 
 
+@dataclass(frozen=True)
+class Opening:
+    """How a trajectory step opened a part: the hand's rotation (w, x, y, z), the grasp and the end
+    of the followed path (world TCP positions), and the path's joint targets (9,) in order."""
+
+    q_hand: np.ndarray
+    grasp: np.ndarray
+    end: np.ndarray
+    path: list[np.ndarray]
+
+
 class TrajectoryStep(ApproachStep):
-    """``ApproachStep`` whose contact motion is the transferred trajectory, by keyframes (module docstring)."""
+    """``ApproachStep`` whose contact motion is the transferred trajectory, by keyframes (module docstring).
+
+    A close step whose part this episode's plan opened by a trajectory step is, on its first
+    attempt, that opening undone: the hand takes the handle where it let go of it (approached as
+    any step after another: straight up, a joint move, 8 cm in along the grasp axis), the fingers
+    close, and the opening's own path is followed back to where it began (the chain experts close a
+    lid they opened the same way; the memory holds no closing of a box lid). The undoing takes the
+    first attempt's place: a retry uses the second retrieved entry."""
 
     def _transfer(self, rank: int) -> None:
+        own = getattr(self.brain, "opened", {}).get(self.step.part)
+        if rank == 0 and self.step.primitive == "close" and own is not None:
+            self._undo(own, rank)
+            return
         super()._transfer(rank)
         self.replay = False
         entry = self.log["approach"][-1]
@@ -60,15 +84,16 @@ class TrajectoryStep(ApproachStep):
         expert, q0 = self.approach_expert, self.approach_end
         path = expert.follow(points, q_hand, q0)
         end = path[-1] if path else q0
+        if self.step.primitive == "open":
+            self.opening = Opening(q_hand, expert.tcp_position(q0), expert.tcp_position(end), [q0, *path])
         back = -Rotation.from_quat([*q_hand[1:], q_hand[0]]).as_matrix()[:, 2]  # out along the approach axis
         if push:
             back = np.array([0.0, 0.0, 1.0])
         retreat = expert.follow(expert.tcp_position(end)[None] + back[None] * RETREAT, q_hand, end)
-        hand = GRIPPER_CLOSED
         rows: list[tuple[np.ndarray, float]] = []
         if not push:
             rows += [(q0, GRIPPER_CLOSED)] * CLOSE_FRAMES
-        rows += [(q, hand) for q in path] + [(end, hand)] * HOLD_FRAMES
+        rows += [(q, GRIPPER_CLOSED) for q in path] + [(end, GRIPPER_CLOSED)] * HOLD_FRAMES
         if not push:
             rows += [(end, GRIPPER_OPEN)] * RELEASE_FRAMES
         rows += [(q, GRIPPER_CLOSED if push else GRIPPER_OPEN) for q in retreat]
@@ -81,6 +106,50 @@ class TrajectoryStep(ApproachStep):
         self.brain.phases.pop(f"{name}: policy {rank + 1}", None)
         self.replay = True
 
+    def _undo(self, own: Opening, rank: int) -> None:
+        """Queue the undoing of this episode's opening ``own`` of the part (class docstring)."""
+        import sapien
+
+        from artibench.envs.registry import EXPERTS
+
+        b = self.brain
+        self.queue, self.replay, self.result = [], False, None
+        entry: dict = {"rank": rank, "frames": 0, "to": "grasp", "source": "this episode's opening"}
+        self.log.setdefault("approach", []).append(entry)
+        axis = Rotation.from_quat([*own.q_hand[1:], own.q_hand[0]]).as_matrix()[:, 2]
+        pre = own.end - axis * RETREAT  # where the opening's retreat left the hand
+        expert = EXPERTS[b.part_expert(self.env, "open")]()  # the opening's planner: its IK posture
+        expert.bind(self.env)
+        try:
+            qs = expert.move_to(sapien.Pose(pre, own.q_hand), np.array([0.0, 0.0, 1.0]), b.cfg.approach_retract,
+                                "approach", then=own.end)
+        except ExpertFailure as exc:
+            entry["skipped"] = exc.reason
+            entry["trajectory"] = {"skipped": "no approach to the opened handle: the retrieved entries act"}
+            return self._retry_now()
+        back = list(reversed(own.path))
+        rows = [(q, GRIPPER_OPEN) for q in qs] + [(qs[-1], GRIPPER_CLOSED)] * CLOSE_FRAMES
+        rows += [(q, GRIPPER_CLOSED) for q in back] + [(back[-1], GRIPPER_CLOSED)] * HOLD_FRAMES
+        rows += [(back[-1], GRIPPER_OPEN)] * RELEASE_FRAMES
+        retreat = expert.follow(own.grasp[None] - axis[None] * RETREAT, own.q_hand, back[-1])
+        rows += [(q, GRIPPER_OPEN) for q in retreat]
+        self.queue = [np.concatenate([q[:7], [g]]).astype(np.float32) for q, g in rows]
+        entry.update(frames=len(qs), pre_grasp=[*pre.tolist(), *own.q_hand.tolist()],
+                     grasp=[*own.end.tolist(), *own.q_hand.tolist()],
+                     trajectory={"points": len(back), "frames": len(rows) - len(qs), "reached": 1.0,
+                                 "retreat_frames": len(retreat)})
+        b.phases[f"{self.step.primitive} {self.step.part}: undo the opening"] = self.start
+        self.replay = True
+
+    def _retry_now(self) -> None:
+        """No first attempt could be planned: the next retrieved entry acts from the same frame (with
+        none left, the step is judged at once: unmet)."""
+        if self.attempt + 1 <= self.brain.cfg.retries and self.attempt + 1 < len(self.hits):
+            self.attempt += 1
+            self._transfer(self.attempt)
+        else:
+            self.replay = True  # an empty queue: the verifier's verdict next frame
+
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         if not self.replay:
             return super().act(t, obs)
@@ -89,6 +158,8 @@ class TrajectoryStep(ApproachStep):
         # the trajectory is done (or the attempt's frames are spent): the verifier judges it once
         if self._verdict(self.env, t, attempt=self.attempt + 1).met:
             self.met = True
+            if self.step.primitive == "open" and getattr(self, "opening", None) is not None:
+                self.brain.opened[self.step.part] = self.opening
             return None
         if not self._retry(t):
             self.failure = f"step_failed:{self.step.primitive}"
