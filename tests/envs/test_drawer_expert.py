@@ -223,13 +223,8 @@ def test_closing_lets_go_of_the_shut_drawer_which_then_stays_shut():
     assert np.all(plan.actions[plan.phases["settle"]:, 7] > 0) and np.all(plan.actions[plan.phases["push"], 7] < 0)
 
 
-@pytest.mark.parametrize(("vid", "retract"), [("open_drawer/drawer/top", "retract_distance"),
-                                             ("open_oven/oven3/door", None)])
-def test_move_to_plans_the_experts_own_approach(vid, retract):
-    """``move_to`` (the agent's keyframe approach) given the expert's own pre-grasp keyframe, pull
-    direction and retreat gives exactly the joint targets of the expert's retract + pre_grasp phases."""
-    import sapien
-
+def _planned(vid: str):
+    """Variation ``vid``'s scene on seed 3 and its expert, planned: (env, expert, plan)."""
     from artibench.datasets.suite import load_suite
     from artibench.envs.factory import make_env
     from artibench.envs.suite_envs import task_spec_for
@@ -239,7 +234,17 @@ def test_move_to_plans_the_experts_own_approach(vid, retract):
     env, expert = make_env(spec, obs_mode="state_dict"), EXPERTS[spec.expert]()
     env.reset(seed=3)
     expert.reset(env.unwrapped)
-    plan = expert.current_plan
+    return env, expert, expert.current_plan
+
+
+@pytest.mark.parametrize(("vid", "retract"), [("open_drawer/drawer/top", "retract_distance"),
+                                             ("open_oven/oven3/door", None)])
+def test_move_to_plans_the_experts_own_approach(vid, retract):
+    """``move_to`` (the agent's keyframe approach) given the expert's own pre-grasp keyframe, pull
+    direction and retreat gives exactly the joint targets of the expert's retract + pre_grasp phases."""
+    import sapien
+
+    env, expert, plan = _planned(vid)
     pre = plan.keyframes["pre_grasp"]
     dist = getattr(expert.config, retract) if retract else expert.pull_config.retract_distance
     pose, away = sapien.Pose(pre[:3], pre[3:]), env.unwrapped.pull_direction()
@@ -284,16 +289,7 @@ def test_follow_retraces_the_experts_own_pull_and_opens_the_part(vid):
     grasp's rotation kept, gives joint targets whose hand lies on that trajectory; sent after the
     expert's approach and grasp, they open the part as the expert's pull does. A goal out of reach
     ends the path where the arm can still follow."""
-    from artibench.datasets.suite import load_suite
-    from artibench.envs.factory import make_env
-    from artibench.envs.suite_envs import task_spec_for
-
-    suite = load_suite("artibench-s")
-    spec = task_spec_for(suite, suite.variations[vid])
-    env, expert = make_env(spec, obs_mode="state_dict"), EXPERTS[spec.expert]()
-    env.reset(seed=3)
-    expert.reset(env.unwrapped)
-    plan = expert.current_plan
+    env, expert, plan = _planned(vid)
     grasped = plan.actions[: plan.phases["pull"]]  # the approach, the grasp and the fingers closed
     q_grasp = np.concatenate([grasped[-1, :7], [0.04, 0.04]]).astype(np.float64)
     rotation = plan.keyframes["grasp"][3:]
