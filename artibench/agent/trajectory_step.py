@@ -126,7 +126,9 @@ class TrajectoryStep(ApproachStep):
         except ExpertFailure as exc:
             entry["skipped"] = exc.reason
             entry["trajectory"] = {"skipped": "no approach to the opened handle: the retrieved entries act"}
-            return self._retry_now()
+            if not self._retry(self.start):  # the next retrieved entry acts from the same frame
+                self.replay = True  # none left: an empty queue, judged (unmet) next frame
+            return
         back = list(reversed(own.path))
         rows = [(q, GRIPPER_OPEN) for q in qs] + [(qs[-1], GRIPPER_CLOSED)] * CLOSE_FRAMES
         rows += [(q, GRIPPER_CLOSED) for q in back] + [(back[-1], GRIPPER_CLOSED)] * HOLD_FRAMES
@@ -140,15 +142,6 @@ class TrajectoryStep(ApproachStep):
                                  "retreat_frames": len(retreat)})
         b.phases[f"{self.step.primitive} {self.step.part}: undo the opening"] = self.start
         self.replay = True
-
-    def _retry_now(self) -> None:
-        """No first attempt could be planned: the next retrieved entry acts from the same frame (with
-        none left, the step is judged at once: unmet)."""
-        if self.attempt + 1 <= self.brain.cfg.retries and self.attempt + 1 < len(self.hits):
-            self.attempt += 1
-            self._transfer(self.attempt)
-        else:
-            self.replay = True  # an empty queue: the verifier's verdict next frame
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         if not self.replay:
