@@ -240,7 +240,11 @@ class ApproachStep(ArticulatedStep):
     whose transferred pre-grasp has no IK solution, is acted on by the policy alone; the log says why.
     Where the straight retreat has no IK (a retry: the last attempt left the hand against the part),
     the joint-space move starts where the hand is (``retract`` in the log says so).
+    ``push_first``: a first step whose source pushed goes to the pre-push pose too (a subclass that
+    follows the push itself; the policy, trained from the demos' rest pose, makes its own approach).
     """
+
+    push_first = False
 
     def _transfer(self, rank: int) -> None:
         from artibench.agent.transfer import transfer_pose
@@ -250,7 +254,7 @@ class ApproachStep(ArticulatedStep):
         self.queue: list[np.ndarray] = []
         self.approach_end, self.approach_expert = None, None  # the arm's joints at the approach's end, its planner
         keyframes = read_json_topic(self.source_sidecar, "/plan").get("keyframes", {})
-        later = self.brain.k > 0
+        later = self.brain.k > 0 or self.push_first
         to, keyframe, grasp = approach_keyframes(keyframes, self.brain.cfg.approach_to, later)
         entry = {"rank": rank, "frames": 0, "to": to}
         if self.brain.k == 0:  # the sidecar's plan keeps the keyframe of the attempt its affordance is from

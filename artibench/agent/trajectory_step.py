@@ -6,7 +6,7 @@ source demonstration's hand took from it, both moved onto the target part by the
 ArtiDiffusion on it:
 
 1. the keyframe approach of ``steps.ApproachStep`` (to the transferred pre-grasp, then the grasp;
-   or, for a push after another step, to the transferred pre-push pose);
+   or, for a push, to the transferred pre-push pose, the first step's push included);
 2. a grasp: the fingers close and hold (``close_frames``); a push keeps them closed throughout;
 3. ``τ`` followed by inverse kinematics (``DrawerExpert.follow``), the hand's grasp orientation
    kept, as the suite's hinge and drawer experts pull (the bar turns in the closed fingers: a hand
@@ -17,8 +17,8 @@ ArtiDiffusion on it:
 5. the verifier judges the step once; unmet, the next retrieved entry is transferred and tried
    (bounded by ``ArtiBrainConfig.retries``), as for the policy.
 
-A step with nothing to follow (the source plan has no grasp keyframe, e.g. a first-step push; or
-the transferred approach has no IK) is acted on by the policy, as ``ApproachStep`` does, and the
+A step with nothing to follow (the source plan has no grasp or pre-push keyframe, or the
+transferred approach has no IK) is acted on by the policy, as ``ApproachStep`` does, and the
 log says so. This is the paper's transferred affordance executed open-loop by keyframes; it is a
 method of its own (no learned motion), reported beside the policy's numbers, not in place of them.
 """
@@ -59,6 +59,8 @@ class TrajectoryStep(ApproachStep):
     close, and the opening's own path is followed back to where it began (the chain experts close a
     lid they opened the same way; the memory holds no closing of a box lid). The undoing takes the
     first attempt's place: a retry uses the second retrieved entry."""
+
+    push_first = True  # a first-step push follows the transferred push from its pre-push pose
 
     def _transfer(self, rank: int) -> None:
         own = getattr(self.brain, "opened", {}).get(self.step.part)
