@@ -8,17 +8,24 @@ current scene:
    over feature correspondences for a global initial pose, refined by point-to-point ICP. A
    second candidate starts ICP from the centroid shift alone (parts of one category mostly differ
    by placement); the candidate with the higher ICP fitness (then lower RMSE) wins.
-2. **Match the contact point**: the transformed contact point is moved to the target point, within
+2. **Put a floating contact back on the part**: where the transformed contact point lies farther
+   off the target cloud than the source contact lay off its own cloud (by more than ``float_slack``),
+   it is moved to the middle of the target surface nearest to it (the target points within
+   ``cluster_radius`` of its nearest point). Measured: a box lid registered onto a trash can's
+   by the centroids puts the box's handle 3 cm beyond the can's knob, in the air (the box is
+   deeper); the fingers then close on nothing.
+3. **Match the contact point**: the (placed) contact point is moved to the target point, within
    ``match_radius`` of it, whose FPFH descriptor is closest to the descriptor of the source point at
    the contact (the handle's local geometry: a bar's edges and corners read differently from the
    flat panel around it). Features used: FPFH (33-bin histograms of normal angles over a
    ``5 × voxel`` neighbourhood), the same features the registration uses.
-3. **Transform the trajectory** with the registration and shift it by the contact correction (the
-   local contact displacement), so it starts at the matched contact point.
+4. **Transform the trajectory** with the registration and shift it by the contact correction (the
+   local contact displacement, steps 2 and 3), so it starts at the matched contact point.
 
 Every intermediate (fitness, RMSE, which initialisation won, the matched point, its displacement
 and feature distance) is returned for the rollout's sidecar. Written with open3d's registration;
-only the contact matching (step 2) and the choice between initialisations are hand-written.
+only the contact placement and matching (steps 2, 3) and the choice between initialisations are
+hand-written.
 """
 
 from __future__ import annotations
@@ -39,10 +46,14 @@ class TransferConfig:
     ransac_iterations: int = 100_000
     match_radius: float = 0.02  # how far the feature match may move the transformed contact point
     match_gain: float = 0.5  # move only to a point whose FPFH distance is below gain × that of the nearest point
+    float_slack: float | None = 0.01  # a contact this much farther off the part than at the source floats (None: off)
+    cluster_radius: float = 0.02  # the target surface a floating contact is put on: points this near its nearest
     seed: int = 0  # open3d's RANSAC is random: seeded for reproducible transfers
 
     def __post_init__(self) -> None:
-        for name in ("voxel", "match_radius"):
+        if self.float_slack is not None and self.float_slack < 0:
+            raise ValueError(f"TransferConfig.float_slack must be >= 0 or None, got {self.float_slack!r}")
+        for name in ("voxel", "match_radius", "cluster_radius"):
             if getattr(self, name) <= 0:
                 raise ValueError(f"TransferConfig.{name} must be > 0, got {getattr(self, name)!r}")
         if self.ransac_iterations < 1:
@@ -57,8 +68,9 @@ class TransferResult:
     fitness: float  # ICP inlier fraction of the source points
     inlier_rmse: float  # metres
     init: str  # "ransac" | "centroid": which initialisation won
-    contact_correction: np.ndarray  # (3,) matched point − transformed contact point
+    contact_correction: np.ndarray  # (3,) matched point − transformed contact point (placement + match)
     feature_distance: float  # FPFH distance of the match (inf when no target point was in range)
+    placed: np.ndarray | None = None  # (3,) the floating contact's move onto the part (step 2), None: it was on it
 
     def log(self) -> dict:
         """JSON-ready intermediates for the sidecar."""
@@ -138,15 +150,22 @@ def transfer_affordance(source_cloud: np.ndarray, contact_point: np.ndarray, tra
     contact = np.asarray(contact_point, dtype=np.float64).reshape(3)
     moved = _apply(transform, contact)[0]
     src_pts, tgt_pts = np.asarray(src.points), np.asarray(tgt.points)
-    descriptor = fs[int(np.argmin(np.linalg.norm(src_pts - contact, axis=1)))]
-    near = np.flatnonzero(np.linalg.norm(tgt_pts - moved, axis=1) <= cfg.match_radius)
-    correction, feat = np.zeros(3), float("inf")
+    src_d = np.linalg.norm(src_pts - contact, axis=1)
+    descriptor = fs[int(np.argmin(src_d))]
+    placed, at = None, moved
+    tgt_d = np.linalg.norm(tgt_pts - moved, axis=1)
+    if cfg.float_slack is not None and tgt_d.min() > src_d.min() + cfg.float_slack:
+        surface = tgt_pts[np.linalg.norm(tgt_pts - tgt_pts[int(np.argmin(tgt_d))], axis=1) <= cfg.cluster_radius]
+        at = surface.mean(axis=0)
+        placed = at - moved
+    near = np.flatnonzero(np.linalg.norm(tgt_pts - at, axis=1) <= cfg.match_radius)
+    correction, feat = at - moved, float("inf")
     if len(near):
         d = np.linalg.norm(ft[near] - descriptor, axis=1)
-        nearest = int(np.argmin(np.linalg.norm(tgt_pts[near] - moved, axis=1)))
+        nearest = int(np.argmin(np.linalg.norm(tgt_pts[near] - at, axis=1)))
         j = int(np.argmin(d))
         feat = float(d[nearest])
         if d[j] < cfg.match_gain * d[nearest]:  # a clearly better local match: move the contact to it
             correction, feat = tgt_pts[near[j]] - moved, float(d[j])
     traj = _apply(transform, trajectory) + correction
-    return TransferResult(moved + correction, traj, transform, fitness, rmse, init, correction, feat)
+    return TransferResult(moved + correction, traj, transform, fitness, rmse, init, correction, feat, placed)
