@@ -1,5 +1,6 @@
-"""The trajectory motion's undoing of its own opening, on a real ManiSkill drawer."""
+"""The trajectory motion on real ManiSkill drawers: a first-step push, and the undoing of its own opening."""
 
+import shutil
 from types import SimpleNamespace
 
 import gymnasium as gym
@@ -11,7 +12,36 @@ from artibench.agent.artibrain import ArtiBrainConfig
 from artibench.agent.reasoner import PlanStep
 from artibench.agent.trajectory_step import Opening, TrajectoryStep
 from artibench.agent.verifier import Verifier, part_state
+from artibench.datasets.sidecar import read_sidecar
+from artibench.datasets.store import DataRoot
 from artibench.envs.registry import EXPERTS
+from artibench.pipelines.evaluate import EvalConfig, evaluate
+from artibench.pipelines.generate import GenerateConfig, generate
+
+
+def test_a_first_step_push_follows_the_transferred_push_from_its_pre_push_pose(trained, tmp_path):
+    # a private copy of the trained root, plus one closing demonstration of the microwave (its
+    # hinge expert pushes the door shut: the plan's keyframe is a pre-push pose, no grasp)
+    home = tmp_path / "home"
+    shutil.copytree(trained.parent.parent, home, symlinks=True)
+    generate(GenerateConfig(suite="artibench-s", split="train", only=("close_microwave/microwave/door",),
+                            episodes_per_variation=1, home=home, n_points=256, progress=False))
+    evaluate(EvalConfig(agent="artibrain", checkpoint=home / "runs" / trained.name, motion="trajectory",
+                        levels=("L0",), only=("close_microwave/microwave/door@L0",), seeds=1, episodes=1, max_steps=200,
+                        run_id="push", home=home, wandb_mode="disabled", progress=False))
+    with DataRoot(home).catalog(read_only=True) as c:
+        (rec,) = c.episodes("eval/push")
+    plan = read_sidecar(home / rec.sidecar_path).plan
+    (step,) = plan["steps"]
+    first = step["approach"][0]
+    # the first step goes to the closing's pre-push pose and follows its push: the policy never acts
+    assert first["to"] == "pre_push" and "skipped" not in first and first["frames"] > 10
+    assert first["trajectory"]["points"] > 5 and first["trajectory"]["reached"] > 0.5
+    assert plan["phases"]["close door: trajectory 1"] == first["frames"]
+    assert not any(": policy" in name for name in plan["phases"]) and plan["timing"]["policy_ms"] == 0.0
+    assert rec.success, rec.failure_reason
+    assert plan["verifier"][0]["met"] and plan["verifier"][0]["open_fraction"] < 0.1
+    assert step["retrieval"][0]["task"] == "close_microwave"
 
 
 def test_a_close_after_a_trajectory_opening_takes_the_handle_again_and_undoes_the_opening():

@@ -51,7 +51,23 @@ def test_contact_point_transfers_between_cabinets_within_the_stated_error(source
     a, b = res.trajectory[-1] - res.trajectory[0], target[2][-1] - target[2][0]
     assert a @ b / np.linalg.norm(a) / np.linalg.norm(b) > 0.9
     log = res.log()
-    assert {"fitness", "inlier_rmse", "init", "contact_correction", "transform"} <= set(log)
+    assert {"fitness", "inlier_rmse", "init", "contact_correction", "transform", "placed"} <= set(log)
+    assert res.placed is None  # the contact lands on the target's handle: nothing to put back on the part
+
+
+def test_a_contact_left_floating_off_the_target_is_put_back_on_its_handle():
+    # the box lid is deeper than the trash can's: registered by the centroids, the box's handle
+    # lands beyond the can's knob, in the air (measured 3.3 cm off; placed: 1.2 cm)
+    box = part_and_contact("open_box/box/lid", 3)
+    cloud, knob, _ = part_and_contact("open_trashcan/trashcan/lid", 9)
+    floating = transfer_affordance(*box, cloud, TransferConfig(float_slack=None))
+    placed = transfer_affordance(*box, cloud)
+    assert floating.placed is None and np.linalg.norm(floating.contact_point - knob) > 0.025
+    assert placed.placed is not None and np.linalg.norm(placed.contact_point - knob) < 0.015
+    np.testing.assert_allclose(placed.trajectory[0], placed.contact_point)  # the trajectory moved with it
+    np.testing.assert_allclose(placed.transform, floating.transform)  # the registration is the same
+    with pytest.raises(ValueError, match="float_slack must be >= 0"):
+        TransferConfig(float_slack=-0.01)
 
 
 def test_transfer_is_reproducible_and_refuses_an_empty_part(source):
