@@ -279,5 +279,7 @@ def results(cfg: ResultsConfig) -> str:
                           f"({len(unsupported)}): " + ", ".join(unsupported)]
         write_bytes_atomic(out, ("\n".join(lines) + "\n").encode())
         write_bytes_atomic(out.with_suffix(".csv"), table.csv().encode())
-        table.plot(out.with_suffix(".png"), "ArtiBench results: " + ", ".join(table.methods))
+        # the legend names the methods: a title listing them all runs off the figure
+        table.plot(out.with_suffix(".png"), f"ArtiBench results: {len(table.methods)} methods (legend), "
+                                            f"{len(table.levels)} levels")
     return text
