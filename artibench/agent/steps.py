@@ -242,6 +242,8 @@ class ApproachStep(ArticulatedStep):
     the joint-space move starts where the hand is (``retract`` in the log says so).
     ``push_first``: a first step whose source pushed goes to the pre-push pose too (a subclass that
     follows the push itself; the policy, trained from the demos' rest pose, makes its own approach).
+    Every step is then approached as a step after another, so the first one's back-off is straight
+    up too (not along the part's first motion).
     """
 
     push_first = False
@@ -266,7 +268,8 @@ class ApproachStep(ArticulatedStep):
             p, q = transfer_pose(np.asarray(keyframe, dtype=np.float64), self.result)
             traj = self.result.trajectory
             # the hand backs off first: out of the part's body along its first motion (an opening), or
-            # straight up off the receptacle a place left it over (a step after another)
+            # straight up off the receptacle a place left it over (a step after another; with
+            # ``push_first``, every step: the trajectory motion's were measured so, docs/BENCHMARKS.md)
             away = np.array([0.0, 0.0, 1.0]) if later else traj[min(1, len(traj) - 1)] - traj[0]
             expert = EXPERTS[b.part_expert(self.env, self.step.primitive)]()
             expert.bind(self.env)
