@@ -81,7 +81,11 @@ def instrument() -> None:
     timed(episode_stats, "episode_stats", "  per-feature statistics")
     timed(store, "write_sidecar", "MCAP sidecar")
     timed(gen, "gate_variations", "physics gate")
-    timed(store.DatasetStore, "commit", "commit (aggregation + catalog)")
+    # generate() commits in two steps: the merge outside the catalog's lock, then the install
+    timed(store.DatasetStore, "prepare", "commit: merge (LeRobot aggregation)")
+    timed(store.DatasetStore, "install", "commit: install + catalog sync")
+    timed(episodes, "make_env", "scene builds (make_env)")
+    timed(BaseEnv, "reset", "env resets")
     timed(gen, "ingest", "memory ingest")
 
 
@@ -151,7 +155,8 @@ def main() -> None:
     print("\nwhere the time goes (share of the wall time):")
     for key in ("recording loop (all)", "env step (all)", "sensor path (render + textures)", "point-cloud fusion",
                 "LeRobot save_episode (all)", "  per-feature statistics", "MCAP sidecar",
-                "physics gate", "commit (aggregation + catalog)", "memory ingest"):
+                "physics gate", "commit: merge (LeRobot aggregation)", "commit: install + catalog sync",
+                "scene builds (make_env)", "env resets", "memory ingest"):
         print(f"  {key:34s} {TIMES[key]:8.1f} s  {100 * TIMES[key] / wall:5.1f} %  ({CALLS[key]} calls)")
     # the recording loop's frames: every stored frame was one env step with both cameras rendered
     step_ms = TIMES["recording loop (all)"] / max(frames, 1) * 1e3

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import gymnasium as gym
+import sapien
 
 import artibench.envs.registry  # noqa: F401  (registers the ArtiBench envs)
 from artibench.datasets.tasks import TaskSpec
@@ -11,6 +12,9 @@ from artibench.envs.tasks.drawer import CAMERA_SIZE, CONTROL_FREQ  # noqa: F401 
 #: every texture the recorder stores, rendered in one pass per camera
 OBS_MODE = "rgb+depth+segmentation+position"
 CONTROL_MODE = "pd_joint_pos"
+
+#: one idle render system per render device, held for the life of the process (see ``keep_renderer_warm``)
+_WARM: dict[str, sapien.render.RenderSystem] = {}
 
 
 def make_env(spec: TaskSpec, obs_mode: str = OBS_MODE, **overrides):
@@ -22,5 +26,26 @@ def make_env(spec: TaskSpec, obs_mode: str = OBS_MODE, **overrides):
         overrides: extra env kwargs (they win over the spec's).
     """
     kwargs = {**spec.env_kwargs, **overrides}
-    return gym.make(spec.env_id, obs_mode=obs_mode, control_mode=CONTROL_MODE,
-                    sim_backend="cpu", render_backend="cpu", **kwargs)
+    env = gym.make(spec.env_id, obs_mode=obs_mode, control_mode=CONTROL_MODE,
+                   sim_backend="cpu", render_backend="cpu", **kwargs)
+    keep_renderer_warm(env.unwrapped.backend.render_device)
+    return env
+
+
+def keep_renderer_warm(device) -> None:
+    """Hold an idle ``RenderSystem`` on ``device`` so that SAPIEN's renderer outlives every scene.
+
+    Why: when the last scene on a device is freed, SAPIEN tears its renderer down, and the next
+    scene's first picture builds it again, compiling the camera shaders (on lavapipe, the CPU
+    rasteriser, ~6.5 s). Generation and evaluation close one variation's scene before building the
+    next, so each new variation paid that: 12 of them ~78 s of a 7-minute run
+    (``bench/generation_profile.py``, "scene builds"); with the renderer held, a scene builds in
+    ~0.5 s. Pictures are unchanged (the renderer is the same, only not rebuilt). ``None`` (no render
+    device) does nothing.
+    """
+    if device is None or str(device) in _WARM:
+        return
+    from mani_skill.render.utils import can_render
+
+    if can_render(device):
+        _WARM[str(device)] = sapien.render.RenderSystem(device)
