@@ -63,8 +63,14 @@ if [ ! -x "$VENV/bin/python" ]; then
 fi
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   say "installing artibench and its dependencies into $VENV (first time: a few minutes)"
-  "$VENV/bin/python" -m pip install -q --upgrade pip
-  "$VENV/bin/python" -m pip install -q -e ".[dev]"
+  # the venv takes ~11 GB (torch's CUDA wheels come with lerobot's torch range); pip's wheel
+  # cache would add ~4 GB more, so it is not kept (a CI run once failed with ENOSPC)
+  free_gb=$(df -Pk "$(dirname "$VENV")" | awk 'NR==2 {print int($4 / 1048576)}')
+  if [ "${free_gb:-0}" -lt 14 ]; then
+    say "warning: ${free_gb} GB free under $(cd "$(dirname "$VENV")" && pwd); the venv needs about 11 GB"
+  fi
+  "$VENV/bin/python" -m pip install -q --no-cache-dir --upgrade pip
+  "$VENV/bin/python" -m pip install -q --no-cache-dir -e ".[dev]"
   echo "$want" > "$stamp"
 elif ! "$VENV/bin/python" -c "import artibench" 2>/dev/null; then
   # the stamp matches but the editable link is gone (e.g. a fresh clone reusing a venv)
