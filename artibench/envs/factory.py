@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gymnasium as gym
 import sapien
+from mani_skill.render.utils import can_render
 
 import artibench.envs.registry  # noqa: F401  (registers the ArtiBench envs)
 from artibench.datasets.tasks import TaskSpec
@@ -38,14 +39,10 @@ def keep_renderer_warm(device) -> None:
     Why: when the last scene on a device is freed, SAPIEN tears its renderer down, and the next
     scene's first picture builds it again, compiling the camera shaders (on lavapipe, the CPU
     rasteriser, ~6.5 s). Generation and evaluation close one variation's scene before building the
-    next, so each new variation paid that: 12 of them ~78 s of a 7-minute run
+    next, so each new variation paid that: 12 of them 91 s of a 7.5-minute run
     (``bench/generation_profile.py``, "scene builds"); with the renderer held, a scene builds in
-    ~0.5 s. Pictures are unchanged (the renderer is the same, only not rebuilt). ``None`` (no render
-    device) does nothing.
+    ~0.5 s (``bench/scene_builds.py``). Pictures are unchanged (the renderer is the same, only not
+    rebuilt). ``None`` (no render device) does nothing.
     """
-    if device is None or str(device) in _WARM:
-        return
-    from mani_skill.render.utils import can_render
-
-    if can_render(device):
+    if device is not None and str(device) not in _WARM and can_render(device):
         _WARM[str(device)] = sapien.render.RenderSystem(device)
