@@ -1,14 +1,17 @@
 """Generating a split end to end: wall time, episodes per minute, real-time factor, where the time goes, and the floor.
 
     python bench/generation_profile.py [--suite artibench-s] [--split train] [--episodes-per-variation 50]
-                                       [--floor-steps 30]
+                                       [--floor-steps 30] [--no-write-behind]
 
 Runs ``artibench generate`` in-process (one worker, the default on two cores) into a fresh data
 root, with timers wrapped round the stages it passes through: ManiSkill's sensor path
 (``update_render``, ``take_picture``, every texture to tensors), the env step, point-cloud fusion,
 LeRobot's episode save (its H.264 encoding runs in LeRobot's encoder processes inside it; its
 per-feature statistics are timed on their own), the MCAP sidecar, the physics gate, the commit
-(LeRobot's aggregation and the catalog sync) and the memory ingest.
+(LeRobot's aggregation and the catalog sync) and the memory ingest. With one worker, clouds are
+sampled and episodes saved in the writer process (``pipelines/stage_writer``), which these timers
+do not see: this process's share of it is the time it waited on the writer (``--no-write-behind``
+stages in line, so every stage shows here).
 
 Then, in the same run and on the same machine, the floor the issue names: in each generated
 variation's scene (the same two 128×128 cameras), weighted by the frames recorded there, a
@@ -63,10 +66,16 @@ def instrument() -> None:
     import artibench.envs.recorder as recorder
     import artibench.pipelines.episodes as episodes
     import artibench.pipelines.generate as gen
+    import artibench.pipelines.stage_writer as stage_writer
 
     timed(BaseEnv, "step", "env step (all)")
     timed(BaseEnv, "_get_obs_sensor_data", "sensor path (render + textures)")
     timed(recorder, "fuse_pointcloud", "point-cloud fusion")
+    timed(recorder, "project_cloud", "point-cloud projection")
+    # with one worker, clouds are sampled and episodes staged in the writer process: what this
+    # process still spends on them is the wait when the writer is behind
+    timed(stage_writer.StageWriter, "submit", "waiting on the writer: submit")
+    timed(stage_writer.StageWriter, "drain", "waiting on the writer: drain")
     timed(episodes, "record_episode", "recording loop (all)")
     record = episodes.record_episode
 
@@ -122,6 +131,7 @@ def main() -> None:
     ap.add_argument("--split", default="train")
     ap.add_argument("--episodes-per-variation", type=int, default=50)
     ap.add_argument("--floor-steps", type=int, default=30, help="floor steps per variation's scene")
+    ap.add_argument("--no-write-behind", action="store_true", help="stage in line, as before the writer process")
     args = ap.parse_args()
     import lerobot.datasets.lerobot_dataset  # noqa: F401  (a one-time import, not part of generation)
 
@@ -132,7 +142,7 @@ def main() -> None:
     instrument()
     with tempfile.TemporaryDirectory() as home:
         cfg = GenerateConfig(suite=args.suite, split=args.split, episodes_per_variation=args.episodes_per_variation,
-                             home=Path(home), workers=1)
+                             home=Path(home), workers=1, write_behind=not args.no_write_behind)
         t = time.perf_counter()
         summary = generate(cfg)
         wall = time.perf_counter() - t
@@ -154,6 +164,7 @@ def main() -> None:
     print(f"real-time factor                   {sim_s / wall:9.3f}   ({sim_s:.0f} simulated s at 20 Hz)")
     print("\nwhere the time goes (share of the wall time):")
     for key in ("recording loop (all)", "env step (all)", "sensor path (render + textures)", "point-cloud fusion",
+                "point-cloud projection", "waiting on the writer: submit", "waiting on the writer: drain",
                 "LeRobot save_episode (all)", "  per-feature statistics", "MCAP sidecar",
                 "physics gate", "commit: merge (LeRobot aggregation)", "commit: install + catalog sync",
                 "scene builds (make_env)", "env resets", "memory ingest"):

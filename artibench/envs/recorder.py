@@ -54,6 +54,9 @@ class RecorderConfig:
     n_points: int = 1024  # fused point-cloud size per frame
     voxel_size: float = 0.01  # metres; voxel pass before farthest-point sampling (speed)
     cameras: tuple[str, ...] = tuple(CAMERAS)
+    # keep each frame's projected points and sample the clouds later (``complete_clouds``), e.g. in
+    # a writer process: the sampling is most of the fusion's cost and needs no simulator
+    defer_clouds: bool = False
 
     def __post_init__(self) -> None:
         if self.n_points < 1:
@@ -73,18 +76,40 @@ class RecordedEpisode:
     failure_reason: str | None
     failed_step: int | None
     events: list[SidecarEvent] = field(default_factory=list)
+    #: ``defer_clouds``: each frame's projected (points, colours), float32 (N_t, 3) each, until
+    #: ``complete_clouds`` samples them into ``frames[observation.pointcloud]``
+    raw_clouds: list[tuple[np.ndarray, np.ndarray]] | None = None
 
     @property
     def num_frames(self) -> int:
         return len(self.frames[F.ACTION])
 
 
+def complete_clouds(ep: RecordedEpisode, cfg: RecorderConfig) -> RecordedEpisode:
+    """Sample a deferred episode's clouds into ``ep.frames`` (in place; a no-op when not deferred).
+
+    The result is the same, bit for bit, as recording with ``defer_clouds=False``: both run
+    ``sample_cloud`` on the same projected points.
+    """
+    if ep.raw_clouds is not None:
+        n = ep.num_frames
+        clouds = [sample_cloud(p, c, cfg).ravel() for p, c in ep.raw_clouds]
+        ep.frames[F.OBS_POINTCLOUD] = np.asarray(clouds, dtype=np.float32).reshape(n, cfg.n_points * 6)
+        ep.raw_clouds = None
+    return ep
+
+
 def fuse_pointcloud(obs: dict, env, cfg: RecorderConfig, exclude_ids: set[int]) -> np.ndarray:
     """Fused world-frame point cloud of every camera, (n_points, 6) = xyz + rgb in [0, 1].
 
-    Uses ManiSkill's own camera-to-world fusion, then keeps valid points inside the workspace
-    that are not ``exclude_ids`` (the ground), voxel-downsamples and farthest-point samples.
+    ``project_cloud`` (ManiSkill's camera-to-world fusion, masked) then ``sample_cloud``.
     """
+    return sample_cloud(*project_cloud(obs, env, exclude_ids), cfg)
+
+
+def project_cloud(obs: dict, env, exclude_ids: set[int]) -> tuple[np.ndarray, np.ndarray]:
+    """The valid world-frame points of every camera inside the workspace and not ``exclude_ids``
+    (the ground): (points (N, 3), colours in [0, 1] (N, 3)), float32, by ManiSkill's own fusion."""
     sensors = {uid: env._sensors[uid] for uid in obs["sensor_data"]}
     view = {"sensor_data": {k: dict(v) for k, v in obs["sensor_data"].items()},
             "sensor_param": obs["sensor_param"]}
@@ -94,17 +119,21 @@ def fuse_pointcloud(obs: dict, env, cfg: RecorderConfig, exclude_ids: set[int]) 
     seg = pcd["segmentation"][0, :, 0].cpu().numpy()
     keep = (xyzw[:, 3] > 0) & ~np.isin(seg, list(exclude_ids))
     keep &= np.all((xyzw[:, :3] >= WORKSPACE_LOW) & (xyzw[:, :3] <= WORKSPACE_HIGH), axis=1)
-    pts, cols = xyzw[keep, :3].astype(np.float64), rgb[keep].astype(np.float64)
+    return np.ascontiguousarray(xyzw[keep, :3]), rgb[keep]
+
+
+def sample_cloud(pts: np.ndarray, cols: np.ndarray, cfg: RecorderConfig) -> np.ndarray:
+    """``project_cloud``'s points voxel-downsampled then farthest-point sampled by open3d to
+    (n_points, 6) float32; fewer points than asked for are repeated (deterministically)."""
     out = np.zeros((cfg.n_points, 6), dtype=np.float32)
     if len(pts) == 0:
         return out
-    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts))
-    cloud.colors = o3d.utility.Vector3dVector(cols)
+    cloud = o3d.geometry.PointCloud(o3d.utility.Vector3dVector(pts.astype(np.float64)))
+    cloud.colors = o3d.utility.Vector3dVector(cols.astype(np.float64))
     cloud = cloud.voxel_down_sample(cfg.voxel_size)
     if len(cloud.points) > cfg.n_points:
         cloud = cloud.farthest_point_down_sample(cfg.n_points)
     p, c = np.asarray(cloud.points), np.asarray(cloud.colors)
-    # fewer points than asked for: repeat them (deterministically) to keep a fixed shape
     idx = np.arange(cfg.n_points) % len(p)
     out[:, :3], out[:, 3:] = p[idx], c[idx]
     return out
@@ -166,7 +195,10 @@ class _EpisodeBuffer:
         q = _np(obs["agent"]["qpos"][0])
         tcp_pose = _np(obs["extra"]["tcp_pose"][0])
         self.state.append(robot_state(obs))
-        self.cloud.append(fuse_pointcloud(obs, u, self.cfg, self.ground).ravel())
+        if self.cfg.defer_clouds:
+            self.cloud.append(project_cloud(obs, u, self.ground))
+        else:
+            self.cloud.append(fuse_pointcloud(obs, u, self.cfg, self.ground).ravel())
         self.action.append(np.asarray(action, dtype=np.float32))
         self.qpos.append(np.concatenate([q, _np(u.cabinet.get_qpos()[0])]))
         self.qvel.append(np.concatenate([_np(obs["agent"]["qvel"][0]), _np(u.cabinet.get_qvel()[0])]))
@@ -180,7 +212,8 @@ class _EpisodeBuffer:
         frames = {F.image_key(c): np.asarray(self.rgb[c], dtype=np.uint8).reshape(n, *_shape(u, c), 3)
                   for c in cfg.cameras}
         frames[F.OBS_STATE] = np.asarray(self.state, dtype=np.float32).reshape(n, len(F.STATE_NAMES))
-        frames[F.OBS_POINTCLOUD] = np.asarray(self.cloud, dtype=np.float32).reshape(n, cfg.n_points * 6)
+        if not cfg.defer_clouds:
+            frames[F.OBS_POINTCLOUD] = np.asarray(self.cloud, dtype=np.float32).reshape(n, cfg.n_points * 6)
         frames[F.ACTION] = np.asarray(self.action, dtype=np.float32).reshape(n, len(F.ACTION_NAMES))
         frames[F.VARIATION] = np.array([variation] * n, dtype=object)
         frames[F.LEVEL] = np.array([level] * n, dtype=object)
@@ -208,7 +241,8 @@ class _EpisodeBuffer:
             sidecar.part_crop, sidecar.part_cloud = self.part["crop"], self.part["cloud"]
             sidecar.affordance.update(segmentation_id=self.part["segmentation_id"], part_link=self.part["link"],
                                       part_pose=self.part["pose"].tolist())
-        return RecordedEpisode(frames, sidecar, success, failure_reason, failed_step, self.events)
+        return RecordedEpisode(frames, sidecar, success, failure_reason, failed_step, self.events,
+                               raw_clouds=self.cloud if cfg.defer_clouds else None)
 
 
 def record_episode(env, controller: Controller, seed: int, variation: str, level: str,

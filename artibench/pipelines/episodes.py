@@ -23,6 +23,7 @@ from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
 from artibench.envs.physics_gate import PhysicsGateError, require_gate
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.registry import EXPERTS
+from artibench.pipelines.stage_writer import background_writer, finish_and_stage
 
 
 @dataclass(frozen=True)
@@ -35,6 +36,9 @@ class Chunk:
     keep_failures: bool
     run_id: str
     jobs: tuple[tuple[TaskSpec, int], ...]
+    # stage through this process's writer process (``stage_writer``), not in line: for a single
+    # in-process worker, whose simulation leaves a core idle
+    write_behind: bool = False
 
 
 @dataclass(frozen=True)
@@ -63,8 +67,12 @@ def _scene(spec: TaskSpec):
 
 
 def simulate_chunk(chunk: Chunk) -> list[Outcome]:
-    """Simulate and stage every episode of ``chunk``; returns their outcomes in order."""
-    rec_cfg = RecorderConfig(n_points=chunk.n_points)
+    """Simulate and stage every episode of ``chunk``; returns their outcomes in order.
+
+    With ``chunk.write_behind`` the episodes are queued for this process's writer and may still be
+    staging when it returns: ``stage_writer.drain_background_writer`` waits for them.
+    """
+    rec_cfg = RecorderConfig(n_points=chunk.n_points, defer_clouds=chunk.write_behind)
     store = DatasetStore(DataRoot(Path(chunk.home)), chunk.dataset,
                          episode_features(list(rec_cfg.cameras), CAMERA_SIZE, chunk.n_points), fps=CONTROL_FREQ)
     out = []
@@ -76,7 +84,10 @@ def simulate_chunk(chunk: Chunk) -> list[Outcome]:
                              predicate=env.unwrapped.predicate.key)
         ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, chunk.run_id, record.uid, spec.expert)
         keep = ep.num_frames > 0 and (ep.success or chunk.keep_failures)
-        store.stage(record, ep.frames if keep else None, ep.sidecar)
+        if chunk.write_behind:
+            background_writer().submit(store, record, ep, keep, rec_cfg)
+        else:
+            finish_and_stage(store, record, ep, keep, rec_cfg)
         out.append(Outcome(spec.variation, seed, bool(ep.success), ep.failure_reason))
     return out
 

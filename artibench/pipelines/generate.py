@@ -11,6 +11,7 @@ continues with ``--resume`` and neither repeats nor loses an episode. Without ``
 
 from __future__ import annotations
 
+import contextlib
 import fnmatch
 import json
 import os
@@ -40,6 +41,7 @@ from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
+from artibench.pipelines.stage_writer import drain_background_writer
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
 CHUNK_EPISODES = 2
@@ -76,6 +78,7 @@ class GenerateConfig:
     workers: int = 1  # parallel simulation workers (0: one per core); the dataset is the same for any number
     executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
     ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
+    write_behind: bool = True  # one local worker: sample clouds and stage episodes in a writer process meanwhile
 
     def __post_init__(self) -> None:
         if self.workers < 0:
@@ -228,12 +231,14 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
         todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
         succeeded, failures, per_var = 0, {}, {}
-        chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c))
+        workers = cfg.workers or default_workers()
+        # one worker simulates in this process and leaves a core idle: staging goes to a writer process
+        behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
+        chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c), behind)
                   for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
         bar = tqdm(total=len(todo), desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
         try:
-            for _, outcomes in EXECUTORS[cfg.executor](simulate_chunk, chunks, cfg.workers or default_workers(),
-                                                                 address=cfg.ray_address):
+            for _, outcomes in EXECUTORS[cfg.executor](simulate_chunk, chunks, workers, address=cfg.ray_address):
                 for o in outcomes:
                     succeeded += o.success
                     n, ok = per_var.get(o.variation, (0, 0))
@@ -242,7 +247,11 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
                         failures[o.failure_reason] = failures.get(o.failure_reason, 0) + 1
                 bar.update(len(outcomes))
                 bar.set_postfix(success=f"{succeeded}/{bar.n}")
+            drain_background_writer()  # every episode staged before the merge reads staging
         finally:
+            if behind:  # also on an error: no write may land after this run lets go of the dataset's lock
+                with contextlib.suppress(Exception):
+                    drain_background_writer()
             close_scene()
             bar.close()
         # the merge runs before the catalog is opened: other runs of the root are not kept waiting for it

@@ -26,8 +26,11 @@ def test_two_workers_write_the_same_dataset_as_one(tmp_path):
     assert [(r.uid, r.episode_index, r.frames, r.success, r.sidecar_sha256 != "") for r in ra] == \
            [(r.uid, r.episode_index, r.frames, r.success, r.sidecar_sha256 != "") for r in rb]
     assert ta.keys() == tb.keys()
-    for key in ("episode_index", "frame_index", "index", "observation.state", "action", "next.success"):
-        np.testing.assert_allclose(np.asarray(ta[key], dtype=float), np.asarray(tb[key], dtype=float), err_msg=key)
+    # one worker stages through a writer process, which samples the clouds there (``stage_writer``);
+    # two stage in line: the clouds are the same bits
+    for key in ("episode_index", "frame_index", "index", "observation.state", "action", "next.success",
+                "observation.pointcloud"):
+        np.testing.assert_array_equal(np.asarray(ta[key], dtype=float), np.asarray(tb[key], dtype=float), err_msg=key)
     for home in (tmp_path / "one", tmp_path / "two"):
         with DataRoot(home).catalog(read_only=True) as c:
             assert [r.uid for r in c.episodes(NAME)] == [r.uid for r in ra]

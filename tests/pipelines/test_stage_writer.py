@@ -1,0 +1,123 @@
+"""Write-behind staging (``pipelines/stage_writer``): the same staged episode as staging in line,
+errors raised to the caller with nothing staged, and a writer that dies with its parent."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pyarrow.parquet as pq
+import pytest
+
+from artibench.datasets import features as F
+from artibench.datasets.episode import EpisodeRecord, episode_uid
+from artibench.datasets.sidecar import SidecarData
+from artibench.datasets.store import DataRoot, DatasetStore
+from artibench.envs.recorder import RecordedEpisode, RecorderConfig, sample_cloud
+from artibench.pipelines.stage_writer import StageWriter, finish_and_stage
+
+T, SIZE, NPTS = 5, 32, 16
+CFG = RecorderConfig(n_points=NPTS, defer_clouds=True)
+
+
+def _deferred(seed: int, frames_ok: bool = True) -> tuple[EpisodeRecord, RecordedEpisode]:
+    """A recorded episode as ``defer_clouds`` leaves it: projected points per frame, no cloud yet."""
+    rng = np.random.default_rng(seed)
+    frames = {
+        F.image_key("front"): rng.integers(0, 255, (T, SIZE, SIZE, 3), dtype=np.uint8),
+        F.OBS_STATE: rng.random((T, 16), dtype=np.float32),
+        F.ACTION: rng.random((T, 8 if frames_ok else 5), dtype=np.float32),
+        F.VARIATION: np.array(["v"] * T, dtype=object), F.LEVEL: np.array(["L0"] * T, dtype=object),
+        F.SUCCESS: np.zeros(T, bool),
+    }
+    raw = [(rng.random((200 + 10 * t, 3), dtype=np.float32), rng.random((200 + 10 * t, 3), dtype=np.float32))
+           for t in range(T)]
+    sidecar = SidecarData(fps=20, cameras={}, joint_names=["j"], qpos=np.zeros((T, 1), np.float32),
+                          qvel=np.zeros((T, 1), np.float32), sim_state=np.zeros((T, 2), np.float32),
+                          tcp_pose=np.tile(np.array([0, 0, 0, 1, 0, 0, 0], np.float32), (T, 1)))
+    record = EpisodeRecord(
+        uid=episode_uid("E-v1", "v", seed, "demo"), dataset="s/train", task="t", instruction="do it",
+        variation="v", level="L0", seed=seed, env_id="E-v1", env_kwargs="{}", source="demo", run_id="r",
+        success=True, failure_reason=None, failed_step=None, predicate="p@1", frames=T, fps=20,
+        sidecar_path="", sidecar_sha256="", created_at="2026-01-01T00:00:00",
+    )
+    return record, RecordedEpisode(frames, sidecar, True, None, None, raw_clouds=raw)
+
+
+def _store(home) -> DatasetStore:
+    return DatasetStore(DataRoot(home), "s/train", F.episode_features(["front"], SIZE, NPTS), fps=20)
+
+
+def _staged(home, uid: str) -> tuple[dict, np.ndarray]:
+    d = _store(home).staging / uid
+    cloud = pq.read_table(next((d / "lerobot" / "data").rglob("*.parquet"))).column(F.OBS_POINTCLOUD).to_pylist()
+    return json.loads((d / "record.json").read_text()), np.asarray(cloud, dtype=np.float32)
+
+
+def test_the_writer_stages_what_staging_in_line_stages(tmp_path):
+    writer = StageWriter()
+    try:
+        for seed in (0, 1):
+            rec, ep = _deferred(seed)
+            writer.submit(_store(tmp_path / "behind"), rec, ep, True, CFG)
+        writer.drain()
+    finally:
+        writer.close()
+    for seed in (0, 1):
+        rec, ep = _deferred(seed)
+        finish_and_stage(_store(tmp_path / "inline"), rec, ep, True, CFG)
+        # the clouds were sampled from the projected points, as recording without deferral does
+        want = np.stack([sample_cloud(p, c, CFG).ravel() for p, c in _deferred(seed)[1].raw_clouds])
+        np.testing.assert_array_equal(ep.frames[F.OBS_POINTCLOUD], want)
+        a, cloud_a = _staged(tmp_path / "behind", rec.uid)
+        b, cloud_b = _staged(tmp_path / "inline", rec.uid)
+        assert a == b and a["sidecar_sha256"]
+        np.testing.assert_array_equal(cloud_a, cloud_b)
+        np.testing.assert_array_equal(cloud_a, want)
+
+
+def test_a_staging_error_reaches_the_caller_and_stages_nothing(tmp_path):
+    rec_bad, ep_bad = _deferred(0, frames_ok=False)  # an action of 5 values where the features say 8
+    rec_ok, ep_ok = _deferred(1)
+    writer = StageWriter()
+    try:
+        writer.submit(_store(tmp_path), rec_bad, ep_bad, True, CFG)
+        writer.submit(_store(tmp_path), rec_ok, ep_ok, True, CFG)
+        with pytest.raises(Exception, match="action"):
+            writer.drain()
+        writer.drain()  # raised once; the queue is empty now
+    finally:
+        writer.close()
+    staging = _store(tmp_path).staging
+    assert not (staging / rec_bad.uid).exists()
+    assert (staging / rec_ok.uid / "record.json").is_file()  # the episode after it was still staged
+    with pytest.raises(ValueError, match="max_pending"):
+        StageWriter(max_pending=0)
+
+
+def _alive(pid: int) -> bool:
+    try:
+        with open(f"/proc/{pid}/stat") as f:
+            return f.read().rsplit(")", 1)[1].split()[0] != "Z"
+    except FileNotFoundError:
+        return False
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_the_writer_dies_with_the_process_that_started_it():
+    code = ("from artibench.pipelines.stage_writer import StageWriter; import time; "
+            "w = StageWriter(); print(w.start(), flush=True); time.sleep(120)")
+    proc = subprocess.Popen([sys.executable, "-c", code], stdout=subprocess.PIPE, text=True)
+    try:
+        pid = int(proc.stdout.readline())
+        assert pid != proc.pid and _alive(pid)
+    finally:
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    deadline = time.monotonic() + 10
+    while _alive(pid) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not _alive(pid), f"writer {pid} outlived its parent"
