@@ -17,7 +17,8 @@ Then, in the same run and on the same machine, the floor the issue names: in eac
 variation's scene (the same two 128×128 cameras), weighted by the frames recorded there, a
 physics-only env step followed by a raw SAPIEN picture of each camera (``update_render``,
 ``take_picture``, the ``Color`` and ``PositionSegmentation`` textures: every stored modality comes
-from those two). Prints the generation step ÷ floor (goal ≤ 1.5) and the real-time factor
+from those two), each in a fresh process, with lavapipe's default threads and with one (as
+generation runs); the faster is the floor. Prints the generation step ÷ floor (goal ≤ 1.5) and the real-time factor
 (simulated seconds ÷ wall seconds at 20 Hz control).
 """
 
@@ -125,6 +126,37 @@ def floor_ms(spec, steps: int) -> tuple[float, float, int]:
     return phys / steps * 1e3, pics / steps * 1e3, len(cams)
 
 
+def weighted_floor(suite_name: str, frames: dict[str, int], steps: int, lp_threads: str | None
+                   ) -> tuple[float, float, int]:
+    """The floor over ``frames``' variations (variation → frames recorded), weighted by frames."""
+    import os
+
+    if lp_threads is None:
+        os.environ.pop("LP_NUM_THREADS", None)
+    else:
+        os.environ["LP_NUM_THREADS"] = lp_threads
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.suite_envs import task_spec_for
+
+    suite = load_suite(suite_name)
+    phys = pics = 0.0
+    total = sum(frames.values())
+    for vid, n in frames.items():
+        p, q, n_cams = floor_ms(task_spec_for(suite, suite.variations[vid]), steps)
+        phys, pics = phys + p * n / total, pics + q * n / total
+    return phys, pics, n_cams
+
+
+def floor_in_child(suite_name: str, frames: dict[str, int], steps: int, lp_threads: str | None
+                   ) -> tuple[float, float, int]:
+    """``weighted_floor`` in a fresh spawned process (its own render device)."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
+        return pool.submit(weighted_floor, suite_name, frames, steps, lp_threads).result()
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--suite", default="artibench-s")
@@ -135,8 +167,6 @@ def main() -> None:
     args = ap.parse_args()
     import lerobot.datasets.lerobot_dataset  # noqa: F401  (a one-time import, not part of generation)
 
-    from artibench.datasets.suite import load_suite
-    from artibench.envs.suite_envs import task_spec_for
     from artibench.pipelines.generate import GenerateConfig, generate
 
     instrument()
@@ -146,14 +176,14 @@ def main() -> None:
         t = time.perf_counter()
         summary = generate(cfg)
         wall = time.perf_counter() - t
-    suite = load_suite(args.suite)
     # the floor in every generated variation's own scene, weighted by the frames recorded there
-    # (scenes differ: a lidded box renders faster than a three-drawer cabinet)
-    phys = pics = 0.0
-    total = sum(FRAMES.values())
-    for vid, n in FRAMES.items():
-        p, q, n_cams = floor_ms(task_spec_for(suite, suite.variations[vid]), args.floor_steps)
-        phys, pics = phys + p * n / total, pics + q * n / total
+    # (scenes differ: a lidded box renders faster than a three-drawer cabinet), in fresh processes:
+    # lavapipe fixes its thread count when the process first renders, and the floor is taken with
+    # whichever setting is faster on this machine (default threads, or one as generation uses)
+    floors = {lp: floor_in_child(args.suite, dict(FRAMES), args.floor_steps, lp) for lp in (None, "1")}
+    for lp, (p, q, _) in floors.items():
+        print(f"floor with LP_NUM_THREADS={lp or 'default'}: physics {p:.2f} ms + raw pictures {q:.2f} ms")
+    phys, pics, n_cams = min(floors.values(), key=lambda f: f[0] + f[1])
 
     frames = summary.frames
     sim_s = frames / 20.0

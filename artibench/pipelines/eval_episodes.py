@@ -25,6 +25,7 @@ from artibench.datasets.tasks import TaskSpec
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.pipelines.episodes import make_record, sidecar_metadata
+from artibench.pipelines.stage_writer import background_writer, finish_and_stage
 
 
 @dataclass(frozen=True)
@@ -66,6 +67,7 @@ class EvalChunk:
 
     setup: AgentSetup
     jobs: tuple[tuple[TaskSpec, int], ...]
+    write_behind: bool = False  # stage through this process's writer process (``stage_writer``)
 
 
 @dataclass(frozen=True)
@@ -102,9 +104,13 @@ def _scene(setup: AgentSetup, spec: TaskSpec):
 
 
 def evaluate_chunk(chunk: EvalChunk) -> list[EvalOutcome]:
-    """Run and stage every episode of ``chunk``; returns their outcomes in order."""
+    """Run and stage every episode of ``chunk``; returns their outcomes in order.
+
+    With ``chunk.write_behind`` the episodes may still be staging when it returns
+    (``stage_writer.drain_background_writer`` waits for them).
+    """
     setup = chunk.setup
-    recorder = RecorderConfig(n_points=setup.n_points)
+    recorder = RecorderConfig(n_points=setup.n_points, defer_clouds=chunk.write_behind)
     store = DatasetStore(DataRoot(Path(setup.home)), setup.dataset,
                          episode_features(list(recorder.cameras), CAMERA_SIZE, setup.n_points), fps=CONTROL_FREQ)
     out = []
@@ -117,6 +123,9 @@ def evaluate_chunk(chunk: EvalChunk) -> list[EvalOutcome]:
         record = make_record(spec, seed, ep, dataset=setup.dataset, source="rollout", run_id=setup.run_id, fps=fps,
                              predicate=env.unwrapped.predicate.key)
         ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, setup.run_id, record.uid, setup.agent)
-        store.stage(record, ep.frames if ep.num_frames else None, ep.sidecar)
+        if chunk.write_behind:
+            background_writer().submit(store, record, ep, ep.num_frames > 0, recorder)
+        else:
+            finish_and_stage(store, record, ep, ep.num_frames > 0, recorder)
         out.append(EvalOutcome(spec.variation, seed, bool(ep.success), ep.failure_reason))
     return out

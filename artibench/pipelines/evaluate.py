@@ -17,6 +17,7 @@ Variations that cannot be simulated yet are listed, not silently dropped.
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 from dataclasses import asdict, dataclass, field, fields
@@ -51,6 +52,7 @@ from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 from artibench.pipelines.results import ResultsTable, as_ran, method_label, results_for_run, write_results
+from artibench.pipelines.stage_writer import drain_background_writer
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
 ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open", "rerank")
@@ -99,6 +101,7 @@ class EvalConfig:
     workers: int = 1  # parallel evaluation workers (0: one per core); the stored run is the same for any number
     executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
     ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
+    write_behind: bool = True  # one local worker: sample clouds and stage episodes in a writer process meanwhile
     wandb_mode: str = "offline"  # offline | online | disabled
     wandb_project: str = "artibench"
     progress: bool = True
@@ -283,22 +286,28 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
         todo = gate_variations(todo, unsupported)
-        chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c))
+        workers = cfg.workers or default_workers()
+        # one worker runs in this process and leaves a core idle: staging goes to a writer process
+        behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
+        chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c), behind)
                   for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
         status = "failed"
         bar = tqdm(total=len(todo), desc=f"eval {cfg.agent}", unit="ep", disable=not cfg.progress)
         try:
-            for _, outcomes in EXECUTORS[cfg.executor](evaluate_chunk, chunks, cfg.workers or default_workers(),
-                                                       address=cfg.ray_address):
+            for _, outcomes in EXECUTORS[cfg.executor](evaluate_chunk, chunks, workers, address=cfg.ray_address):
                 new += len(outcomes)
                 wins += sum(o.success for o in outcomes)
                 bar.update(len(outcomes))
                 bar.set_postfix(success=f"{wins}/{new}")
+            drain_background_writer()  # every episode staged (or its error raised) before the merge
             status = "finished"
         except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
             status = "killed"
             raise
         finally:
+            if behind:  # what the writer holds is staged before the merge, and none lands after it
+                with contextlib.suppress(Exception):
+                    drain_background_writer()
             close_eval_scene()
             bar.close()
             # what finished is kept, even when a later episode crashed; merged before the catalog is

@@ -7,6 +7,10 @@ Two sources of episodes: one built-in task (``--task``, seeds ``seed_start …``
 Resumable: every finished episode is staged durably (see ``datasets.store``); a killed run
 continues with ``--resume`` and neither repeats nor loses an episode. Without ``--resume`` or
 ``--overwrite`` an existing dataset is an error that changes nothing on disk.
+
+One local worker (the default) simulates in this process on one native thread while a writer
+process samples each finished episode's point clouds and stages it (``pipelines/stage_writer``);
+more workers, or Ray, stage in line in each worker. The dataset is the same bytes either way.
 """
 
 from __future__ import annotations
@@ -40,7 +44,7 @@ from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
-from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
+from artibench.pipelines.executor import EXECUTORS, chunked, default_workers, one_thread_here
 from artibench.pipelines.stage_writer import drain_background_writer
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
@@ -198,6 +202,35 @@ def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int
     return jobs, unsupported, path
 
 
+def _simulate(cfg: GenerateConfig, todo: list[tuple[TaskSpec, int]], home: Path, run_id: str, workers: int,
+              behind: bool) -> tuple[int, dict[str, int], dict[str, tuple[int, int]]]:
+    """Simulate and stage ``todo`` on ``workers``: (successes, failure reason → count, variation →
+    (attempted, succeeded)). Returns once every episode is staged; on an error, once none is left
+    in flight (no write may land after the run lets go of the dataset's lock)."""
+    succeeded, failures, per_var = 0, {}, {}
+    chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c), behind)
+              for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
+    bar = tqdm(total=len(todo), desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
+    try:
+        for _, outcomes in EXECUTORS[cfg.executor](simulate_chunk, chunks, workers, address=cfg.ray_address):
+            for o in outcomes:
+                succeeded += o.success
+                n, ok = per_var.get(o.variation, (0, 0))
+                per_var[o.variation] = (n + 1, ok + o.success)
+                if not o.success:
+                    failures[o.failure_reason] = failures.get(o.failure_reason, 0) + 1
+            bar.update(len(outcomes))
+            bar.set_postfix(success=f"{succeeded}/{bar.n}")
+        drain_background_writer()  # every episode staged before the merge reads staging
+    finally:
+        if behind:
+            with contextlib.suppress(Exception):
+                drain_background_writer()
+        close_scene()
+        bar.close()
+    return succeeded, failures, per_var
+
+
 def generate(cfg: GenerateConfig) -> GenerateSummary:
     """Run the expert on every missing episode, stage each one, then commit the dataset."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
@@ -229,31 +262,13 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             store.discard_staged()
         known = set() if cfg.overwrite else store.known_uids()
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
-        todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
-        succeeded, failures, per_var = 0, {}, {}
         workers = cfg.workers or default_workers()
-        # one worker simulates in this process and leaves a core idle: staging goes to a writer process
+        # one worker simulates in this process, on one thread: staging goes to a writer process
+        # on the other core (``stage_writer``)
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
-        chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c), behind)
-                  for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
-        bar = tqdm(total=len(todo), desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
-        try:
-            for _, outcomes in EXECUTORS[cfg.executor](simulate_chunk, chunks, workers, address=cfg.ray_address):
-                for o in outcomes:
-                    succeeded += o.success
-                    n, ok = per_var.get(o.variation, (0, 0))
-                    per_var[o.variation] = (n + 1, ok + o.success)
-                    if not o.success:
-                        failures[o.failure_reason] = failures.get(o.failure_reason, 0) + 1
-                bar.update(len(outcomes))
-                bar.set_postfix(success=f"{succeeded}/{bar.n}")
-            drain_background_writer()  # every episode staged before the merge reads staging
-        finally:
-            if behind:  # also on an error: no write may land after this run lets go of the dataset's lock
-                with contextlib.suppress(Exception):
-                    drain_background_writer()
-            close_scene()
-            bar.close()
+        with one_thread_here() if behind else contextlib.nullcontext():  # before the gate's first scene
+            todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
+            succeeded, failures, per_var = _simulate(cfg, todo, home, run_id, workers, behind)
         # the merge runs before the catalog is opened: other runs of the root are not kept waiting for it
         pending = store.prepare(overwrite=cfg.overwrite) if todo or store.staged() or cfg.overwrite else None
         with root.catalog() as catalog:

@@ -21,8 +21,9 @@ goes to ``<train run dir>/rollouts/<task>-<seed range>.jsonl`` (one line per epi
 
 from __future__ import annotations
 
+import contextlib
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -39,6 +40,7 @@ from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
 from artibench.pipelines.episodes import make_record, sidecar_metadata
+from artibench.pipelines.stage_writer import background_writer, drain_background_writer
 
 #: held-out seeds start here by default: generation uses seeds 0 … episodes-1
 HELD_OUT_SEED = 100_000
@@ -147,24 +149,29 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
                                                             default=str), str(store.link.relative_to(home)))
         known = store.known_uids()
         env = make_env(spec)
+        behind = replace(recorder, defer_clouds=True)  # the clouds are sampled in the writer
         status = "failed"
         try:
             for seed in tqdm(seeds, desc=f"rollout {cfg.task}", unit="ep", disable=not cfg.progress):
                 if episode_uid(spec.env_id, spec.variation, seed, "rollout", run_id) in known:
                     continue
-                ep = record_episode(env, controller, seed, spec.variation, spec.level, recorder)
+                ep = record_episode(env, controller, seed, spec.variation, spec.level, behind)
                 if ep.failure_reason and ep.num_frames == 0 and source is not None and not controller.affordance:
                     ep.failure_reason = f"no_affordance:{ep.failure_reason}"  # the oracle could not plan it
                 fps = env.unwrapped.control_freq
                 record = make_record(spec, seed, ep, dataset=dataset, source="rollout", run_id=run_id, fps=fps,
                                      predicate=env.unwrapped.predicate.key)
                 ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, f"{name}:{ckpt}")
-                store.stage(record, ep.frames if ep.num_frames else None, ep.sidecar)
+                # staged by the writer process while the next episode runs (``stage_writer``)
+                background_writer().submit(store, record, ep, ep.num_frames > 0, behind)
+            drain_background_writer()
             status = "finished"
         except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
             status = "killed"
             raise
         finally:
+            with contextlib.suppress(Exception):  # staged before the merge; none lands after it
+                drain_background_writer()
             env.close()
             # what finished is kept, even when a later episode crashed (merged outside the catalog's lock)
             pending = store.prepare() if store.staged() else None

@@ -52,9 +52,16 @@ def finish_and_stage(store: DatasetStore, record: EpisodeRecord, ep: RecordedEpi
 
 
 def _die_with(parent: int) -> None:
-    """Writer initializer: one native thread, and exit as soon as ``parent`` is gone."""
+    """Writer initializer: idle priority, one native thread, and exit as soon as ``parent`` is gone."""
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
         os.environ[var] = "1"
+    # the writer only soaks up what the simulation leaves idle: at normal priority it took a core
+    # from the renderer's threads and the simulation's torch threads (measured: the recording loop
+    # 117 -> 156 ms a frame). Its children (LeRobot's encoders) inherit the policy.
+    try:
+        os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
+    except (AttributeError, OSError):
+        os.nice(19)
     if sys.platform.startswith("linux"):
         PR_SET_PDEATHSIG = 1
         ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
@@ -65,6 +72,10 @@ def _die_with(parent: int) -> None:
         os._exit(1)
 
     threading.Thread(target=watch, name="parent-watch", daemon=True).start()
+    # a spawned process defaults to spawning its own children too, and LeRobot's save_episode
+    # starts a pool of video encoders per episode: spawned, each imports LeRobot again (measured:
+    # staging an episode 2.0 s forked, 7.6–11 s spawned). Forked, as in the main process.
+    mp.set_start_method("fork", force=True)
     import torch
 
     torch.set_num_threads(1)
