@@ -18,7 +18,6 @@ import multiprocessing as mp
 import os
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
-from contextlib import contextmanager
 from typing import TypeVar
 
 T = TypeVar("T")
@@ -42,34 +41,6 @@ def _one_thread() -> None:
     import torch
 
     torch.set_num_threads(1)
-
-
-@contextmanager
-def one_thread_here() -> Iterator[None]:
-    """This process's simulation on one native thread, as a worker's, until the block ends.
-
-    For a single in-process worker beside a writer process (``stage_writer``): at 128×128 a second
-    lavapipe or torch thread gained nothing (one recorded episode: 7.1–7.7 s with the default
-    threads, 6.0–7.1 s with one) and made it contend with the writer for the second core (the
-    recording loop 89 -> 156 ms a frame). lavapipe reads ``LP_NUM_THREADS`` when SAPIEN first makes
-    its render device, so in a process that has rendered already only torch's setting changes.
-    """
-    import torch
-
-    saved = {v: os.environ.get(v) for v in THREAD_VARS}
-    threads = torch.get_num_threads()
-    for var in THREAD_VARS:
-        os.environ[var] = "1"
-    torch.set_num_threads(1)
-    try:
-        yield
-    finally:
-        torch.set_num_threads(threads)
-        for var, value in saved.items():
-            if value is None:
-                os.environ.pop(var, None)
-            else:
-                os.environ[var] = value
 
 
 def run_local(fn: Callable[[T], R], chunks: Iterable[T], workers: int) -> Iterator[tuple[T, R]]:

@@ -8,8 +8,8 @@ Resumable: every finished episode is staged durably (see ``datasets.store``); a 
 continues with ``--resume`` and neither repeats nor loses an episode. Without ``--resume`` or
 ``--overwrite`` an existing dataset is an error that changes nothing on disk.
 
-One local worker (the default) simulates in this process on one native thread while a writer
-process samples each finished episode's point clouds and stages it (``pipelines/stage_writer``);
+One local worker (the default) simulates in this process while a writer process, at idle
+priority, samples each finished episode's point clouds and stages it (``pipelines/stage_writer``);
 more workers, or Ray, stage in line in each worker. The dataset is the same bytes either way.
 """
 
@@ -44,7 +44,7 @@ from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
-from artibench.pipelines.executor import EXECUTORS, chunked, default_workers, one_thread_here
+from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
 from artibench.pipelines.stage_writer import drain_background_writer
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
@@ -262,13 +262,12 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             store.discard_staged()
         known = set() if cfg.overwrite else store.known_uids()
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
+        todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
         workers = cfg.workers or default_workers()
-        # one worker simulates in this process, on one thread: staging goes to a writer process
-        # on the other core (``stage_writer``)
+        # one worker simulates in this process and leaves part of the cores idle: staging goes to
+        # a writer process that runs in that idle time (``stage_writer``)
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
-        with one_thread_here() if behind else contextlib.nullcontext():  # before the gate's first scene
-            todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
-            succeeded, failures, per_var = _simulate(cfg, todo, home, run_id, workers, behind)
+        succeeded, failures, per_var = _simulate(cfg, todo, home, run_id, workers, behind)
         # the merge runs before the catalog is opened: other runs of the root are not kept waiting for it
         pending = store.prepare(overwrite=cfg.overwrite) if todo or store.staged() or cfg.overwrite else None
         with root.catalog() as catalog:

@@ -1,11 +1,11 @@
 """Write-behind staging: a spawned writer process finishes and stages episodes while the next one simulates.
 
-One recording thread keeps about 1.2 of two cores busy (measured, docs/BENCHMARKS.md): SAPIEN's
-step and lavapipe's pictures run on it, and what follows a recorded episode — sampling its point
-clouds (open3d's voxel pass and farthest-point sampling, about 10 ms a frame), LeRobot's
-``save_episode`` (the H.264 encode and the per-feature statistics) and the MCAP sidecar — waited
+Recording an episode (SAPIEN's step, lavapipe's pictures) keeps about 1.2 of two cores busy
+(measured: 1.23). What follows a recorded episode — sampling its point clouds (open3d's voxel
+pass and farthest-point sampling, about 10 ms a frame), LeRobot's ``save_episode`` (the H.264
+encode and the per-feature statistics) and the MCAP sidecar, about 2 s an episode — used to wait
 for it. Threads do not help: those steps hold the GIL. ``StageWriter`` runs them in one spawned
-process instead (SAPIEN and torch are not fork-safe), so the simulation goes on meanwhile.
+process (SAPIEN and torch are not fork-safe) at idle priority, so they use the idle core time.
 
 Contract, the same as staging in line (``finish_and_stage``): every episode is staged atomically
 (``DatasetStore.stage``), so the dataset is the same bytes either way. ``submit`` returns once the
@@ -55,9 +55,10 @@ def _die_with(parent: int) -> None:
     """Writer initializer: idle priority, one native thread, and exit as soon as ``parent`` is gone."""
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
         os.environ[var] = "1"
-    # the writer only soaks up what the simulation leaves idle: at normal priority it took a core
-    # from the renderer's threads and the simulation's torch threads (measured: the recording loop
-    # 117 -> 156 ms a frame). Its children (LeRobot's encoders) inherit the policy.
+    # the writer only soaks up what the simulation leaves idle: at normal priority it took CPU
+    # from lavapipe's and torch's threads in the simulation (measured at 2 episodes per variation,
+    # the writer's encoders then still spawned: the recording loop 89 -> 156 ms a frame). Its
+    # children (LeRobot's encoders) inherit the policy.
     try:
         os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
     except (AttributeError, OSError):
