@@ -24,6 +24,8 @@ from pathlib import Path
 
 def one_run(home: str, behind: bool, episodes: int, suite: str | None, only: tuple[str, ...]) -> tuple[float, int]:
     """(seconds of ``generate``, frames) for one setting, in this (fresh) process."""
+    # as in a command's process: a spawned one would spawn LeRobot's video encoders too (slow)
+    mp.set_start_method("fork", force=True)
     import lerobot.datasets.lerobot_dataset  # noqa: F401  (imports are not what is measured)
 
     from artibench.pipelines.generate import GenerateConfig, generate

@@ -22,9 +22,9 @@ stage into a dataset another run has opened. Whatever it had not staged is simpl
 
 from __future__ import annotations
 
-import atexit
 import ctypes
 import multiprocessing as mp
+import multiprocessing.util as mp_util
 import os
 import signal
 import sys
@@ -148,7 +148,9 @@ def background_writer() -> StageWriter:
     global _WRITER
     if _WRITER is None:
         _WRITER = StageWriter()
-        atexit.register(_WRITER.close)
+        # at exit, before multiprocessing joins this process's children (the writer is one): an
+        # atexit hook alone never runs in a multiprocessing child, which then waited on its writer
+        mp_util.Finalize(_WRITER, _WRITER.close, exitpriority=100)
     return _WRITER
 
 

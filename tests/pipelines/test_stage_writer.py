@@ -121,3 +121,31 @@ def test_the_writer_dies_with_the_process_that_started_it():
     while _alive(pid) and time.monotonic() < deadline:
         time.sleep(0.1)
     assert not _alive(pid), f"writer {pid} outlived its parent"
+
+
+def _start_background_writer() -> int:
+    from artibench.pipelines.stage_writer import background_writer
+
+    return background_writer().start()
+
+
+def test_a_multiprocessing_child_with_a_writer_exits():
+    """A child joins its children at exit; the writer is one, so it must be stopped before that."""
+    import multiprocessing as mp
+    from concurrent.futures import ProcessPoolExecutor
+
+    pool = ProcessPoolExecutor(1, mp_context=mp.get_context("spawn"))
+    pid = pool.submit(_start_background_writer).result(timeout=120)
+    child = next(iter(pool._processes.values()))
+    pool.shutdown(wait=False)  # sends the child home; it must not then wait on its writer for ever
+    child.join(timeout=60)
+    try:
+        assert child.exitcode is not None, "the pool's process did not exit"
+        deadline = time.monotonic() + 10
+        while _alive(pid) and time.monotonic() < deadline:
+            time.sleep(0.1)
+        assert not _alive(pid)
+    finally:
+        for p in (child.pid, pid):
+            if _alive(p):
+                os.kill(p, signal.SIGKILL)
