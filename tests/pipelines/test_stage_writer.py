@@ -13,42 +13,29 @@ import pyarrow.parquet as pq
 import pytest
 
 from artibench.datasets import features as F
-from artibench.datasets.episode import EpisodeRecord, episode_uid
-from artibench.datasets.sidecar import SidecarData
+from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.envs.recorder import RecordedEpisode, RecorderConfig, sample_cloud
 from artibench.pipelines.stage_writer import StageWriter, finish_and_stage
+from tests.datasets.test_store import FEATS, NPTS, T, _episode
 
-T, SIZE, NPTS = 5, 32, 16
 CFG = RecorderConfig(n_points=NPTS, defer_clouds=True)
 
 
 def _deferred(seed: int, frames_ok: bool = True) -> tuple[EpisodeRecord, RecordedEpisode]:
     """A recorded episode as ``defer_clouds`` leaves it: projected points per frame, no cloud yet."""
+    record, frames, sidecar = _episode(seed)
     rng = np.random.default_rng(seed)
-    frames = {
-        F.image_key("front"): rng.integers(0, 255, (T, SIZE, SIZE, 3), dtype=np.uint8),
-        F.OBS_STATE: rng.random((T, 16), dtype=np.float32),
-        F.ACTION: rng.random((T, 8 if frames_ok else 5), dtype=np.float32),
-        F.VARIATION: np.array(["v"] * T, dtype=object), F.LEVEL: np.array(["L0"] * T, dtype=object),
-        F.SUCCESS: np.zeros(T, bool),
-    }
+    del frames[F.OBS_POINTCLOUD]
+    if not frames_ok:
+        frames[F.ACTION] = frames[F.ACTION][:, :5]
     raw = [(rng.random((200 + 10 * t, 3), dtype=np.float32), rng.random((200 + 10 * t, 3), dtype=np.float32))
            for t in range(T)]
-    sidecar = SidecarData(fps=20, cameras={}, joint_names=["j"], qpos=np.zeros((T, 1), np.float32),
-                          qvel=np.zeros((T, 1), np.float32), sim_state=np.zeros((T, 2), np.float32),
-                          tcp_pose=np.tile(np.array([0, 0, 0, 1, 0, 0, 0], np.float32), (T, 1)))
-    record = EpisodeRecord(
-        uid=episode_uid("E-v1", "v", seed, "demo"), dataset="s/train", task="t", instruction="do it",
-        variation="v", level="L0", seed=seed, env_id="E-v1", env_kwargs="{}", source="demo", run_id="r",
-        success=True, failure_reason=None, failed_step=None, predicate="p@1", frames=T, fps=20,
-        sidecar_path="", sidecar_sha256="", created_at="2026-01-01T00:00:00",
-    )
     return record, RecordedEpisode(frames, sidecar, True, None, None, raw_clouds=raw)
 
 
 def _store(home) -> DatasetStore:
-    return DatasetStore(DataRoot(home), "s/train", F.episode_features(["front"], SIZE, NPTS), fps=20)
+    return DatasetStore(DataRoot(home), "s/train", FEATS, fps=20)
 
 
 def _staged(home, uid: str) -> tuple[dict, np.ndarray]:
