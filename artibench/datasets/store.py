@@ -159,6 +159,11 @@ class DatasetStore:
         self._lock_path: Path | None = None
 
     # ------------------------------------------------------------------ lifecycle
+    def __getstate__(self) -> dict:
+        """A pickled store (sent to a writer process) is the same dataset without this process's lock:
+        the copy stages episodes, and the lock stays with the process that took it."""
+        return {**self.__dict__, "_lock_file": None, "_lock_path": None}
+
     def __enter__(self) -> DatasetStore:
         """Take the dataset's writer lock: a POSIX record lock (``lockf``) on ``staging/.lock``.
 

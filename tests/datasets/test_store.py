@@ -198,3 +198,15 @@ def test_dataset_names_are_validated():
         with pytest.raises(ValueError, match="invalid dataset name"):
             validate_name(bad)
     assert validate_name("artibench-s/train") == "artibench-s/train"
+
+
+def test_a_locked_store_pickles_without_its_lock(tmp_path):
+    """What a writer process receives: the same dataset, which stages, without the lock."""
+    import pickle
+
+    with _store(tmp_path) as store:
+        copy = pickle.loads(pickle.dumps(store))
+        assert copy._lock_file is None and store._lock_file is not None
+        rec, frames, side = _episode(0)
+        copy.stage(rec, frames, side)
+    assert [r.uid for _, r in _store(tmp_path).staged()] == [rec.uid]
