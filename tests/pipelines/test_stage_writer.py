@@ -93,7 +93,6 @@ def _alive(pid: int) -> bool:
         return False
 
 
-@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_the_writer_dies_with_the_process_that_started_it():
     code = ("from artibench.pipelines.stage_writer import StageWriter; import time; "
             "w = StageWriter(); print(w.start(), flush=True); time.sleep(120)")
