@@ -13,13 +13,16 @@ sampled and episodes saved in the writer process (``pipelines/stage_writer``), w
 do not see: this process's share of it is the time it waited on the writer (``--no-write-behind``
 stages in line, so every stage shows here).
 
-Then, in the same run and on the same machine, the floor the issue names: in each generated
-variation's scene (the same two 128×128 cameras), weighted by the frames recorded there, a
+Then the floor the issue names, taken in the same run: whenever generation closes a variation's
+scene, the timers pause and, in that variation's scene (the same two 128×128 cameras), a
 physics-only env step followed by a raw SAPIEN picture of each camera (``update_render``,
 ``take_picture``, the ``Color`` and ``PositionSegmentation`` textures: every stored modality comes
-from those two), each in a fresh process, with lavapipe's default threads and with one (as
-generation runs); the faster is the floor. Prints the generation step ÷ floor (goal ≤ 1.5) and the real-time factor
-(simulated seconds ÷ wall seconds at 20 Hz control).
+from those two) is timed, in this process (lavapipe's default threads, as generation runs) and in
+a helper process with one lavapipe thread. Interleaving the floor with generation cancels this
+machine's drift (it moved 64 → 93 ms between runs taken minutes apart); the floor's own time is
+left out of the wall time. Each setting's floor is weighted by the frames recorded per variation,
+and the faster setting is the floor. Prints the generation step ÷ floor (goal ≤ 1.5) and the
+real-time factor (simulated seconds ÷ wall seconds at 20 Hz control).
 """
 
 from __future__ import annotations
@@ -126,35 +129,79 @@ def floor_ms(spec, steps: int) -> tuple[float, float, int]:
     return phys / steps * 1e3, pics / steps * 1e3, len(cams)
 
 
-def weighted_floor(suite_name: str, frames: dict[str, int], steps: int, lp_threads: str | None
-                   ) -> tuple[float, float, int]:
-    """The floor over ``frames``' variations (variation → frames recorded), weighted by frames."""
+class InterleavedFloor:
+    """Times the floor of every scene generation closes, between its variations (see the module doc).
+
+    ``per_setting[name][variation]`` is (physics ms, pictures ms); ``seconds`` is the time the
+    floor took, to leave out of the wall time.
+    """
+
+    def __init__(self, suite_name: str, steps: int):
+        import multiprocessing as mp
+        from concurrent.futures import ProcessPoolExecutor
+
+        from artibench.datasets.suite import load_suite
+
+        self.suite_name, self.steps = suite_name, steps
+        self.suite = load_suite(suite_name)
+        self.per_setting: dict[str, dict[str, tuple[float, float]]] = {"default threads": {}, "LP_NUM_THREADS=1": {}}
+        self.n_cams = 0
+        self.seconds = 0.0
+        self.pool = ProcessPoolExecutor(1, mp_context=mp.get_context("spawn"), initializer=_one_lavapipe_thread)
+
+    def wrap(self, episodes, gen) -> None:
+        """Take the floor each time ``close_scene`` closes a scene (between variations, in
+        ``episodes``, and after the last, in ``gen``), timers paused."""
+        close = episodes.close_scene
+
+        @functools.wraps(close)
+        def close_and_floor():
+            variations = list(episodes._SCENE)
+            close()
+            t = time.perf_counter()
+            saved = (TIMES.copy(), CALLS.copy())  # the floor's env steps are not generation's
+            for vid in variations:
+                self.measure(vid)
+            TIMES.clear(), CALLS.clear()
+            TIMES.update(saved[0]), CALLS.update(saved[1])
+            self.seconds += time.perf_counter() - t
+
+        episodes.close_scene = gen.close_scene = close_and_floor
+
+    def measure(self, vid: str) -> None:
+        from artibench.envs.suite_envs import task_spec_for
+
+        p, q, self.n_cams = floor_ms(task_spec_for(self.suite, self.suite.variations[vid]), self.steps)
+        self.per_setting["default threads"][vid] = (p, q)
+        p, q, _ = self.pool.submit(floor_in_scene, self.suite_name, vid, self.steps).result()
+        self.per_setting["LP_NUM_THREADS=1"][vid] = (p, q)
+
+    def weighted(self, frames: dict[str, int]) -> dict[str, tuple[float, float]]:
+        """Each setting's (physics, pictures) in ms, weighted by ``frames`` (variation → frames recorded)."""
+        total = sum(frames.values())
+        out = {}
+        for name, per_var in self.per_setting.items():
+            out[name] = (sum(per_var[v][0] * n for v, n in frames.items()) / total,
+                         sum(per_var[v][1] * n for v, n in frames.items()) / total)
+        return out
+
+    def close(self) -> None:
+        self.pool.shutdown()
+
+
+def _one_lavapipe_thread() -> None:
     import os
 
-    if lp_threads is None:
-        os.environ.pop("LP_NUM_THREADS", None)
-    else:
-        os.environ["LP_NUM_THREADS"] = lp_threads
+    os.environ["LP_NUM_THREADS"] = "1"  # read when the process first renders
+
+
+def floor_in_scene(suite_name: str, vid: str, steps: int) -> tuple[float, float, int]:
+    """``floor_ms`` in variation ``vid``'s scene (run in the helper process)."""
     from artibench.datasets.suite import load_suite
     from artibench.envs.suite_envs import task_spec_for
 
     suite = load_suite(suite_name)
-    phys = pics = 0.0
-    total = sum(frames.values())
-    for vid, n in frames.items():
-        p, q, n_cams = floor_ms(task_spec_for(suite, suite.variations[vid]), steps)
-        phys, pics = phys + p * n / total, pics + q * n / total
-    return phys, pics, n_cams
-
-
-def floor_in_child(suite_name: str, frames: dict[str, int], steps: int, lp_threads: str | None
-                   ) -> tuple[float, float, int]:
-    """``weighted_floor`` in a fresh spawned process (its own render device)."""
-    import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor
-
-    with ProcessPoolExecutor(1, mp_context=mp.get_context("spawn")) as pool:
-        return pool.submit(weighted_floor, suite_name, frames, steps, lp_threads).result()
+    return floor_ms(task_spec_for(suite, suite.variations[vid]), steps)
 
 
 def main() -> None:
@@ -170,20 +217,24 @@ def main() -> None:
     from artibench.pipelines.generate import GenerateConfig, generate
 
     instrument()
+    import artibench.pipelines.episodes as episodes
+    import artibench.pipelines.generate as gen
+
+    floor = InterleavedFloor(args.suite, args.floor_steps)
+    floor.wrap(episodes, gen)
     with tempfile.TemporaryDirectory() as home:
         cfg = GenerateConfig(suite=args.suite, split=args.split, episodes_per_variation=args.episodes_per_variation,
                              home=Path(home), workers=1, write_behind=not args.no_write_behind)
         t = time.perf_counter()
         summary = generate(cfg)
-        wall = time.perf_counter() - t
-    # the floor in every generated variation's own scene, weighted by the frames recorded there
-    # (scenes differ: a lidded box renders faster than a three-drawer cabinet), in fresh processes:
-    # lavapipe fixes its thread count when the process first renders, and the floor is taken with
-    # whichever setting is faster on this machine (default threads, or one as generation uses)
-    floors = {lp: floor_in_child(args.suite, dict(FRAMES), args.floor_steps, lp) for lp in (None, "1")}
-    for lp, (p, q, _) in floors.items():
-        print(f"floor with LP_NUM_THREADS={lp or 'default'}: physics {p:.2f} ms + raw pictures {q:.2f} ms")
-    phys, pics, n_cams = min(floors.values(), key=lambda f: f[0] + f[1])
+        wall = time.perf_counter() - t - floor.seconds
+    floor.close()
+    floors = floor.weighted(dict(FRAMES))
+    for name, (p, q) in floors.items():
+        print(f"floor with {name}: physics {p:.2f} ms + raw pictures {q:.2f} ms")
+    phys, pics = min(floors.values(), key=lambda f: f[0] + f[1])
+    n_cams = floor.n_cams
+    print(f"(the floor took {floor.seconds:.1f} s, left out of the wall time)")
 
     frames = summary.frames
     sim_s = frames / 20.0
@@ -202,13 +253,14 @@ def main() -> None:
     # the recording loop's frames: every stored frame was one env step with both cameras rendered
     step_ms = TIMES["recording loop (all)"] / max(frames, 1) * 1e3
     whole_ms = wall / max(frames, 1) * 1e3
-    floor = phys + pics
+    floor_step = phys + pics
     print(f"\nfloor, the same {len(FRAMES)} scenes and {n_cams} cameras (weighted by frames): physics-only env step "
-          f"{phys:.2f} ms + raw pictures {pics:.2f} ms = {floor:.2f} ms per step")
-    print(f"generation step, recording loop    {step_ms:8.2f} ms per frame  = {step_ms / floor:.2f}× the floor")
-    print(f"generation step, whole pipeline    {whole_ms:8.2f} ms per frame  = {whole_ms / floor:.2f}× the floor "
+          f"{phys:.2f} ms + raw pictures {pics:.2f} ms = {floor_step:.2f} ms per step")
+    print(f"generation step, recording loop    {step_ms:8.2f} ms per frame  = {step_ms / floor_step:.2f}× the floor")
+    print(f"generation step, whole pipeline    {whole_ms:8.2f} ms per frame  = {whole_ms / floor_step:.2f}× the floor "
           "(goal ≤ 1.5)")
-    print(f"real-time factor at the floor      {50.0 / floor:8.3f}   (20 Hz control: 50 ms of simulated time per step)")
+    print(f"real-time factor at the floor      {50.0 / floor_step:8.3f}   "
+          "(20 Hz control: 50 ms of simulated time per step)")
 
 
 if __name__ == "__main__":
