@@ -140,10 +140,7 @@ class InterleavedFloor:
         import multiprocessing as mp
         from concurrent.futures import ProcessPoolExecutor
 
-        from artibench.datasets.suite import load_suite
-
         self.suite_name, self.steps = suite_name, steps
-        self.suite = load_suite(suite_name)
         self.per_setting: dict[str, dict[str, tuple[float, float]]] = {"default threads": {}, "LP_NUM_THREADS=1": {}}
         self.n_cams = 0
         self.seconds = 0.0
@@ -162,16 +159,15 @@ class InterleavedFloor:
             saved = (TIMES.copy(), CALLS.copy())  # the floor's env steps are not generation's
             for vid in variations:
                 self.measure(vid)
-            TIMES.clear(), CALLS.clear()
-            TIMES.update(saved[0]), CALLS.update(saved[1])
+            for counter, before in zip((TIMES, CALLS), saved, strict=True):
+                counter.clear()
+                counter.update(before)
             self.seconds += time.perf_counter() - t
 
         episodes.close_scene = gen.close_scene = close_and_floor
 
     def measure(self, vid: str) -> None:
-        from artibench.envs.suite_envs import task_spec_for
-
-        p, q, self.n_cams = floor_ms(task_spec_for(self.suite, self.suite.variations[vid]), self.steps)
+        p, q, self.n_cams = floor_in_scene(self.suite_name, vid, self.steps)
         self.per_setting["default threads"][vid] = (p, q)
         p, q, _ = self.pool.submit(floor_in_scene, self.suite_name, vid, self.steps).result()
         self.per_setting["LP_NUM_THREADS=1"][vid] = (p, q)
@@ -196,7 +192,7 @@ def _one_lavapipe_thread() -> None:
 
 
 def floor_in_scene(suite_name: str, vid: str, steps: int) -> tuple[float, float, int]:
-    """``floor_ms`` in variation ``vid``'s scene (run in the helper process)."""
+    """``floor_ms`` in variation ``vid``'s scene (here, and in the one-thread helper process)."""
     from artibench.datasets.suite import load_suite
     from artibench.envs.suite_envs import task_spec_for
 
