@@ -64,7 +64,7 @@ class TrainConfig:
     # optimisation steps in all (a resumed run continues to this number); 13000 × 48 samples is 46 min
     # and 37 epochs on ArtiBench-S's 180-demo training split here (docs/BENCHMARKS.md, "A faster default")
     steps: int = 13000
-    batch_size: int = 48
+    batch_size: int = 48  # samples per optimisation step
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
     weight_decay: float = 1e-6
     warmup_steps: int = 100
