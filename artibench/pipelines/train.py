@@ -61,6 +61,7 @@ class TrainConfig:
     # model override: joint (predict joint targets) | tcp (the hand's target pose too; IK at inference)
     # | delta (joint targets as offsets from the current joints)
     action_space: Literal["joint", "tcp", "delta"] | None = None
+    down_dims: tuple[int, ...] | None = None  # model override: the denoiser U-Net's widths, e.g. 64 128
     # optimisation steps in all (a resumed run continues to this number); 13000 × 48 samples is 46 min
     # and 37 epochs on ArtiBench-S's 180-demo training split here (docs/BENCHMARKS.md, "A faster default")
     steps: int = 13000
@@ -105,6 +106,8 @@ class TrainConfig:
             raise ValueError("--resume needs --run-id (the run to continue)")
         if self.run_id is not None:
             validate_name(self.run_id.lower())
+        if self.down_dims is not None:  # a list from Python compares equal to the stored tuple on resume
+            self.down_dims = tuple(self.down_dims)
         self.model_config()  # a bad override fails here, naming the field
         parse_oversample(self.oversample)
 
@@ -129,7 +132,7 @@ class TrainConfig:
     def model_overrides(self) -> dict:
         """The model fields this config sets explicitly (the rest come from the preset)."""
         return {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points",
-                               "contact_frame", "action_space")
+                               "contact_frame", "action_space", "down_dims")
                 if (v := getattr(self, k)) is not None}
 
     def model_config(self) -> ArtiDiffusionConfig:

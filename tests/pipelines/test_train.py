@@ -166,6 +166,22 @@ def test_a_resume_continues_with_the_stored_model_config(home):
     assert json.loads((resumed.checkpoint / "config.json").read_text())["model"]["n_points"] == 64
 
 
+def test_the_unet_widths_are_an_override_the_run_stores(home, capsys):
+    """``--down-dims`` reaches the model, the checkpoint describes it, and a resume keeps it; a
+    resume that asks for other widths is refused, naming them."""
+    common = ["--preset", "tiny", "--batch-size", "4", "--num-workers", "0", "--home", str(home), "--no-progress",
+              "--wandb-mode", "disabled", "--save-every", "2", "--run-id", "widths"]
+    assert main(["train", "--steps", "2", "--down-dims", "16", "32", *common]) == 0
+    run = home / "runs" / "widths"
+    assert json.loads((resolve_checkpoint(run / "checkpoints") / "config.json").read_text())["model"]["down_dims"] \
+        == [16, 32]
+    assert main(["train", "--steps", "4", "--down-dims", "32", "64", "--resume", *common]) == 2
+    assert "down_dims=(32, 64) (stored (16, 32))" in capsys.readouterr().err
+    assert main(["train", "--steps", "4", "--resume", *common]) == 0
+    assert load_train_state(run / "checkpoints")["step"] == 4
+    assert load_policy(run / "checkpoints").config.down_dims == (16, 32)
+
+
 def test_ema_checkpoints_hold_the_average_and_leave_training_unchanged(home):
     """The average is what the checkpoint holds; the raw weights it was averaged from are the very
     weights a run without averaging reaches (averaging never feeds back into training)."""
@@ -211,6 +227,8 @@ def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
         TrainConfig(steps=0)
     with pytest.raises(ValueError, match="ArtiDiffusionConfig.horizon=7"):
         TrainConfig(preset="tiny", horizon=7)
+    with pytest.raises(ValueError, match=r"ArtiDiffusionConfig.down_dims=\(60, 128\) must be multiples of n_groups"):
+        TrainConfig(down_dims=(60, 128))
     with pytest.raises(ValueError, match="--resume needs --run-id"):
         TrainConfig(resume=True)
     (home / "runs" / "taken").mkdir(parents=True, exist_ok=True)  # a run of that id exists
