@@ -37,15 +37,18 @@ from artibench.models.policy_dataset import PolicyDataset
 from artibench.models.tcp_actions import joint_to_tcp
 
 INPUTS = (F.OBS_STATE, F.OBS_POINTCLOUD, F.AFFORDANCE_CONTACT, F.AFFORDANCE_TRAJECTORY)
-_TCP_XYZ = slice(9, 12)  # the hand's world position inside observation.state
 
 
-def grasp_frames(data: PolicyDataset, only: list[str]) -> list[tuple[str, int, np.ndarray]]:
+def stored_actions(data: PolicyDataset) -> np.ndarray:
+    """(rows, 8) the table's stored joint targets + gripper (not a hand-space or relative conversion)."""
+    return np.stack(data.lerobot.hf_dataset.data.column(F.ACTION).to_numpy(zero_copy_only=False))
+
+
+def grasp_frames(data: PolicyDataset, stored: np.ndarray, only: list[str]) -> list[tuple[str, int, np.ndarray]]:
     """(variation, episode index, the episode's table rows) up to and including its first closing
     action, for every kept demo of a variation matching ``only`` whose gripper closes."""
-    hf = data.lerobot.hf_dataset
-    episode = np.asarray(hf.data.column("episode_index").to_numpy())
-    gripper = np.stack(hf.data.column(F.ACTION).to_numpy(zero_copy_only=False))[:, 7]  # stored, not converted
+    episode = np.asarray(data.lerobot.hf_dataset.data.column("episode_index").to_numpy())
+    gripper = stored[:, 7]
     out = []
     for r in sorted(data.records, key=lambda r: r.episode_index):
         if not any(fnmatch.fnmatch(r.variation, p) for p in only):
@@ -57,11 +60,10 @@ def grasp_frames(data: PolicyDataset, only: list[str]) -> list[tuple[str, int, n
     return out
 
 
-def measure(policy, data: PolicyDataset, frames, offsets: list[int], sampler: str, num_steps: int | None,
-            contacts: dict[int, np.ndarray]) -> dict[int, np.ndarray]:
+def measure(policy, data: PolicyDataset, stored: np.ndarray, frames, offsets: list[int], sampler: str,
+            num_steps: int | None, contacts: dict[int, np.ndarray]) -> dict[int, np.ndarray]:
     """offset k → (N, 5) rows of: target distance (m), offset x, y, z (m), the policy's close step (-1: none)."""
     cfg = policy.config
-    stored = np.stack(data.lerobot.hf_dataset.data.column(F.ACTION).to_numpy(zero_copy_only=False))
     out: dict[int, list] = {k: [] for k in offsets}
     for _variation, ep, rows in frames:
         contact = contacts[ep]
@@ -104,13 +106,14 @@ def main() -> None:
             raise SystemExit(f"--offsets {args.offsets}: the largest must be below the chunk's "
                              f"{policy.config.horizon - policy.config.n_obs_steps + 1} steps")
         data = PolicyDataset(root.dataset_path(args.dataset), args.home, policy.config)
-        frames = grasp_frames(data, args.only)
+        stored = stored_actions(data)
+        frames = grasp_frames(data, stored, args.only)
         if not frames:
             raise SystemExit(f"{args.dataset}: no kept demo of {args.only} closes its gripper")
         wanted = {ep for _v, ep, _rows in frames}
         contacts = {r.episode_index: np.asarray(read_affordance(args.home / r.sidecar_path)["contact_point"],
                                                 dtype=np.float32) for r in data.records if r.episode_index in wanted}
-        result = measure(policy, data, frames, args.offsets, args.sampler, args.num_steps, contacts)
+        result = measure(policy, data, stored, frames, args.offsets, args.sampler, args.num_steps, contacts)
         print(f"{resolve_checkpoint(ck)} ({args.sampler}), {len(frames)} demos of {args.only}:")
         for k, a in result.items():
             never = int((a[:, 4] < 0).sum())
