@@ -2,12 +2,13 @@
 
     python bench/train_throughput.py --home H [--dataset quickstart/open_drawer] [--preset default]
                                      [--batch-size 64] [--steps 20] [--num-workers 1] [--threads 1]
-                                     [--set n_points=256 pointnet_dims=64,128]
+                                     [--set n_points=256 pointnet_dims=64,128] [--cache-samples]
 
 Measures the optimisation step (forward, backward, AdamW) two ways over the same number of steps:
 with batches from the real loader (LeRobot's dataset + delta windows + the affordance join, in a
-DataLoader) and with one cached batch reused. Prints samples/s for both and the input stall
-(real ÷ cached step time; goal ≤ 1.1).
+DataLoader; with ``--cache-samples``, gathered from the in-memory ``SampleCache`` that ``artibench
+train`` uses by default) and with one cached batch reused. Prints samples/s for both and the input
+stall (real ÷ cached step time; goal ≤ 1.1). Use ``--threads 2`` for what training does on 2 cores.
 """
 
 from __future__ import annotations
@@ -22,7 +23,7 @@ from torch.utils.data import DataLoader
 from artibench.datasets.store import DataRoot
 from artibench.models.artidiffusion import make_config
 from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy
-from artibench.models.policy_dataset import PolicyDataset
+from artibench.models.policy_dataset import PolicyDataset, SampleCache
 from artibench.pipelines.train import EpochSampler
 
 
@@ -58,6 +59,8 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--num-workers", type=int, default=1)
     ap.add_argument("--threads", type=int, default=1)
+    ap.add_argument("--cache-samples", action="store_true",
+                    help="batches from the in-memory sample cache (the training default) instead of a DataLoader")
     ap.add_argument("--set", nargs="*", default=[], metavar="FIELD=VALUE",
                     help="model overrides, e.g. n_points=256 pointnet_dims=64,128")
     args = ap.parse_args()
@@ -67,10 +70,16 @@ def main() -> None:
     data = PolicyDataset(root.dataset_path(args.dataset), args.home, cfg)
     policy = ArtiDiffusionPolicy(cfg, data.normalization())
     opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
-    loader = DataLoader(data, batch_size=args.batch_size, sampler=EpochSampler(len(data), 0),
-                        num_workers=args.num_workers, drop_last=True, persistent_workers=args.num_workers > 0,
-                        prefetch_factor=4 if args.num_workers else None)
-    real = iter(loader)
+    if args.cache_samples:
+        t0 = time.perf_counter()
+        cache = SampleCache(data, progress=True)
+        print(f"sample cache: {len(cache)} samples, {cache.nbytes / 1e6:.0f} MB, read in "
+              f"{time.perf_counter() - t0:.1f} s")
+        real = cache.batches(EpochSampler(len(data), 0), args.batch_size)
+    else:
+        real = iter(DataLoader(data, batch_size=args.batch_size, sampler=EpochSampler(len(data), 0),
+                               num_workers=args.num_workers, drop_last=True, persistent_workers=args.num_workers > 0,
+                               prefetch_factor=4 if args.num_workers else None))
     cached_batch = next(real)
     t0 = time.perf_counter()
     for _ in range(3):
@@ -81,7 +90,8 @@ def main() -> None:
     loaded = steps_time(policy, opt, real, args.steps)
     b = args.batch_size
     print(f"{cfg.policy_name} {args.preset} on {args.dataset}: {len(data)} samples, batch {b}, "
-          f"{args.num_workers} loader worker(s), {args.threads} training thread(s)")
+          f"{'sample cache' if args.cache_samples else f'{args.num_workers} loader worker(s)'}, "
+          f"{args.threads} training thread(s)")
     print(f"  loader alone (first batches)  {load_ms:8.1f} ms per batch")
     print(f"  step, cached batch            {cached * 1000:8.1f} ms   {b / cached:7.1f} samples/s")
     print(f"  step, real loader             {loaded * 1000:8.1f} ms   {b / loaded:7.1f} samples/s")

@@ -241,3 +241,48 @@ class PolicyDataset(Dataset):
         else:
             act_lo, act_hi = ([float(v) for v in a] for a in self._action_range)
         return Normalization(vals(F.OBS_STATE, "min"), vals(F.OBS_STATE, "max"), act_lo, act_hi)
+
+
+class SampleCache:
+    """Every sample of a ``PolicyDataset``, read once through it and held as stacked tensors.
+
+    ``batch(indices)`` → the dict a ``DataLoader`` with the default collate would give for those
+    indices (each key (B, *item shape), the same dtypes and values), by one gather per key;
+    ``batches(order, B)`` → the batches of a ``DataLoader`` over that sample order with ``drop_last``.
+
+    Why: a DataLoader worker reads about a millisecond per sample, and on a 2-core machine that
+    worker takes its share of the cores from the model step; read once, the same windows cost the
+    training loop almost nothing per batch. ``nbytes`` is about 7 kB a sample at the default model
+    (ArtiBench-S's 16.7 k-sample training split: about 120 MB).
+    """
+
+    def __init__(self, data: Dataset, progress: bool = False):
+        from tqdm.auto import tqdm
+
+        n = len(data)
+        if n == 0:
+            raise ValueError("SampleCache: the dataset holds no sample")
+        first = data[0]
+        self.tensors = {k: torch.empty((n, *v.shape), dtype=v.dtype) for k, v in first.items()}
+        for i in tqdm(range(n), desc="cache samples", unit="sample", disable=not progress, mininterval=2.0):
+            item = first if i == 0 else data[i]
+            for k, v in item.items():
+                self.tensors[k][i] = v
+
+    def __len__(self) -> int:
+        return len(next(iter(self.tensors.values())))
+
+    @property
+    def nbytes(self) -> int:
+        return sum(t.numel() * t.element_size() for t in self.tensors.values())
+
+    def batch(self, indices) -> dict[str, torch.Tensor]:
+        idx = torch.as_tensor(np.asarray(indices, dtype=np.int64))
+        return {k: t.index_select(0, idx) for k, t in self.tensors.items()}
+
+    def batches(self, order, batch_size: int):
+        """The batches a ``DataLoader`` over the sample order ``order`` (an iterable of indices, e.g. a
+        sampler) with ``drop_last`` gives, one ``batch`` each."""
+        it = iter(order)
+        while len(chunk := [i for _, i in zip(range(batch_size), it, strict=False)]) == batch_size:
+            yield self.batch(chunk)

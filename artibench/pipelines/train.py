@@ -39,7 +39,7 @@ from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.store import DataRoot, default_home, validate_name
 from artibench.models.artidiffusion.configuration import POLICIES, PRESETS, ArtiDiffusionConfig, make_config
 from artibench.models.checkpoint import load_train_state, resolve_checkpoint, save_checkpoint
-from artibench.models.policy_dataset import PolicyDataset
+from artibench.models.policy_dataset import PolicyDataset, SampleCache
 from artibench.pipelines.sampling import EpochSampler, parse_oversample, sample_repeats
 
 WANDB_MODES = ("offline", "online", "disabled")
@@ -62,9 +62,10 @@ class TrainConfig:
     # | delta (joint targets as offsets from the current joints)
     action_space: Literal["joint", "tcp", "delta"] | None = None
     down_dims: tuple[int, ...] | None = None  # model override: the denoiser U-Net's widths, e.g. 64 128
-    # optimisation steps in all (a resumed run continues to this number); 13000 × 48 samples is 46 min
-    # and 37 epochs on ArtiBench-S's 180-demo training split here (docs/BENCHMARKS.md, "A faster default")
-    steps: int = 13000
+    # optimisation steps in all (a resumed run continues to this number); 22000 × 48 samples is 47 min
+    # and 63 epochs on ArtiBench-S's 180-demo training split here, from the sample cache
+    # (docs/BENCHMARKS.md, "Samples cached in memory")
+    steps: int = 22000
     batch_size: int = 48  # samples per optimisation step
     lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
     weight_decay: float = 1e-6
@@ -76,7 +77,11 @@ class TrainConfig:
     seed: int = 0  # seeds the weights, the sample order and the diffusion noise
     save_every: int = 500  # steps between checkpoints (a kill loses at most this many)
     log_every: int = 25
-    num_workers: int = 1  # DataLoader worker processes (0 loads in the training process)
+    # read every sample once into memory (about 7 kB each at the default model) and draw the batches
+    # in-process: the same batches in the same order as the streamed loader, without a worker
+    # reading beside the model step on the same cores (docs/BENCHMARKS.md, "Samples cached in memory")
+    cache_samples: bool = True
+    num_workers: int = 1  # DataLoader worker processes when cache_samples is False (0: in-process)
     run_id: str | None = None  # default: train-<policy>-<UTC time>
     resume: bool = False  # continue run_id from its last checkpoint
     wandb_mode: Literal["offline", "online", "disabled"] | None = None  # default: $WANDB_MODE, else offline
@@ -173,6 +178,7 @@ class TrainSummary:
     samples_per_s: float
     wandb_dir: Path | None
     metrics: dict = field(default_factory=dict)
+    loader: str = ""  # where the batches came from, e.g. "cached in memory (121 MB, read in 19 s)"
 
     def render(self) -> str:
         resumed = f" (resumed at step {self.start_step})" if self.start_step else ""
@@ -181,6 +187,7 @@ class TrainSummary:
             f"{self.samples} samples)",
             f"steps       {self.steps}{resumed} in {self.seconds:.0f} s ({self.samples_per_s:.0f} samples/s)",
             f"final loss  {self.final_loss:.4f}",
+            f"samples     {self.loader}",
             f"checkpoint  {self.checkpoint}",
             f"metrics     {self.run_dir / 'metrics.jsonl'}  (plot: {self.run_dir / 'loss.png'})",
         ]
@@ -283,6 +290,10 @@ def train(cfg: TrainConfig) -> TrainSummary:
         model_cfg, use_ema, oversample = cfg.model_config(), cfg.ema is not False, tuple(cfg.oversample)
     dataset_dir = root.dataset_path(cfg.dataset)
     data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
+    t_cache = time.time()
+    cache = SampleCache(data, progress=cfg.progress) if cfg.cache_samples else None  # before anything is written
+    loader_text = (f"cached in memory ({cache.nbytes / 1e6:.0f} MB, read in {time.time() - t_cache:.0f} s)"
+                   if cache is not None else f"streamed by {cfg.num_workers or 'no'} DataLoader worker(s)")
     repeats = sample_repeats(data.sample_variations(), oversample) if oversample else None
     torch.manual_seed(cfg.seed)
     policy = ArtiDiffusionPolicy(model_cfg, data.normalization()).to(cfg.device)
@@ -314,8 +325,12 @@ def train(cfg: TrainConfig) -> TrainSummary:
         catalog.start_run(run_id, "train", json.dumps(full_config), str(run_dir.relative_to(home)))
     wb = _start_wandb(cfg, run_id, run_dir, full_config)
 
-    loader = DataLoader(data, batch_size=cfg.batch_size, sampler=sampler, num_workers=cfg.num_workers, drop_last=True,
-                        persistent_workers=cfg.num_workers > 0, prefetch_factor=4 if cfg.num_workers else None)
+    if cache is not None:
+        loader = cache.batches(sampler, cfg.batch_size)
+    else:
+        loader = DataLoader(data, batch_size=cfg.batch_size, sampler=sampler, num_workers=cfg.num_workers,
+                            drop_last=True, persistent_workers=cfg.num_workers > 0,
+                            prefetch_factor=4 if cfg.num_workers else None)
     meta = {"run_id": run_id, "dataset": cfg.dataset, "dataset_dir": full_config["dataset_dir"],
             "cloud_points": data.cloud_points}
     policy.train()
@@ -378,4 +393,4 @@ def train(cfg: TrainConfig) -> TrainSummary:
     return TrainSummary(run_id=run_id, run_dir=run_dir, checkpoint=resolve_checkpoint(ckpt_root), policy=cfg.policy,
                         dataset=cfg.dataset, episodes=data.num_episodes, samples=len(data), start_step=start,
                         steps=step, final_loss=loss_value, seconds=seconds, samples_per_s=metrics["samples_per_s"],
-                        wandb_dir=wandb_dir, metrics=metrics)
+                        wandb_dir=wandb_dir, metrics=metrics, loader=loader_text)

@@ -14,7 +14,7 @@ from artibench.datasets.sidecar import read_affordance
 from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion import make_config
 from artibench.models.artidiffusion.processor import resample_trajectory
-from artibench.models.policy_dataset import PolicyDataset, _FramesOnly, delta_timestamps
+from artibench.models.policy_dataset import PolicyDataset, SampleCache, _FramesOnly, delta_timestamps
 
 
 def test_items_are_lerobot_windows_with_the_episode_affordance(generated):
@@ -84,3 +84,25 @@ def test_a_spawned_loader_worker_reads_the_same_items_without_copying_the_column
         want = data[i]
         for key, value in want.items():
             assert torch.equal(got[key][i], value), (space, i, key)
+
+
+@pytest.mark.parametrize("space", ["joint", "delta"])
+def test_the_sample_cache_gives_the_loaders_batches(generated, space):
+    """Gathered from the cache, a batch holds what the DataLoader's default collate builds from the same
+    indices: every key, shape, dtype and value."""
+    home, summary = generated
+    cfg = make_config("artidiffusion", "tiny", n_obs_steps=2, horizon=8, n_action_steps=4, action_space=space)
+    data = PolicyDataset(summary.dataset_path, home, cfg)
+    cache = SampleCache(data)
+    assert len(cache) == len(data) and cache.nbytes > 0
+    order = [len(data) - 1, 0, 7, 7, 3]
+    want = next(iter(DataLoader(data, batch_size=len(order), sampler=order, num_workers=0)))
+    got = cache.batch(order)
+    assert set(got) == set(want)
+    for key, value in want.items():
+        assert got[key].dtype == value.dtype and torch.equal(got[key], value), (space, key)
+    # a sample order in batches of 2, the incomplete last batch dropped as drop_last does
+    streamed = list(DataLoader(data, batch_size=2, sampler=order, drop_last=True))
+    gathered = list(cache.batches(order, 2))
+    assert len(gathered) == len(streamed) == 2
+    assert all(torch.equal(g[k], s[k]) for g, s in zip(gathered, streamed, strict=True) for k in s)

@@ -245,3 +245,18 @@ def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
     assert main(["train", "--home", str(home), "--preset", "tiny", "--oversample", "open_*=two"]) == 2
     assert "'open_*=two' is not PATTERN=K" in capsys.readouterr().err
     assert tree_digest(home) == before
+
+
+def test_cached_samples_train_the_same_weights_as_the_streamed_loader(home):
+    """``cache_samples`` (the default) changes where the batches come from, not what they are: the same
+    seed gives the same weights as the DataLoader path, and the summary says which path ran."""
+    common = dict(preset="tiny", steps=6, batch_size=4, home=home, progress=False, wandb_mode="disabled", ema=False)
+    cached = train(TrainConfig(run_id="cached", **common))
+    streamed = train(TrainConfig(run_id="streamed", cache_samples=False, num_workers=0, **common))
+    a = load_file(str(cached.checkpoint / "model.safetensors"))
+    b = load_file(str(streamed.checkpoint / "model.safetensors"))
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+    stored = json.loads((cached.run_dir / "train_config.json").read_text())["train"]
+    assert stored["cache_samples"] is True
+    assert "samples     cached in memory (" in cached.render()
+    assert "samples     streamed by no DataLoader worker(s)" in streamed.render()
