@@ -1,7 +1,7 @@
 """Training throughput and input stall of ArtiDiffusion on a stored dataset.
 
     python bench/train_throughput.py --home H [--dataset quickstart/open_drawer] [--preset default]
-                                     [--batch-size 64] [--steps 20] [--num-workers 1] [--threads 1]
+                                     [--batch-size 48 128] [--steps 20] [--num-workers 1] [--threads 1]
                                      [--set n_points=256 pointnet_dims=64,128] [--cache-samples]
 
 Measures the optimisation step (forward, backward, AdamW) two ways over the same number of steps:
@@ -9,6 +9,9 @@ with batches from the real loader (LeRobot's dataset + delta windows + the affor
 DataLoader; with ``--cache-samples``, gathered from the in-memory ``SampleCache`` that ``artibench
 train`` uses by default) and with one cached batch reused. Prints samples/s for both and the input
 stall (real ÷ cached step time; goal ≤ 1.1). Use ``--threads 2`` for what training does on 2 cores.
+Several ``--batch-size`` values measure each in turn (a fresh model and optimizer each, the same
+loader), which is how the training default's batch size was chosen: on 2 cores a step's cost grows
+far less than its batch (docs/BENCHMARKS.md, "Bigger batches").
 """
 
 from __future__ import annotations
@@ -55,7 +58,7 @@ def main() -> None:
     ap.add_argument("--dataset", default="quickstart/open_drawer")
     ap.add_argument("--preset", default="default")
     ap.add_argument("--policy", default="artidiffusion")
-    ap.add_argument("--batch-size", type=int, default=64)
+    ap.add_argument("--batch-size", type=int, nargs="+", default=[64], help="one or more batch sizes")
     ap.add_argument("--steps", type=int, default=20)
     ap.add_argument("--num-workers", type=int, default=1)
     ap.add_argument("--threads", type=int, default=1)
@@ -68,18 +71,27 @@ def main() -> None:
     cfg = make_config(args.policy, args.preset, **parse_overrides(args.set))
     root = DataRoot(args.home)
     data = PolicyDataset(root.dataset_path(args.dataset), args.home, cfg)
-    policy = ArtiDiffusionPolicy(cfg, data.normalization())
-    opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
     if args.cache_samples:
         t0 = time.perf_counter()
         cache = SampleCache(data, progress=True)
         print(f"sample cache: {len(cache)} samples, {cache.nbytes / 1e6:.0f} MB, read in "
               f"{time.perf_counter() - t0:.1f} s")
-        real = cache.batches(EpochSampler(len(data), 0), args.batch_size)
-    else:
-        real = iter(DataLoader(data, batch_size=args.batch_size, sampler=EpochSampler(len(data), 0),
-                               num_workers=args.num_workers, drop_last=True, persistent_workers=args.num_workers > 0,
-                               prefetch_factor=4 if args.num_workers else None))
+    for b in args.batch_size:
+        if args.cache_samples:
+            real = cache.batches(EpochSampler(len(data), 0), b)
+        else:
+            real = iter(DataLoader(data, batch_size=b, sampler=EpochSampler(len(data), 0),
+                                   num_workers=args.num_workers, drop_last=True,
+                                   persistent_workers=args.num_workers > 0,
+                                   prefetch_factor=4 if args.num_workers else None))
+        measure(cfg, data, real, b, args)
+
+
+def measure(cfg, data: PolicyDataset, real, b: int, args: argparse.Namespace) -> None:
+    """Step time with one cached batch and with ``real``'s batches, for batch size ``b``."""
+    torch.manual_seed(0)
+    policy = ArtiDiffusionPolicy(cfg, data.normalization())
+    opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
     cached_batch = next(real)
     t0 = time.perf_counter()
     for _ in range(3):
@@ -88,7 +100,6 @@ def main() -> None:
     steps_time(policy, opt, iter(lambda: cached_batch, None), 3)  # warm-up
     cached = steps_time(policy, opt, iter(lambda: cached_batch, None), args.steps)
     loaded = steps_time(policy, opt, real, args.steps)
-    b = args.batch_size
     print(f"{cfg.policy_name} {args.preset} on {args.dataset}: {len(data)} samples, batch {b}, "
           f"{'sample cache' if args.cache_samples else f'{args.num_workers} loader worker(s)'}, "
           f"{args.threads} training thread(s)")
@@ -96,7 +107,7 @@ def main() -> None:
     print(f"  step, cached batch            {cached * 1000:8.1f} ms   {b / cached:7.1f} samples/s")
     print(f"  step, real loader             {loaded * 1000:8.1f} ms   {b / loaded:7.1f} samples/s")
     stall = loaded / cached
-    print(f"  input stall = {stall:.2f}   goal <= 1.1 ({'met' if stall <= 1.1 else 'NOT met'})")
+    print(f"  input stall = {stall:.2f}   goal <= 1.1 ({'met' if stall <= 1.1 else 'NOT met'})", flush=True)
 
 
 if __name__ == "__main__":
