@@ -10,8 +10,8 @@ DataLoader; with ``--cache-samples``, gathered from the in-memory ``SampleCache`
 train`` uses by default) and with one cached batch reused. Prints samples/s for both and the input
 stall (real ÷ cached step time; goal ≤ 1.1). Use ``--threads 2`` for what training does on 2 cores.
 Several ``--batch-size`` values measure each in turn (a fresh model and optimizer each, the same
-loader), which is how the training default's batch size was chosen: on 2 cores a step's cost grows
-far less than its batch (docs/BENCHMARKS.md, "Bigger batches").
+loader). On 2 cores a step's cost grows far less than its batch, though a larger batch in the same
+time did not open more parts (docs/BENCHMARKS.md, "Bigger batches").
 """
 
 from __future__ import annotations
