@@ -178,7 +178,7 @@ class TrainSummary:
     samples_per_s: float
     wandb_dir: Path | None
     metrics: dict = field(default_factory=dict)
-    loader: str = ""  # where the batches came from, e.g. "cached in memory (121 MB, read in 19 s)"
+    loader: str = ""  # where the batches came from, e.g. "cached in memory (116 MB, read in 13 s)"
 
     def render(self) -> str:
         resumed = f" (resumed at step {self.start_step})" if self.start_step else ""
