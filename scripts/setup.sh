@@ -62,13 +62,21 @@ if [ ! -x "$VENV/bin/python" ]; then
   "$PY" -m venv "$VENV"
 fi
 if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
-  say "installing artibench and its dependencies into $VENV (first time: a few minutes)"
   # the venv takes ~11 GB (torch's CUDA wheels come with lerobot's torch range); pip's wheel
-  # cache would add ~4 GB more, so it is not kept (a CI run once failed with ENOSPC)
-  free_gb=$(df -Pk "$(dirname "$VENV")" | awk 'NR==2 {print int($4 / 1048576)}')
-  if [ "${free_gb:-0}" -lt 14 ]; then
-    say "warning: ${free_gb} GB free under $(cd "$(dirname "$VENV")" && pwd); the venv needs about 11 GB"
+  # cache would add ~4 GB more, so it is not kept. Without the room pip fails with ENOSPC minutes
+  # in, leaving a half-written venv (two CI runs did), so the space is checked first;
+  # ARTIBENCH_MIN_FREE_GB=0 skips the check (e.g. a filesystem whose df is not to be trusted).
+  need_gb=12
+  "$VENV/bin/python" -c "import torch" 2>/dev/null && need_gb=2  # an upgrade: torch and CUDA stay
+  need_gb="${ARTIBENCH_MIN_FREE_GB:-$need_gb}"
+  where=$(cd "$(dirname "$VENV")" && pwd)
+  free_gb=$(df -Pk "$where" 2>/dev/null | awk 'NR==2 {print int($4 / 1048576)}')
+  if [ -n "$free_gb" ] && [ "$free_gb" -lt "$need_gb" ]; then
+    say "error: ${free_gb} GB free under $where; the venv needs about 11 GB (checked: ${need_gb} GB)."
+    say "free space there (old clones' .venv folders are the usual culprit), or set ARTIBENCH_VENV to a roomier disk"
+    exit 1
   fi
+  say "installing artibench and its dependencies into $VENV (first time: a few minutes)"
   "$VENV/bin/python" -m pip install -q --no-cache-dir --upgrade pip
   "$VENV/bin/python" -m pip install -q --no-cache-dir -e ".[dev]"
   echo "$want" > "$stamp"
