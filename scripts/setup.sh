@@ -67,12 +67,14 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   # in, leaving a half-written venv (two CI runs did), so the space is checked first;
   # ARTIBENCH_MIN_FREE_GB=0 skips the check (e.g. a filesystem whose df is not to be trusted).
   need_gb=12
-  "$VENV/bin/python" -c "import torch" 2>/dev/null && need_gb=2  # an upgrade: torch and CUDA stay
+  # an upgrade: torch and its CUDA libraries are there already (found, not imported: that takes seconds)
+  "$VENV/bin/python" -c "import importlib.util as u, sys; sys.exit(u.find_spec('torch') is None)" \
+    2>/dev/null && need_gb=2
   need_gb="${ARTIBENCH_MIN_FREE_GB:-$need_gb}"
   where=$(cd "$(dirname "$VENV")" && pwd)
   free_gb=$(df -Pk "$where" 2>/dev/null | awk 'NR==2 {print int($4 / 1048576)}')
   if [ -n "$free_gb" ] && [ "$free_gb" -lt "$need_gb" ]; then
-    say "error: ${free_gb} GB free under $where; the venv needs about 11 GB (checked: ${need_gb} GB)."
+    say "error: ${free_gb} GB free under $where; installing into $VENV needs ${need_gb} GB (a new venv takes about 11)."
     say "free space there (old clones' .venv folders are the usual culprit), or set ARTIBENCH_VENV to a roomier disk"
     exit 1
   fi
