@@ -13,7 +13,7 @@ stored outcome: the rollout is deterministic on the CPU), once with ``distractor
 distractors are drawn from the episode's RNG after the object's pose, so both runs place the
 object exactly where the evaluation did. Printed per episode: the stored outcome, the two reruns,
 the object's offset from its nominal pose, and which of x, y, yaw lie outside the training range.
-Nothing is stored. About 10 s per episode run on one core.
+Nothing is stored. About 20 s per episode run here (two runs per episode; 12 episodes in 8 minutes).
 """
 
 from __future__ import annotations
