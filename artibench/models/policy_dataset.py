@@ -4,7 +4,8 @@ joined with each episode's affordance from its MCAP sidecar.
 One item (To = ``n_obs_steps``, H = ``horizon``, M stored points, L = ``traj_len``)::
 
     observation.state        (To, Ds)     frames t-To+1 … t (LeRobot repeats the first frame at an episode start)
-    observation.pointcloud   (To, N * 6)  the first N = ``n_points`` of the M stored points, flat
+    observation.pointcloud   (To, N * 6)  the first N = ``n_points`` of the M stored points, flat (with
+                                          ``crop_radius``: the first N near the contact point or trajectory)
     action                   (H, Da')     actions t-To+1 … t+H-To (the last one repeats past the episode end), in
                                           the model's action space (hand space: converted once, at load)
     action_is_pad            (H,) bool    True where LeRobot padded past the episode's ends
@@ -30,7 +31,7 @@ from artibench.datasets.lerobot_io import quiet_libav
 from artibench.datasets.sidecar import read_affordance
 from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
-from artibench.models.artidiffusion.processor import affordance_arrays
+from artibench.models.artidiffusion.processor import affordance_arrays, crop_centers, crop_points
 from artibench.models.relative_actions import relative_range, to_relative
 from artibench.models.tcp_actions import joint_to_tcp
 
@@ -219,13 +220,19 @@ class PolicyDataset(Dataset):
         out = {k: item[k] for k in POLICY_KEYS}
         if self.config.action_space == "delta":  # offsets from the window's current joints
             out[F.ACTION] = torch.from_numpy(to_relative(out[F.ACTION].numpy(), out[F.OBS_STATE][-1].numpy()))
-        # only the prefix the model reads (clouds are stored farthest-point ordered, M * 6 flat):
+        # only the N points the model reads (clouds are stored farthest-point ordered, M * 6 flat):
         # shipping all M points to the training process would cost M / n_points times the copy
-        out[F.OBS_POINTCLOUD] = out[F.OBS_POINTCLOUD][..., : self.config.n_points * 6]
+        cloud = out[F.OBS_POINTCLOUD]
         if self.config.use_affordance:
             contact, traj = self.affordance[int(item["episode_index"])]
             out[F.AFFORDANCE_CONTACT] = torch.from_numpy(contact)
             out[F.AFFORDANCE_TRAJECTORY] = torch.from_numpy(traj)
+        if self.config.crop_radius > 0:  # around the part's path, as the model crops it
+            centers = crop_centers(out[F.AFFORDANCE_CONTACT], out[F.AFFORDANCE_TRAJECTORY])
+            out[F.OBS_POINTCLOUD] = crop_points(cloud, centers.expand(cloud.shape[0], -1, 3),
+                                                self.config.crop_radius, self.config.n_points).flatten(-2)
+        else:
+            out[F.OBS_POINTCLOUD] = cloud[..., : self.config.n_points * 6]
         return out
 
     def normalization(self) -> Normalization:

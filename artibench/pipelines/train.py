@@ -58,6 +58,7 @@ class TrainConfig:
     num_inference_steps: int | None = None  # model override: DDIM steps at inference
     n_points: int | None = None  # model override: points fed to PointNet
     contact_frame: bool | None = None  # model override: cloud and hand offsets from the contact point
+    crop_radius: float | None = None  # model override: PointNet reads only points this near the contact point (m)
     # model override: joint (predict joint targets) | tcp (the hand's target pose too; IK at inference)
     # | delta (joint targets as offsets from the current joints)
     action_space: Literal["joint", "tcp", "delta"] | None = None
@@ -137,7 +138,7 @@ class TrainConfig:
     def model_overrides(self) -> dict:
         """The model fields this config sets explicitly (the rest come from the preset)."""
         return {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points",
-                               "contact_frame", "action_space", "down_dims")
+                               "contact_frame", "crop_radius", "action_space", "down_dims")
                 if (v := getattr(self, k)) is not None}
 
     def model_config(self) -> ArtiDiffusionConfig:

@@ -7,7 +7,7 @@ import torch
 from artibench.datasets import features as F
 from artibench.models.artidiffusion import ArtiDiffusionConfig, Normalization, make_config
 from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy
-from artibench.models.artidiffusion.processor import first_points, resample_trajectory
+from artibench.models.artidiffusion.processor import crop_centers, crop_points, first_points, resample_trajectory
 
 NORM = Normalization([-1.0] * 16, [1.0] * 16, [-2.0] * 8, [2.0] * 8)
 
@@ -145,6 +145,49 @@ def test_first_points_needs_enough_points():
     assert torch.equal(first_points(cloud, 4), cloud.reshape(1, 10, 6)[:, :4])
     with pytest.raises(ValueError, match="has 10 points; the model needs 20"):
         first_points(cloud, 20)
+
+
+def test_crop_points_keeps_the_neighbourhood_in_stored_order():
+    # 6 points on the x axis at 0, 1, …, 5 m; rgb holds each point's index
+    cloud = torch.zeros(6, 6)
+    cloud[:, 0] = torch.tensor([0.0, 5.0, 1.0, 4.0, 2.0, 3.0])
+    cloud[:, 3] = torch.arange(6.0)
+    at = torch.tensor([[0.0, 0.0, 0.0]])  # (K=1, 3)
+    out = crop_points(cloud.flatten(), at, 2.0, 4)  # inside: x = 0, 1, 2 (stored indices 0, 2, 4)
+    assert out[:, 3].tolist() == [0.0, 2.0, 4.0, 0.0]  # in stored order, repeated to fill
+    assert torch.equal(crop_points(out, at, 2.0, 4), out)  # idempotent: a cropped window crops to itself
+    two = torch.tensor([[0.0, 0.0, 0.0], [5.0, 0.0, 0.0]])  # any centre counts
+    assert crop_points(cloud, two, 0.5, 2)[:, 3].tolist() == [0.0, 1.0]
+    far = torch.tensor([[4.4, 9.0, 0.0]])  # nothing within 1 m: the nearest point (x = 4) alone
+    assert crop_points(cloud, far, 1.0, 3)[:, 3].tolist() == [3.0, 3.0, 3.0]
+    batched = crop_points(cloud.expand(2, 3, 6, 6), at.expand(2, 3, 1, 3), 2.0, 4)
+    assert batched.shape == (2, 3, 4, 6) and torch.equal(batched[1, 2], out)
+    assert crop_centers(torch.zeros(2, 3), torch.ones(2, 5, 3)).shape == (2, 6, 3)
+
+
+def test_crop_radius_hides_points_outside_it():
+    """With ``crop_radius`` the condition ignores points far from the contact point and trajectory
+    (a distractor beside the object) and still reads those near it."""
+    cfg = make_config("artidiffusion", "tiny", crop_radius=0.3)
+    torch.manual_seed(0)
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    b = _batch(cfg, B=1, points=cfg.n_points * 2)
+    b[F.AFFORDANCE_CONTACT] = torch.zeros(1, 3)
+    b[F.AFFORDANCE_TRAJECTORY] = torch.zeros(1, cfg.traj_len, 3)
+    cloud = b[F.OBS_POINTCLOUD].reshape(1, 1, -1, 6)
+    cloud[..., :3] = cloud[..., :3] * 0.3  # every point within 0.3 * sqrt(3) of the origin …
+    cloud[..., :cfg.n_points, :3] *= 0.5  # … and the first n_points within 0.26
+    base = policy.encode(b)
+    moved = {**b, F.OBS_POINTCLOUD: cloud.clone()}
+    moved[F.OBS_POINTCLOUD][..., -1, :3] = 2.0  # a far point (outside the crop) elsewhere
+    assert torch.allclose(policy.encode(moved), base)
+    near = {**b, F.OBS_POINTCLOUD: cloud.clone()}
+    near[F.OBS_POINTCLOUD][..., 0, :3] = 0.01  # a point inside the crop moved
+    assert not torch.allclose(policy.encode(near), base)
+    with pytest.raises(ValueError, match="crop_radius > 0 needs use_affordance=True"):
+        make_config("dp", "tiny", crop_radius=0.3)
+    with pytest.raises(ValueError, match="crop_radius must be >= 0"):
+        make_config("artidiffusion", "tiny", crop_radius=-0.1)
 
 
 def test_contact_frame_needs_the_affordance():

@@ -13,7 +13,7 @@ from artibench.datasets.lerobot_io import load_dataset
 from artibench.datasets.sidecar import read_affordance
 from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion import make_config
-from artibench.models.artidiffusion.processor import resample_trajectory
+from artibench.models.artidiffusion.processor import crop_centers, crop_points, resample_trajectory
 from artibench.models.policy_dataset import PolicyDataset, SampleCache, _FramesOnly, delta_timestamps
 
 
@@ -42,6 +42,23 @@ def test_items_are_lerobot_windows_with_the_episode_affordance(generated):
     np.testing.assert_allclose(item[F.AFFORDANCE_TRAJECTORY].numpy(), resample_trajectory(aff["trajectory"], 8))
     norm = data.normalization()
     np.testing.assert_allclose(norm.action_max, raw.meta.stats[F.ACTION]["max"], rtol=1e-6)
+
+
+def test_a_cropped_window_is_the_neighbourhood_the_model_reads(generated):
+    """With ``crop_radius`` each frame's cloud is cut, from all stored points, to those near the episode's
+    contact point and trajectory: what the model's own crop gives on the full stored cloud."""
+    home, summary = generated
+    cfg = make_config("artidiffusion", "tiny", n_obs_steps=2, crop_radius=0.2)
+    data = PolicyDataset(summary.dataset_path, home, cfg)
+    raw = load_dataset(summary.dataset_path, "artibench/x")
+    item = data[5]
+    assert item[F.OBS_POINTCLOUD].shape == (2, cfg.n_points * 6)
+    centers = crop_centers(item[F.AFFORDANCE_CONTACT], item[F.AFFORDANCE_TRAJECTORY])
+    want = crop_points(raw[5][F.OBS_POINTCLOUD], centers, 0.2, cfg.n_points).flatten()
+    assert torch.equal(item[F.OBS_POINTCLOUD][1], want)
+    xyz = item[F.OBS_POINTCLOUD][1].reshape(-1, 6)[:, :3]
+    assert torch.cdist(xyz, centers).amin(dim=-1).max() <= 0.2 + 1e-6  # the scene holds points that near
+    assert not torch.equal(item[F.OBS_POINTCLOUD][1], raw[5][F.OBS_POINTCLOUD][: cfg.n_points * 6])
 
 
 def test_windows_match_stock_lerobot_on_an_episode_subset(generated):

@@ -36,6 +36,11 @@ class ArtiDiffusionConfig:
     # (in CONTACT_SCALE units), so the condition says where the target part is relative to the hand.
     # artidiffusion only; checkpoints from before the field existed load as False
     contact_frame: bool = False
+    # > 0: PointNet reads only the stored points within this many metres of the contact point or a
+    # trajectory waypoint (the first n_points of them, processor.crop_points), in training and at
+    # inference, so what stands beside the object (the held-out L0 scenes' distractors) is left out
+    # of the condition. 0: the whole cloud's prefix. artidiffusion only; older checkpoints load as 0
+    crop_radius: float = 0.0
     # what a chunk's actions are: "joint" (the stored joint targets + gripper, action_dim wide), "tcp"
     # (the hand's target pose + gripper, TCP_ACTION_DIM wide, models/tcp_actions.py: converted from the
     # stored joint targets by forward kinematics for training and back by inverse kinematics at inference)
@@ -92,6 +97,9 @@ class ArtiDiffusionConfig:
              f"traj_dim={self.traj_dim} must be a multiple of traj_heads={self.traj_heads}")
         need(self.use_affordance or not self.contact_frame,
              "contact_frame=True needs use_affordance=True (the dp baseline has no contact point)")
+        need(self.crop_radius >= 0, f"crop_radius must be >= 0 metres, got {self.crop_radius!r}")
+        need(self.use_affordance or self.crop_radius == 0,
+             "crop_radius > 0 needs use_affordance=True (the dp baseline has no contact point)")
         need(self.action_space in ACTION_SPACES,
              f"action_space={self.action_space!r} is not one of {sorted(ACTION_SPACES)}")
         need(self.num_inference_steps <= self.num_train_timesteps,
@@ -158,7 +166,8 @@ def make_config(policy: str, preset: str = "default", **overrides) -> ArtiDiffus
     if preset not in PRESETS:
         raise ValueError(f"unknown model preset {preset!r}; known: {sorted(PRESETS)}")
     base = replace(PRESETS[preset], use_affordance=POLICIES[policy],
-                   contact_frame=PRESETS[preset].contact_frame and POLICIES[policy])
+                   contact_frame=PRESETS[preset].contact_frame and POLICIES[policy],
+                   crop_radius=PRESETS[preset].crop_radius if POLICIES[policy] else 0.0)
     return replace(base, **overrides)
 
 

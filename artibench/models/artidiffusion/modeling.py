@@ -12,6 +12,8 @@ Batch contract (``compute_loss`` and ``sample_actions``), tensors float32:
     affordance.contact_point (B, 3)           artidiffusion only
     affordance.trajectory    (B, L, 3)        artidiffusion only
 
+With ``crop_radius`` > 0 PointNet reads the stored points within that radius of the contact point or
+a trajectory waypoint (``processor.crop_points``) instead of the cloud's first N.
 With ``contact_frame`` PointNet reads (B·To, N, 9) = xyz + rgb + (xyz − contact) / CONTACT_SCALE and
 the state MLP Ds + 3 inputs, the last three (tcp − contact) / CONTACT_SCALE.
 
@@ -36,7 +38,13 @@ from torch import Tensor, nn
 from artibench.datasets import features as F_
 from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
 from artibench.models.artidiffusion.encoders import PointNetEncoder, TrajectoryEncoder, mlp
-from artibench.models.artidiffusion.processor import MinMaxNormalizer, affordance_arrays, first_points
+from artibench.models.artidiffusion.processor import (
+    MinMaxNormalizer,
+    affordance_arrays,
+    crop_centers,
+    crop_points,
+    first_points,
+)
 from artibench.models.relative_actions import to_absolute
 from artibench.models.tcp_actions import kinematics, tcp_to_joint
 
@@ -89,7 +97,12 @@ class ArtiDiffusionPolicy(nn.Module):
         B, To = state.shape[:2]
         if To != cfg.n_obs_steps:
             raise ValueError(f"{F_.OBS_STATE} has {To} observation steps; the model expects {cfg.n_obs_steps}")
-        cloud = first_points(batch[F_.OBS_POINTCLOUD], cfg.n_points)  # (B, To, N, 6)
+        if cfg.crop_radius > 0:  # around the part's path (idempotent on a window the dataset cropped)
+            centers = crop_centers(batch[F_.AFFORDANCE_CONTACT], batch[F_.AFFORDANCE_TRAJECTORY])  # (B, L+1, 3)
+            cloud = crop_points(batch[F_.OBS_POINTCLOUD], centers[:, None].expand(B, To, -1, 3), cfg.crop_radius,
+                                cfg.n_points)
+        else:
+            cloud = first_points(batch[F_.OBS_POINTCLOUD], cfg.n_points)  # (B, To, N, 6)
         if cfg.contact_frame:
             contact = batch[F_.AFFORDANCE_CONTACT][:, None]  # (B, 1, 3)
             tcp = batch[F_.OBS_STATE][..., TCP_XYZ]  # (B, To, 3), world frame (not normalised)

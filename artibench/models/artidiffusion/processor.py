@@ -53,6 +53,33 @@ def first_points(cloud: Tensor, n_points: int) -> Tensor:
     return cloud[..., :n_points, :]
 
 
+def crop_points(cloud: Tensor, centers: Tensor, radius: float, n_points: int) -> Tensor:
+    """(…, M, 6) or flat (…, M * 6), ``centers`` (…, K, 3) → (…, n_points, 6): the points within
+    ``radius`` metres of any centre, the first ``n_points`` of them in stored order.
+
+    Stored clouds are farthest-point ordered, so the points kept are a well-spread subset of the
+    region. Fewer than ``n_points`` inside: they repeat cyclically (PointNet's max-pool is blind to
+    repeats); none inside: the point nearest a centre repeats. The result is idempotent, so a window
+    cropped once when a dataset reads it crops to itself again in the model.
+    """
+    if cloud.shape[-1] != 6:
+        cloud = cloud.reshape(*cloud.shape[:-1], -1, 6)
+    dist = torch.cdist(cloud[..., :3], centers).amin(dim=-1)  # (…, M)
+    inside = dist <= radius
+    # a stable sort on "outside" lists the inside points first, each in its stored order
+    order = torch.sort((~inside).to(torch.uint8), dim=-1, stable=True).indices
+    count = inside.sum(dim=-1, keepdim=True)  # (…, 1)
+    slot = torch.arange(n_points, device=cloud.device) % count.clamp(min=1)  # (…, n_points)
+    idx = torch.where(count > 0, torch.gather(order, -1, slot), dist.argmin(dim=-1, keepdim=True))
+    return torch.gather(cloud, -2, idx[..., None].expand(*idx.shape, 6))
+
+
+def crop_centers(contact: Tensor, trajectory: Tensor) -> Tensor:
+    """(…, 3) contact point and (…, L, 3) post-contact trajectory → (…, L + 1, 3): where the part is
+    over the motion, the centres ``crop_points`` keeps the cloud around."""
+    return torch.cat([contact[..., None, :], trajectory], dim=-2)
+
+
 def resample_trajectory(trajectory: np.ndarray, n: int) -> np.ndarray:
     """(K, 3) waypoints → (n, 3) evenly spaced by arc length (K ≥ 1; a single point repeats)."""
     traj = np.asarray(trajectory, dtype=np.float64).reshape(-1, 3)
