@@ -58,7 +58,7 @@ class TrainConfig:
     num_inference_steps: int | None = None  # model override: DDIM steps at inference
     n_points: int | None = None  # model override: points fed to PointNet
     contact_frame: bool | None = None  # model override: cloud and hand offsets from the contact point
-    crop_radius: float | None = None  # model override: PointNet reads only points this near the contact point (m)
+    crop_radius: float | None = None  # model override: PointNet reads only points this near the part's path (m; 0: all)
     # model override: joint (predict joint targets) | tcp (the hand's target pose too; IK at inference)
     # | delta (joint targets as offsets from the current joints)
     action_space: Literal["joint", "tcp", "delta"] | None = None

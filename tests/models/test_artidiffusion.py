@@ -1,5 +1,7 @@
 """ArtiDiffusion's contracts: config validation, shapes, deterministic DDIM, the dp baseline."""
 
+import json
+
 import numpy as np
 import pytest
 import torch
@@ -188,6 +190,18 @@ def test_crop_radius_hides_points_outside_it():
         make_config("dp", "tiny", crop_radius=0.3)
     with pytest.raises(ValueError, match="crop_radius must be >= 0"):
         make_config("artidiffusion", "tiny", crop_radius=-0.1)
+
+
+def test_default_preset_crops_and_old_checkpoints_read_the_whole_cloud():
+    """The default artidiffusion reads the part's neighbourhood (0.3 m), dp the whole cloud, and a
+    config stored before ``crop_radius`` existed loads with the whole cloud it was trained on."""
+    assert make_config("artidiffusion").crop_radius == 0.3
+    assert make_config("dp").crop_radius == 0.0
+    assert make_config("artidiffusion", crop_radius=0.0).crop_radius == 0.0
+    stored = json.loads(make_config("artidiffusion").to_json())
+    assert ArtiDiffusionConfig.from_dict(stored).crop_radius == 0.3
+    del stored["crop_radius"]
+    assert ArtiDiffusionConfig.from_dict(stored).crop_radius == 0.0
 
 
 def test_contact_frame_needs_the_affordance():

@@ -6,8 +6,9 @@ One config describes both policies of the paper's comparison:
   * ``dp`` (``use_affordance=False``): the same network without the two affordance encoders — the
     diffusion-policy baseline the paper compares against.
 
-Presets (``PRESETS``): ``default`` trains to a useful policy on CPU within an hour on ArtiBench-S's
-training set; ``tiny`` is for tests (seconds per hundred steps).
+Presets (``PRESETS``): ``default`` trains to a useful policy on CPU within an hour or two on
+ArtiBench-S's training set, reading the cloud within 0.3 m of the part's path (``crop_radius``);
+``tiny`` is for tests (seconds per hundred steps) and reads the whole cloud.
 """
 
 from __future__ import annotations
@@ -148,7 +149,10 @@ ACTION_SPACES: dict[str, int | None] = {"joint": None, "tcp": TCP_ACTION_DIM, "d
 
 #: named model sizes; ``policy`` (artidiffusion | dp) is applied on top with ``make_config``
 PRESETS: dict[str, ArtiDiffusionConfig] = {
-    "default": ArtiDiffusionConfig(),
+    # the part's neighbourhood only: held out it opened 14/32 against the whole cloud's 11/32 over two
+    # training seeds (docs/BENCHMARKS.md, "The policy's cloud cropped"); the field's own default stays
+    # 0 so checkpoints stored before it existed still load as the whole cloud
+    "default": ArtiDiffusionConfig(crop_radius=0.3),
     "tiny": ArtiDiffusionConfig(
         horizon=8, n_action_steps=4, n_points=128, traj_len=8, pointnet_dims=(32, 64), state_dims=(32,),
         contact_dims=(32,), traj_dim=32, traj_layers=1, traj_heads=2, down_dims=(32, 64), kernel_size=3,
