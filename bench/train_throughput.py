@@ -27,7 +27,7 @@ from artibench.datasets.store import DataRoot
 from artibench.models.artidiffusion import make_config
 from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy
 from artibench.models.policy_dataset import PolicyDataset, SampleCache
-from artibench.pipelines.train import EpochSampler
+from artibench.pipelines.train import EpochSampler, make_optimizer
 
 
 def steps_time(policy, opt, batches, steps: int) -> float:
@@ -91,7 +91,7 @@ def measure(cfg, data: PolicyDataset, real, b: int, args: argparse.Namespace) ->
     """Step time with one cached batch and with ``real``'s batches, for batch size ``b``."""
     torch.manual_seed(0)
     policy = ArtiDiffusionPolicy(cfg, data.normalization())
-    opt = torch.optim.AdamW(policy.parameters(), lr=1e-4)
+    opt = make_optimizer(policy, lr=1e-4, weight_decay=1e-6)  # what `artibench train` steps with
     cached_batch = next(real)
     t0 = time.perf_counter()
     for _ in range(3):

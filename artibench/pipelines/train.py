@@ -202,6 +202,15 @@ def _to_device(batch: dict, device: str) -> dict:
     return {k: v.to(device) if isinstance(v, torch.Tensor) else v for k, v in batch.items()}
 
 
+def make_optimizer(policy: torch.nn.Module, lr: float, weight_decay: float) -> torch.optim.AdamW:
+    """AdamW with Diffusion Policy's betas, on torch's fused kernel: the same update as the default
+    ``foreach`` one, 28 → 7 ms a step for the default model on 2 CPU cores (docs/BENCHMARKS.md,
+    "The fused optimizer"). A resumed run keeps the kernel it was started with: ``load_state_dict``
+    restores the stored param group's ``fused`` flag."""
+    return torch.optim.AdamW(policy.parameters(), lr=lr, betas=(0.95, 0.999), eps=1e-8, weight_decay=weight_decay,
+                             fused=True)
+
+
 def _make_ema(policy: torch.nn.Module, state: dict | None):
     """diffusers' ``EMAModel`` over the policy's parameters (Diffusion Policy's settings), restored from
     ``state`` when resuming."""
@@ -298,8 +307,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
     repeats = sample_repeats(data.sample_variations(), oversample) if oversample else None
     torch.manual_seed(cfg.seed)
     policy = ArtiDiffusionPolicy(model_cfg, data.normalization()).to(cfg.device)
-    optimizer = torch.optim.AdamW(policy.parameters(), lr=cfg.lr, betas=(0.95, 0.999), eps=1e-8,
-                                  weight_decay=cfg.weight_decay)
+    optimizer = make_optimizer(policy, cfg.lr, cfg.weight_decay)
     lr_sched = get_scheduler("cosine", optimizer, num_warmup_steps=cfg.warmup_steps, num_training_steps=cfg.steps)
     start = 0
     if cfg.resume:

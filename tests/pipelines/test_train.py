@@ -193,6 +193,7 @@ def test_ema_checkpoints_hold_the_average_and_leave_training_unchanged(home):
     state = load_train_state(averaged.run_dir)
     assert json.loads((averaged.run_dir / "train_config.json").read_text())["train"]["ema"] is True
     assert "ema" not in load_train_state(plain.run_dir) and state["ema"]["optimization_step"] == 12
+    assert state["optimizer"]["param_groups"][0]["fused"] is True, "training steps on the fused AdamW kernel"
     assert all((state["model"][k] == raw[k]).all() for k in raw), "averaging changed the trained weights"
     avg = load_file(str(averaged.checkpoint / "model.safetensors"))
     names = [n for n, _ in load_policy(averaged.checkpoint).named_parameters()]
