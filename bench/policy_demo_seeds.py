@@ -3,7 +3,7 @@
     python bench/policy_demo_seeds.py --home H --checkpoint RUN [--dataset artibench-s/train]
                                       [--suite artibench-s] [--episodes 2] [--max-steps 200] [--only PATTERN ...]
                                       [--sampler ddim|ddpm] [--num-steps K] [--n-action-steps N]
-                                      [--held-out [--split-seed 0]]
+                                      [--held-out [--split-seed 0]] [--lead-gain G]
 
 ``bench/policy_fit.py`` asks whether the policy reproduces its training frames open loop; this asks
 whether it succeeds closed loop on the very scenes it was trained on: the first ``--episodes`` demos
@@ -31,7 +31,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from artibench.agent.controllers import PolicyController, oracle_affordance
+from artibench.agent.controllers import DEFAULT_LEAD_GAIN, PolicyController, oracle_affordance
 from artibench.datasets import features as F
 from artibench.datasets.splits import build_manifest
 from artibench.datasets.store import DataRoot
@@ -103,6 +103,8 @@ def main() -> None:
     ap.add_argument("--held-out", action="store_true",
                     help="unseen seeds of the training variations instead of the demos' own")
     ap.add_argument("--split-seed", type=int, default=0, help="the dataset's split seed (with --held-out)")
+    ap.add_argument("--lead-gain", type=float, default=DEFAULT_LEAD_GAIN,
+                    help="the controller's gain on the arm's targets (1: as predicted, as before 2026-12-21)")
     args = ap.parse_args()
 
     torch.set_num_threads(1)
@@ -117,7 +119,8 @@ def main() -> None:
     which = "held-out seeds of the training variations" if args.held_out else "the demos' own seeds"
     recorder = RecorderConfig(n_points=int(read_checkpoint_config(resolve_checkpoint(args.checkpoint))["meta"]
                                            .get("cloud_points", 1024)))
-    print(f"checkpoint {args.checkpoint}; dataset {args.dataset}; {sum(map(len, scenes.values()))} scenes: {which}")
+    print(f"checkpoint {args.checkpoint}; dataset {args.dataset}; {sum(map(len, scenes.values()))} scenes: {which}; "
+          f"lead gain {args.lead_gain}")
     wins = total = 0
     for variation, seeds in scenes.items():
         spec = task_spec_for(suite, suite.variations[variation])
@@ -125,7 +128,7 @@ def main() -> None:
         oracle = oracle_affordance(spec)
         controller = MeasuredController(policy, oracle if policy.config.use_affordance else None, recorder,
                                         args.max_steps, sampler=args.sampler, num_steps=args.num_steps,
-                                        oracle=oracle)
+                                        oracle=oracle, lead_gain=args.lead_gain)
         for seed in seeds:
             ep = record_episode(env, controller, seed, spec.variation, spec.level, recorder)
             approach = (np.linalg.norm(np.asarray(ep.frames[F.OBS_STATE])[:, TCP_XYZ] - controller.contact,

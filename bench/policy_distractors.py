@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import fnmatch
+import json
 from pathlib import Path
 
 import numpy as np
@@ -32,6 +33,7 @@ from artibench.envs.factory import make_env
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.suite_envs import task_spec_for
 from artibench.models.checkpoint import read_checkpoint_config, resolve_checkpoint
+from artibench.pipelines.results import as_ran
 
 
 def placement_offset(env) -> tuple[float, float, float]:
@@ -71,12 +73,16 @@ def main() -> None:
     with root.catalog(read_only=True) as cat:
         rows = cat.con.execute("SELECT variation, seed, success, failure_reason FROM episodes "
                        "WHERE run_id = ? AND level = 'L0' ORDER BY variation, seed", [args.run]).fetchall()
+        stored = cat.con.execute("SELECT config FROM runs WHERE run_id = ?", [args.run]).fetchall()
+    # rerun as the run ran: its lead gain (1 for runs stored before the setting existed)
+    lead_gain = as_ran(json.loads(stored[0][0]) if stored else {})["lead_gain"]
     rows = [r for r in rows if any(fnmatch.fnmatch(r[0], p) for p in args.only)]
     if not rows:
         raise SystemExit(f"--run {args.run!r}: no L0 episodes matching {args.only} in {root.catalog_path}")
     ckpt = resolve_checkpoint(args.checkpoint)
     recorder = RecorderConfig(n_points=int(read_checkpoint_config(ckpt)["meta"].get("cloud_points", 1024)))
-    ctx = AgentContext(checkpoint=ckpt, recorder=recorder, max_steps=args.max_steps, affordance="oracle")
+    ctx = AgentContext(checkpoint=ckpt, recorder=recorder, max_steps=args.max_steps, affordance="oracle",
+                       lead_gain=lead_gain)
     train = suite.placements["train"]
     print(f"run {args.run}; checkpoint {ckpt}; {len(rows)} L0 episodes; training range x ±{train.xy[0] * 100:.0f} cm, "
           f"y ±{train.xy[1] * 100:.0f} cm, yaw ±{train.yaw_deg:.0f}°")

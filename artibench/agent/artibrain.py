@@ -116,6 +116,9 @@ class ArtiBrainConfig:
     transfer: TransferConfig = field(default_factory=TransferConfig)
     geo: GeoKeyframeConfig = field(default_factory=GeoKeyframeConfig)
     ablate: tuple[str, ...] = ()
+    # the policy's arm targets, from the current joints (PolicyController): 1, as ArtiBrain was measured; the
+    # policy alone runs at DEFAULT_LEAD_GAIN
+    lead_gain: float = 1.0
 
     def __post_init__(self) -> None:
         if self.reasoner not in REASONERS:
@@ -155,7 +158,8 @@ class ArtiBrainController:
         self.reasoner = make_reasoner(cfg.reasoner, suite)
         self.budget = max(1, max_steps // (cfg.retries + 1))  # frames per attempt of an articulated step
         self.policy_ctl = None if policy is None else PolicyController(
-            policy, lambda env: self.current, recorder, max_steps=10**9, name="artidiffusion")
+            policy, lambda env: self.current, recorder, max_steps=10**9, name="artidiffusion",
+            lead_gain=cfg.lead_gain)
         # a memory entry's primitive, by its task (a chain's entry holds its opening step)
         self._primitives = {tid: t.steps[0].primitive for tid, t in suite.tasks.items()}
         self.instruction = ""

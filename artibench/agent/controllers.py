@@ -32,6 +32,23 @@ def oracle_affordance(spec) -> Callable:
 
 AFFORDANCE_SOURCES: dict[str, Callable] = {"oracle": oracle_affordance}
 
+#: How far past the policy's arm targets the controller commands, from the current joints. The
+#: demonstrations' joint targets lead the arm by the PD controller's lag (a median 0.15 rad while it
+#: moves), and every trained policy measured under-predicts that lead by 11–20 % (docs/BENCHMARKS.md,
+#: "Relative actions"): it approaches too slowly and closes the gripper short of the handle. 1.2 ≈
+#: 1 / 0.85 restores it; on unseen scenes of the training variations the default checkpoints then
+#: opened 24 of 36 parts against 18 (docs/BENCHMARKS.md, "A lead gain on the arm's targets").
+DEFAULT_LEAD_GAIN = 1.2
+
+
+def lead(action: np.ndarray, joints: np.ndarray, gain: float) -> np.ndarray:
+    """``action`` (8,: 7 Panda joint targets + gripper) with its arm targets moved to
+    ``joints + gain · (targets − joints)``; the gripper command is left as it is. A new array."""
+    out = np.array(action, dtype=np.float32, copy=True)
+    arm = np.asarray(joints, dtype=np.float32)[:7]
+    out[:7] = arm + gain * (out[:7] - arm)
+    return out
+
 
 class PolicyController:
     """Drives an env with a policy; the ``Controller`` protocol of ``record_episode``.
@@ -42,12 +59,18 @@ class PolicyController:
         recorder: the cloud settings (the same as the training dataset's, so inputs match).
         max_steps: frames before the controller gives up.
         sampler / num_steps: the denoising schedule of ``predict_action``.
+        lead_gain: each executed arm target is ``q + lead_gain · (target − q)`` from the frame's
+            joints ``q`` (``DEFAULT_LEAD_GAIN``; 1.0 executes the policy's targets as predicted).
     """
 
     def __init__(self, policy, affordance: Callable | None, recorder: RecorderConfig, max_steps: int,
-                 sampler: str = "ddim", num_steps: int | None = None, name: str = "policy"):
+                 sampler: str = "ddim", num_steps: int | None = None, name: str = "policy",
+                 lead_gain: float = DEFAULT_LEAD_GAIN):
+        if not 0.0 < lead_gain <= 3.0:
+            raise ValueError(f"PolicyController.lead_gain must be in (0, 3], got {lead_gain!r}")
         self.policy, self.affordance_source, self.recorder = policy, affordance, recorder
         self.max_steps, self.sampler, self.num_steps, self.name = max_steps, sampler, num_steps, name
+        self.lead_gain = float(lead_gain)
         self.chunk_ms: list[float] = []
         self.affordance: dict | None = None
 
@@ -71,7 +94,8 @@ class PolicyController:
             # a frame the next chunk's condition holds (the last n_obs_steps - 1 before it): the
             # training windows are consecutive frames; fusing only these saves the other frames' fusion
             self.policy.observe(self._observation(obs))
-        return self.queue.pop(0)
+        action = self.queue.pop(0)
+        return action if self.lead_gain == 1.0 else lead(action, robot_state(obs), self.lead_gain)
 
     def _observation(self, obs: dict) -> dict:
         return {F.OBS_STATE: robot_state(obs),
@@ -80,5 +104,5 @@ class PolicyController:
     def summary(self) -> dict:
         """The sidecar's plan (one policy step over the whole episode) and the affordance it was given."""
         plan = {"phases": {f"{self.name} ({self.sampler})": 0}, "controller": self.name, "sampler": self.sampler,
-                "chunk_ms": [round(x, 2) for x in self.chunk_ms]}
+                "lead_gain": self.lead_gain, "chunk_ms": [round(x, 2) for x in self.chunk_ms]}
         return {"plan": plan, "affordance": dict(self.affordance or {})}

@@ -49,11 +49,12 @@ class AgentSetup:
     memory_scope: str = "run"
     place_open: float | None = DEFAULT_PLACE_OPEN
     rerank: int = DEFAULT_RERANK
+    lead_gain: float | None = None  # EvalConfig resolves it per agent
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
                            recorder=RecorderConfig(n_points=self.n_points), max_steps=self.max_steps,
-                           affordance=self.affordance)
+                           affordance=self.affordance, lead_gain=self.lead_gain)
         ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
                           retries=self.retries, reasoner=self.reasoner, motion=self.motion,
                           approach_to=self.approach_to, memory_scope=self.memory_scope, run_id=self.run_id,

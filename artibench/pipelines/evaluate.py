@@ -26,6 +26,7 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
+from artibench.agent.controllers import DEFAULT_LEAD_GAIN
 from artibench.agent.registry import (
     AGENTS,
     APPROACH_TARGETS,
@@ -60,7 +61,7 @@ ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "mem
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
                   "rerank", "suite", "seeds", "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps",
-                  "n_points")
+                  "n_points", "lead_gain")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
@@ -93,6 +94,10 @@ class EvalConfig:
     only: tuple[str, ...] = ()  # restrict to these variation ids
     checkpoint: Path | None = None  # for --agent policy: a run or checkpoint directory
     affordance: str = "oracle"  # where a policy-alone run's affordance comes from
+    # a policy's executed arm targets are q + lead_gain · (target − q) from the frame's joints q (1: as
+    # predicted, as every run before 2026-12-21); None: agent.controllers.DEFAULT_LEAD_GAIN for --agent policy,
+    # 1 for artibrain, whose policy motion is measured at 1 only
+    lead_gain: float | None = None
     max_steps: int = 200  # frames before an episode counts as failed
     n_points: int | None = None  # fused cloud size; default the checkpoint's, else 1024
     run_id: str | None = None  # default: eval-<agent>-<UTC time>
@@ -117,6 +122,10 @@ class EvalConfig:
             raise ValueError(f"EvalConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
         if self.place_open is not None and not 0.0 < self.place_open <= 1.0:
             raise ValueError(f"EvalConfig.place_open must be in (0, 1] or None, got {self.place_open!r}")
+        if self.lead_gain is None:
+            self.lead_gain = DEFAULT_LEAD_GAIN if self.agent == "policy" else 1.0
+        if not 0.0 < self.lead_gain <= 3.0:
+            raise ValueError(f"EvalConfig.lead_gain must be in (0, 3], got {self.lead_gain!r}")
         if self.rerank < 1:
             raise ValueError(f"EvalConfig.rerank must be >= 1, got {self.rerank!r}")
         if self.memory_scope not in MEMORY_SCOPES:
@@ -223,8 +232,10 @@ def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ..
     # a run from before a setting existed is compared as it ran then
     stored, now = as_ran(json.loads(rows[0][0])), json.loads(json.dumps(asdict(cfg), default=str))
     defaults = {f.name: f.default for f in fields(EvalConfig)}
-    # another agent ignores artibrain's settings: they do not split its run
-    keys = [k for k in EPISODE_FIELDS if cfg.agent == "artibrain" or k not in ARTIBRAIN_ONLY]
+    # another agent ignores artibrain's settings, and the scripted expert the policy's lead gain: they do not
+    # split its run
+    keys = [k for k in EPISODE_FIELDS if (cfg.agent == "artibrain" or k not in ARTIBRAIN_ONLY)
+            and (cfg.agent != "expert" or k != "lead_gain")]
     diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in keys
             if json.loads(json.dumps(stored.get(k, defaults[k]), default=str)) != now[k]]
     if diff:
@@ -278,7 +289,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
                        recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
-                       cfg.memory_scope, cfg.place_open, cfg.rerank)
+                       cfg.memory_scope, cfg.place_open, cfg.rerank, cfg.lead_gain)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile

@@ -186,8 +186,9 @@ def write_results(table: ResultsTable, out_dir: Path, title: str) -> None:
 
 # ---------------------------------------------------------------------------- across runs
 #: how a run from before a setting existed ran (its stored config lacks the field, or holds None):
-#: artibrain acted by the policy alone, retrieved from every memory entry, ended each opening at its condition
-LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None, "rerank": 1}
+#: artibrain acted by the policy alone, retrieved from every memory entry, ended each opening at its condition;
+#: a policy executed its arm targets as predicted (lead gain 1)
+LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None, "rerank": 1, "lead_gain": 1.0}
 
 
 def as_ran(conf: dict) -> dict:
@@ -266,7 +267,9 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --checkpoint {conf['checkpoint']}" if conf.get("checkpoint") else "")
                    + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
-                   + _artibrain_flags(conf) + f" --max-steps {conf.get('max_steps', 200)}"
+                   + _artibrain_flags(conf)
+                   + (f" --lead-gain {as_ran(conf)['lead_gain']}" if conf["agent"] != "expert" else "")
+                   + f" --max-steps {conf.get('max_steps', 200)}"
                    + (f" --affordance {conf['affordance']}" if conf.get("affordance", "oracle") != "oracle" else "")
                    + (f" --n-points {conf['n_points']}" if conf.get("n_points") else "")
                    + f" --run-id {run_id}")

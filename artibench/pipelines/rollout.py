@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 from tqdm.auto import tqdm
 
-from artibench.agent.controllers import AFFORDANCE_SOURCES, PolicyController
+from artibench.agent.controllers import AFFORDANCE_SOURCES, DEFAULT_LEAD_GAIN, PolicyController
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import episode_features
@@ -58,6 +58,8 @@ class RolloutConfig:
     affordance: str = "oracle"  # where an artidiffusion policy's affordance comes from
     sampler: str = "ddim"
     num_steps: int | None = None  # denoising steps (default: the checkpoint's num_inference_steps)
+    # executed arm targets are q + lead_gain · (target − q) from the frame's joints (1: as predicted)
+    lead_gain: float = DEFAULT_LEAD_GAIN
     run_id: str | None = None  # default: rollout-<train run>-<UTC time>; the dataset is rollouts/<run_id>
     resume: bool = False  # add the missing seeds to an existing rollout run
     home: Path | None = None  # data root; default: the one holding the checkpoint, else $ARTIBENCH_HOME
@@ -72,6 +74,8 @@ class RolloutConfig:
             raise ValueError("RolloutConfig.resume needs the run_id of the rollout run to continue")
         if self.run_id is not None:
             validate_name(f"rollouts/{self.run_id.lower()}")
+        if not 0.0 < self.lead_gain <= 3.0:
+            raise ValueError(f"RolloutConfig.lead_gain must be in (0, 3], got {self.lead_gain!r}")
         if self.affordance not in AFFORDANCE_SOURCES:
             raise ValueError(f"RolloutConfig.affordance={self.affordance!r} is not one of {sorted(AFFORDANCE_SOURCES)}")
         get_task(self.task)  # KeyError naming the task
@@ -139,9 +143,10 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
     policy = load_policy(ckpt)
     source = AFFORDANCE_SOURCES[cfg.affordance](spec) if policy.config.use_affordance else None
     name = policy.config.policy_name
-    controller = PolicyController(policy, source, recorder, cfg.max_steps, cfg.sampler, cfg.num_steps, name)
+    controller = PolicyController(policy, source, recorder, cfg.max_steps, cfg.sampler, cfg.num_steps, name,
+                                  lead_gain=cfg.lead_gain)
     seeds = range(cfg.seed_start, cfg.seed_start + cfg.episodes)
-    meta = {"checkpoint": str(ckpt), "affordance": cfg.affordance, "sampler": cfg.sampler}
+    meta = {"checkpoint": str(ckpt), "affordance": cfg.affordance, "sampler": cfg.sampler, "lead_gain": cfg.lead_gain}
     rows = []
     with store:
         with root.catalog() as catalog:  # held only around writes, not while the policy runs

@@ -1,6 +1,7 @@
 """The policy controller gives a multi-frame policy the consecutive frames its training windows held."""
 
 import numpy as np
+import pytest
 import torch
 
 from artibench.agent.controllers import PolicyController
@@ -47,3 +48,30 @@ def test_the_condition_of_every_chunk_holds_the_frames_just_before_it():
     for chunk, t in ((1, 4), (2, 8)):
         np.testing.assert_array_equal(np.stack(conditions[chunk]), np.stack(states[t - 2: t + 1]))
     assert not np.array_equal(states[3], states[4])  # the arm moved: the frames are told apart
+
+
+def test_the_lead_gain_pushes_the_arm_targets_past_the_policys_and_leaves_the_gripper():
+    """Two controllers on the same frame and the same deterministic chunk: with gain g the arm's
+    targets are ``q + g (target − q)`` from the frame's joints, the gripper command is the policy's,
+    the sidecar's plan records g, and a gain outside (0, 3] is refused, naming the field."""
+    cfg = make_config("dp", "tiny")
+    torch.manual_seed(0)
+    policy = ArtiDiffusionPolicy(cfg, NORM).eval()
+    env = make_env(get_task("open_drawer"))
+    try:
+        obs, _ = env.reset(seed=0)
+        actions = {}
+        for gain in (1.0, 1.5):
+            ctl = PolicyController(policy, None, RecorderConfig(n_points=cfg.n_points), max_steps=9, lead_gain=gain)
+            ctl.reset(env.unwrapped)
+            actions[gain] = np.asarray(ctl.act(0, obs), dtype=np.float64)
+            assert ctl.summary()["plan"]["lead_gain"] == gain
+    finally:
+        env.close()
+    q = robot_state(obs)[:7].astype(np.float64)
+    assert np.abs(actions[1.0][:7] - q).max() > 1e-3  # the policy's targets differ from the joints
+    np.testing.assert_allclose(actions[1.5][:7], q + 1.5 * (actions[1.0][:7] - q), atol=1e-5)
+    assert actions[1.5][7] == actions[1.0][7]
+    for bad in (0.0, -1.0, 4.0):
+        with pytest.raises(ValueError, match=r"PolicyController.lead_gain must be in \(0, 3\]"):
+            PolicyController(policy, None, RecorderConfig(n_points=cfg.n_points), max_steps=9, lead_gain=bad)

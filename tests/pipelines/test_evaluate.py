@@ -173,6 +173,26 @@ def test_a_run_stored_before_a_setting_existed_resumes_only_as_it_ran(tmp_path):
     assert levels == ("L4",) and codes == ["not recorded", code_version()]
 
 
+def test_a_run_stored_before_the_lead_gain_resumes_at_gain_1_and_the_expert_ignores_it(tmp_path):
+    from artibench.pipelines.evaluate import resumed
+
+    root = DataRoot(tmp_path / "home")
+    runs = {"pol": EvalConfig(agent="policy", checkpoint="c", levels=("L0",), run_id="pol", home=root.path),
+            "exp": EvalConfig(agent="expert", levels=("L0",), run_id="exp", home=root.path)}
+    with root.catalog() as c:
+        for run_id, cfg in runs.items():  # as runs before 2026-12-21 stored them: no lead_gain
+            stored = {k: v for k, v in json.loads(json.dumps(asdict(cfg), default=str)).items() if k != "lead_gain"}
+            c.start_run(run_id, "eval", json.dumps(stored), f"runs/{run_id}")
+    with pytest.raises(ValueError, match=r"lead_gain \(stored 1.0, now 1.2\)"):
+        resumed(replace(runs["pol"], resume=True), root, "pol")
+    assert resumed(replace(runs["pol"], resume=True, lead_gain=1.0), root, "pol")[0] == ("L0",)
+    assert resumed(replace(runs["exp"], resume=True), root, "exp")[0] == ("L0",)
+    with pytest.raises(ValueError, match=r"EvalConfig.lead_gain must be in \(0, 3\], got 0"):
+        EvalConfig(lead_gain=0)
+    # the default: the policy alone at DEFAULT_LEAD_GAIN, artibrain's policy motion at 1 (as it was measured)
+    assert EvalConfig(agent="artibrain", checkpoint="c").lead_gain == 1.0 and runs["pol"].lead_gain == 1.2
+
+
 def test_a_policy_evaluation_stores_its_failures_for_inspection(trained, tmp_path):
     home = trained.parent.parent
     s = evaluate(EvalConfig(agent="policy", checkpoint=trained, levels=("L1",), seeds=1, episodes=1,
