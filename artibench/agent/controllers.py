@@ -44,7 +44,9 @@ DEFAULT_LEAD_GAIN = 1.2
 
 def lead(action: np.ndarray, joints: np.ndarray, gain: float) -> np.ndarray:
     """``action`` (8,: 7 Panda joint targets + gripper) with its arm targets moved to
-    ``joints + gain · (targets − joints)``; the gripper command is left as it is. A new array."""
+    ``joints + gain · (targets − joints)``; the gripper command is left as it is. A new array. A led
+    target may pass a joint's limit, where the simulator's limit holds the joint (not clipped: the
+    gain was measured so, docs/BENCHMARKS.md "A lead gain on the arm's targets")."""
     out = np.array(action, dtype=np.float32, copy=True)
     arm = np.asarray(joints, dtype=np.float32)[:7]
     out[:7] = arm + gain * (out[:7] - arm)

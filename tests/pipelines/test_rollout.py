@@ -38,7 +38,8 @@ def test_a_policy_in_another_action_space_stores_it_and_acts_through_joint_targe
                             progress=False, wandb_mode="disabled", action_space=space)).run_dir
     doc = read_checkpoint_config(run)
     assert doc["model"]["action_space"] == space and len(doc["normalization"]["action_min"]) == width
-    s = rollout(RolloutConfig(checkpoint=run, episodes=1, max_steps=8, progress=False))
+    # the targets as converted (lead gain 1): the controller's lead may push a target past a limit
+    s = rollout(RolloutConfig(checkpoint=run, episodes=1, max_steps=8, progress=False, lead_gain=1.0))
     (row,) = s.episodes
     assert row["frames"] == 8
     actions = np.stack([f[F.ACTION].numpy() for f in load_dataset(s.dataset_path, "artibench/x")])
