@@ -43,7 +43,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from artibench.agent.controllers import PolicyController
+from artibench.agent.controllers import PolicyController, check_lead_gain, default_lead_gain
 from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
 from artibench.agent.reasoner import REASONERS, SUCCESS, PlanStep, SceneObject, Ungroundable, make_reasoner
 from artibench.agent.registry import APPROACH_TARGETS, DEFAULT_PLACE_OPEN, DEFAULT_RERANK
@@ -118,7 +118,7 @@ class ArtiBrainConfig:
     ablate: tuple[str, ...] = ()
     # the policy's arm targets, from the current joints (PolicyController): 1, as ArtiBrain was measured; the
     # policy alone runs at DEFAULT_LEAD_GAIN
-    lead_gain: float = 1.0
+    lead_gain: float = default_lead_gain("artibrain")
 
     def __post_init__(self) -> None:
         if self.reasoner not in REASONERS:
@@ -134,6 +134,7 @@ class ArtiBrainConfig:
             raise ValueError(f"ArtiBrainConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
         if self.place_open is not None and not 0.0 < self.place_open <= 1.0:
             raise ValueError(f"ArtiBrainConfig.place_open must be in (0, 1] or None, got {self.place_open!r}")
+        check_lead_gain(self.lead_gain, "ArtiBrainConfig.lead_gain")
         if self.place_open_frames < 1:
             raise ValueError(f"ArtiBrainConfig.place_open_frames must be >= 1, got {self.place_open_frames!r}")
         if not self.approach_retract >= 0:

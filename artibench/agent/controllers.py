@@ -8,6 +8,7 @@ same shape.
 
 from __future__ import annotations
 
+import numbers
 import time
 from collections.abc import Callable
 
@@ -40,6 +41,23 @@ AFFORDANCE_SOURCES: dict[str, Callable] = {"oracle": oracle_affordance}
 #: variations against 18, and 18 of 32 held-out L0/L2 parts against 14 (docs/BENCHMARKS.md, "A lead
 #: gain on the arm's targets").
 DEFAULT_LEAD_GAIN = 1.2
+#: the gains a controller accepts: above 0 (0 would freeze the arm), at most 3 (beyond any measured use)
+LEAD_GAIN_RANGE = (0.0, 3.0)
+
+
+def check_lead_gain(gain: float, field: str) -> float:
+    """``gain`` as a float if it is in ``LEAD_GAIN_RANGE`` (low exclusive); else a ``ValueError``
+    naming ``field`` (e.g. ``"EvalConfig.lead_gain"``)."""
+    low, high = LEAD_GAIN_RANGE
+    if isinstance(gain, bool) or not isinstance(gain, numbers.Real) or not low < gain <= high:
+        raise ValueError(f"{field} must be in ({low:g}, {high:g}], got {gain!r}")
+    return float(gain)
+
+
+def default_lead_gain(agent: str) -> float:
+    """The gain an agent runs at when none is given: ``DEFAULT_LEAD_GAIN`` for the policy alone,
+    1.0 for every other agent (ArtiBrain's policy motion has only been measured at 1)."""
+    return DEFAULT_LEAD_GAIN if agent == "policy" else 1.0
 
 
 def lead(action: np.ndarray, joints: np.ndarray, gain: float) -> np.ndarray:
@@ -69,11 +87,9 @@ class PolicyController:
     def __init__(self, policy, affordance: Callable | None, recorder: RecorderConfig, max_steps: int,
                  sampler: str = "ddim", num_steps: int | None = None, name: str = "policy",
                  lead_gain: float = DEFAULT_LEAD_GAIN):
-        if not 0.0 < lead_gain <= 3.0:
-            raise ValueError(f"PolicyController.lead_gain must be in (0, 3], got {lead_gain!r}")
         self.policy, self.affordance_source, self.recorder = policy, affordance, recorder
         self.max_steps, self.sampler, self.num_steps, self.name = max_steps, sampler, num_steps, name
-        self.lead_gain = float(lead_gain)
+        self.lead_gain = check_lead_gain(lead_gain, "PolicyController.lead_gain")
         self.chunk_ms: list[float] = []
         self.affordance: dict | None = None
 

@@ -20,7 +20,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from artibench.agent.controllers import AFFORDANCE_SOURCES, DEFAULT_LEAD_GAIN, PolicyController
+from artibench.agent.controllers import AFFORDANCE_SOURCES, PolicyController, default_lead_gain
 from artibench.datasets.tasks import TaskSpec
 from artibench.envs.recorder import RecorderConfig
 from artibench.envs.registry import EXPERTS
@@ -34,8 +34,8 @@ class AgentContext:
     recorder: RecorderConfig = field(default_factory=RecorderConfig)
     max_steps: int = 200
     affordance: str = "oracle"
-    # the policy controller's gain on the arm's targets; None: DEFAULT_LEAD_GAIN for the policy alone,
-    # ArtiBrainConfig's (1) for artibrain
+    # the policy controller's gain on the arm's targets; None: controllers.default_lead_gain(agent)
+    # (DEFAULT_LEAD_GAIN for the policy alone, 1 for artibrain)
     lead_gain: float | None = None
     extras: dict = field(default_factory=dict)  # agent-specific inputs (suite, root, …)
     cache: dict = field(default_factory=dict)
@@ -59,7 +59,7 @@ def _policy(ctx: AgentContext, spec: TaskSpec):
     policy = ctx.policy()
     source = AFFORDANCE_SOURCES[ctx.affordance](spec) if policy.config.use_affordance else None
     return PolicyController(policy, source, ctx.recorder, ctx.max_steps, name=policy.config.policy_name,
-                            lead_gain=DEFAULT_LEAD_GAIN if ctx.lead_gain is None else ctx.lead_gain)
+                            lead_gain=default_lead_gain("policy") if ctx.lead_gain is None else ctx.lead_gain)
 
 
 def _artibrain(ctx: AgentContext, spec: TaskSpec):
@@ -88,7 +88,7 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
                           rerank=int(ctx.extras.get("rerank", DEFAULT_RERANK)),
                           memory_run=ctx.extras.get("run_id") if ctx.extras.get("memory_scope") == "run" else None,
                           k=max(3, int(ctx.extras.get("retries", 1)) + 1),
-                          **({} if ctx.lead_gain is None else {"lead_gain": ctx.lead_gain}))
+                          lead_gain=default_lead_gain("artibrain") if ctx.lead_gain is None else ctx.lead_gain)
     return ArtiBrainController(policy, cfg, suite, scene, {p.id: p.joint for p in inst.parts}, spec.articulation,
                                ctx.extras["root"], ctx.cache["embedder"], ctx.recorder, ctx.max_steps,
                                expert=spec.expert)

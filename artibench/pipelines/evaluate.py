@@ -26,7 +26,7 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from artibench.agent.controllers import DEFAULT_LEAD_GAIN
+from artibench.agent.controllers import check_lead_gain, default_lead_gain
 from artibench.agent.registry import (
     AGENTS,
     APPROACH_TARGETS,
@@ -122,10 +122,8 @@ class EvalConfig:
             raise ValueError(f"EvalConfig.approach_to={self.approach_to!r} is not {' | '.join(APPROACH_TARGETS)}")
         if self.place_open is not None and not 0.0 < self.place_open <= 1.0:
             raise ValueError(f"EvalConfig.place_open must be in (0, 1] or None, got {self.place_open!r}")
-        if self.lead_gain is None:
-            self.lead_gain = DEFAULT_LEAD_GAIN if self.agent == "policy" else 1.0
-        if not 0.0 < self.lead_gain <= 3.0:
-            raise ValueError(f"EvalConfig.lead_gain must be in (0, 3], got {self.lead_gain!r}")
+        self.lead_gain = check_lead_gain(default_lead_gain(self.agent) if self.lead_gain is None
+                                         else self.lead_gain, "EvalConfig.lead_gain")
         if self.rerank < 1:
             raise ValueError(f"EvalConfig.rerank must be >= 1, got {self.rerank!r}")
         if self.memory_scope not in MEMORY_SCOPES:

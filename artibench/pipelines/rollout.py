@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 from tqdm.auto import tqdm
 
-from artibench.agent.controllers import AFFORDANCE_SOURCES, DEFAULT_LEAD_GAIN, PolicyController
+from artibench.agent.controllers import AFFORDANCE_SOURCES, DEFAULT_LEAD_GAIN, PolicyController, check_lead_gain
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import episode_features
@@ -74,8 +74,7 @@ class RolloutConfig:
             raise ValueError("RolloutConfig.resume needs the run_id of the rollout run to continue")
         if self.run_id is not None:
             validate_name(f"rollouts/{self.run_id.lower()}")
-        if not 0.0 < self.lead_gain <= 3.0:
-            raise ValueError(f"RolloutConfig.lead_gain must be in (0, 3], got {self.lead_gain!r}")
+        self.lead_gain = check_lead_gain(self.lead_gain, "RolloutConfig.lead_gain")
         if self.affordance not in AFFORDANCE_SOURCES:
             raise ValueError(f"RolloutConfig.affordance={self.affordance!r} is not one of {sorted(AFFORDANCE_SOURCES)}")
         get_task(self.task)  # KeyError naming the task

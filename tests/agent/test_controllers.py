@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 import torch
 
-from artibench.agent.controllers import PolicyController
+from artibench.agent.controllers import PolicyController, check_lead_gain, default_lead_gain
 from artibench.datasets import features as F
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
@@ -75,3 +75,19 @@ def test_the_lead_gain_pushes_the_arm_targets_past_the_policys_and_leaves_the_gr
     for bad in (0.0, -1.0, 4.0):
         with pytest.raises(ValueError, match=r"PolicyController.lead_gain must be in \(0, 3\]"):
             PolicyController(policy, None, RecorderConfig(n_points=cfg.n_points), max_steps=9, lead_gain=bad)
+
+
+def test_every_config_refuses_a_gain_outside_the_range_and_names_its_field():
+    from artibench.agent.artibrain import ArtiBrainConfig
+    from artibench.pipelines.rollout import RolloutConfig
+
+    assert check_lead_gain(np.float32(1.5), "x") == 1.5 and isinstance(check_lead_gain(2, "x"), float)
+    for bad in (0, -0.5, 3.01, float("nan"), "1.2", True, None):
+        with pytest.raises(ValueError, match=r"Some.gain must be in \(0, 3\], got"):
+            check_lead_gain(bad, "Some.gain")
+    with pytest.raises(ValueError, match=r"ArtiBrainConfig.lead_gain must be in"):
+        ArtiBrainConfig(lead_gain=0.0)
+    with pytest.raises(ValueError, match=r"RolloutConfig.lead_gain must be in"):
+        RolloutConfig(checkpoint="c", lead_gain=5.0)
+    assert default_lead_gain("policy") == 1.2 and default_lead_gain("artibrain") == 1.0
+    assert ArtiBrainConfig().lead_gain == 1.0
