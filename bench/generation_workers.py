@@ -7,25 +7,61 @@ worker (in-process), once with ``--workers`` spawned worker processes — and pr
 second for each, their ratio (the issue's goal: ≥ 1.8 with 2 workers on 2 cores) and whether the
 two datasets hold the same episodes in the same order. Worker start-up (spawn + imports) is
 included: it is what a user pays.
+
+It also prints what bounds the ratio: the CPU seconds each run used (this process and every
+child it waited for: workers, their writer processes, LeRobot's encoders), the cores that keeps
+busy on average (CPU seconds ÷ wall seconds), and the host's steal share over the run (``/proc/stat``:
+time the hypervisor gave another guest). If one worker already keeps ``c`` of the machine's ``n``
+cores busy, no number of workers can raise throughput by more than ``n ÷ c`` (at the same CPU
+seconds per episode); that ceiling is printed beside the ratio.
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import tempfile
 import time
+from dataclasses import dataclass
 from pathlib import Path
 
 from artibench.datasets.store import DataRoot, read_manifest
 from artibench.pipelines.generate import GenerateConfig, generate
 
 
-def run(home: Path, episodes: int, workers: int) -> tuple[float, list[str]]:
-    t = time.perf_counter()
+@dataclass
+class Run:
+    seconds: float  # wall
+    cpu: float  # CPU seconds of this process and its waited-for descendants
+    steal: float  # share of the host's CPU time stolen by the hypervisor over the run
+    uids: list[str]
+
+    @property
+    def cores(self) -> float:
+        return self.cpu / self.seconds
+
+
+def _cpu_seconds() -> float:
+    return sum(r.ru_utime + r.ru_stime for r in (resource.getrusage(resource.RUSAGE_SELF),
+                                                 resource.getrusage(resource.RUSAGE_CHILDREN)))
+
+
+def _proc_stat() -> list[int]:
+    # the aggregate "cpu" line: user nice system idle iowait irq softirq steal …
+    with open("/proc/stat") as f:
+        return [int(x) for x in f.readline().split()[1:]]
+
+
+def run(home: Path, episodes: int, workers: int) -> Run:
+    c0, s0, t = _cpu_seconds(), _proc_stat(), time.perf_counter()
     generate(GenerateConfig(episodes=episodes, workers=workers, home=home, progress=False))
     seconds = time.perf_counter() - t
+    cpu, s1 = _cpu_seconds() - c0, _proc_stat()
+    delta = [b - a for a, b in zip(s0, s1, strict=True)]
+    steal = delta[7] / max(1, sum(delta[:8])) if len(delta) > 7 else 0.0
     uids = [r.uid for r in read_manifest(DataRoot(home).dataset_path("quickstart/open_drawer").resolve())]
-    return seconds, uids
+    return Run(seconds, cpu, steal, uids)
 
 
 def main() -> None:
@@ -33,14 +69,19 @@ def main() -> None:
     ap.add_argument("--episodes", type=int, default=8)
     ap.add_argument("--workers", type=int, default=2)
     args = ap.parse_args()
+    n = os.cpu_count() or 1
     with tempfile.TemporaryDirectory() as tmp:
-        s1, u1 = run(Path(tmp) / "one", args.episodes, 1)
-        sn, un = run(Path(tmp) / "many", args.episodes, args.workers)
-    print(f"episodes            {args.episodes} (quickstart open_drawer, 1024-point clouds, 2 cameras)")
-    print(f"1 worker            {s1:7.1f} s   {args.episodes / s1:.3f} episodes/s")
-    print(f"{args.workers} workers           {sn:7.1f} s   {args.episodes / sn:.3f} episodes/s")
-    print(f"throughput ratio    {s1 / sn:.2f}  ({args.workers} workers ÷ 1 worker)")
-    print(f"same dataset        {u1 == un}  (episode uids in commit order)")
+        one = run(Path(tmp) / "one", args.episodes, 1)
+        many = run(Path(tmp) / "many", args.episodes, args.workers)
+    print(f"episodes            {args.episodes} (quickstart open_drawer, 1024-point clouds, 2 cameras), {n} cores")
+    for label, r in (("1 worker", one), (f"{args.workers} workers", many)):
+        print(f"{label:<19} {r.seconds:7.1f} s   {args.episodes / r.seconds:.3f} episodes/s   "
+              f"CPU {r.cpu:7.1f} s = {r.cores:.2f} cores busy   steal {100 * r.steal:.1f} %")
+    print(f"throughput ratio    {one.seconds / many.seconds:.2f}  ({args.workers} workers ÷ 1 worker; goal ≥ 1.8)")
+    print(f"ceiling             {n / one.cores:.2f}  ({n} cores ÷ the {one.cores:.2f} one worker keeps busy)")
+    print(f"CPU per episode     {one.cpu / args.episodes:.1f} s (1 worker)   {many.cpu / args.episodes:.1f} s "
+          f"({args.workers} workers)")
+    print(f"same dataset        {one.uids == many.uids}  (episode uids in commit order)")
 
 
 if __name__ == "__main__":

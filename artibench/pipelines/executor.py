@@ -8,14 +8,21 @@ how many workers ran or which finished first.
 
 ``local`` (the default): one worker runs the chunks in this process; more run in a pool of
 ``spawn``-ed processes (SAPIEN, Vulkan and torch are not fork-safe), each limited to one CPU thread
-so that N workers share N cores instead of oversubscribing them. ``ray``: the chunks are Ray tasks,
+so that N workers share N cores instead of oversubscribing them, and each dying with the process
+that started it (``die_with_parent``): a killed job leaves no worker that goes on staging into a
+dataset that a ``--resume`` may have opened. ``ray``: the chunks are Ray tasks,
 on a private local Ray (the default) or on a cluster (``--ray-address``); Ray is an optional extra.
 """
 
 from __future__ import annotations
 
+import ctypes
 import multiprocessing as mp
 import os
+import signal
+import sys
+import threading
+import time
 from collections.abc import Callable, Iterable, Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from typing import TypeVar
@@ -28,13 +35,42 @@ R = TypeVar("R")
 THREAD_VARS = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS", "LP_NUM_THREADS")
 
 
-def _one_thread() -> None:
-    """Worker initializer: one thread per worker process for every native pool, and children forked.
+#: seconds between a worker's checks that the process that started it is alive
+PARENT_POLL_S = 0.2
+
+
+def die_with_parent(parent: int) -> None:
+    """Exit this process as soon as ``parent`` (the pid that started it) is gone.
+
+    Linux: ``PR_SET_PDEATHSIG`` has the kernel send SIGKILL when the parent dies. Everywhere, and
+    for a parent that died before the ``prctl``: a daemon thread polls ``os.getppid()`` every
+    ``PARENT_POLL_S`` seconds (an orphan is re-parented) and exits at once.
+
+    Why: a pool's workers block on its call queue, whose pipe they hold both ends of, so a parent
+    killed with SIGKILL left them running (measured: both workers of a killed ``generate
+    --workers 2`` went on simulating and staging their chunks into the data root, then idled).
+    """
+    if sys.platform.startswith("linux"):
+        PR_SET_PDEATHSIG = 1
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
+
+    def watch() -> None:
+        while os.getppid() == parent:
+            time.sleep(PARENT_POLL_S)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
+
+
+def _one_thread(parent: int) -> None:
+    """Worker initializer: one thread per worker process for every native pool, children forked,
+    and an exit when ``parent`` dies (``die_with_parent``).
 
     A spawned process spawns its own children by default, and LeRobot's ``save_episode`` starts a
     pool of video encoders per episode, each of which would import LeRobot again (staging one
     episode took 7.6–11 s spawned, 2.0 s forked, as in the main process).
     """
+    die_with_parent(parent)
     for var in THREAD_VARS:
         os.environ[var] = "1"
     mp.set_start_method("fork", force=True)
@@ -55,7 +91,7 @@ def run_local(fn: Callable[[T], R], chunks: Iterable[T], workers: int) -> Iterat
             yield c, fn(c)
         return
     with ProcessPoolExecutor(max_workers=workers, mp_context=mp.get_context("spawn"),
-                             initializer=_one_thread) as pool:
+                             initializer=_one_thread, initargs=(os.getpid(),)) as pool:
         pending = {}
         queue = iter(chunks)
         for c in queue:

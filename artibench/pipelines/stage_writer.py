@@ -22,25 +22,19 @@ stage into a dataset another run has opened. Whatever it had not staged is simpl
 
 from __future__ import annotations
 
-import ctypes
 import multiprocessing as mp
 import multiprocessing.util as mp_util
 import os
-import signal
-import sys
-import threading
-import time
 from collections import deque
 from concurrent.futures import Future, ProcessPoolExecutor
 
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.store import DatasetStore
 from artibench.envs.recorder import RecordedEpisode, RecorderConfig, complete_clouds
+from artibench.pipelines.executor import die_with_parent
 
 #: episodes queued for the writer before ``submit`` waits for the oldest
 MAX_PENDING = 2
-#: seconds between the writer's checks that the process that started it is alive
-PARENT_POLL_S = 0.2
 
 
 def finish_and_stage(store: DatasetStore, record: EpisodeRecord, ep: RecordedEpisode, keep: bool,
@@ -63,16 +57,7 @@ def _die_with(parent: int) -> None:
         os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
     except (AttributeError, OSError):
         os.nice(19)
-    if sys.platform.startswith("linux"):
-        PR_SET_PDEATHSIG = 1
-        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
-
-    def watch() -> None:  # also covers a parent that died before prctl, and other systems
-        while os.getppid() == parent:
-            time.sleep(PARENT_POLL_S)
-        os._exit(1)
-
-    threading.Thread(target=watch, name="parent-watch", daemon=True).start()
+    die_with_parent(parent)  # also for a parent that died before this ran, and on other systems
     # a spawned process defaults to spawning its own children too, and LeRobot's save_episode
     # starts a pool of video encoders per episode: spawned, each imports LeRobot again (measured:
     # staging an episode 2.0 s forked, 7.6–11 s spawned). Forked, as in the main process.

@@ -1,5 +1,12 @@
 """`generate --workers N`: shards simulated in spawned worker processes, merged into the same dataset."""
 
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
 import numpy as np
 import pyarrow.parquet as pq
 import pytest
@@ -57,3 +64,49 @@ def test_the_ray_executor_writes_the_same_dataset(tmp_path):
     (ra, ta), (rb, tb) = _data(tmp_path / "one"), _data(tmp_path / "ray")
     assert [(r.uid, r.episode_index, r.frames) for r in ra] == [(r.uid, r.episode_index, r.frames) for r in rb]
     np.testing.assert_allclose(np.asarray(ta["action"]), np.asarray(tb["action"]))
+
+
+def _children(pid: int) -> list[int]:
+    """Live (not zombie) processes whose parent is ``pid``, from /proc."""
+    out = []
+    for stat in Path("/proc").glob("[0-9]*/stat"):
+        try:
+            fields = stat.read_text().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if fields[0] != "Z" and int(fields[1]) == pid:
+            out.append(int(stat.parent.name))
+    return out
+
+
+def _cmdline(pid: int) -> str:
+    try:
+        return Path(f"/proc/{pid}/cmdline").read_bytes().replace(b"\0", b" ").decode()
+    except OSError:
+        return ""
+
+
+@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
+def test_workers_die_with_a_killed_job_and_stage_nothing_after_it(tmp_path):
+    home = tmp_path / "h"
+    cmd = [sys.executable, "-m", "artibench.cli", "generate", "--episodes", "4", "--workers", "2", "--home", str(home),
+           "--n-points", str(N_POINTS), "--no-progress"]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    try:
+        deadline, workers = time.monotonic() + 120, []
+        while len(workers) < 2 and time.monotonic() < deadline and proc.poll() is None:
+            time.sleep(0.5)
+            workers = [c for c in _children(proc.pid) if "multiprocessing.spawn" in _cmdline(c)]
+        assert len(workers) == 2, "the job never started its two workers"
+        time.sleep(3.0)  # the workers are importing or simulating their first chunk
+    finally:
+        os.kill(proc.pid, signal.SIGKILL)
+        proc.wait()
+    deadline = time.monotonic() + 10
+    while any(_cmdline(w) for w in workers) and time.monotonic() < deadline:
+        time.sleep(0.1)
+    assert not [w for w in workers if _cmdline(w)], "a worker outlived the killed job"
+    staging = home / "staging" / "quickstart" / "open_drawer"
+    staged = sorted(staging.glob("*")) if staging.is_dir() else []
+    time.sleep(3.0)
+    assert (sorted(staging.glob("*")) if staging.is_dir() else []) == staged  # nothing staged after the kill
