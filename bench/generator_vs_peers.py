@@ -1,12 +1,12 @@
 """Our generator against a bare environment loop and against the peer path, in one run.
 
-    python bench/generator_vs_peers.py [--episodes 4] [--n-points 1024]
+    python bench/generator_vs_peers.py [--episodes 4] [--n-points 1024] [--workers N]
 
 The same quickstart episodes (seeds 0..N-1, the scripted expert, both 128×128 cameras with every
 texture the recorder stores) three ways, each timed end to end:
   bare   the env loop alone: reset, expert actions, env.step — nothing recorded or written;
   ours   ``artibench generate`` (physics gate, recording, point clouds, LeRobot dataset, MCAP
-         sidecars, catalog, memory);
+         sidecars, catalog, memory) with ``--workers`` (default: its automatic count, printed);
   peer   ManiSkill's ``RecordEpisode`` wrapper (HDF5 trajectories of the same observations) and
          then ``mani_skill.trajectory.convert_to_lerobot`` (LeRobot v3.0, RGB videos).
 Prints the seconds of each and the issue's ratios: ours ÷ bare (goal ≤ 1.15) and ours ÷ peer (goal
@@ -46,12 +46,12 @@ def bare(spec, seeds: range) -> tuple[float, int]:
     return time.perf_counter() - t0, frames
 
 
-def ours(spec, episodes: int, n_points: int, home: Path) -> tuple[float, int, str]:
+def ours(spec, episodes: int, n_points: int, home: Path, workers: int | None) -> tuple[float, int, str]:
     t0 = time.perf_counter()
-    s = generate(GenerateConfig(episodes=episodes, home=home, n_points=n_points, progress=False))
+    s = generate(GenerateConfig(episodes=episodes, home=home, n_points=n_points, workers=workers, progress=False))
     seconds = time.perf_counter() - t0
     size = sum(p.stat().st_size for p in home.rglob("*") if p.is_file())
-    return seconds, s.frames, f"{size / 2**20:.1f} MB (LeRobot + sidecars + catalog)"
+    return seconds, s.frames, f"{size / 2**20:.1f} MB (LeRobot + sidecars + catalog), {s.workers} worker(s)"
 
 
 def peer(spec, seeds: range, out: Path) -> tuple[float, float, int, str]:
@@ -79,13 +79,14 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--episodes", type=int, default=4)
     ap.add_argument("--n-points", type=int, default=1024)
+    ap.add_argument("--workers", type=int, default=None, help="generate's workers (default: its automatic count)")
     args = ap.parse_args()
     spec = get_task("open_drawer")
     seeds = range(args.episodes)
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
         t_bare, f_bare = bare(spec, seeds)
-        t_ours, f_ours, what_ours = ours(spec, args.episodes, args.n_points, d / "ours")
+        t_ours, f_ours, what_ours = ours(spec, args.episodes, args.n_points, d / "ours", args.workers)
         rec, conv, f_peer, what_peer = peer(spec, seeds, d / "peer")
     t_peer = rec + conv
     print(f"episodes {args.episodes} (quickstart open_drawer, seeds 0..{args.episodes - 1}, two 128×128 cameras)")

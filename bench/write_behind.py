@@ -32,9 +32,9 @@ def one_run(home: str, behind: bool, episodes: int, suite: str | None, only: tup
 
     if suite:
         cfg = GenerateConfig(suite=suite, only=only, episodes_per_variation=episodes, home=Path(home),
-                             write_behind=behind, progress=False)
+                             workers=1, write_behind=behind, progress=False)
     else:
-        cfg = GenerateConfig(episodes=episodes, home=Path(home), write_behind=behind, progress=False)
+        cfg = GenerateConfig(episodes=episodes, home=Path(home), workers=1, write_behind=behind, progress=False)
     t = time.perf_counter()
     summary = generate(cfg)
     return time.perf_counter() - t, summary.frames

@@ -51,7 +51,7 @@ from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
-from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
+from artibench.pipelines.executor import EXECUTORS, auto_workers, chunked, default_workers
 from artibench.pipelines.results import ResultsTable, as_ran, method_label, results_for_run, write_results
 from artibench.pipelines.stage_writer import drain_background_writer
 
@@ -103,7 +103,9 @@ class EvalConfig:
     run_id: str | None = None  # default: eval-<agent>-<UTC time>
     resume: bool = False  # continue run_id: finished episodes are not re-run
     home: Path | None = None
-    workers: int = 1  # parallel evaluation workers (0: one per core); the stored run is the same for any number
+    # parallel evaluation workers; the stored run is the same for any number. None: executor.auto_workers
+    # (one per core, at most one per 4 episodes to run and per 2.5 GiB available); 0: one per core
+    workers: int | None = None
     executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
     ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
     write_behind: bool = True  # one local worker: sample clouds and stage episodes in a writer process meanwhile
@@ -135,8 +137,8 @@ class EvalConfig:
         bad = [lv for lv in self.levels if lv not in LEVELS]
         if bad or not self.levels:
             raise ValueError(f"EvalConfig.levels: {bad or 'none'} not in {list(LEVELS)}")
-        if self.workers < 0:
-            raise ValueError(f"EvalConfig.workers must be >= 0 (0: one per core), got {self.workers}")
+        if self.workers is not None and self.workers < 0:
+            raise ValueError(f"EvalConfig.workers must be >= 0 (0: one per core, none: automatic), got {self.workers}")
         if self.executor not in EXECUTORS:
             raise ValueError(f"EvalConfig.executor={self.executor!r} is not one of {sorted(EXECUTORS)}")
         if self.seeds < 1 or self.episodes < 1 or self.max_steps < 1:
@@ -295,7 +297,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
         todo = gate_variations(todo, unsupported)
-        workers = cfg.workers or default_workers()
+        workers = auto_workers(len(todo)) if cfg.workers is None else cfg.workers or default_workers()
         # one worker runs in this process and leaves a core idle: staging goes to a writer process
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
         chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c), behind)

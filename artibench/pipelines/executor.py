@@ -155,6 +155,38 @@ def default_workers() -> int:
     return len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
 
 
+#: a spawned worker pays ~16 CPU seconds to start (spawn, imports, the renderer's shaders), about an
+#: episode's worth; with 4 episodes each, 2 workers ÷ 1 was 1.11 at 8 episodes and 1.68 at 24 on two
+#: cores (bench/generation_workers.py, docs/BENCHMARKS.md "Parallel generation")
+EPISODES_PER_WORKER = 4
+#: a generation worker's resident memory peaked at 1.9 GiB (SAPIEN, torch, LeRobot, an episode's
+#: frames); what one is budgeted, so that the automatic count does not run the machine out of memory
+WORKER_MEMORY_GIB = 2.5
+
+
+def available_memory_gib() -> float | None:
+    """``MemAvailable`` of ``/proc/meminfo`` in GiB; None where there is no such file."""
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) / 2**20
+    except OSError:
+        pass
+    return None
+
+
+def auto_workers(episodes: int, cores: int | None = None, memory_gib: float | None = None) -> int:
+    """The worker count a job of ``episodes`` runs on when none is given: one per core
+    (``default_workers``), but at most one per ``EPISODES_PER_WORKER`` episodes (a worker's start-up
+    is not paid back on fewer) and one per ``WORKER_MEMORY_GIB`` of available memory; at least 1.
+    ``cores`` / ``memory_gib`` default to this machine's."""
+    cores = default_workers() if cores is None else cores
+    memory_gib = available_memory_gib() if memory_gib is None else memory_gib
+    by_memory = cores if memory_gib is None else int(memory_gib // WORKER_MEMORY_GIB)
+    return max(1, min(cores, episodes // EPISODES_PER_WORKER, by_memory))
+
+
 def chunked(jobs: list, key: Callable, size: int) -> list[list]:
     """Consecutive runs of ``jobs`` with the same ``key``, cut into lists of at most ``size``."""
     out: list[list] = []

@@ -44,7 +44,7 @@ from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
-from artibench.pipelines.executor import EXECUTORS, chunked, default_workers
+from artibench.pipelines.executor import EXECUTORS, auto_workers, chunked, default_workers
 from artibench.pipelines.stage_writer import drain_background_writer
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
@@ -79,14 +79,16 @@ class GenerateConfig:
     progress: bool = True  # show a progress bar
     embedder: str = DEFAULT_EMBEDDER  # memory-bank embedder for the successful articulated demos
     # --- scale
-    workers: int = 1  # parallel simulation workers (0: one per core); the dataset is the same for any number
+    # parallel simulation workers; the dataset is the same for any number. None: executor.auto_workers
+    # (one per core, at most one per 4 episodes to simulate and per 2.5 GiB available); 0: one per core
+    workers: int | None = None
     executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
     ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
     write_behind: bool = True  # one local worker: sample clouds and stage episodes in a writer process meanwhile
 
     def __post_init__(self) -> None:
-        if self.workers < 0:
-            raise ValueError(f"workers must be >= 0 (0: one per core), got {self.workers}")
+        if self.workers is not None and self.workers < 0:
+            raise ValueError(f"workers must be >= 0 (0: one per core, none: automatic), got {self.workers}")
         if self.executor not in EXECUTORS:
             raise ValueError(f"executor {self.executor!r} is not one of {sorted(EXECUTORS)}")
         if self.episodes < 1:
@@ -128,6 +130,8 @@ class GenerateSummary:
     unsupported: list[str] = field(default_factory=list)
     manifest_path: Path | None = None
     memory_added: int = 0
+    workers: int = 1  # how many simulated (auto_workers' pick when none was given)
+    executor: str = "local"
 
     @property
     def yield_rate(self) -> float:
@@ -141,7 +145,8 @@ class GenerateSummary:
         ]
         if self.attempted:
             lines.append(f"yield     {100 * self.yield_rate:.1f} %  ({self.seconds:.1f} s, "
-                         f"{self.seconds / self.attempted:.1f} s/episode)")
+                         f"{self.seconds / self.attempted:.1f} s/episode, {self.workers} {self.executor} "
+                         f"worker{'s' if self.workers > 1 else ''})")
         if self.failures:
             lines.append("failures  " + ", ".join(f"{k}: {v}" for k, v in sorted(self.failures.items())))
         if len(self.per_variation) > 1:
@@ -263,7 +268,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         known = set() if cfg.overwrite else store.known_uids()
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
         todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
-        workers = cfg.workers or default_workers()
+        workers = auto_workers(len(todo)) if cfg.workers is None else cfg.workers or default_workers()
         # one worker simulates in this process and leaves part of the cores idle: staging goes to
         # a writer process that runs in that idle time (``stage_writer``)
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
@@ -286,4 +291,5 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         attempted=sum(n for n, _ in per_var.values()), succeeded=succeeded, skipped=len(jobs) - len(todo),
         stored_episodes=stored, frames=frames, seconds=time.time() - started, failures=failures,
         per_variation=per_var, unsupported=unsupported, manifest_path=manifest_path, memory_added=len(added),
+        workers=workers, executor=cfg.executor,
     )

@@ -22,6 +22,7 @@ def test_generated_rows_match_the_dataset(generated):
     assert summary.frames == sum(r.frames for r in rows)
     assert ("generate", "finished") in runs
     assert "quickstart/open_drawer" in summary.render() and "yield" in summary.render()
+    assert summary.workers == 1 and "1 local worker)" in summary.render()  # 2 episodes: auto_workers keeps one
 
 
 def test_existing_dataset_without_flags_changes_nothing(generated):

@@ -12,7 +12,7 @@ import pyarrow.parquet as pq
 import pytest
 
 from artibench.datasets.store import DataRoot, read_manifest
-from artibench.pipelines.executor import chunked
+from artibench.pipelines.executor import EPISODES_PER_WORKER, WORKER_MEMORY_GIB, auto_workers, chunked
 from artibench.pipelines.generate import GenerateConfig, generate
 from tests.conftest import N_POINTS
 
@@ -46,6 +46,19 @@ def test_two_workers_write_the_same_dataset_as_one(tmp_path):
 def test_chunks_are_consecutive_runs_of_one_variation():
     jobs = [("a", 1), ("a", 2), ("a", 3), ("b", 4), ("a", 5)]
     assert chunked(jobs, key=lambda j: j[0], size=2) == [[("a", 1), ("a", 2)], [("a", 3)], [("b", 4)], [("a", 5)]]
+
+
+def test_the_automatic_worker_count_pays_back_start_up_and_fits_in_memory():
+    assert GenerateConfig().workers is None  # automatic unless given
+    plenty = 64.0
+    assert auto_workers(1, cores=2, memory_gib=plenty) == 1
+    assert auto_workers(2 * EPISODES_PER_WORKER - 1, cores=2, memory_gib=plenty) == 1
+    assert auto_workers(2 * EPISODES_PER_WORKER, cores=2, memory_gib=plenty) == 2
+    assert auto_workers(600, cores=2, memory_gib=plenty) == 2  # never more than the cores
+    assert auto_workers(600, cores=16, memory_gib=3 * WORKER_MEMORY_GIB + 0.1) == 3  # nor than memory holds
+    assert auto_workers(600, cores=16, memory_gib=0.5) == 1  # at least one
+    assert auto_workers(0, cores=8, memory_gib=plenty) == 1
+    assert 1 <= auto_workers(100) <= os.cpu_count()  # this machine's cores and memory
 
 
 def test_bad_worker_settings_are_named():
