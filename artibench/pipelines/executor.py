@@ -180,7 +180,8 @@ def auto_workers(episodes: int, cores: int | None = None, memory_gib: float | No
     """The worker count a job of ``episodes`` runs on when none is given: one per core
     (``default_workers``), but at most one per ``EPISODES_PER_WORKER`` episodes (a worker's start-up
     is not paid back on fewer) and one per ``WORKER_MEMORY_GIB`` of available memory; at least 1.
-    ``cores`` / ``memory_gib`` default to this machine's."""
+    ``cores`` / ``memory_gib`` default to this machine's — also under ``--executor ray``, so a job on a
+    cluster (``--ray-address``) should name its ``--workers``."""
     cores = default_workers() if cores is None else cores
     memory_gib = available_memory_gib() if memory_gib is None else memory_gib
     by_memory = cores if memory_gib is None else int(memory_gib // WORKER_MEMORY_GIB)
