@@ -173,9 +173,11 @@ class EvalSummary:
     new_episodes: int
     unsupported: list[str] = field(default_factory=list)
     memory_added: int = 0
+    workers: int = 1  # how many ran this call's episodes (auto_workers' pick when none was given)
 
     def render(self) -> str:
-        lines = [f"eval {self.run_id}: {self.episodes} episodes ({self.new_episodes} run now)", self.table.markdown()]
+        lines = [f"eval {self.run_id}: {self.episodes} episodes ({self.new_episodes} run now on {self.workers} "
+                 f"worker{'s' if self.workers > 1 else ''})", self.table.markdown()]
         if self.memory_added:
             lines.append(f"memory    +{self.memory_added} verified successes appended (table affordance_memory)")
         if self.unsupported:
@@ -340,4 +342,5 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         wb.log(table.metrics())
         wb.summary.update(table.metrics())
         wb.finish()
-    return EvalSummary(run_id, run_dir, store.link, table, len(records), new, sorted(set(unsupported)), memory_added)
+    return EvalSummary(run_id, run_dir, store.link, table, len(records), new, sorted(set(unsupported)), memory_added,
+                       workers)

@@ -222,6 +222,7 @@ def test_two_workers_store_the_same_evaluation_as_one(expert_eval, tmp_path):
     two = evaluate(EvalConfig(agent="expert", levels=("L1", "L3"), seeds=2, episodes=1, only=(VARIATION,),
                               run_id="ev", home=tmp_path / "home", workers=2, wandb_mode="disabled", progress=False))
     assert two.new_episodes == one.episodes == two.episodes == 2
+    assert (one.workers, two.workers) == (1, 2) and "run now on 2 workers)" in two.render()  # 2 episodes: auto keeps 1
     assert two.table.metrics() == one.table.metrics()
     rows = []
     for home in (home_one, tmp_path / "home"):
