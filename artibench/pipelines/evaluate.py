@@ -51,7 +51,7 @@ from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
-from artibench.pipelines.executor import EXECUTORS, auto_workers, chunked, default_workers
+from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
 from artibench.pipelines.results import ResultsTable, as_ran, method_label, results_for_run, write_results
 from artibench.pipelines.stage_writer import drain_background_writer
 
@@ -299,7 +299,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
         todo = gate_variations(todo, unsupported)
-        workers = auto_workers(len(todo)) if cfg.workers is None else cfg.workers or default_workers()
+        workers = resolve_workers(cfg.workers, len(todo))
         # one worker runs in this process and leaves a core idle: staging goes to a writer process
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
         chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c), behind)

@@ -188,6 +188,11 @@ def auto_workers(episodes: int, cores: int | None = None, memory_gib: float | No
     return max(1, min(cores, episodes // EPISODES_PER_WORKER, by_memory))
 
 
+def resolve_workers(requested: int | None, episodes: int) -> int:
+    """A job's ``--workers``: None → ``auto_workers(episodes)``, 0 → one per core, else as given."""
+    return auto_workers(episodes) if requested is None else requested or default_workers()
+
+
 def chunked(jobs: list, key: Callable, size: int) -> list[list]:
     """Consecutive runs of ``jobs`` with the same ``key``, cut into lists of at most ``size``."""
     out: list[list] = []

@@ -44,7 +44,7 @@ from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
-from artibench.pipelines.executor import EXECUTORS, auto_workers, chunked, default_workers
+from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
 from artibench.pipelines.stage_writer import drain_background_writer
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
@@ -268,7 +268,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         known = set() if cfg.overwrite else store.known_uids()
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
         todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
-        workers = auto_workers(len(todo)) if cfg.workers is None else cfg.workers or default_workers()
+        workers = resolve_workers(cfg.workers, len(todo))
         # one worker simulates in this process and leaves part of the cores idle: staging goes to
         # a writer process that runs in that idle time (``stage_writer``)
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1

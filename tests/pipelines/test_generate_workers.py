@@ -99,7 +99,6 @@ def _cmdline(pid: int) -> str:
         return ""
 
 
-@pytest.mark.skipif(not sys.platform.startswith("linux"), reason="reads /proc")
 def test_workers_die_with_a_killed_job_and_stage_nothing_after_it(tmp_path):
     home = tmp_path / "h"
     cmd = [sys.executable, "-m", "artibench.cli", "generate", "--episodes", "4", "--workers", "2", "--home", str(home),
