@@ -17,20 +17,60 @@ CONTROL_MODE = "pd_joint_pos"
 #: one idle render system per render device, held for the life of the process (see ``keep_renderer_warm``)
 _WARM: dict[str, sapien.render.RenderSystem] = {}
 
+#: ``--render-backend`` → ManiSkill's render backend. ``cpu``: SAPIEN's Vulkan renderer on the CPU
+#: (Mesa's lavapipe, every machine; the default, so a dataset's pictures do not depend on the host's
+#: GPU). ``gpu``: the same renderer and shaders on the CUDA GPU's Vulkan driver. Physics runs on the
+#: CPU either way (``physx_cpu``): the pictures are the only thing that moves.
+RENDER_BACKENDS = {"cpu": "sapien_cpu", "gpu": "sapien_cuda"}
+DEFAULT_RENDER_BACKEND = "cpu"
 
-def make_env(spec: TaskSpec, obs_mode: str = OBS_MODE, **overrides):
+
+def check_render_backend(name: str, field: str = "render_backend") -> str:
+    """``name`` if it is a render backend this machine has; else ValueError naming ``field``.
+
+    ``gpu`` is checked by asking SAPIEN for its CUDA render device, before any scene is built: asked
+    for one that is missing, ManiSkill falls back to the CPU with a warning, and a run meant for the
+    GPU would go on at a tenth of the speed (and store pictures of another renderer than it says).
+    """
+    if name not in RENDER_BACKENDS:
+        raise ValueError(f"{field} {name!r} is not one of {' | '.join(RENDER_BACKENDS)}")
+    if RENDER_BACKENDS[name] == "sapien_cuda":
+        try:
+            sapien.Device("cuda")
+        except RuntimeError as exc:
+            raise ValueError(f"{field} {name!r} needs a CUDA GPU that SAPIEN can render on (a Vulkan driver for "
+                             f"it); SAPIEN found none: {exc}. Use 'cpu'") from None
+    return name
+
+
+def make_env(spec: TaskSpec, obs_mode: str = OBS_MODE, render_backend: str = DEFAULT_RENDER_BACKEND, **overrides):
     """``gym.make`` the variation's env on the CPU simulator, with its kwargs.
 
     Args:
         spec: the task variation.
         obs_mode: ManiSkill observation mode (``state_dict`` for fast, image-free runs).
+        render_backend: a key of ``RENDER_BACKENDS`` (checked by ``check_render_backend``).
         overrides: extra env kwargs (they win over the spec's).
+
+    Raises:
+        ValueError: an unknown render backend, or ``gpu`` on a machine without one.
     """
+    backend = RENDER_BACKENDS[check_render_backend(render_backend)]
     kwargs = {**spec.env_kwargs, **overrides}
     env = gym.make(spec.env_id, obs_mode=obs_mode, control_mode=CONTROL_MODE,
-                   sim_backend="cpu", render_backend="cpu", **kwargs)
+                   sim_backend="cpu", render_backend=backend, **kwargs)
+    if env.unwrapped.backend.render_backend != backend:  # ManiSkill's silent fallback, had the check missed it
+        env.close()
+        raise ValueError(f"render_backend {render_backend!r}: ManiSkill built the scene on "
+                         f"{env.unwrapped.backend.render_backend!r} instead of {backend!r}")
     keep_renderer_warm(env.unwrapped.backend.render_device)
     return env
+
+
+def renderer_of(env) -> str:
+    """The ManiSkill render backend ``env`` renders with (``sapien_cpu`` | ``sapien_cuda``): what a
+    sidecar records of where its pictures came from."""
+    return str(env.unwrapped.backend.render_backend)
 
 
 def keep_renderer_warm(device) -> None:

@@ -19,7 +19,7 @@ from artibench.datasets.episode import EpisodeRecord, episode_uid
 from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.datasets.tasks import TaskSpec
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, make_env, renderer_of
 from artibench.envs.physics_gate import PhysicsGateError, require_gate
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.registry import EXPERTS
@@ -39,6 +39,7 @@ class Chunk:
     # stage through this process's writer process (``stage_writer``), not in line: for a single
     # in-process worker, whose simulation leaves a core idle
     write_behind: bool = False
+    render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render (``envs.factory.RENDER_BACKENDS``)
 
 
 @dataclass(frozen=True)
@@ -49,7 +50,7 @@ class Outcome:
     failure_reason: str | None
 
 
-_SCENE: dict = {}  # this worker's open scene: variation → (env, expert)
+_SCENE: dict = {}  # this worker's open scene: (variation, render backend) → (env, expert)
 
 
 def close_scene() -> None:
@@ -59,11 +60,12 @@ def close_scene() -> None:
     _SCENE.clear()
 
 
-def _scene(spec: TaskSpec):
-    if spec.variation not in _SCENE:
+def _scene(spec: TaskSpec, render_backend: str):
+    key = (spec.variation, render_backend)
+    if key not in _SCENE:
         close_scene()
-        _SCENE[spec.variation] = (make_env(spec), EXPERTS[spec.expert]())
-    return _SCENE[spec.variation]
+        _SCENE[key] = (make_env(spec, render_backend=render_backend), EXPERTS[spec.expert]())
+    return _SCENE[key]
 
 
 def simulate_chunk(chunk: Chunk) -> list[Outcome]:
@@ -77,12 +79,13 @@ def simulate_chunk(chunk: Chunk) -> list[Outcome]:
                          episode_features(list(rec_cfg.cameras), CAMERA_SIZE, chunk.n_points), fps=CONTROL_FREQ)
     out = []
     for spec, seed in chunk.jobs:
-        env, expert = _scene(spec)
+        env, expert = _scene(spec, chunk.render_backend)
         ep = record_episode(env, expert, seed, spec.variation, spec.level, rec_cfg)
         fps = env.unwrapped.control_freq
         record = make_record(spec, seed, ep, dataset=chunk.dataset, source="demo", run_id=chunk.run_id, fps=fps,
                              predicate=env.unwrapped.predicate.key)
-        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, chunk.run_id, record.uid, spec.expert)
+        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, chunk.run_id, record.uid, spec.expert,
+                                               renderer=renderer_of(env))
         keep = ep.num_frames > 0 and (ep.success or chunk.keep_failures)
         if chunk.write_behind:
             background_writer().submit(store, record, ep, keep, rec_cfg)
@@ -111,14 +114,17 @@ def make_record(spec: TaskSpec, seed: int, ep, *, dataset: str, source: str, run
     )
 
 
-def sidecar_metadata(spec, seed: int, fps: int, run_id: str, uid: str, controller: str) -> dict[str, str]:
-    """The sidecar's ``episode`` metadata record: the episode's identity, readable without the catalog."""
+def sidecar_metadata(spec, seed: int, fps: int, run_id: str, uid: str, controller: str, *, renderer: str
+                     ) -> dict[str, str]:
+    """The sidecar's ``episode`` metadata record: the episode's identity, readable without the catalog,
+    and the renderer its pictures came from (``envs.factory.renderer_of``; absent before 2026-12-22,
+    when every episode was rendered on the CPU)."""
     return {
         "uid": uid, "task": spec.task,
         "variation": spec.variation, "level": spec.level, "seed": str(seed), "env_id": spec.env_id,
         "env_kwargs": json.dumps(spec.env_kwargs), "expert": spec.expert, "controller": controller,
         "fps": str(fps),
-        "run_id": run_id, "instruction": spec.instruction_for(seed),
+        "run_id": run_id, "instruction": spec.instruction_for(seed), "renderer": renderer,
     }
 
 

@@ -22,7 +22,7 @@ from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.datasets.suite import load_suite
 from artibench.datasets.tasks import TaskSpec
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, make_env, renderer_of
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.pipelines.episodes import make_record, sidecar_metadata
 from artibench.pipelines.stage_writer import background_writer, finish_and_stage
@@ -50,6 +50,7 @@ class AgentSetup:
     place_open: float | None = DEFAULT_PLACE_OPEN
     rerank: int = DEFAULT_RERANK
     lead_gain: float | None = None  # EvalConfig resolves it per agent
+    render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render (``envs.factory.RENDER_BACKENDS``)
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
@@ -100,7 +101,8 @@ def _scene(setup: AgentSetup, spec: TaskSpec):
         if setup not in _CONTEXT:
             _CONTEXT.clear()
             _CONTEXT[setup] = setup.context()
-        _SCENE[key] = (make_env(spec), make_agent(setup.agent, _CONTEXT[setup], spec))
+        _SCENE[key] = (make_env(spec, render_backend=setup.render_backend),
+                       make_agent(setup.agent, _CONTEXT[setup], spec))
     return _SCENE[key]
 
 
@@ -123,7 +125,8 @@ def evaluate_chunk(chunk: EvalChunk) -> list[EvalOutcome]:
         fps = env.unwrapped.control_freq
         record = make_record(spec, seed, ep, dataset=setup.dataset, source="rollout", run_id=setup.run_id, fps=fps,
                              predicate=env.unwrapped.predicate.key)
-        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, setup.run_id, record.uid, setup.agent)
+        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, setup.run_id, record.uid, setup.agent,
+                                               renderer=renderer_of(env))
         if chunk.write_behind:
             background_writer().submit(store, record, ep, ep.num_frames > 0, recorder)
         else:

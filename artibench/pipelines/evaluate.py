@@ -44,7 +44,7 @@ from artibench.datasets.provenance import code_version
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.suite import load_suite
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, check_render_backend
 from artibench.envs.recorder import RecorderConfig
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
@@ -61,7 +61,7 @@ ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "mem
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
                   "rerank", "suite", "seeds", "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps",
-                  "n_points", "lead_gain")
+                  "n_points", "lead_gain", "render_backend")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
@@ -109,6 +109,9 @@ class EvalConfig:
     executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
     ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
     write_behind: bool = True  # one local worker: sample clouds and stage episodes in a writer process meanwhile
+    # where the cameras render: cpu (lavapipe, the default) | gpu (the CUDA GPU's Vulkan driver); physics stays
+    # on the CPU. The pictures an agent sees differ slightly between the two, so a resume keeps it
+    render_backend: str = DEFAULT_RENDER_BACKEND
     wandb_mode: str = "offline"  # offline | online | disabled
     wandb_project: str = "artibench"
     progress: bool = True
@@ -141,6 +144,7 @@ class EvalConfig:
             raise ValueError(f"EvalConfig.workers must be >= 0 (0: one per core, none: automatic), got {self.workers}")
         if self.executor not in EXECUTORS:
             raise ValueError(f"EvalConfig.executor={self.executor!r} is not one of {sorted(EXECUTORS)}")
+        check_render_backend(self.render_backend, "EvalConfig.render_backend")
         if self.seeds < 1 or self.episodes < 1 or self.max_steps < 1:
             raise ValueError("EvalConfig.seeds, episodes and max_steps must be >= 1")
         if self.resume and not self.run_id:
@@ -291,7 +295,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
                        recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
-                       cfg.memory_scope, cfg.place_open, cfg.rerank, cfg.lead_gain)
+                       cfg.memory_scope, cfg.place_open, cfg.rerank, cfg.lead_gain, cfg.render_backend)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile

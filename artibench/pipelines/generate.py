@@ -38,7 +38,7 @@ from artibench.datasets.store import (
 )
 from artibench.datasets.suite import SPLITS, load_suite
 from artibench.datasets.tasks import TaskSpec, get_task
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, check_render_backend
 from artibench.envs.recorder import RecorderConfig
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
@@ -85,12 +85,17 @@ class GenerateConfig:
     executor: str = "local"  # where the workers run: local processes | ray (see artibench.pipelines.executor)
     ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
     write_behind: bool = True  # one local worker: sample clouds and stage episodes in a writer process meanwhile
+    # where the cameras render: cpu (lavapipe, the default: the same pictures on every machine) | gpu (the
+    # CUDA GPU's Vulkan driver; not measured here, no GPU was lent); physics stays on the CPU. A resume keeps
+    # the dataset's
+    render_backend: str = DEFAULT_RENDER_BACKEND
 
     def __post_init__(self) -> None:
         if self.workers is not None and self.workers < 0:
             raise ValueError(f"workers must be >= 0 (0: one per core, none: automatic), got {self.workers}")
         if self.executor not in EXECUTORS:
             raise ValueError(f"executor {self.executor!r} is not one of {sorted(EXECUTORS)}")
+        check_render_backend(self.render_backend)
         if self.episodes < 1:
             raise ValueError(f"episodes must be >= 1, got {self.episodes}")
         if self.seed_start < 0:
@@ -171,6 +176,26 @@ def check_writable(path: Path) -> None:
         raise PermissionError(f"data root {path} is not writable (checked {probe})")
 
 
+def require_same_renderer(root: DataRoot, store: DatasetStore, render_backend: str) -> None:
+    """Raise ValueError unless every episode of ``store`` (committed or staged) came from a run that
+    rendered with ``render_backend``: resumed with another, one dataset would hold two renderers'
+    pictures. A run is looked up in the catalog by the episodes' run ids; runs from before the
+    setting existed rendered on the CPU. Reads only."""
+    records = (store.manifest() if store.exists() else []) + [r for _, r in store.staged()]
+    run_ids = sorted({r.run_id for r in records})
+    if not run_ids:
+        return
+    with root.catalog(read_only=True) as catalog:
+        rows = catalog.query(f"SELECT run_id, config FROM runs WHERE run_id IN ({', '.join('?' * len(run_ids))})",
+                             run_ids)
+    other = sorted({(json.loads(c).get("render_backend", DEFAULT_RENDER_BACKEND), r) for r, c in rows
+                    if json.loads(c).get("render_backend", DEFAULT_RENDER_BACKEND) != render_backend})
+    if other:
+        raise ValueError(f"--resume of dataset {store.name!r} with --render-backend {render_backend!r}: its episodes "
+                         f"were rendered with {other[0][0]!r} (run {other[0][1]}); one dataset would mix two "
+                         f"renderers' pictures. Pass --render-backend {other[0][0]}, or --overwrite")
+
+
 def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int]], list[str], Path | None]:
     """The (spec, seed) episodes to attempt, the unsupported variation ids, and the manifest path.
 
@@ -213,7 +238,8 @@ def _simulate(cfg: GenerateConfig, todo: list[tuple[TaskSpec, int]], home: Path,
     (attempted, succeeded)). Returns once every episode is staged; on an error, once none is left
     in flight (no write may land after the run lets go of the dataset's lock)."""
     succeeded, failures, per_var = 0, {}, {}
-    chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c), behind)
+    chunks = [Chunk(str(home), cfg.dataset, cfg.n_points, cfg.keep_failures, run_id, tuple(c), behind,
+                    cfg.render_backend)
               for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
     bar = tqdm(total=len(todo), desc=f"generate {cfg.dataset}", unit="ep", disable=not cfg.progress)
     try:
@@ -254,6 +280,8 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             f"dataset {cfg.dataset!r} already exists at {store.link} ({n} episodes committed, "
             f"{len(store.staged())} staged); pass --resume to add missing seeds or --overwrite to replace it"
         )
+    if cfg.resume:
+        require_same_renderer(root, store, cfg.render_backend)
 
     started = time.time()
     run_id = f"generate-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"

@@ -36,7 +36,14 @@ from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.tasks import get_task
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, make_env
+from artibench.envs.factory import (
+    CAMERA_SIZE,
+    CONTROL_FREQ,
+    DEFAULT_RENDER_BACKEND,
+    check_render_backend,
+    make_env,
+    renderer_of,
+)
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
 from artibench.pipelines.episodes import make_record, sidecar_metadata
@@ -63,6 +70,7 @@ class RolloutConfig:
     run_id: str | None = None  # default: rollout-<train run>-<UTC time>; the dataset is rollouts/<run_id>
     resume: bool = False  # add the missing seeds to an existing rollout run
     home: Path | None = None  # data root; default: the one holding the checkpoint, else $ARTIBENCH_HOME
+    render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render: cpu (lavapipe) | gpu (CUDA's Vulkan)
     progress: bool = True
 
     def __post_init__(self) -> None:
@@ -75,6 +83,7 @@ class RolloutConfig:
         if self.run_id is not None:
             validate_name(f"rollouts/{self.run_id.lower()}")
         self.lead_gain = check_lead_gain(self.lead_gain, "RolloutConfig.lead_gain")
+        check_render_backend(self.render_backend, "RolloutConfig.render_backend")
         if self.affordance not in AFFORDANCE_SOURCES:
             raise ValueError(f"RolloutConfig.affordance={self.affordance!r} is not one of {sorted(AFFORDANCE_SOURCES)}")
         get_task(self.task)  # KeyError naming the task
@@ -152,7 +161,7 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
             catalog.start_run(run_id, "rollout", json.dumps({**asdict(cfg), **meta, "train_run": train_run},
                                                             default=str), str(store.link.relative_to(home)))
         known = store.known_uids()
-        env = make_env(spec)
+        env = make_env(spec, render_backend=cfg.render_backend)
         behind = replace(recorder, defer_clouds=True)  # the clouds are sampled in the writer
         status = "failed"
         try:
@@ -165,7 +174,8 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
                 fps = env.unwrapped.control_freq
                 record = make_record(spec, seed, ep, dataset=dataset, source="rollout", run_id=run_id, fps=fps,
                                      predicate=env.unwrapped.predicate.key)
-                ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, f"{name}:{ckpt}")
+                ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, run_id, record.uid, f"{name}:{ckpt}",
+                                                       renderer=renderer_of(env))
                 # staged by the writer process while the next episode runs (``stage_writer``)
                 background_writer().submit(store, record, ep, ep.num_frames > 0, behind)
             drain_background_writer()

@@ -47,6 +47,8 @@ def test_an_artibrain_runs_command_spells_out_every_setting_as_it_ran():
                                         " --place-open None --rerank 1")
     with pytest.raises(ValueError, match="rerank"):
         EvalConfig(agent="artibrain", checkpoint="c", rerank=0)
+    with pytest.raises(ValueError, match="EvalConfig.render_backend 'opengl' is not one of"):
+        EvalConfig(render_backend="opengl")
     assert _artibrain_flags({"agent": "expert"}) == ""
 
 

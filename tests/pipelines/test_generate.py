@@ -1,10 +1,14 @@
+import json
 import shutil
 
 import pytest
 
-from artibench.datasets.sidecar import sha256_file
-from artibench.datasets.store import DataRoot, DatasetExistsError
-from artibench.pipelines.generate import GenerateConfig, generate
+from artibench.datasets.features import episode_features
+from artibench.datasets.sidecar import read_sidecar, sha256_file
+from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore
+from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
+from artibench.envs.recorder import RecorderConfig
+from artibench.pipelines.generate import GenerateConfig, generate, require_same_renderer
 from tests.conftest import N_POINTS, tree_digest
 
 
@@ -42,6 +46,8 @@ def test_bad_input_touches_nothing(tmp_path):
         GenerateConfig(resume=True, overwrite=True)
     with pytest.raises(ValueError, match="episodes"):
         GenerateConfig(episodes=0)
+    with pytest.raises(ValueError, match="render_backend 'metal' is not one of cpu \\| gpu"):
+        GenerateConfig(render_backend="metal")
     blocker = tmp_path / "a_file"
     blocker.write_text("x")
     with pytest.raises(PermissionError, match="not writable"):
@@ -61,3 +67,26 @@ def test_resume_adds_only_the_missing_seeds(generated, tmp_path):
         rows = c.episodes("quickstart/open_drawer")
     assert [(r.seed, r.episode_index) for r in rows] == [(0, 0), (1, 1), (2, 2)]
     assert {r.uid: r.sidecar_sha256 for r in rows if r.seed < 2} == before
+
+
+def test_episodes_name_their_renderer_and_a_resume_cannot_switch_it(home):
+    root = DataRoot(home)
+    with root.catalog(read_only=True) as c:
+        rows = c.episodes("quickstart/open_drawer")
+    assert {read_sidecar(home / r.sidecar_path).metadata["renderer"] for r in rows} == {"sapien_cpu"}
+    feats = episode_features(list(RecorderConfig(n_points=N_POINTS).cameras), CAMERA_SIZE, N_POINTS)
+    store = DatasetStore(root, "quickstart/open_drawer", feats, fps=CONTROL_FREQ)
+    require_same_renderer(root, store, "cpu")  # the same renderer: a resume may go on
+    with pytest.raises(ValueError, match="rendered with 'cpu'.*--render-backend cpu"):
+        require_same_renderer(root, store, "gpu")
+    # a dataset drawn on the GPU, as its run's stored config says, is not resumed on the CPU
+    run = rows[0].run_id
+    with root.catalog() as c:
+        config = json.loads(c.query("SELECT config FROM runs WHERE run_id = ?", [run])[0][0])
+        assert config["render_backend"] == "cpu"
+        c.con.execute("UPDATE runs SET config = ? WHERE run_id = ?", [json.dumps({**config, "render_backend": "gpu"}),
+                                                                       run])
+    before = tree_digest(home)
+    with pytest.raises(ValueError, match=f"rendered with 'gpu' \\(run {run}\\)"):
+        generate(GenerateConfig(episodes=3, home=home, n_points=N_POINTS, resume=True, progress=False))
+    assert tree_digest(home) == before

@@ -95,5 +95,7 @@ def test_bad_rollout_config_is_named():
         RolloutConfig(checkpoint=".", task="nope")
     with pytest.raises(ValueError, match="resume needs the run_id"):
         RolloutConfig(checkpoint=".", resume=True)
+    with pytest.raises(ValueError, match="RolloutConfig.render_backend 'opengl' is not one of"):
+        RolloutConfig(checkpoint=".", render_backend="opengl")
     with pytest.raises(ValueError, match="invalid dataset name"):
         RolloutConfig(checkpoint=".", run_id="has space")

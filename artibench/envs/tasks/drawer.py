@@ -203,6 +203,14 @@ class ArtiOpenDrawerEnv(BaseEnv):
     def _get_obs_extra(self, info: dict) -> dict[str, Any]:
         return dict(tcp_pose=self.agent.tcp.pose.raw_pose)
 
+    def _get_obs_sensor_data(self, apply_texture_transforms: bool = True) -> dict:
+        # rendered on the GPU (``render_backend gpu``), ManiSkill returns the pictures as CUDA tensors
+        # and the rest of an observation on the simulation's device, the CPU; the pictures join the
+        # rest there, where the recorder, the experts and the agents read them (a no-op on the CPU)
+        data = super()._get_obs_sensor_data(apply_texture_transforms)
+        return {uid: {k: v.to(self.device) if isinstance(v, torch.Tensor) else v for k, v in images.items()}
+                for uid, images in data.items()}
+
     def compute_dense_reward(self, obs: Any, action: torch.Tensor, info: dict):
         # Progress along the joint: the benchmark reports success, the reward is for RL users.
         return info["open_fraction"]
