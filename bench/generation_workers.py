@@ -1,6 +1,6 @@
 """Generation throughput with N workers ÷ 1 worker, measured in one run on this machine.
 
-    python bench/generation_workers.py [--episodes 8] [--workers 2]
+    python bench/generation_workers.py [--episodes 8] [--workers 2] [--render-backend gpu]
 
 Generates the same episodes of the quickstart task twice into fresh data roots — once with one
 worker (in-process), once with ``--workers`` spawned worker processes — and prints episodes per
@@ -27,6 +27,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from artibench.datasets.store import DataRoot, read_manifest
+from artibench.envs.factory import DEFAULT_RENDER_BACKEND, RENDER_BACKENDS, check_render_backend
 from artibench.pipelines.generate import GenerateConfig, generate
 
 
@@ -53,9 +54,10 @@ def _proc_stat() -> list[int]:
         return [int(x) for x in f.readline().split()[1:]]
 
 
-def run(home: Path, episodes: int, workers: int) -> Run:
+def run(home: Path, episodes: int, workers: int, render_backend: str = DEFAULT_RENDER_BACKEND) -> Run:
     c0, s0, t = _cpu_seconds(), _proc_stat(), time.perf_counter()
-    generate(GenerateConfig(episodes=episodes, workers=workers, home=home, progress=False))
+    generate(GenerateConfig(episodes=episodes, workers=workers, home=home, progress=False,
+                            render_backend=render_backend))
     seconds = time.perf_counter() - t
     cpu, s1 = _cpu_seconds() - c0, _proc_stat()
     delta = [b - a for a, b in zip(s0, s1, strict=True)]
@@ -68,12 +70,16 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--episodes", type=int, default=8)
     ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--render-backend", default=DEFAULT_RENDER_BACKEND, choices=sorted(RENDER_BACKENDS),
+                    help="where both runs render (default: %(default)s)")
     args = ap.parse_args()
+    check_render_backend(args.render_backend)
     n = os.cpu_count() or 1
     with tempfile.TemporaryDirectory() as tmp:
-        one = run(Path(tmp) / "one", args.episodes, 1)
-        many = run(Path(tmp) / "many", args.episodes, args.workers)
-    print(f"episodes            {args.episodes} (quickstart open_drawer, 1024-point clouds, 2 cameras), {n} cores")
+        one = run(Path(tmp) / "one", args.episodes, 1, args.render_backend)
+        many = run(Path(tmp) / "many", args.episodes, args.workers, args.render_backend)
+    print(f"episodes            {args.episodes} (quickstart open_drawer, 1024-point clouds, 2 cameras on "
+          f"{args.render_backend}), {n} cores")
     for label, r in (("1 worker", one), (f"{args.workers} workers", many)):
         print(f"{label:<19} {r.seconds:7.1f} s   {args.episodes / r.seconds:.3f} episodes/s   "
               f"CPU {r.cpu:7.1f} s = {r.cores:.2f} cores busy   steal {100 * r.steal:.1f} %")

@@ -303,7 +303,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
         todo = gate_variations(todo, unsupported)
-        workers = resolve_workers(cfg.workers, len(todo))
+        workers = resolve_workers(cfg.workers, len(todo), cfg.executor, cfg.ray_address)
         # one worker runs in this process and leaves a core idle: staging goes to a writer process
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
         chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c), behind)

@@ -180,17 +180,43 @@ def auto_workers(episodes: int, cores: int | None = None, memory_gib: float | No
     """The worker count a job of ``episodes`` runs on when none is given: one per core
     (``default_workers``), but at most one per ``EPISODES_PER_WORKER`` episodes (a worker's start-up
     is not paid back on fewer) and one per ``WORKER_MEMORY_GIB`` of available memory; at least 1.
-    ``cores`` / ``memory_gib`` default to this machine's — also under ``--executor ray``, so a job on a
-    cluster (``--ray-address``) should name its ``--workers``."""
+    ``cores`` / ``memory_gib`` default to this machine's (a cluster's: ``ray_capacity``)."""
     cores = default_workers() if cores is None else cores
     memory_gib = available_memory_gib() if memory_gib is None else memory_gib
     by_memory = cores if memory_gib is None else int(memory_gib // WORKER_MEMORY_GIB)
     return max(1, min(cores, episodes // EPISODES_PER_WORKER, by_memory))
 
 
-def resolve_workers(requested: int | None, episodes: int) -> int:
-    """A job's ``--workers``: None → ``auto_workers(episodes)``, 0 → one per core, else as given."""
-    return auto_workers(episodes) if requested is None else requested or default_workers()
+def ray_capacity(address: str) -> tuple[int, float | None]:
+    """(CPUs, memory GiB) of the Ray cluster at ``address``, as Ray counts them for tasks
+    (``ray.cluster_resources``: every node's, not only this machine's). Connects for the question
+    and disconnects again, unless this process was already connected."""
+    try:
+        import ray
+    except ImportError:
+        raise RuntimeError("--executor ray needs the ray package: pip install 'artibench[ray]'") from None
+    started = not ray.is_initialized()
+    if started:
+        ray.init(address=address, log_to_driver=False, configure_logging=False)
+    try:
+        res = ray.cluster_resources()
+    finally:
+        if started:
+            ray.shutdown()
+    memory = res.get("memory")
+    return max(1, int(res.get("CPU", 1))), (memory / 2**30 if memory else None)
+
+
+def resolve_workers(requested: int | None, episodes: int, executor: str = "local", address: str | None = None) -> int:
+    """A job's ``--workers``: None → ``auto_workers(episodes)``, 0 → one per core, else as given.
+
+    On a Ray cluster (``executor == "ray"`` with an ``address``) "core" and "memory" are the
+    cluster's (``ray_capacity``); a private local Ray (no address) runs on this machine's.
+    """
+    if requested:
+        return requested
+    cores, memory = ray_capacity(address) if executor == "ray" and address else (None, None)
+    return auto_workers(episodes, cores, memory) if requested is None else cores or default_workers()
 
 
 def chunked(jobs: list, key: Callable, size: int) -> list[list]:

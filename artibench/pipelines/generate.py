@@ -86,8 +86,7 @@ class GenerateConfig:
     ray_address: str | None = None  # --executor ray: a running cluster's address (default: a private local Ray)
     write_behind: bool = True  # one local worker: sample clouds and stage episodes in a writer process meanwhile
     # where the cameras render: cpu (lavapipe, the default: the same pictures on every machine) | gpu (the
-    # CUDA GPU's Vulkan driver; not measured here, no GPU was lent); physics stays on the CPU. A resume keeps
-    # the dataset's
+    # CUDA GPU's Vulkan driver); physics stays on the CPU. A resume keeps the dataset's
     render_backend: str = DEFAULT_RENDER_BACKEND
 
     def __post_init__(self) -> None:
@@ -296,7 +295,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         known = set() if cfg.overwrite else store.known_uids()
         todo = [(spec, s) for spec, s in jobs if episode_uid(spec.env_id, spec.variation, s, "demo") not in known]
         todo = gate_variations(todo, unsupported, skip_refused=cfg.skip_unsupported)
-        workers = resolve_workers(cfg.workers, len(todo))
+        workers = resolve_workers(cfg.workers, len(todo), cfg.executor, cfg.ray_address)
         # one worker simulates in this process and leaves part of the cores idle: staging goes to
         # a writer process that runs in that idle time (``stage_writer``)
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1

@@ -1,9 +1,13 @@
 """`generate --workers N`: shards simulated in spawned worker processes, merged into the same dataset."""
 
+import contextlib
 import os
+import shutil
 import signal
+import socket
 import subprocess
 import sys
+import tempfile
 import time
 from pathlib import Path
 
@@ -12,7 +16,14 @@ import pyarrow.parquet as pq
 import pytest
 
 from artibench.datasets.store import DataRoot, read_manifest
-from artibench.pipelines.executor import EPISODES_PER_WORKER, WORKER_MEMORY_GIB, auto_workers, chunked
+from artibench.pipelines.executor import (
+    EPISODES_PER_WORKER,
+    WORKER_MEMORY_GIB,
+    auto_workers,
+    chunked,
+    default_workers,
+    resolve_workers,
+)
 from artibench.pipelines.generate import GenerateConfig, generate
 from tests.conftest import N_POINTS
 
@@ -59,6 +70,45 @@ def test_the_automatic_worker_count_pays_back_start_up_and_fits_in_memory():
     assert auto_workers(600, cores=16, memory_gib=0.5) == 1  # at least one
     assert auto_workers(0, cores=8, memory_gib=plenty) == 1
     assert 1 <= auto_workers(100) <= os.cpu_count()  # this machine's cores and memory
+
+
+def test_on_a_ray_cluster_the_automatic_count_is_the_clusters():
+    """A real Ray head with 5 CPUs and memory for 3 workers, not this machine's cores and memory."""
+    with _ray_head(cpus=5, memory_gib=3 * WORKER_MEMORY_GIB + 0.1) as address:
+        assert resolve_workers(None, 600, "ray", address) == 3  # its memory bounds it
+        assert resolve_workers(None, 8, "ray", address) == 2  # one per 4 episodes
+        assert resolve_workers(0, 600, "ray", address) == 5  # 0: one per core, the cluster's
+        assert resolve_workers(7, 600, "ray", address) == 7  # as given
+    import ray
+
+    assert not ray.is_initialized()  # each question disconnected again
+    assert resolve_workers(0, 600) == default_workers() != 5  # locally: this machine's cores
+
+
+@contextlib.contextmanager
+def _ray_head(cpus: int, memory_gib: float):
+    """``ray start --head --block`` in its own session and temp dir; stopped (its reaper with it) on exit.
+    Not ``ray stop``: that would stop every Ray of this user on the machine."""
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    temp = tempfile.mkdtemp(prefix="ray", dir="/tmp")  # short: Ray's socket paths live under it
+    log = Path(temp) / "start.log"
+    cmd = [str(Path(sys.executable).parent / "ray"), "start", "--head", "--block", f"--port={port}",
+           f"--num-cpus={cpus}", f"--memory={int(memory_gib * 2**30)}", "--object-store-memory=100000000",
+           "--include-dashboard=false", "--disable-usage-stats", f"--temp-dir={temp}"]
+    with open(log, "w") as out:
+        head = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        deadline = time.time() + 120
+        while "Ray runtime started" not in log.read_text():
+            assert head.poll() is None and time.time() < deadline, log.read_text()[-2000:]
+            time.sleep(0.5)
+        yield f"127.0.0.1:{port}"
+    finally:
+        os.killpg(head.pid, signal.SIGTERM)
+        head.wait(60)
+        shutil.rmtree(temp, ignore_errors=True)
 
 
 def test_bad_worker_settings_are_named():
