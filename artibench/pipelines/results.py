@@ -269,6 +269,8 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
                    + _artibrain_flags(conf)
                    + (f" --lead-gain {as_ran(conf)['lead_gain']}" if conf["agent"] != "expert" else "")
+                   + (f" --render-backend {conf['render_backend']}" if conf.get("render_backend", "cpu") != "cpu"
+                      else "")
                    + f" --max-steps {conf.get('max_steps', 200)}"
                    + (f" --affordance {conf['affordance']}" if conf.get("affordance", "oracle") != "oracle" else "")
                    + (f" --n-points {conf['n_points']}" if conf.get("n_points") else "")
