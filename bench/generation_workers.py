@@ -14,6 +14,13 @@ busy on average (CPU seconds ÷ wall seconds), and the host's steal share over t
 time the hypervisor gave another guest). If one worker already keeps ``c`` of the machine's ``n``
 cores busy, no number of workers can raise throughput by more than ``n ÷ c`` (at the same CPU
 seconds per episode); that ceiling is printed beside the ratio.
+
+And it splits each run's wall time at the moments its first and last episodes were staged (a
+thread watches the staging folder every 0.1 s): before the first, start-up (the physics gate,
+spawning and importing the workers, the first scene, the first episode); between them, the steady
+state, whose episodes per second are the pipeline's throughput once it runs; after the last, the
+commit (LeRobot's merge, the catalog, the memory). The ratio is printed for the whole job (what a
+user waits for) and for the steady state.
 """
 
 from __future__ import annotations
@@ -22,6 +29,7 @@ import argparse
 import os
 import resource
 import tempfile
+import threading
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -37,10 +45,31 @@ class Run:
     cpu: float  # CPU seconds of this process and its waited-for descendants
     steal: float  # share of the host's CPU time stolen by the hypervisor over the run
     uids: list[str]
+    staged: list[float]  # seconds from the start at which each episode was first seen staged, in order
 
     @property
     def cores(self) -> float:
         return self.cpu / self.seconds
+
+    @property
+    def steady(self) -> float:
+        """Episodes per second between the first and the last staged episode."""
+        span = self.staged[-1] - self.staged[0] if len(self.staged) > 1 else 0.0
+        return (len(self.staged) - 1) / span if span > 0 else float("nan")
+
+
+class StagingWatch(threading.Thread):
+    """Notes the time each episode folder (with its ``record.json``) first appears under ``path``."""
+
+    def __init__(self, path: Path, t0: float):
+        super().__init__(daemon=True)
+        self.path, self.t0, self.seen, self.stop = path, t0, {}, threading.Event()
+
+    def run(self) -> None:
+        while not self.stop.wait(0.1):
+            for d in self.path.iterdir() if self.path.is_dir() else []:
+                if d.name not in self.seen and (d / "record.json").is_file():
+                    self.seen[d.name] = time.perf_counter() - self.t0
 
 
 def _cpu_seconds() -> float:
@@ -56,14 +85,18 @@ def _proc_stat() -> list[int]:
 
 def run(home: Path, episodes: int, workers: int, render_backend: str = DEFAULT_RENDER_BACKEND) -> Run:
     c0, s0, t = _cpu_seconds(), _proc_stat(), time.perf_counter()
+    watch = StagingWatch(DataRoot(home).staging_path("quickstart/open_drawer"), t)
+    watch.start()
     generate(GenerateConfig(episodes=episodes, workers=workers, home=home, progress=False,
                             render_backend=render_backend))
     seconds = time.perf_counter() - t
+    watch.stop.set()
+    watch.join()
     cpu, s1 = _cpu_seconds() - c0, _proc_stat()
     delta = [b - a for a, b in zip(s0, s1, strict=True)]
     steal = delta[7] / max(1, sum(delta[:8])) if len(delta) > 7 else 0.0
     uids = [r.uid for r in read_manifest(DataRoot(home).dataset_path("quickstart/open_drawer").resolve())]
-    return Run(seconds, cpu, steal, uids)
+    return Run(seconds, cpu, steal, uids, sorted(watch.seen.values()))
 
 
 def main() -> None:
@@ -87,6 +120,10 @@ def main() -> None:
     print(f"ceiling             {n / one.cores:.2f}  ({n} cores ÷ the {one.cores:.2f} one worker keeps busy)")
     print(f"CPU per episode     {one.cpu / args.episodes:.1f} s (1 worker)   {many.cpu / args.episodes:.1f} s "
           f"({args.workers} workers)")
+    for label, r in (("1 worker", one), (f"{args.workers} workers", many)):
+        print(f"{label:<19} start-up {r.staged[0]:6.1f} s   steady {r.staged[-1] - r.staged[0]:6.1f} s "
+              f"({len(r.staged)} staged, {r.steady:.3f} episodes/s)   commit {r.seconds - r.staged[-1]:5.1f} s")
+    print(f"steady-state ratio  {many.steady / one.steady:.2f}  (between the first and last staged episode)")
     print(f"same dataset        {one.uids == many.uids}  (episode uids in commit order)")
 
 
