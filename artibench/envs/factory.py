@@ -30,7 +30,7 @@ def check_render_backend(name: str, field: str = "render_backend") -> str:
 
     ``gpu`` is checked by asking SAPIEN for its CUDA render device, before any scene is built: asked
     for one that is missing, ManiSkill falls back to the CPU with a warning, and a run meant for the
-    GPU would go on at a tenth of the speed (and store pictures of another renderer than it says).
+    GPU would go on rendering on the CPU, which the user asked not to.
     """
     if name not in RENDER_BACKENDS:
         raise ValueError(f"{field} {name!r} is not one of {' | '.join(RENDER_BACKENDS)}")
