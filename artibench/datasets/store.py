@@ -36,7 +36,7 @@ from pathlib import Path
 from artibench.datasets.atomic import fsync_dir, write_bytes_atomic
 from artibench.datasets.catalog import Catalog
 from artibench.datasets.episode import EpisodeRecord
-from artibench.datasets.features import Feature
+from artibench.datasets.features import OBS_POINTCLOUD, Feature, pointcloud_shape
 from artibench.datasets.lerobot_io import aggregate, write_episode_dataset
 from artibench.datasets.sidecar import SidecarData, write_sidecar
 
@@ -234,6 +234,30 @@ class DatasetStore:
 
     def known_uids(self) -> set[str]:
         return {r.uid for r in self.manifest()} | {r.uid for _, r in self.staged()}
+
+    def require_features(self) -> None:
+        """Raise ValueError unless the committed version and every staged episode hold this store's
+        features with the same dtypes and shapes, as LeRobot's merge needs them; reads only.
+
+        Why: resumed with other settings (``--n-points``), a run simulated its episodes and failed
+        only at the merge, with LeRobot's dump of both feature dicts, leaving staged episodes that
+        no later commit of the dataset could take.
+        """
+        dirs = [self.link.resolve()] if self.link.is_symlink() else []
+        dirs += [d / "lerobot" for d, r in self.staged() if r.episode_index is not None]
+        for d in dirs:
+            info = d / "meta" / "info.json"
+            have = json.loads(info.read_text()).get("features", {}) if info.is_file() else None
+            for key, want in self.features.items() if have is not None else ():
+                got = have.get(key)
+                if got is not None and (got.get("dtype"), tuple(got.get("shape", ()))) == (want.dtype, want.shape):
+                    continue
+                found = "no such feature" if got is None else f"{got.get('dtype')} of shape {tuple(got['shape'])}"
+                hint = (f" (--n-points {pointcloud_shape(got)[0]})" if got is not None and key == OBS_POINTCLOUD
+                        else "")
+                raise ValueError(f"dataset {self.name!r}: {info} holds {key!r} as {found}, this run writes "
+                                 f"{want.dtype} of shape {want.shape}; pass the settings the dataset was made "
+                                 f"with{hint}, or --overwrite")
 
     # ------------------------------------------------------------------ writing
     def stage(self, record: EpisodeRecord, frames: dict | None, sidecar: SidecarData) -> EpisodeRecord:

@@ -282,6 +282,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     if store.exists() and not cfg.resume:
         raise DatasetExistsError(f"evaluation {run_id!r} already exists at {store.link}; pass --resume to "
                                  "continue it, or another --run-id")
+    store.require_features()  # what the run holds is what a resume writes (its n_points is compared below too)
     levels, codes = resumed(cfg, root, run_id) if cfg.resume and store.exists() else (tuple(cfg.levels),
                                                                                         [code_version()])
     run_dir.mkdir(parents=True, exist_ok=True)

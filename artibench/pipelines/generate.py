@@ -279,7 +279,8 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             f"dataset {cfg.dataset!r} already exists at {store.link} ({n} episodes committed, "
             f"{len(store.staged())} staged); pass --resume to add missing seeds or --overwrite to replace it"
         )
-    if cfg.resume:
+    if cfg.resume:  # what the dataset holds is what this run must write: checked before anything is written
+        store.require_features()
         require_same_renderer(root, store, cfg.render_backend)
 
     started = time.time()

@@ -148,6 +148,7 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
     if store.exists() and not cfg.resume:
         raise DatasetExistsError(f"rollout run {run_id!r} already exists at {store.link}; pass --resume to add "
                                  "missing seeds, or another --run-id")
+    store.require_features()  # a resume with another checkpoint's cloud size fails here, not at the merge
     policy = load_policy(ckpt)
     source = AFFORDANCE_SOURCES[cfg.affordance](spec) if policy.config.use_affordance else None
     name = policy.config.policy_name

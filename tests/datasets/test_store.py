@@ -210,3 +210,24 @@ def test_a_locked_store_pickles_without_its_lock(tmp_path):
         rec, frames, side = _episode(0)
         copy.stage(rec, frames, side)
     assert [r.uid for _, r in _store(tmp_path).staged()] == [rec.uid]
+
+
+def test_a_store_whose_features_differ_from_the_datasets_is_named_before_it_writes(tmp_path):
+    root = DataRoot(tmp_path)
+    with _store(tmp_path) as store, root.catalog() as cat:
+        rec, frames, side = _episode(0)
+        store.stage(rec, frames, side)
+        store.commit(cat)
+        store.require_features()  # the same features: nothing to say
+    other = DatasetStore(root, "s/train", F.episode_features(["front"], SIZE, 2 * NPTS), fps=20)
+    with pytest.raises(ValueError, match=rf"info.json holds 'observation.pointcloud' as float32 of shape "
+                                         rf"\({NPTS * 6},\), this run writes float32 of shape \({2 * NPTS * 6},\); "
+                                         rf".*--n-points {NPTS}\)"):
+        other.require_features()
+    # a staged episode of another camera set is named too, by its own folder
+    staged = DatasetStore(root, "s/train", F.episode_features(["front", "wrist"], SIZE, NPTS), fps=20)
+    with _store(tmp_path) as store:
+        rec, frames, side = _episode(1)
+        store.stage(rec, frames, side)
+    with pytest.raises(ValueError, match="holds 'observation.images.wrist' as no such feature"):
+        staged.require_features()

@@ -90,3 +90,11 @@ def test_episodes_name_their_renderer_and_a_resume_cannot_switch_it(home):
     with pytest.raises(ValueError, match=f"rendered with 'gpu' \\(run {run}\\)"):
         generate(GenerateConfig(episodes=3, home=home, n_points=N_POINTS, resume=True, progress=False))
     assert tree_digest(home) == before
+
+
+def test_a_resume_with_another_cloud_size_is_refused_before_it_simulates(home):
+    before = tree_digest(home)
+    with pytest.raises(ValueError, match=rf"holds 'observation.pointcloud' as float32 of shape \({N_POINTS * 6},\)"
+                                         rf".*--n-points {N_POINTS}\), or --overwrite"):
+        generate(GenerateConfig(episodes=3, home=home, n_points=2 * N_POINTS, resume=True, progress=False))
+    assert tree_digest(home) == before  # nothing simulated, staged or recorded
