@@ -255,9 +255,11 @@ class DatasetStore:
                 found = "no such feature" if got is None else f"{got.get('dtype')} of shape {tuple(got['shape'])}"
                 hint = (f" (--n-points {pointcloud_shape(got)[0]})" if got is not None and key == OBS_POINTCLOUD
                         else "")
+                other = (f", or remove {d.parent} to discard that staged episode" if d.parent.parent == self.staging
+                         else "")
                 raise ValueError(f"dataset {self.name!r}: {info} holds {key!r} as {found}, this run writes "
                                  f"{want.dtype} of shape {want.shape}; pass the settings the dataset was made "
-                                 f"with{hint}, or --overwrite")
+                                 f"with{hint}, or --overwrite{other}")
 
     # ------------------------------------------------------------------ writing
     def stage(self, record: EpisodeRecord, frames: dict | None, sidecar: SidecarData) -> EpisodeRecord:

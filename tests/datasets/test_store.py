@@ -224,10 +224,11 @@ def test_a_store_whose_features_differ_from_the_datasets_is_named_before_it_writ
                                          rf"\({NPTS * 6},\), this run writes float32 of shape \({2 * NPTS * 6},\); "
                                          rf".*--n-points {NPTS}\)"):
         other.require_features()
-    # a staged episode of another camera set is named too, by its own folder
-    staged = DatasetStore(root, "s/train", F.episode_features(["front", "wrist"], SIZE, NPTS), fps=20)
-    with _store(tmp_path) as store:
+    # a staged episode (nothing committed yet) of another camera set is named by its own folder
+    with DatasetStore(root, "s/fresh", FEATS, fps=20) as store:
         rec, frames, side = _episode(1)
         store.stage(rec, frames, side)
-    with pytest.raises(ValueError, match="holds 'observation.images.wrist' as no such feature"):
+    staged = DatasetStore(root, "s/fresh", F.episode_features(["front", "wrist"], SIZE, NPTS), fps=20)
+    with pytest.raises(ValueError, match=r"holds 'observation.images.wrist' as no such feature.*or remove "
+                                         r".*staging/s/fresh/\w+ to discard that staged episode"):
         staged.require_features()
