@@ -20,7 +20,7 @@ import fnmatch
 import json
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, fields
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -175,24 +175,38 @@ def check_writable(path: Path) -> None:
         raise PermissionError(f"data root {path} is not writable (checked {probe})")
 
 
-def require_same_renderer(root: DataRoot, store: DatasetStore, render_backend: str) -> None:
-    """Raise ValueError unless every episode of ``store`` (committed or staged) came from a run that
-    rendered with ``render_backend``: resumed with another, one dataset would hold two renderers'
-    pictures. A run is looked up in the catalog by the episodes' run ids; runs from before the
-    setting existed rendered on the CPU. Reads only."""
-    records = (store.manifest() if store.exists() else []) + [r for _, r in store.staged()]
+#: what a dataset's episodes are drawn from and how they are rendered: a resume keeps these (more
+#: episodes, another --only, workers or executor may change; the features are ``DatasetStore.require_features``'s)
+SOURCE_FIELDS = ("suite", "split", "split_seed", "render_backend")
+
+
+def require_same_source(root: DataRoot, store: DatasetStore, cfg: GenerateConfig) -> None:
+    """Raise ValueError unless every run that made an episode of ``store`` (committed or staged) had
+    ``cfg``'s ``SOURCE_FIELDS`` (and, for a task's seeds, its task); reads only.
+
+    Resumed with another split seed, suite or task, one dataset would hold episodes of two sources,
+    found only when ``publish`` could not name its manifest; with another renderer, two renderers'
+    pictures. The runs are found in the catalog by the episodes' run ids; a field a run predates is
+    compared at its default (every run before ``render_backend`` rendered on the CPU).
+    """
+    records = store.manifest() + [r for _, r in store.staged()]
     run_ids = sorted({r.run_id for r in records})
     if not run_ids:
         return
     with root.catalog(read_only=True) as catalog:
-        rows = catalog.query(f"SELECT run_id, config FROM runs WHERE run_id IN ({', '.join('?' * len(run_ids))})",
-                             run_ids)
-    other = sorted({(json.loads(c).get("render_backend", DEFAULT_RENDER_BACKEND), r) for r, c in rows
-                    if json.loads(c).get("render_backend", DEFAULT_RENDER_BACKEND) != render_backend})
-    if other:
-        raise ValueError(f"--resume of dataset {store.name!r} with --render-backend {render_backend!r}: its episodes "
-                         f"were rendered with {other[0][0]!r} (run {other[0][1]}); one dataset would mix two "
-                         f"renderers' pictures. Pass --render-backend {other[0][0]}, or --overwrite")
+        rows = catalog.query(f"SELECT run_id, config FROM runs WHERE run_id IN ({', '.join('?' * len(run_ids))}) "
+                             "ORDER BY started_at", run_ids)
+    now = json.loads(json.dumps(asdict(cfg), default=str))
+    defaults = {f.name: f.default for f in fields(GenerateConfig)}
+    keys = SOURCE_FIELDS + (("task",) if cfg.suite is None else ())
+    for run_id, config in rows:
+        stored = json.loads(config)
+        diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in keys
+                if json.loads(json.dumps(stored.get(k, defaults[k]), default=str)) != now[k]]
+        if diff:
+            raise ValueError(f"--resume of dataset {store.name!r}: its episodes from run {run_id} were made with other "
+                             f"settings, and one dataset would mix two: {'; '.join(diff)}. Pass the stored values, "
+                             "or --overwrite")
 
 
 def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int]], list[str], Path | None]:
@@ -281,7 +295,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         )
     if cfg.resume:  # what the dataset holds is what this run must write: checked before anything is written
         store.require_features()
-        require_same_renderer(root, store, cfg.render_backend)
+        require_same_source(root, store, cfg)
 
     started = time.time()
     run_id = f"generate-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"

@@ -8,7 +8,7 @@ from artibench.datasets.sidecar import read_sidecar, sha256_file
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
 from artibench.envs.recorder import RecorderConfig
-from artibench.pipelines.generate import GenerateConfig, generate, require_same_renderer
+from artibench.pipelines.generate import GenerateConfig, generate, require_same_source
 from tests.conftest import N_POINTS, tree_digest
 
 
@@ -69,26 +69,29 @@ def test_resume_adds_only_the_missing_seeds(generated, tmp_path):
     assert {r.uid: r.sidecar_sha256 for r in rows if r.seed < 2} == before
 
 
-def test_episodes_name_their_renderer_and_a_resume_cannot_switch_it(home):
+def test_episodes_name_their_renderer_and_a_resume_keeps_their_source(home):
     root = DataRoot(home)
     with root.catalog(read_only=True) as c:
         rows = c.episodes("quickstart/open_drawer")
     assert {read_sidecar(home / r.sidecar_path).metadata["renderer"] for r in rows} == {"sapien_cpu"}
     feats = episode_features(list(RecorderConfig(n_points=N_POINTS).cameras), CAMERA_SIZE, N_POINTS)
     store = DatasetStore(root, "quickstart/open_drawer", feats, fps=CONTROL_FREQ)
-    require_same_renderer(root, store, "cpu")  # the same renderer: a resume may go on
-    with pytest.raises(ValueError, match="rendered with 'cpu'.*--render-backend cpu"):
-        require_same_renderer(root, store, "gpu")
-    # a dataset drawn on the GPU, as its run's stored config says, is not resumed on the CPU
+    same = GenerateConfig(episodes=3, home=home, n_points=N_POINTS, resume=True, progress=False)
+    require_same_source(root, store, same)  # the same source: a resume may go on
+    # a dataset of another task, from a suite split, or drawn on the GPU, as its run's stored config says,
+    # is not resumed otherwise; the message names the run and every field, and nothing is written
     run = rows[0].run_id
     with root.catalog() as c:
         config = json.loads(c.query("SELECT config FROM runs WHERE run_id = ?", [run])[0][0])
-        assert config["render_backend"] == "cpu"
-        c.con.execute("UPDATE runs SET config = ? WHERE run_id = ?", [json.dumps({**config, "render_backend": "gpu"}),
-                                                                       run])
+        assert (config["render_backend"], config["task"]) == ("cpu", "open_drawer")
+        c.con.execute("UPDATE runs SET config = ? WHERE run_id = ?", [json.dumps(
+            {**config, "render_backend": "gpu", "suite": "artibench-s", "split_seed": 3, "task": "open_lid"}), run])
     before = tree_digest(home)
-    with pytest.raises(ValueError, match=f"rendered with 'gpu' \\(run {run}\\)"):
-        generate(GenerateConfig(episodes=3, home=home, n_points=N_POINTS, resume=True, progress=False))
+    with pytest.raises(ValueError, match=rf"episodes from run {run} were made with other settings.*: "
+                                         r"suite \(stored 'artibench-s', now None\); split_seed \(stored 3, now 0\); "
+                                         r"render_backend \(stored 'gpu', now 'cpu'\); "
+                                         r"task \(stored 'open_lid', now 'open_drawer'\)\. Pass the stored values"):
+        generate(same)
     assert tree_digest(home) == before
 
 
