@@ -53,6 +53,7 @@ from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
 from artibench.pipelines.results import ResultsTable, as_ran, method_label, results_for_run, write_results
+from artibench.pipelines.runs import settings_diff
 from artibench.pipelines.stage_writer import drain_background_writer
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
@@ -242,8 +243,7 @@ def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ..
     # split its run
     keys = [k for k in EPISODE_FIELDS if (cfg.agent == "artibrain" or k not in ARTIBRAIN_ONLY)
             and (cfg.agent != "expert" or k != "lead_gain")]
-    diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in keys
-            if json.loads(json.dumps(stored.get(k, defaults[k]), default=str)) != now[k]]
+    diff = settings_diff(stored, now, keys, defaults)
     if diff:
         raise ValueError(f"--resume {run_id}: the run was made with other settings, its episodes would not be one "
                          f"method's: {'; '.join(diff)}. Pass the stored values, or a new --run-id")

@@ -45,6 +45,7 @@ from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
+from artibench.pipelines.runs import settings_diff
 from artibench.pipelines.stage_writer import drain_background_writer
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
@@ -200,9 +201,7 @@ def require_same_source(root: DataRoot, store: DatasetStore, cfg: GenerateConfig
     defaults = {f.name: f.default for f in fields(GenerateConfig)}
     keys = SOURCE_FIELDS + (("task",) if cfg.suite is None else ())
     for run_id, config in rows:
-        stored = json.loads(config)
-        diff = [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in keys
-                if json.loads(json.dumps(stored.get(k, defaults[k]), default=str)) != now[k]]
+        diff = settings_diff(json.loads(config), now, keys, defaults)
         if diff:
             raise ValueError(f"--resume of dataset {store.name!r}: its episodes from run {run_id} were made with other "
                              f"settings, and one dataset would mix two: {'; '.join(diff)}. Pass the stored values, "

@@ -26,6 +26,17 @@ class RunsConfig:
             raise ValueError("`artibench runs show` needs a pipeline run id (see `artibench runs`)")
 
 
+def settings_diff(stored: dict, now: dict, keys, defaults: dict) -> list[str]:
+    """``"<key> (stored <v>, now <v>)"`` for each of ``keys`` where a stored run config and ``now``
+    (a config as JSON, ``json.loads(json.dumps(asdict(cfg), default=str))``) differ; a key the stored
+    run predates is compared at ``defaults[key]``. What a ``--resume`` names when it refuses."""
+    def as_json(v):
+        return json.loads(json.dumps(v, default=str))
+
+    return [f"{k} (stored {stored.get(k, defaults[k])!r}, now {now[k]!r})" for k in keys
+            if as_json(stored.get(k, defaults[k])) != now[k]]
+
+
 def _root(cfg: RunsConfig) -> DataRoot:
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
     if not root.catalog_path.is_file():
