@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import contextlib
 import json
-from dataclasses import asdict, dataclass, field, replace
+from dataclasses import asdict, dataclass, field, fields, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -47,10 +47,16 @@ from artibench.envs.factory import (
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
 from artibench.pipelines.episodes import make_record, sidecar_metadata
+from artibench.pipelines.results import as_ran
+from artibench.pipelines.runs import settings_diff
 from artibench.pipelines.stage_writer import background_writer, drain_background_writer
 
 #: held-out seeds start here by default: generation uses seeds 0 … episodes-1
 HELD_OUT_SEED = 100_000
+#: the settings that make a rollout run's episodes one policy's: a ``--resume`` must repeat them
+#: (the seed range may change: a resume adds seeds)
+EPISODE_FIELDS = ("task", "checkpoint", "affordance", "sampler", "num_steps", "max_steps", "lead_gain",
+                  "render_backend")
 
 
 @dataclass
@@ -132,6 +138,32 @@ def _home_of(ckpt: Path, cfg: RolloutConfig) -> Path:
     return run_dir.parent.parent if run_dir.parent.name == "runs" else default_home()
 
 
+def require_same_settings(cfg: RolloutConfig, root: DataRoot, run_id: str, ckpt: Path, num_steps: int) -> None:
+    """Refuse to resume rollout run ``run_id`` with settings other than those its episodes ran with.
+
+    ``ckpt`` is the resolved checkpoint and ``num_steps`` the denoising steps this call uses (the
+    checkpoint's own when ``cfg.num_steps`` is None): a stored run compares as it ran, a field it
+    predates at the value it ran with.
+
+    Raises:
+        ValueError: a field of ``EPISODE_FIELDS`` differs; the message names each with both values.
+            Nothing is written.
+    """
+    with root.catalog(read_only=True) as catalog:
+        rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = 'rollout'", [run_id])
+    if not rows:  # killed before its catalog row was written: nothing to compare with
+        return
+    stored = as_ran(json.loads(rows[0][0]))
+    if stored.get("num_steps") is None:  # it ran with its checkpoint's steps; a changed checkpoint is named anyway
+        stored["num_steps"] = num_steps
+    now = {**json.loads(json.dumps(asdict(cfg), default=str)), "checkpoint": str(ckpt), "num_steps": num_steps}
+    defaults = {f.name: f.default for f in fields(RolloutConfig)}
+    diff = settings_diff(stored, now, EPISODE_FIELDS, defaults)
+    if diff:
+        raise ValueError(f"--resume {run_id}: the rollout run was made with other settings, its episodes would not "
+                         f"be one policy's: {'; '.join(diff)}. Pass the stored values, or a new --run-id")
+
+
 def rollout(cfg: RolloutConfig) -> RolloutSummary:
     """Run ``cfg.episodes`` closed-loop episodes, store each one, and write one result line per episode."""
     ckpt = resolve_checkpoint(cfg.checkpoint)
@@ -150,6 +182,8 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
                                  "missing seeds, or another --run-id")
     store.require_features()  # a resume with another checkpoint's cloud size fails here, not at the merge
     policy = load_policy(ckpt)
+    if cfg.resume:
+        require_same_settings(cfg, root, run_id, ckpt, policy.denoising_steps(cfg.sampler, cfg.num_steps))
     source = AFFORDANCE_SOURCES[cfg.affordance](spec) if policy.config.use_affordance else None
     name = policy.config.policy_name
     controller = PolicyController(policy, source, recorder, cfg.max_steps, cfg.sampler, cfg.num_steps, name,
@@ -193,12 +227,13 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
             with root.catalog() as catalog:
                 if pending is not None:
                     store.install(pending, catalog)
-                records = [r for r in store.manifest() if r.seed in seeds]
+                records = store.manifest()  # the run's episodes: this call's seeds and any a resume kept
                 rows = [{"seed": r.seed, "success": r.success, "failure_reason": r.failure_reason,
-                         "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid} for r in records]
-                wins = sum(r["success"] for r in rows)
-                catalog.finish_run(run_id, status, {"episodes": len(rows), "successes": wins,
-                                                    "success_rate": wins / max(len(rows), 1)})
+                         "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid}
+                        for r in records if r.seed in seeds]
+                wins = sum(r.success for r in records)
+                catalog.finish_run(run_id, status, {"episodes": len(records), "successes": wins,
+                                                    "success_rate": wins / max(len(records), 1)})
     out = ckpt.parent.parent / "rollouts" / f"{cfg.task}-{seeds[0]}-{seeds[-1]}.jsonl"
     out.parent.mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(out, "".join(json.dumps({**r, **meta, "run_id": run_id}) + "\n" for r in rows).encode())

@@ -1,6 +1,7 @@
 """A trained checkpoint drives the simulator closed-loop through `predict_action`; rollouts are stored."""
 
 import json
+import shutil
 
 import numpy as np
 import pytest
@@ -72,6 +73,36 @@ def test_an_existing_rollout_run_is_refused_and_resume_repeats_nothing(rolled_ou
                               progress=False))
     assert [e["seed"] for e in s.episodes] == [0]
     assert tree_digest(home / "datasets") == before  # nothing re-run, nothing rewritten
+
+
+def test_a_resume_with_other_settings_is_refused_by_name_before_anything_is_written(rolled_out, trained):
+    """``ro`` ran DDIM, the default lead gain and 8 steps: a resume that would add episodes of
+    another sampler, gain or horizon names each field with both values and writes nothing."""
+    home, _ = rolled_out
+    before = tree_digest(home)
+    with pytest.raises(ValueError, match="other settings") as err:
+        rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=1, max_steps=9, run_id="ro", resume=True,
+                              sampler="ddpm", lead_gain=1.0, progress=False))
+    for named in ("sampler (stored 'ddim', now 'ddpm')", "max_steps (stored 8, now 9)", "lead_gain", "new --run-id"):
+        assert named in str(err.value)
+    assert "affordance" not in str(err.value)  # the same value is not named
+    assert tree_digest(home) == before
+
+
+def test_a_resume_that_adds_seeds_counts_the_whole_run(trained, tmp_path):
+    """The catalog run's metrics cover every episode of the run; the summary and its result lines,
+    the seeds this call ran."""
+    home = tmp_path / "home"
+    shutil.copytree(trained.parent.parent, home, symlinks=True)
+    run = home / "runs" / trained.name
+    rollout(RolloutConfig(checkpoint=run, episodes=1, seed_start=0, max_steps=4, run_id="grow", progress=False))
+    s = rollout(RolloutConfig(checkpoint=run, episodes=1, seed_start=1, max_steps=4, run_id="grow", resume=True,
+                              progress=False))
+    assert [e["seed"] for e in s.episodes] == [1]
+    with DataRoot(home).catalog(read_only=True) as c:
+        assert sorted(r.seed for r in c.episodes("rollouts/grow")) == [0, 1]
+        (metrics,) = c.query("SELECT metrics FROM runs WHERE run_id = 'grow'")[0]
+    assert json.loads(metrics)["episodes"] == 2
 
 
 def test_oracle_affordance_is_the_experts_plan_for_the_scene():

@@ -136,6 +136,11 @@ class ArtiDiffusionPolicy(nn.Module):
         return (err * keep).sum() / (keep.sum() * err.shape[-1]).clamp(min=1.0)
 
     # ------------------------------------------------------------------ sampling
+    def denoising_steps(self, sampler: str, num_steps: int | None = None) -> int:
+        """The steps ``sample_actions`` takes: ``num_steps``, else ``num_inference_steps`` for DDIM and K for DDPM."""
+        cfg = self.config
+        return num_steps or (cfg.num_inference_steps if sampler == "ddim" else cfg.num_train_timesteps)
+
     @torch.no_grad()
     def sample_actions(self, batch: dict[str, Tensor], sampler: str = "ddim", num_steps: int | None = None,
                        generator: torch.Generator | None = None) -> Tensor:
@@ -151,7 +156,7 @@ class ArtiDiffusionPolicy(nn.Module):
         if sampler not in SAMPLERS:
             raise ValueError(f"unknown sampler {sampler!r}; known: {list(SAMPLERS)}")
         cfg = self.config
-        steps = num_steps or (cfg.num_inference_steps if sampler == "ddim" else cfg.num_train_timesteps)
+        steps = self.denoising_steps(sampler, num_steps)
         if not 1 <= steps <= cfg.num_train_timesteps:
             raise ValueError(f"num_steps={steps} must be in [1, {cfg.num_train_timesteps}]")
         cond = self.encode(batch)
