@@ -74,7 +74,7 @@ class RolloutConfig:
     # executed arm targets are q + lead_gain · (target − q) from the frame's joints (1: as predicted)
     lead_gain: float = DEFAULT_LEAD_GAIN
     run_id: str | None = None  # default: rollout-<train run>-<UTC time>; the dataset is rollouts/<run_id>
-    resume: bool = False  # add the missing seeds to an existing rollout run
+    resume: bool = False  # add the missing seeds to an existing rollout run (its settings; others are refused)
     home: Path | None = None  # data root; default: the one holding the checkpoint, else $ARTIBENCH_HOME
     render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render: cpu (lavapipe) | gpu (CUDA's Vulkan)
     progress: bool = True

@@ -94,7 +94,12 @@ def _ray_head(cpus: int, memory_gib: float):
         port = s.getsockname()[1]
     temp = tempfile.mkdtemp(prefix="ray", dir="/tmp")  # short: Ray's socket paths live under it
     log = Path(temp) / "start.log"
-    cmd = [str(Path(sys.executable).parent / "ray"), "start", "--head", "--block", f"--port={port}",
+    ray_cli = str(Path(sys.executable).parent / "ray")
+    # Ray 2.61 starts a head with token authentication on and refuses to make the token itself; this
+    # makes ~/.ray/auth_token where it is missing (what a local ``ray.init`` does) and keeps one that
+    # is there, so the head and this process's client read the same token
+    subprocess.run([ray_cli, "get-auth-token", "--generate"], check=True, capture_output=True, timeout=120)
+    cmd = [ray_cli, "start", "--head", "--block", f"--port={port}",
            f"--num-cpus={cpus}", f"--memory={int(memory_gib * 2**30)}", "--object-store-memory=100000000",
            "--include-dashboard=false", "--disable-usage-stats", f"--temp-dir={temp}"]
     with open(log, "w") as out:
@@ -106,7 +111,8 @@ def _ray_head(cpus: int, memory_gib: float):
             time.sleep(0.5)
         yield f"127.0.0.1:{port}"
     finally:
-        os.killpg(head.pid, signal.SIGTERM)
+        with contextlib.suppress(ProcessLookupError):  # a head that failed to start is gone already
+            os.killpg(head.pid, signal.SIGTERM)
         head.wait(60)
         shutil.rmtree(temp, ignore_errors=True)
 
