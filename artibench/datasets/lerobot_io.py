@@ -15,14 +15,18 @@ finalized single-episode dataset is durable the moment it is renamed into place.
 
 from __future__ import annotations
 
+import contextlib
+import functools
 import logging
 import os
 import shutil
+import types
 import warnings
 from pathlib import Path
 
 import av
 import numpy as np
+import tqdm
 
 from artibench.datasets import episode_stats
 from artibench.datasets.features import TASK, Feature, to_lerobot_features
@@ -41,6 +45,30 @@ def quiet_libav() -> None:
 
 
 quiet_libav()
+
+
+@contextlib.contextmanager
+def quiet_progress(*modules: types.ModuleType):
+    """No progress bars from inside LeRobot for the duration: Hugging Face ``datasets``' (a "Map"
+    bar per saved episode) and those of ``modules`` that call ``tqdm.tqdm`` (aggregation's
+    "Validate all meta data" and "Copy data and videos", per merge call). Why: a job prints its own
+    bar, and theirs, a few per episode from this process and the writer process, break it into
+    lines. A module that no longer holds ``tqdm`` as a module is left as it is; states are restored."""
+    from datasets.utils import logging as hf_logging
+
+    was_enabled = hf_logging.is_progress_bar_enabled()
+    hf_logging.disable_progress_bar()
+    saved = {m: m.tqdm for m in modules if isinstance(getattr(m, "tqdm", None), types.ModuleType)}
+    for m in saved:
+        m.tqdm = types.SimpleNamespace(tqdm=functools.partial(tqdm.tqdm, disable=True))
+    try:
+        yield
+    finally:
+        for m, original in saved.items():
+            m.tqdm = original
+        if was_enabled:
+            hf_logging.enable_progress_bar()
+
 
 ROBOT_TYPE = "panda"
 #: H.264, one of LeRobot's valid codecs: on 2 CPU cores it encodes an episode's two 128² videos
@@ -92,7 +120,7 @@ def write_episode_dataset(
             frame[TASK] = instruction
             ds.add_frame(frame)
         quiet_libav()
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), quiet_progress():
             # LeRobot's stats cast our boolean next.success to uint8 for its histogram, and says so
             warnings.filterwarnings("ignore", message="Converting input from bool", category=RuntimeWarning)
             ds.save_episode()
@@ -117,6 +145,9 @@ def aggregate(sources: list[Path], dest: Path, repo_id: str, group: int = GROUP)
     if group < 2:
         raise ValueError(f"aggregate: group must be >= 2, got {group}")
     parts, dest, levels = [Path(s) for s in sources], Path(dest), []
+    # one bar over every merge call, on a terminal only (``disable=None``), when there is more than one
+    bar = tqdm.tqdm(total=merge_calls(len(parts), group), desc=f"merge {len(parts)} datasets", unit="merge",
+                    disable=None if len(parts) > group else True, leave=False)
     try:
         while len(parts) > group:
             work = dest.with_name(f"{dest.name}-merge{len(levels)}")
@@ -127,25 +158,38 @@ def aggregate(sources: list[Path], dest: Path, repo_id: str, group: int = GROUP)
             for i in range(0, len(parts), group):
                 merged.append(work / f"{i // group:06d}")
                 _aggregate(parts[i:i + group], merged[-1], repo_id)
+                bar.update()
             if len(levels) > 1:  # the level below is merged into this one
                 shutil.rmtree(levels[-2], ignore_errors=True)
             parts = merged
         _aggregate(parts, dest, repo_id)
+        bar.update()
     finally:
+        bar.close()
         for work in levels:
             shutil.rmtree(work, ignore_errors=True)
 
 
+def merge_calls(sources: int, group: int = GROUP) -> int:
+    """How many LeRobot aggregation calls ``aggregate`` makes for ``sources`` datasets."""
+    calls = 0
+    while sources > group:
+        sources = -(-sources // group)
+        calls += sources
+    return calls + 1
+
+
 def _aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
-    from lerobot.datasets.aggregate import aggregate_datasets
+    import lerobot.datasets.aggregate as lerobot_aggregate
 
     # aggregate_datasets logs every file it copies at INFO; keep the user's console readable
     logging.getLogger().setLevel(max(logging.getLogger().level, logging.WARNING))
     quiet_libav()
-    aggregate_datasets(
-        repo_ids=[repo_id] * len(sources), aggr_repo_id=repo_id, roots=[Path(s) for s in sources],
-        aggr_root=Path(dest),
-    )
+    with quiet_progress(lerobot_aggregate):
+        lerobot_aggregate.aggregate_datasets(
+            repo_ids=[repo_id] * len(sources), aggr_repo_id=repo_id, roots=[Path(s) for s in sources],
+            aggr_root=Path(dest),
+        )
     quiet_libav()
 
 

@@ -72,3 +72,31 @@ def test_a_group_under_two_is_refused(sources, tmp_path):
     with pytest.raises(ValueError, match="group must be >= 2, got 1"):
         aggregate(sources, tmp_path / "out", REPO, group=1)
     assert not (tmp_path / "out").exists()
+
+
+def test_merge_calls_counts_what_aggregate_calls(sources, tmp_path, monkeypatch):
+    import artibench.datasets.lerobot_io as io
+
+    calls = []
+    real = io._aggregate
+    monkeypatch.setattr(io, "_aggregate", lambda *a: calls.append(a) or real(*a))
+    aggregate(sources, tmp_path / "out", REPO, group=2)  # 5 → 3 → 2 → 1
+    assert len(calls) == io.merge_calls(5, 2) == 6
+    assert [io.merge_calls(n, 8) for n in (1, 8, 9, 64, 65)] == [1, 1, 3, 9, 12]
+
+
+def test_lerobot_prints_no_progress_bars_of_its_own_and_its_state_is_restored(sources, tmp_path, capfd):
+    """Saving an episode (Hugging Face datasets' "Map") and merging ("Validate all meta data", "Copy
+    data and videos") print nothing to the console; a job's own bar stays one line."""
+    import lerobot.datasets.aggregate as lerobot_aggregate
+    import tqdm
+    from datasets.utils import logging as hf_logging
+
+    hf_logging.enable_progress_bar()  # as by default: the bars would print
+    capfd.readouterr()
+    write_episode_dataset(tmp_path / "ep", REPO, 20, FEATURES, episode(7, 4), "task")
+    aggregate(sources[:3], tmp_path / "out", REPO, group=2)
+    err = capfd.readouterr().err
+    for bar in ("Map", "Validate all meta data", "Copy data and videos"):
+        assert bar not in err, err[-500:]
+    assert hf_logging.is_progress_bar_enabled() and lerobot_aggregate.tqdm is tqdm  # as they were
