@@ -52,8 +52,8 @@ from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_episodes import AgentSetup, EvalChunk, close_eval_scene, evaluate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
-from artibench.pipelines.results import ResultsTable, as_ran, method_label, results_for_run, write_results
-from artibench.pipelines.runs import settings_diff
+from artibench.pipelines.results import ResultsTable, method_label, results_for_run, write_results
+from artibench.pipelines.runs import settings_diff, stored_run_config
 from artibench.pipelines.stage_writer import drain_background_writer
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
@@ -232,12 +232,10 @@ def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ..
         ValueError: ``cfg`` differs from the stored run in a field of ``EPISODE_FIELDS``; the message
             names each such field with both values. Nothing is written.
     """
-    with root.catalog(read_only=True) as catalog:
-        rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = 'eval'", [run_id])
-    if not rows:  # killed before its catalog row was written: nothing to compare with
+    stored = stored_run_config(root, run_id, "eval")  # a run from before a setting existed: as it ran then
+    if stored is None:  # killed before its catalog row was written: nothing to compare with
         return tuple(cfg.levels), [code_version()]
-    # a run from before a setting existed is compared as it ran then
-    stored, now = as_ran(json.loads(rows[0][0])), json.loads(json.dumps(asdict(cfg), default=str))
+    now = json.loads(json.dumps(asdict(cfg), default=str))
     defaults = {f.name: f.default for f in fields(EvalConfig)}
     # another agent ignores artibrain's settings, and the scripted expert the policy's lead gain: they do not
     # split its run

@@ -47,8 +47,7 @@ from artibench.envs.factory import (
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
 from artibench.pipelines.episodes import make_record, sidecar_metadata
-from artibench.pipelines.results import as_ran
-from artibench.pipelines.runs import settings_diff
+from artibench.pipelines.runs import settings_diff, stored_run_config
 from artibench.pipelines.stage_writer import background_writer, drain_background_writer
 
 #: held-out seeds start here by default: generation uses seeds 0 … episodes-1
@@ -149,11 +148,9 @@ def require_same_settings(cfg: RolloutConfig, root: DataRoot, run_id: str, ckpt:
         ValueError: a field of ``EPISODE_FIELDS`` differs; the message names each with both values.
             Nothing is written.
     """
-    with root.catalog(read_only=True) as catalog:
-        rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = 'rollout'", [run_id])
-    if not rows:  # killed before its catalog row was written: nothing to compare with
+    stored = stored_run_config(root, run_id, "rollout")
+    if stored is None:  # killed before its catalog row was written: nothing to compare with
         return
-    stored = as_ran(json.loads(rows[0][0]))
     if stored.get("num_steps") is None:  # it ran with its checkpoint's steps; a changed checkpoint is named anyway
         stored["num_steps"] = num_steps
     now = {**json.loads(json.dumps(asdict(cfg), default=str)), "checkpoint": str(ckpt), "num_steps": num_steps}

@@ -10,6 +10,7 @@ from typing import Literal
 import tyro
 
 from artibench.datasets.store import DataRoot, default_home
+from artibench.pipelines.results import as_ran
 
 
 @dataclass
@@ -24,6 +25,15 @@ class RunsConfig:
     def __post_init__(self) -> None:
         if self.action == "show" and not self.run_id:
             raise ValueError("`artibench runs show` needs a pipeline run id (see `artibench runs`)")
+
+
+def stored_run_config(root: DataRoot, run_id: str, kind: str) -> dict | None:
+    """The stored config of catalog run ``run_id`` of ``kind`` as it ran (``results.as_ran``), or None
+    where there is none (a run killed before its catalog row was written). What a ``--resume``
+    compares with ``settings_diff``."""
+    with root.catalog(read_only=True) as catalog:
+        rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = ?", [run_id, kind])
+    return as_ran(json.loads(rows[0][0])) if rows else None
 
 
 def settings_diff(stored: dict, now: dict, keys, defaults: dict) -> list[str]:
