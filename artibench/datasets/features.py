@@ -90,13 +90,15 @@ def image_key(camera: str) -> str:
     return f"{OBS_IMAGE_PREFIX}{camera}"
 
 
-def episode_features(cameras: list[str], image_size: int, n_points: int) -> dict[str, Feature]:
+def episode_features(cameras: list[str], image_size: int, n_points: int, pointcloud: bool = True
+                     ) -> dict[str, Feature]:
     """The features of an ArtiBench episode stream.
 
     Args:
         cameras: camera keys (e.g. ``["front", "wrist"]``).
         image_size: square image side in pixels.
         n_points: points in the fused point cloud per frame.
+        pointcloud: whether the fused cloud is a feature (not for episodes stored without pictures).
     """
     feats: dict[str, Feature] = {
         image_key(cam): Feature(FeatureType.VISUAL, "video", (image_size, image_size, 3),
@@ -104,8 +106,9 @@ def episode_features(cameras: list[str], image_size: int, n_points: int) -> dict
         for cam in cameras
     }
     feats[OBS_STATE] = Feature(FeatureType.STATE, "float32", (len(STATE_NAMES),), list(STATE_NAMES))
-    feats[OBS_POINTCLOUD] = Feature(FeatureType.POINTCLOUD, "float32", (n_points * len(POINT_NAMES),),
-                                    {"points": n_points, "channels": list(POINT_NAMES)})
+    if pointcloud:
+        feats[OBS_POINTCLOUD] = Feature(FeatureType.POINTCLOUD, "float32", (n_points * len(POINT_NAMES),),
+                                        {"points": n_points, "channels": list(POINT_NAMES)})
     feats[ACTION] = Feature(FeatureType.ACTION, "float32", (len(ACTION_NAMES),), list(ACTION_NAMES))
     feats[VARIATION] = Feature(FeatureType.LABEL, "string", (1,), None)
     feats[LEVEL] = Feature(FeatureType.LABEL, "string", (1,), None)

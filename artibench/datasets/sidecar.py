@@ -18,7 +18,9 @@ topic                                     schema                   content
 /part/crop                                foxglove.RawImage (rgb8) target part's first-frame crop
 /part/cloud                               JSON (jsonschema)        target part's first-frame points
 ========================================= ======================== ============================
-MCAP metadata records: ``episode`` (the episode's identity) and ``segmentation_legend``.
+MCAP metadata records: ``episode`` (the episode's identity), ``segmentation_legend`` and, for an
+episode recorded without every frame's pictures, ``pictures`` (``mode`` = ``observed`` and
+``frames``, the comma-separated frames whose cameras the controller read; no ``/camera`` topics).
 
 Writes are atomic: the file is written beside its destination, fsynced and renamed into place,
 so a killed writer leaves no half file under the final name.
@@ -113,6 +115,15 @@ class SidecarData:
     segmentation_legend: dict[int, str] = field(default_factory=dict)
     part_crop: np.ndarray | None = None  # (h, w, 3) uint8
     part_cloud: np.ndarray | None = None  # (n, 3) float32, world
+    #: empty: every frame's pictures are stored; else ``{"mode": "observed", "frames": "0,8,…"}``
+    #: (``envs.recorder.PICTURE_MODES``): none are, and a replay renders them (``envs.replay``)
+    pictures: dict[str, str] = field(default_factory=dict)
+
+    @property
+    def observed_frames(self) -> list[int]:
+        """The frames whose pictures the controller read (``pictures`` mode ``observed``; else [])."""
+        frames = self.pictures.get("frames", "")
+        return [int(f) for f in frames.split(",")] if frames else []
 
     @property
     def num_frames(self) -> int:
@@ -183,6 +194,8 @@ def write_sidecar(path: Path, data: SidecarData) -> str:
         ch = _Channels(writer)
         writer.add_metadata("episode", {k: str(v) for k, v in data.metadata.items()})
         writer.add_metadata("segmentation_legend", {str(k): v for k, v in data.segmentation_legend.items()})
+        if data.pictures:
+            writer.add_metadata("pictures", {k: str(v) for k, v in data.pictures.items()})
 
         def put(channel: int, t: int, payload: bytes) -> None:
             writer.add_message(channel, log_time=t * dt_ns, data=payload, publish_time=t * dt_ns, sequence=t)
@@ -318,6 +331,7 @@ def read_sidecar(path: Path) -> SidecarData:
         affordance=(per_topic.get("/affordance") or [{}])[0],
         metadata=meta.get("episode", {}),
         segmentation_legend={int(k): v for k, v in meta.get("segmentation_legend", {}).items()},
+        pictures=dict(meta.get("pictures", {})),
         part_crop=(np.frombuffer(crop_msg.data, np.uint8).reshape(crop_msg.height, crop_msg.width, 3)
                    if crop_msg is not None else None),
         part_cloud=np.array(cloud_msg["points"], dtype=np.float32).reshape(-1, 3) if cloud_msg else None,

@@ -19,6 +19,7 @@ receptacle: ``item_dropped``), ``success``
 
 from __future__ import annotations
 
+import contextlib
 from dataclasses import dataclass, field
 from typing import Protocol
 
@@ -29,8 +30,9 @@ from mani_skill.envs.utils.observations.observations import sensor_data_to_point
 
 from artibench.datasets import features as F
 from artibench.datasets.sidecar import CameraStream, SidecarData, SidecarEvent
+from artibench.envs.observation import deferred_pictures
 from artibench.envs.part_view import capture_part
-from artibench.envs.tasks.drawer import CAMERAS
+from artibench.envs.tasks.drawer import CAMERA_SIZE, CAMERAS
 
 #: points kept in the fused cloud lie in this world box (metres): the robot's workspace
 WORKSPACE_LOW = np.array([-0.3, -0.9, 0.005])
@@ -47,6 +49,13 @@ class Controller(Protocol):
         """Action (8,) for frame ``t``, or ``None`` when the controller is done."""
 
 
+#: ``RecorderConfig.pictures``: ``all`` renders and stores every frame's cameras (demonstrations: a
+#: policy trains on them); ``observed`` renders only the frames a controller reads
+#: (``envs.observation``) and stores every frame's state, action, joints and full simulator state,
+#: from which any frame's pictures are rendered again on demand (``envs.replay``)
+PICTURE_MODES = ("all", "observed")
+
+
 @dataclass(frozen=True)
 class RecorderConfig:
     """What to record and how."""
@@ -57,13 +66,25 @@ class RecorderConfig:
     # keep each frame's projected points and sample the clouds later (``complete_clouds``), e.g. in
     # a writer process: the sampling is most of the fusion's cost and needs no simulator
     defer_clouds: bool = False
+    # which frames' cameras are rendered and stored (``PICTURE_MODES``): ``all``, or ``observed``, only
+    # those the controller reads (and the first, for the part's view), stored as state and actions only
+    pictures: str = "all"
 
     def __post_init__(self) -> None:
         if self.n_points < 1:
             raise ValueError(f"RecorderConfig.n_points must be >= 1, got {self.n_points}")
+        if self.pictures not in PICTURE_MODES:
+            raise ValueError(f"RecorderConfig.pictures={self.pictures!r} is not one of {' | '.join(PICTURE_MODES)}")
         unknown = set(self.cameras) - set(CAMERAS)
         if unknown:
             raise ValueError(f"RecorderConfig.cameras: unknown {sorted(unknown)}; known {sorted(CAMERAS)}")
+
+
+def dataset_features(cfg: RecorderConfig, image_size: int = CAMERA_SIZE) -> dict:
+    """The LeRobot features of episodes recorded with ``cfg``: with ``pictures="observed"`` no
+    camera videos and no fused cloud (neither exists for most frames)."""
+    every = cfg.pictures == "all"
+    return F.episode_features(list(cfg.cameras) if every else [], image_size, cfg.n_points, pointcloud=every)
 
 
 @dataclass
@@ -167,7 +188,7 @@ def ground_ids(env) -> set[int]:
 class _EpisodeBuffer:
     """Per-frame lists, turned into arrays by ``finish``."""
 
-    def __init__(self, env, cfg: RecorderConfig):
+    def __init__(self, env, cfg: RecorderConfig, pictures=None):
         self.u, self.cfg = env, cfg
         self.legend = env.object_names()
         self.ground = ground_ids(env)
@@ -180,25 +201,34 @@ class _EpisodeBuffer:
         self.extr = {c: [] for c in cfg.cameras}
         self.qpos, self.qvel, self.sim_state, self.tcp = [], [], [], []
         self.events: list[SidecarEvent] = []
+        # ``pictures="observed"``: the frames whose cameras were rendered (``observation.PictureLog``)
+        self.observed: set[int] = pictures.frames if pictures is not None else set()
         self.part: dict | None = None  # the target part's first-frame view (part_view.capture_part)
 
     def add_observation(self, obs: dict, action: np.ndarray) -> None:
         u = self.u
         if self.part is None:
             self.part = capture_part(obs, u)
+        self.add_state(obs, action)
+        if self.cfg.pictures != "all":
+            return
         for cam in self.cfg.cameras:
             d = obs["sensor_data"][CAMERAS[cam]]
             self.rgb[cam].append(_np(d["rgb"][0]))
             self.depth[cam].append(_np(d["depth"][0, ..., 0]).clip(0).astype(np.uint16))
             self.seg[cam].append(_np(d["segmentation"][0, ..., 0]).astype(np.uint16))
             self.extr[cam].append(_np(obs["sensor_param"][CAMERAS[cam]]["extrinsic_cv"][0]))
-        q = _np(obs["agent"]["qpos"][0])
-        tcp_pose = _np(obs["extra"]["tcp_pose"][0])
-        self.state.append(robot_state(obs))
         if self.cfg.defer_clouds:
             self.cloud.append(project_cloud(obs, u, self.ground))
         else:
             self.cloud.append(fuse_pointcloud(obs, u, self.cfg, self.ground).ravel())
+
+    def add_state(self, obs: dict, action: np.ndarray) -> None:
+        """What every frame stores, whatever ``RecorderConfig.pictures``: no camera is read."""
+        u = self.u
+        q = _np(obs["agent"]["qpos"][0])
+        tcp_pose = _np(obs["extra"]["tcp_pose"][0])
+        self.state.append(robot_state(obs))
         self.action.append(np.asarray(action, dtype=np.float32))
         self.qpos.append(np.concatenate([q, _np(u.cabinet.get_qpos()[0])]))
         self.qvel.append(np.concatenate([_np(obs["agent"]["qvel"][0]), _np(u.cabinet.get_qvel()[0])]))
@@ -209,17 +239,19 @@ class _EpisodeBuffer:
                failure_reason: str | None, failed_step: int | None) -> RecordedEpisode:
         u, cfg, n = self.u, self.cfg, len(self.action)
         j = len(self.joint_names)
+        every = cfg.pictures == "all"
+        stored = cfg.cameras if every else ()
         frames = {F.image_key(c): np.asarray(self.rgb[c], dtype=np.uint8).reshape(n, *_shape(u, c), 3)
-                  for c in cfg.cameras}
+                  for c in stored}
         frames[F.OBS_STATE] = np.asarray(self.state, dtype=np.float32).reshape(n, len(F.STATE_NAMES))
-        if not cfg.defer_clouds:
+        if every and not cfg.defer_clouds:
             frames[F.OBS_POINTCLOUD] = np.asarray(self.cloud, dtype=np.float32).reshape(n, cfg.n_points * 6)
         frames[F.ACTION] = np.asarray(self.action, dtype=np.float32).reshape(n, len(F.ACTION_NAMES))
         frames[F.VARIATION] = np.array([variation] * n, dtype=object)
         frames[F.LEVEL] = np.array([level] * n, dtype=object)
         frames[F.SUCCESS] = np.asarray(self.success, dtype=bool).reshape(n)
         cams = {}
-        for c in cfg.cameras:
+        for c in stored:
             h, w = _shape(u, c)
             cams[c] = CameraStream(
                 depth=np.asarray(self.depth[c], dtype=np.uint16).reshape(n, h, w),
@@ -236,13 +268,15 @@ class _EpisodeBuffer:
             tcp_pose=np.asarray(self.tcp, dtype=np.float32).reshape(n, 7),
             events=self.events, plan=plan.get("plan", {}), affordance=dict(plan.get("affordance", {})),
             segmentation_legend=self.legend,
+            pictures={} if every else {"mode": cfg.pictures,
+                                       "frames": ",".join(str(f) for f in sorted(self.observed) if f < n)},
         )
         if self.part is not None:
             sidecar.part_crop, sidecar.part_cloud = self.part["crop"], self.part["cloud"]
             sidecar.affordance.update(segmentation_id=self.part["segmentation_id"], part_link=self.part["link"],
                                       part_pose=self.part["pose"].tolist())
         return RecordedEpisode(frames, sidecar, success, failure_reason, failed_step, self.events,
-                               raw_clouds=self.cloud if cfg.defer_clouds else None)
+                               raw_clouds=self.cloud if every and cfg.defer_clouds else None)
 
 
 def record_episode(env, controller: Controller, seed: int, variation: str, level: str,
@@ -262,8 +296,20 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
     """
     cfg = cfg or RecorderConfig()
     u = env.unwrapped
-    obs, _ = env.reset(seed=seed)
-    buf = _EpisodeBuffer(u, cfg)
+    deferred = deferred_pictures(u) if cfg.pictures == "observed" else contextlib.nullcontext()
+    with deferred as pictures:
+        return _record(env, controller, seed, variation, level, cfg, pictures)
+
+
+def _record(env, controller: Controller, seed: int, variation: str, level: str, cfg: RecorderConfig,
+            pictures) -> RecordedEpisode:
+    u = env.unwrapped
+    # a freshly built scene every episode: PhysX keeps solver and contact state across a plain reset,
+    # so the same seed and actions gave other states (from the first step on) after earlier episodes
+    # in the scene; rebuilt, an episode is the same whatever ran before it, in any worker, and its
+    # actions replay it bit for bit in a new process (``envs.replay``)
+    obs, _ = env.reset(seed=seed, options={"reconfigure": True})
+    buf = _EpisodeBuffer(u, cfg, pictures)
     summary = lambda: getattr(controller, "summary", dict)()  # noqa: E731
     try:
         controller.reset(u)
