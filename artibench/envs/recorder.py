@@ -185,7 +185,7 @@ def ground_ids(env) -> set[int]:
     return {i for i, n in env.object_names().items() if n == "ground"}
 
 
-class _EpisodeBuffer:
+class EpisodeBuffer:
     """Per-frame lists, turned into arrays by ``finish``."""
 
     def __init__(self, env, cfg: RecorderConfig, pictures=None):
@@ -268,7 +268,7 @@ class _EpisodeBuffer:
             tcp_pose=np.asarray(self.tcp, dtype=np.float32).reshape(n, 7),
             events=self.events, plan=plan.get("plan", {}), affordance=dict(plan.get("affordance", {})),
             segmentation_legend=self.legend,
-            pictures={} if every else {"mode": cfg.pictures,
+            pictures={} if every else {"mode": cfg.pictures, "n_points": str(cfg.n_points),
                                        "frames": ",".join(str(f) for f in sorted(self.observed) if f < n)},
         )
         if self.part is not None:
@@ -309,7 +309,7 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
     # in the scene; rebuilt, an episode is the same whatever ran before it, in any worker, and its
     # actions replay it bit for bit in a new process (``envs.replay``)
     obs, _ = env.reset(seed=seed, options={"reconfigure": True})
-    buf = _EpisodeBuffer(u, cfg, pictures)
+    buf = EpisodeBuffer(u, cfg, pictures)
     summary = lambda: getattr(controller, "summary", dict)()  # noqa: E731
     try:
         controller.reset(u)

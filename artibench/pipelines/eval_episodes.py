@@ -18,12 +18,11 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from artibench.agent.registry import DEFAULT_PLACE_OPEN, DEFAULT_RERANK, AgentContext, make_agent
-from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.datasets.suite import load_suite
 from artibench.datasets.tasks import TaskSpec
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, make_env, renderer_of
-from artibench.envs.recorder import RecorderConfig, record_episode
+from artibench.envs.factory import CONTROL_FREQ, DEFAULT_RENDER_BACKEND, make_env, renderer_of
+from artibench.envs.recorder import RecorderConfig, dataset_features, record_episode
 from artibench.pipelines.episodes import make_record, sidecar_metadata
 from artibench.pipelines.stage_writer import background_writer, finish_and_stage
 
@@ -51,6 +50,7 @@ class AgentSetup:
     rerank: int = DEFAULT_RERANK
     lead_gain: float | None = None  # EvalConfig resolves it per agent
     render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render (``envs.factory.RENDER_BACKENDS``)
+    pictures: str = "all"  # which frames' cameras are rendered and stored (``envs.recorder.PICTURE_MODES``)
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
@@ -113,9 +113,8 @@ def evaluate_chunk(chunk: EvalChunk) -> list[EvalOutcome]:
     (``stage_writer.drain_background_writer`` waits for them).
     """
     setup = chunk.setup
-    recorder = RecorderConfig(n_points=setup.n_points, defer_clouds=chunk.write_behind)
-    store = DatasetStore(DataRoot(Path(setup.home)), setup.dataset,
-                         episode_features(list(recorder.cameras), CAMERA_SIZE, setup.n_points), fps=CONTROL_FREQ)
+    recorder = RecorderConfig(n_points=setup.n_points, defer_clouds=chunk.write_behind, pictures=setup.pictures)
+    store = DatasetStore(DataRoot(Path(setup.home)), setup.dataset, dataset_features(recorder), fps=CONTROL_FREQ)
     out = []
     for spec, seed in chunk.jobs:
         env, agent = _scene(setup, spec)

@@ -39,13 +39,13 @@ from artibench.agent.registry import (
     NEEDS_CHECKPOINT,
 )
 from artibench.datasets.episode import episode_uid
-from artibench.datasets.features import LEVELS, episode_features
+from artibench.datasets.features import LEVELS
 from artibench.datasets.provenance import code_version
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.suite import load_suite
-from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, check_render_backend
-from artibench.envs.recorder import RecorderConfig
+from artibench.envs.factory import CONTROL_FREQ, DEFAULT_RENDER_BACKEND, check_render_backend
+from artibench.envs.recorder import PICTURE_MODES, RecorderConfig, dataset_features
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
@@ -62,7 +62,7 @@ ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "mem
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
                   "rerank", "suite", "seeds", "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps",
-                  "n_points", "lead_gain", "render_backend")
+                  "n_points", "lead_gain", "render_backend", "pictures")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
@@ -113,6 +113,10 @@ class EvalConfig:
     # where the cameras render: cpu (lavapipe, the default) | gpu (the CUDA GPU's Vulkan driver); physics stays
     # on the CPU. The pictures an agent sees differ slightly between the two, so a resume keeps it
     render_backend: str = DEFAULT_RENDER_BACKEND
+    # which frames' cameras are rendered and stored (envs.recorder.PICTURE_MODES): observed (the frames the agent
+    # reads; every frame's state, action and simulator state are stored, and `view`/`failures` render the rest
+    # again from them) | all (every frame rendered, stored as videos and clouds). Outcomes are the same
+    pictures: str = "observed"
     wandb_mode: str = "offline"  # offline | online | disabled
     wandb_project: str = "artibench"
     progress: bool = True
@@ -146,6 +150,8 @@ class EvalConfig:
         if self.executor not in EXECUTORS:
             raise ValueError(f"EvalConfig.executor={self.executor!r} is not one of {sorted(EXECUTORS)}")
         check_render_backend(self.render_backend, "EvalConfig.render_backend")
+        if self.pictures not in PICTURE_MODES:
+            raise ValueError(f"EvalConfig.pictures={self.pictures!r} is not one of {' | '.join(PICTURE_MODES)}")
         if self.seeds < 1 or self.episodes < 1 or self.max_steps < 1:
             raise ValueError("EvalConfig.seeds, episodes and max_steps must be >= 1")
         if self.resume and not self.run_id:
@@ -274,9 +280,8 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         from artibench.models.checkpoint import read_checkpoint_config
 
         n_points = int(read_checkpoint_config(cfg.checkpoint)["meta"].get("cloud_points", 1024))
-    recorder = RecorderConfig(n_points=n_points or 1024)
-    store = DatasetStore(root, dataset, episode_features(list(recorder.cameras), CAMERA_SIZE, recorder.n_points),
-                         fps=CONTROL_FREQ)
+    recorder = RecorderConfig(n_points=n_points or 1024, pictures=cfg.pictures)
+    store = DatasetStore(root, dataset, dataset_features(recorder), fps=CONTROL_FREQ)
     if store.exists() and not cfg.resume:
         raise DatasetExistsError(f"evaluation {run_id!r} already exists at {store.link}; pass --resume to "
                                  "continue it, or another --run-id")
@@ -294,7 +299,8 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
                        recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
-                       cfg.memory_scope, cfg.place_open, cfg.rerank, cfg.lead_gain, cfg.render_backend)
+                       cfg.memory_scope, cfg.place_open, cfg.rerank, cfg.lead_gain, cfg.render_backend,
+                       cfg.pictures)
     new, wins, memory_added = 0, 0, 0
     with store:
         with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile

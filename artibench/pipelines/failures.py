@@ -21,7 +21,7 @@ from tqdm.auto import tqdm
 from artibench.datasets.features import LEVELS
 from artibench.datasets.sidecar import read_json_topic
 from artibench.datasets.store import DataRoot, default_home
-from artibench.pipelines.view import open_in_viewer
+from artibench.pipelines.view import load_with_pictures, open_in_viewer
 from artibench.viewer.recording import write_recording
 from artibench.viewer.timeline import failed_plan_step, plan_steps
 
@@ -129,7 +129,8 @@ def failures(cfg: FailuresConfig) -> FailuresSummary:
                                                                    for r in missing))
     for rec, f in tqdm(todo, desc=f"record failures of {cfg.run}", unit="rrd", disable=not cfg.progress):
         # the failure layout opens on the failing frame (write_recording's default start)
-        f.recording = write_recording(root, rec, out_dir / f"{rec.uid}.rrd", layout="failure")
+        f.recording = write_recording(root, rec, out_dir / f"{rec.uid}.rrd", layout="failure",
+                                      loader=load_with_pictures)
     if cfg.spawn and todo:
         open_in_viewer([f.recording for _, f in todo])
     return FailuresSummary(cfg.run, int(total), found, out_dir if todo else None)

@@ -188,7 +188,8 @@ def write_results(table: ResultsTable, out_dir: Path, title: str) -> None:
 #: how a run from before a setting existed ran (its stored config lacks the field, or holds None):
 #: artibrain acted by the policy alone, retrieved from every memory entry, ended each opening at its condition;
 #: a policy executed its arm targets as predicted (lead gain 1)
-LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None, "rerank": 1, "lead_gain": 1.0}
+LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None, "rerank": 1, "lead_gain": 1.0,
+                   "pictures": "all"}
 
 
 def as_ran(conf: dict) -> dict:

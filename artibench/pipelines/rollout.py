@@ -33,18 +33,16 @@ from tqdm.auto import tqdm
 from artibench.agent.controllers import AFFORDANCE_SOURCES, DEFAULT_LEAD_GAIN, PolicyController, check_lead_gain
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import episode_uid
-from artibench.datasets.features import episode_features
 from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import (
-    CAMERA_SIZE,
     CONTROL_FREQ,
     DEFAULT_RENDER_BACKEND,
     check_render_backend,
     make_env,
     renderer_of,
 )
-from artibench.envs.recorder import RecorderConfig, record_episode
+from artibench.envs.recorder import PICTURE_MODES, RecorderConfig, dataset_features, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
 from artibench.pipelines.episodes import make_record, sidecar_metadata
 from artibench.pipelines.runs import settings_diff, stored_run_config
@@ -55,7 +53,7 @@ HELD_OUT_SEED = 100_000
 #: the settings that make a rollout run's episodes one policy's: a ``--resume`` must repeat them
 #: (the seed range may change: a resume adds seeds)
 EPISODE_FIELDS = ("task", "checkpoint", "affordance", "sampler", "num_steps", "max_steps", "lead_gain",
-                  "render_backend")
+                  "render_backend", "pictures")
 
 
 @dataclass
@@ -76,6 +74,9 @@ class RolloutConfig:
     resume: bool = False  # add the missing seeds to an existing rollout run (its settings; others are refused)
     home: Path | None = None  # data root; default: the one holding the checkpoint, else $ARTIBENCH_HOME
     render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render: cpu (lavapipe) | gpu (CUDA's Vulkan)
+    # which frames' cameras are rendered and stored: observed (those the policy reads; `view` renders the rest
+    # from the stored states) | all (every frame, stored as videos and clouds: rollouts to train on)
+    pictures: str = "observed"
     progress: bool = True
 
     def __post_init__(self) -> None:
@@ -89,6 +90,8 @@ class RolloutConfig:
             validate_name(f"rollouts/{self.run_id.lower()}")
         self.lead_gain = check_lead_gain(self.lead_gain, "RolloutConfig.lead_gain")
         check_render_backend(self.render_backend, "RolloutConfig.render_backend")
+        if self.pictures not in PICTURE_MODES:
+            raise ValueError(f"RolloutConfig.pictures={self.pictures!r} is not one of {' | '.join(PICTURE_MODES)}")
         if self.affordance not in AFFORDANCE_SOURCES:
             raise ValueError(f"RolloutConfig.affordance={self.affordance!r} is not one of {sorted(AFFORDANCE_SOURCES)}")
         get_task(self.task)  # KeyError naming the task
@@ -171,9 +174,8 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
     run_id = cfg.run_id or f"rollout-{train_run}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
     dataset = validate_name(f"rollouts/{run_id.lower()}")
     spec = get_task(cfg.task)
-    recorder = RecorderConfig(n_points=int(doc["meta"].get("cloud_points", 1024)))
-    store = DatasetStore(root, dataset, episode_features(list(recorder.cameras), CAMERA_SIZE, recorder.n_points),
-                         fps=CONTROL_FREQ)
+    recorder = RecorderConfig(n_points=int(doc["meta"].get("cloud_points", 1024)), pictures=cfg.pictures)
+    store = DatasetStore(root, dataset, dataset_features(recorder), fps=CONTROL_FREQ)
     if store.exists() and not cfg.resume:
         raise DatasetExistsError(f"rollout run {run_id!r} already exists at {store.link}; pass --resume to add "
                                  "missing seeds, or another --run-id")

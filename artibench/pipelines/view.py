@@ -15,9 +15,11 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
+from artibench.datasets import features as F
+from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.store import DataRoot, default_home
 from artibench.viewer.blueprints import BLUEPRINTS
-from artibench.viewer.recording import write_comparison, write_recording
+from artibench.viewer.recording import StoredEpisode, load_episode, write_comparison, write_recording
 
 
 @dataclass
@@ -50,6 +52,39 @@ def open_in_viewer(paths: Sequence[Path]) -> subprocess.Popen:
     return subprocess.Popen([*cmd, *map(str, paths)])
 
 
+def load_with_pictures(root: DataRoot, record: EpisodeRecord) -> StoredEpisode:
+    """``load_episode``, with every frame's pictures rendered again for an episode stored without them
+    (``SidecarData.pictures``): the episode is replayed from its seed and actions
+    (``envs.replay.render_episode``), so its images, clouds, depth and segmentation are those its run
+    would have stored. Should the replay leave the stored states, a one-line note says from which frame
+    on the pictures were rendered from the stored states instead."""
+    from artibench.envs.factory import RENDER_BACKENDS, check_render_backend
+    from artibench.envs.recorder import RecorderConfig
+    from artibench.envs.replay import env_for, render_episode
+
+    ep = load_episode(root, record)
+    if not ep.sidecar.pictures or ep.frames is None:
+        return ep
+    backend = {v: k for k, v in RENDER_BACKENDS.items()}.get(ep.sidecar.metadata.get("renderer", ""), "cpu")
+    try:
+        check_render_backend(backend)
+    except ValueError:
+        print(f"note: episode {record.uid} was rendered on {backend}, which this machine lacks; rendering on the cpu",
+              file=sys.stderr)
+        backend = "cpu"
+    env = env_for(record, render_backend=backend)
+    try:
+        cfg = RecorderConfig(n_points=int(ep.sidecar.pictures.get("n_points", 1024)))
+        rendered = render_episode(env, record.seed, ep.sidecar, ep.frames[F.ACTION], ep.frames[F.SUCCESS], cfg)
+    finally:
+        env.close()
+    if rendered.diverged_at is not None:
+        print(f"note: episode {record.uid}: its replay left the stored states at frame {rendered.diverged_at} (another "
+              "simulator build?); the pictures from there on are rendered from the stored states", file=sys.stderr)
+    ep.sidecar.cameras = rendered.episode.sidecar.cameras
+    return StoredEpisode(record, ep.sidecar, {**rendered.episode.frames, **ep.frames})
+
+
 def view(cfg: ViewConfig) -> Path:
     """Write the recording and return its path.
 
@@ -64,10 +99,11 @@ def view(cfg: ViewConfig) -> Path:
     if cfg.compare:
         name = "compare-" + "-".join(r.uid[:8] for r in records)
         out = Path(cfg.out) if cfg.out is not None else root.path / "recordings" / f"{name}.rrd"
-        path = write_comparison(root, records, out, start_frame=cfg.frame or 0)
+        path = write_comparison(root, records, out, start_frame=cfg.frame or 0, loader=load_with_pictures)
     else:
         out = Path(cfg.out) if cfg.out is not None else root.path / "recordings" / f"{records[0].uid}.rrd"
-        path = write_recording(root, records[0], out, layout=cfg.layout, start_frame=cfg.frame)
+        path = write_recording(root, records[0], out, layout=cfg.layout, start_frame=cfg.frame,
+                               loader=load_with_pictures)
     if cfg.spawn:
         open_in_viewer([path])
     return path

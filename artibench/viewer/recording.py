@@ -81,8 +81,9 @@ def episode_frames(root: DataRoot, record: EpisodeRecord) -> dict[str, np.ndarra
     ds_root = root.path / Path(record.sidecar_path).parent.parent
     repo_id = f"{REPO_ORG}/{record.dataset.replace('/', '__')}"
     ds = load_dataset(ds_root, repo_id, episodes=[record.episode_index])
-    keys = [k for k in ds.features if k.startswith(F.OBS_IMAGE_PREFIX)] + [F.OBS_STATE, F.OBS_POINTCLOUD,
-                                                                           F.ACTION, F.SUCCESS]
+    # an episode stored without pictures (``SidecarData.pictures``) has no image or cloud columns
+    keys = [k for k in ds.features if k.startswith(F.OBS_IMAGE_PREFIX)] + [
+        k for k in (F.OBS_STATE, F.OBS_POINTCLOUD, F.ACTION, F.SUCCESS) if k in ds.features]
     out: dict[str, list] = {k: [] for k in keys}
     for i in range(len(ds)):
         item = ds[i]
@@ -92,7 +93,8 @@ def episode_frames(root: DataRoot, record: EpisodeRecord) -> dict[str, np.ndarra
                 v = (np.clip(v.transpose(1, 2, 0), 0, 1) * 255).round().astype(np.uint8)
             out[k].append(v)
     frames = {k: np.stack(v) for k, v in out.items()}
-    frames[F.OBS_POINTCLOUD] = F.unflatten_pointcloud(frames[F.OBS_POINTCLOUD], ds.features[F.OBS_POINTCLOUD])
+    if F.OBS_POINTCLOUD in frames:
+        frames[F.OBS_POINTCLOUD] = F.unflatten_pointcloud(frames[F.OBS_POINTCLOUD], ds.features[F.OBS_POINTCLOUD])
     return frames
 
 
@@ -227,12 +229,14 @@ def _save(out: Path, recording_id: str, blueprint, log) -> Path:
 
 
 def write_recording(root: DataRoot, record: EpisodeRecord, out: Path, layout: str | None = None,
-                    start_frame: int | None = None) -> Path:
+                    start_frame: int | None = None, loader=load_episode) -> Path:
     """Build the ``.rrd`` of a stored episode at ``out`` (written atomically) and return it.
 
     Args:
         layout: a ``BLUEPRINTS`` name; default ``failure`` for a failed episode, else ``demo``.
         start_frame: where the time cursor opens; default the failing frame (0 for a success).
+        loader: ``(root, record) → StoredEpisode``; a pipeline passes one that renders the pictures
+            of an episode stored without them (``pipelines.view.load_with_pictures``).
 
     Raises:
         FileNotFoundError: the sidecar is missing (named in the message, with the uid).
@@ -241,7 +245,7 @@ def write_recording(root: DataRoot, record: EpisodeRecord, out: Path, layout: st
     layout = layout or ("demo" if record.success else "failure")
     if layout not in BLUEPRINTS:
         raise ValueError(f"unknown layout {layout!r}; known: {sorted(BLUEPRINTS)}")
-    ep = load_episode(root, record)
+    ep = loader(root, record)
     start = _check_frame(ep, start_frame)
     blueprint = BLUEPRINTS[layout]("", list(ep.sidecar.cameras), start)
 
@@ -253,8 +257,10 @@ def write_recording(root: DataRoot, record: EpisodeRecord, out: Path, layout: st
     return _save(out, record.uid, blueprint, log)
 
 
-def write_comparison(root: DataRoot, records: list[EpisodeRecord], out: Path, start_frame: int = 0) -> Path:
-    """One recording of several episodes side by side, each under the prefix ``<source>-<uid[:8]>``.
+def write_comparison(root: DataRoot, records: list[EpisodeRecord], out: Path, start_frame: int = 0,
+                     loader=load_episode) -> Path:
+    """One recording of several episodes side by side, each under the prefix ``<source>-<uid[:8]>``
+    (``loader``: as ``write_recording``'s).
 
     Raises:
         ValueError: fewer than two episodes, or episodes of different seeds or variations (a
@@ -266,7 +272,7 @@ def write_comparison(root: DataRoot, records: list[EpisodeRecord], out: Path, st
     if len(scenes) > 1:
         raise ValueError("episodes to compare must share variation and seed; got "
                          + ", ".join(f"{r.uid}: {r.variation} seed {r.seed}" for r in records))
-    eps = [load_episode(root, r) for r in records]
+    eps = [loader(root, r) for r in records]
     prefixes = [f"{r.source}-{r.uid[:8]}" for r in records]
     start = min(_check_frame(ep, start_frame) for ep in eps)
     blueprint = compare_blueprint(prefixes, list(eps[0].sidecar.cameras), start)
