@@ -25,7 +25,7 @@ import duckdb
 
 from artibench.datasets.episode import COLUMNS, EpisodeRecord
 
-SCHEMA_VERSION = 6
+SCHEMA_VERSION = 7
 
 # Each entry upgrades the schema from version i to i + 1. Never edit a released entry.
 MIGRATIONS: list[str] = [
@@ -178,6 +178,12 @@ MIGRATIONS: list[str] = [
     """
     CREATE TABLE memory_revision (token VARCHAR NOT NULL, changed_at TIMESTAMP NOT NULL);
     INSERT INTO memory_revision VALUES (uuid()::VARCHAR, now());
+    """,
+    # v7: success after any action (NULL: not recorded) and a predicate that held at reset (such an
+    # episode is stored as failed)
+    """
+    ALTER TABLE episodes ADD COLUMN success_any BOOLEAN;
+    ALTER TABLE episodes ADD COLUMN success_at_reset BOOLEAN DEFAULT false;
     """,
 ]
 

@@ -57,6 +57,11 @@ class EpisodeRecord:
     # what was manipulated (suite identity; empty in manifests written before schema v2)
     instance: str = ""
     part: str = ""
+    # ``success`` is the predicate after the last action; ``success_any``: after any action (None: not
+    # recorded, episodes from before catalog schema v7); ``success_at_reset``: it held before the first
+    # action, and such an episode is stored as failed (``success_at_reset``), never as a success
+    success_any: bool | None = None
+    success_at_reset: bool = False
     category: str = ""
     articulation: str = ""
 

@@ -67,6 +67,14 @@ def make_env(spec: TaskSpec, obs_mode: str = OBS_MODE, render_backend: str = DEF
     return env
 
 
+def episode_budget(spec: TaskSpec, max_steps: int | None = None) -> int:
+    """The frames an episode of ``spec`` may take: ``max_steps`` when given, else its env's
+    ``max_episode_steps`` in ManiSkill's registry (200 for a part's motion, 800 for a chain)."""
+    from mani_skill.utils.registration import REGISTERED_ENVS
+
+    return int(max_steps) if max_steps is not None else int(REGISTERED_ENVS[spec.env_id].max_episode_steps)
+
+
 def renderer_of(env) -> str:
     """The ManiSkill render backend ``env`` renders with (``sapien_cpu`` | ``sapien_cuda``): what a
     sidecar records of where its pictures came from."""

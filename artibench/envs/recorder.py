@@ -100,6 +100,8 @@ class RecordedEpisode:
     #: ``defer_clouds``: each frame's projected (points, colours), float32 (N_t, 3) each, until
     #: ``complete_clouds`` samples them into ``frames[observation.pointcloud]``
     raw_clouds: list[tuple[np.ndarray, np.ndarray]] | None = None
+    success_any: bool = False  # the success predicate held after some action (``success``: after the last)
+    success_at_reset: bool = False  # it held before the first action: the episode is never a success
 
     @property
     def num_frames(self) -> int:
@@ -280,7 +282,7 @@ class EpisodeBuffer:
 
 
 def record_episode(env, controller: Controller, seed: int, variation: str, level: str,
-                   cfg: RecorderConfig | None = None) -> RecordedEpisode:
+                   cfg: RecorderConfig | None = None, max_frames: int | None = None) -> RecordedEpisode:
     """Reset ``env`` with ``seed``, run ``controller`` to its end, and record the episode.
 
     Args:
@@ -293,22 +295,34 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
         variation: variation id, stored per frame.
         level: generalization level, stored per frame.
         cfg: recorder options.
+        max_frames: the episode's budget, the same for every controller: after this many actions
+            the episode ends, failed with ``budget_exhausted`` unless its predicate holds (None: the
+            controller's own end).
+
+    An episode whose predicate already holds at reset fails with ``success_at_reset``, whatever
+    the controller does: it shows nothing of the controller.
     """
     cfg = cfg or RecorderConfig()
     u = env.unwrapped
     deferred = deferred_pictures(u) if cfg.pictures == "observed" else contextlib.nullcontext()
     with deferred as pictures:
-        return _record(env, controller, seed, variation, level, cfg, pictures)
+        ep, at_reset = _record(env, controller, seed, variation, level, cfg, pictures, max_frames)
+    ep.success_any = bool(ep.frames[F.SUCCESS].any()) if ep.num_frames else False
+    ep.success_at_reset = at_reset
+    if at_reset:
+        ep.success, ep.failure_reason, ep.failed_step = False, "success_at_reset", 0
+    return ep
 
 
 def _record(env, controller: Controller, seed: int, variation: str, level: str, cfg: RecorderConfig,
-            pictures) -> RecordedEpisode:
+            pictures, max_frames: int | None) -> tuple[RecordedEpisode, bool]:
     u = env.unwrapped
     # a freshly built scene every episode: PhysX keeps solver and contact state across a plain reset,
     # so the same seed and actions gave other states (from the first step on) after earlier episodes
     # in the scene; rebuilt, an episode is the same whatever ran before it, in any worker, and its
     # actions replay it bit for bit in a new process (``envs.replay``)
     obs, _ = env.reset(seed=seed, options={"reconfigure": True})
+    at_reset = bool(u.evaluate()["success"][0])
     buf = EpisodeBuffer(u, cfg, pictures)
     summary = lambda: getattr(controller, "summary", dict)()  # noqa: E731
     try:
@@ -316,7 +330,7 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
     except Exception as exc:  # ExpertFailure and planner errors: a recorded failure, not a crash
         reason = getattr(exc, "reason", f"controller_error:{type(exc).__name__}: {exc}")
         buf.events.append(SidecarEvent(0, "failure", {"reason": reason}, level="ERROR"))
-        return buf.finish(variation, level, summary(), False, reason, 0)
+        return buf.finish(variation, level, summary(), False, reason, 0), at_reset
     # read every frame: a controller that plans step by step (a chain) adds phases as it goes
     phases_now = lambda: getattr(controller, "phases", None) or {}  # noqa: E731
 
@@ -324,8 +338,10 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
     item = getattr(u, "item", None)  # a chain's rigid item: its grasps and drops are events too
     failure_reason: str | None = None
     failed_step: int | None = None
-    t = 0
-    while (action := controller.act(t, obs)) is not None:
+    t, exhausted = 0, False
+    while not (exhausted := max_frames is not None and t >= max_frames):
+        if (action := controller.act(t, obs)) is None:
+            break
         buf.add_observation(obs, action)
         for name in (k for k, v in phases_now().items() if v == t):
             buf.events.append(SidecarEvent(t, "phase", {"phase": name}))
@@ -367,11 +383,12 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
         failure_reason, failed_step = None, None
     elif failure_reason is None:
         # a controller that stopped early says why (a chain's unmet step, an unreachable keyframe)
-        failure_reason = getattr(controller, "failure_reason", None) or "predicate_false_at_end"
+        failure_reason = ("budget_exhausted" if exhausted else
+                          getattr(controller, "failure_reason", None) or "predicate_false_at_end")
         failed_step = max(t - 1, 0)
     if failure_reason:
         buf.events.append(SidecarEvent(failed_step or 0, "failure", {"reason": failure_reason}, level="ERROR"))
-    return buf.finish(variation, level, summary(), success, failure_reason, failed_step)
+    return buf.finish(variation, level, summary(), success, failure_reason, failed_step), at_reset
 
 
 def _shape(u, cam: str) -> tuple[int, int]:

@@ -110,7 +110,8 @@ def make_record(spec: TaskSpec, seed: int, ep, *, dataset: str, source: str, run
         failure_reason=ep.failure_reason, failed_step=ep.failed_step, predicate=predicate,
         frames=ep.num_frames, fps=fps, sidecar_path="", sidecar_sha256="",
         created_at=datetime.now(UTC).isoformat(), instance=spec.instance, part=spec.part,
-        category=spec.category, articulation=spec.articulation,
+        category=spec.category, articulation=spec.articulation, success_any=ep.success_any,
+        success_at_reset=ep.success_at_reset,
     )
 
 

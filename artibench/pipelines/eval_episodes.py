@@ -14,14 +14,14 @@ committed, so what a worker retrieves does not depend on the order the chunks ra
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 from artibench.agent.registry import DEFAULT_PLACE_OPEN, DEFAULT_RERANK, AgentContext, make_agent
 from artibench.datasets.store import DataRoot, DatasetStore
 from artibench.datasets.suite import load_suite
 from artibench.datasets.tasks import TaskSpec
-from artibench.envs.factory import CONTROL_FREQ, DEFAULT_RENDER_BACKEND, make_env, renderer_of
+from artibench.envs.factory import CONTROL_FREQ, DEFAULT_RENDER_BACKEND, episode_budget, make_env, renderer_of
 from artibench.envs.recorder import RecorderConfig, dataset_features, record_episode
 from artibench.pipelines.episodes import make_record, sidecar_metadata
 from artibench.pipelines.stage_writer import background_writer, finish_and_stage
@@ -38,7 +38,7 @@ class AgentSetup:
     suite: str
     checkpoint: str | None
     affordance: str
-    max_steps: int
+    max_steps: int | None  # every episode's frame budget; None: its env's (``envs.factory.episode_budget``)
     n_points: int
     ablate: tuple[str, ...]
     retries: int
@@ -54,7 +54,7 @@ class AgentSetup:
 
     def context(self) -> AgentContext:
         ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
-                           recorder=RecorderConfig(n_points=self.n_points), max_steps=self.max_steps,
+                           recorder=RecorderConfig(n_points=self.n_points),
                            affordance=self.affordance, lead_gain=self.lead_gain)
         ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
                           retries=self.retries, reasoner=self.reasoner, motion=self.motion,
@@ -101,8 +101,9 @@ def _scene(setup: AgentSetup, spec: TaskSpec):
         if setup not in _CONTEXT:
             _CONTEXT.clear()
             _CONTEXT[setup] = setup.context()
-        _SCENE[key] = (make_env(spec, render_backend=setup.render_backend),
-                       make_agent(setup.agent, _CONTEXT[setup], spec))
+        # the agent's own budget is the episode's (its loaded policy is shared through the context's cache)
+        ctx = replace(_CONTEXT[setup], max_steps=episode_budget(spec, setup.max_steps))
+        _SCENE[key] = (make_env(spec, render_backend=setup.render_backend), make_agent(setup.agent, ctx, spec))
     return _SCENE[key]
 
 
@@ -120,7 +121,8 @@ def evaluate_chunk(chunk: EvalChunk) -> list[EvalOutcome]:
         env, agent = _scene(setup, spec)
         if hasattr(agent, "set_episode"):  # an agent that reads the instruction
             agent.set_episode(seed, spec.instruction_for(seed))
-        ep = record_episode(env, agent, seed, spec.variation, spec.level, recorder)
+        ep = record_episode(env, agent, seed, spec.variation, spec.level, recorder,
+                            max_frames=episode_budget(spec, setup.max_steps))
         fps = env.unwrapped.control_freq
         record = make_record(spec, seed, ep, dataset=setup.dataset, source="rollout", run_id=setup.run_id, fps=fps,
                              predicate=env.unwrapped.predicate.key)

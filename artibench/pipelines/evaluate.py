@@ -99,7 +99,9 @@ class EvalConfig:
     # predicted, as every run before 2026-12-21); None: agent.controllers.DEFAULT_LEAD_GAIN for --agent policy,
     # 1 for artibrain, whose policy motion is measured at 1 only
     lead_gain: float | None = None
-    max_steps: int = 200  # frames before an episode counts as failed
+    # every episode's frame budget, the same for every agent (the expert's included): after it the episode ends,
+    # failed unless its predicate holds. None: its env's max_episode_steps (200 for a part, 800 for a chain)
+    max_steps: int | None = None
     n_points: int | None = None  # fused cloud size; default the checkpoint's, else 1024
     run_id: str | None = None  # default: eval-<agent>-<UTC time>
     resume: bool = False  # continue run_id: finished episodes are not re-run
@@ -152,7 +154,7 @@ class EvalConfig:
         check_render_backend(self.render_backend, "EvalConfig.render_backend")
         if self.pictures not in PICTURE_MODES:
             raise ValueError(f"EvalConfig.pictures={self.pictures!r} is not one of {' | '.join(PICTURE_MODES)}")
-        if self.seeds < 1 or self.episodes < 1 or self.max_steps < 1:
+        if self.seeds < 1 or self.episodes < 1 or (self.max_steps is not None and self.max_steps < 1):
             raise ValueError("EvalConfig.seeds, episodes and max_steps must be >= 1")
         if self.resume and not self.run_id:
             raise ValueError("--resume needs the --run-id of the evaluation to continue")

@@ -1,12 +1,16 @@
-"""Results tables: success per level and method, mean ± 95 % confidence interval over evaluation seeds.
+"""Results tables: success per level and method, with a Wilson 95 % interval over episodes.
 
 Computed from stored episodes only (the catalog's rows of an evaluation run and the split manifest
 it drew from), so ``artibench results --run A --run B`` regenerates the same table at any time,
 and ``--out docs/RESULTS.md`` writes it with everything needed to reproduce it: the commands, the
 suite hash, the split seed and hash, the predicate versions and the code version.
 
-The interval is Student's t over the per-seed success rates (n = number of evaluation seeds):
-``mean ± t(0.975, n − 1) · s / √n``; with a single seed it is undefined and shown as "–".
+A cell is successes/episodes with the Wilson score interval of that proportion (scipy's
+``binomtest(k, n).proportion_ci(method="wilson")``): it stays inside 0–100 % and keeps its coverage
+at the few dozen episodes a level has, where a t interval over two or three seed means does
+neither. The spread of the per-seed rates is a secondary table. An episode counts as a success
+when its predicate holds after its last action (``success``); success after any action is shown
+beside it, and an episode whose predicate held at reset counts as a failure (``success_at_reset``).
 """
 
 from __future__ import annotations
@@ -28,28 +32,45 @@ from artibench.datasets.provenance import code_version
 from artibench.datasets.splits import Manifest
 from artibench.datasets.store import DataRoot, default_home
 from artibench.datasets.suite import load_suite
+from artibench.pipelines.paired import comparisons, comparisons_markdown, default_pairs
+
+
+def wilson(successes: int, episodes: int) -> tuple[float, float]:
+    """The Wilson score 95 % interval of ``successes / episodes`` (scipy); (nan, nan) for no episodes."""
+    if episodes == 0:
+        return float("nan"), float("nan")
+    ci = st.binomtest(successes, episodes).proportion_ci(0.95, method="wilson")
+    return float(ci.low), float(ci.high)
 
 
 @dataclass
 class LevelResult:
-    """One (level, method) cell: per-seed success rates and the episode counts behind them."""
+    """One (level, method) cell: its episodes' outcomes and per-seed success rates."""
 
     level: str
     method: str
     per_seed: list[float]
     episodes: int
     successes: int
+    successes_any: int | None = None  # successful after any action (None: some episode did not record it)
+    at_reset: int = 0  # episodes whose predicate held at reset (counted as failures)
 
     @property
-    def mean(self) -> float:
-        return float(np.mean(self.per_seed)) if self.per_seed else float("nan")
+    def rate(self) -> float:
+        return self.successes / self.episodes if self.episodes else float("nan")
 
     @property
-    def ci95(self) -> float:
-        n = len(self.per_seed)
-        if n < 2:
-            return float("nan")
-        return float(st.t.ppf(0.975, n - 1) * np.std(self.per_seed, ddof=1) / np.sqrt(n))
+    def ci(self) -> tuple[float, float]:
+        """Wilson 95 % interval of ``rate``."""
+        return wilson(self.successes, self.episodes)
+
+    @property
+    def seed_range(self) -> tuple[float, float]:
+        return (min(self.per_seed), max(self.per_seed)) if self.per_seed else (float("nan"), float("nan"))
+
+
+def _pct(x: float) -> str:
+    return f"{100 * x:.1f}"
 
 
 @dataclass
@@ -68,29 +89,46 @@ class ResultsTable:
     def cell(self, level: str, method: str) -> LevelResult | None:
         return next((r for r in self.rows if r.level == level and r.method == method), None)
 
-    def markdown(self) -> str:
-        """Levels as rows, methods as columns: ``mean ± ci`` in percent, with (successes/episodes)."""
-        head = "| level | " + " | ".join(self.methods) + " |"
-        lines = [head, "|---|" + "---|" * len(self.methods)]
+    def _grid(self, fmt) -> list[str]:
+        lines = ["| level | " + " | ".join(self.methods) + " |", "|---|" + "---|" * len(self.methods)]
         for lv in self.levels:
             cells = []
             for m in self.methods:
                 c = self.cell(lv, m)
-                if c is None or not c.episodes:
-                    cells.append("not run")
-                    continue
-                ci = "–" if np.isnan(c.ci95) else f"{100 * c.ci95:.1f}"
-                cells.append(f"{100 * c.mean:.1f} ± {ci} ({c.successes}/{c.episodes})")
+                cells.append("not run" if c is None or not c.episodes else fmt(c))
             lines.append(f"| {lv} | " + " | ".join(cells) + " |")
-        return "\n".join(lines)
+        return lines
+
+    def markdown(self) -> str:
+        """Levels as rows, methods as columns: the success rate in % with its Wilson 95 % interval and
+        (successes/episodes)."""
+        def fmt(c: LevelResult) -> str:
+            low, high = c.ci
+            return f"{_pct(c.rate)} [{_pct(low)}, {_pct(high)}] ({c.successes}/{c.episodes})"
+
+        return "\n".join(self._grid(fmt))
+
+    def secondary_markdown(self) -> str:
+        """Per cell: successes after any action (where every episode recorded it), episodes whose
+        predicate held at reset, and the range of the per-seed rates (over how many seeds)."""
+        def fmt(c: LevelResult) -> str:
+            low, high = c.seed_range
+            anytime = "–" if c.successes_any is None else f"{c.successes_any}/{c.episodes}"
+            spread = "–" if np.isnan(low) else f"{_pct(low)}–{_pct(high)} ({len(c.per_seed)})"
+            return f"{anytime} · {c.at_reset} · {spread}"
+
+        return "\n".join(self._grid(fmt))
 
     def csv(self) -> str:
         buf = io.StringIO()
         w = csv.writer(buf, lineterminator="\n")
-        w.writerow(["level", "method", "mean", "ci95", "seeds", "episodes", "successes", "per_seed"])
+        w.writerow(["level", "method", "successes", "episodes", "ci_low", "ci_high", "rate", "successes_any",
+                    "success_at_reset", "seeds", "per_seed"])
         for r in self.rows:
-            w.writerow([r.level, r.method, f"{r.mean:.4f}", f"{r.ci95:.4f}", len(r.per_seed), r.episodes,
-                        r.successes, " ".join(f"{x:.4f}" for x in r.per_seed)])
+            low, high = r.ci
+            w.writerow([r.level, r.method, r.successes, r.episodes, f"{low:.4f}", f"{high:.4f}", f"{r.rate:.4f}",
+                        "" if r.successes_any is None else r.successes_any, r.at_reset, len(r.per_seed),
+                        " ".join(f"{x:.4f}" for x in r.per_seed)])
         return buf.getvalue()
 
     def metrics(self) -> dict:
@@ -98,8 +136,10 @@ class ResultsTable:
         out: dict = {}
         for r in self.rows:
             key = r.level if len(self.methods) == 1 else f"{r.method}/{r.level}"
-            out[f"success/{key}"] = None if np.isnan(r.mean) else r.mean
-            out[f"ci95/{key}"] = None if np.isnan(r.ci95) else r.ci95
+            low, high = r.ci
+            out[f"success/{key}"] = None if np.isnan(r.rate) else r.rate
+            out[f"ci_low/{key}"] = None if np.isnan(low) else low
+            out[f"ci_high/{key}"] = None if np.isnan(high) else high
             out[f"episodes/{key}"] = r.episodes
         out["episodes"] = sum(r.episodes for r in self.rows)
         return out
@@ -115,18 +155,17 @@ class ResultsTable:
         for i, m in enumerate(self.methods):
             cells = [self.cell(lv, m) for lv in self.levels]
             x = np.arange(len(self.levels)) + (i - (len(self.methods) - 1) / 2) * width
-            means = np.array([100 * c.mean if c and c.episodes else 0 for c in cells])
-            half = np.array([0 if c is None or np.isnan(c.ci95) else 100 * c.ci95 for c in cells])
-            # drawn clipped to 0-100 % (a t interval over 2 seeds spans hundreds of points); the
-            # table and the CSV keep the interval itself
-            err = np.stack([np.minimum(half, means), np.minimum(half, 100 - means)])
-            ax.bar(x, means, width, label=m, yerr=err, capsize=3)
-            for xi, c in zip(x, cells, strict=True):
-                if c is None or not c.episodes:
+            ran = [c is not None and c.episodes > 0 for c in cells]
+            rates = np.array([100 * c.rate if r else 0 for c, r in zip(cells, ran, strict=True)])
+            lows = np.array([100 * c.ci[0] if r else 0 for c, r in zip(cells, ran, strict=True)])
+            highs = np.array([100 * c.ci[1] if r else 0 for c, r in zip(cells, ran, strict=True)])
+            ax.bar(x, rates, width, label=m, yerr=np.stack([rates - lows, highs - rates]), capsize=3)
+            for xi, r in zip(x, ran, strict=True):
+                if not r:
                     ax.text(xi, 2, "not run", rotation=90, ha="center", va="bottom", fontsize=8, color="grey")
         ax.set_xticks(np.arange(len(self.levels)), self.levels)
         ax.set_ylim(0, 105)
-        ax.set_ylabel("success rate (%)")
+        ax.set_ylabel("success rate (%), Wilson 95 % CI")
         ax.set_title(title, fontsize=9)
         ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1), borderaxespad=0)  # beside, not over, the bars
         fig.tight_layout()
@@ -171,7 +210,10 @@ def results_for_run(records: list[EpisodeRecord], manifest: Manifest, seeds: int
             of_k = [r.success for r in mine if block[(r.variation, r.seed)] == k]
             if of_k:
                 per_seed.append(sum(of_k) / len(of_k))
-        table.rows.append(LevelResult(lv, label, per_seed, len(mine), sum(r.success for r in mine)))
+        anytime = None if any(r.success_any is None for r in mine) else sum(
+            bool(r.success_any) and not r.success_at_reset for r in mine)
+        table.rows.append(LevelResult(lv, label, per_seed, len(mine), sum(r.success for r in mine), anytime,
+                                      sum(r.success_at_reset for r in mine)))
     table.notes["predicates"] = sorted({r.predicate for r in records})
     return table
 
@@ -195,6 +237,16 @@ LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None
 def as_ran(conf: dict) -> dict:
     """A stored run config with every ``LEGACY_SETTINGS`` field it lacks (or holds as None) as it ran."""
     return {**conf, **{k: v for k, v in LEGACY_SETTINGS.items() if conf.get(k) is None}}
+
+
+def _budgets(confs: dict[str, dict]) -> str:
+    """The frame budgets the runs' episodes ran under, for every method alike."""
+    given = sorted({c["max_steps"] for c in confs.values() if c.get("max_steps") is not None})
+    env = any(c.get("max_steps", 200) is None for c in confs.values())
+    parts = [f"{n} frames per episode" for n in given]
+    if env:
+        parts.append("each env's max_episode_steps (200 frames for a part's motion, 800 for a chain)")
+    return " or ".join(parts) or "not recorded"
 
 
 def _artibrain_flags(conf: dict) -> str:
@@ -227,7 +279,7 @@ def results(cfg: ResultsConfig) -> str:
     from artibench.pipelines.evaluate import eval_manifest  # evaluate imports this module
 
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
-    table, provenance = ResultsTable(), []
+    table, provenance, by_label, conf_of = ResultsTable(), [], {}, {}
     with root.catalog(read_only=True) as catalog:
         confs = {}
         for run_id in cfg.run:
@@ -250,18 +302,30 @@ def results(cfg: ResultsConfig) -> str:
             label = labels[run_id]
             if list(labels.values()).count(label) > 1:  # two runs of one method: tell them apart
                 label = f"{label} [{run_id}]"
-            part = results_for_run(catalog.episodes(conf["dataset"]), manifest, conf["seeds"], conf["episodes"], label,
-                                   tuple(conf["levels"]))
+            records = catalog.episodes(conf["dataset"])
+            part = results_for_run(records, manifest, conf["seeds"], conf["episodes"], label, tuple(conf["levels"]))
             table.rows += part.rows
+            by_label[label], conf_of[label] = records, conf
             provenance.append((run_id, conf, status, part.notes["predicates"], manifest.sha256))
     text = table.markdown()
+    paired = comparisons(default_pairs(conf_of), by_label)
+    if paired:
+        text += "\n\nPaired on the same episodes (exact McNemar test on the discordant pairs):\n\n" + \
+            comparisons_markdown(paired)
     if cfg.out is not None:
         out = Path(cfg.out)
         lines = ["# Results", "", "Regenerate: `artibench results --run " + " ".join(cfg.run)
-                 + f" --out {out}` (from the catalog; code {code_version()}).", "", text, "",
-                 "Cells: success rate in %, mean ± 95 % CI (Student's t) over evaluation seeds, "
-                 "(successes/episodes).", "", "| run | agent | command | seeds × episodes | suite sha256 | "
-                 "split seed / manifest sha256 | predicates | code | status |", "|---|---|---|---|---|---|---|---|---|"]
+                 + f" --out {out}` (from the catalog; code {code_version()}).", "", table.markdown(), "",
+                 "Cells: success rate in % (the predicate after the episode's last action) with its Wilson 95 % "
+                 "interval over episodes, (successes/episodes). Budget: " + _budgets(conf_of) + ".", "",
+                 "Per cell: successes after any action · episodes whose predicate held at reset (counted as "
+                 "failures) · the range of the per-seed success rates (seeds):", "", table.secondary_markdown()]
+        if paired:
+            lines += ["", "Paired comparisons on the same episodes (by variation and seed): how the pairs split, "
+                      "the difference of the success rates and the exact McNemar test on the discordant pairs "
+                      "(two-sided):", "", comparisons_markdown(paired)]
+        lines += ["", "| run | agent | command | seeds × episodes | suite sha256 | split seed / manifest sha256 | "
+                  "predicates | code | status |", "|---|---|---|---|---|---|---|---|---|"]
         for run_id, conf, status, preds, msha in provenance:
             cmd = (f"artibench eval --agent {conf['agent']} --suite {conf['suite']} --levels {' '.join(conf['levels'])}"
                    f" --seeds {conf['seeds']} --episodes {conf['episodes']} --split-seed {conf['split_seed']}"
@@ -272,7 +336,7 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --lead-gain {as_ran(conf)['lead_gain']}" if conf["agent"] != "expert" else "")
                    + (f" --render-backend {conf['render_backend']}" if conf.get("render_backend", "cpu") != "cpu"
                       else "")
-                   + f" --max-steps {conf.get('max_steps', 200)}"
+                   + (f" --max-steps {conf['max_steps']}" if conf.get("max_steps") is not None else "")
                    + (f" --affordance {conf['affordance']}" if conf.get("affordance", "oracle") != "oracle" else "")
                    + (f" --n-points {conf['n_points']}" if conf.get("n_points") else "")
                    + f" --run-id {run_id}")

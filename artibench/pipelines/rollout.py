@@ -202,7 +202,7 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
             for seed in tqdm(seeds, desc=f"rollout {cfg.task}", unit="ep", disable=not cfg.progress):
                 if episode_uid(spec.env_id, spec.variation, seed, "rollout", run_id) in known:
                     continue
-                ep = record_episode(env, controller, seed, spec.variation, spec.level, behind)
+                ep = record_episode(env, controller, seed, spec.variation, spec.level, behind, max_frames=cfg.max_steps)
                 if ep.failure_reason and ep.num_frames == 0 and source is not None and not controller.affordance:
                     ep.failure_reason = f"no_affordance:{ep.failure_reason}"  # the oracle could not plan it
                 fps = env.unwrapped.control_freq

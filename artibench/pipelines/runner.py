@@ -162,7 +162,7 @@ def run_eval(ctx: StageContext) -> StageResult:
     for lv in s.table.levels:
         cell = s.table.cell(lv, agent)
         if cell is not None and cell.episodes:
-            metrics[f"success/{lv}"] = cell.mean
+            metrics[f"success/{lv}"] = cell.rate
             metrics[f"episodes/{lv}"] = cell.episodes
     wandb = s.run_dir / "wandb"
     # the table and the config it came from (agent, checkpoint, seeds): equal tables of different runs differ

@@ -16,7 +16,7 @@ from artibench.datasets.provenance import code_version
 from artibench.datasets.store import DataRoot, DatasetExistsError
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
-from artibench.pipelines.results import LevelResult, ResultsConfig, method_label, results
+from artibench.pipelines.results import LevelResult, ResultsConfig, ResultsTable, method_label, results
 from tests.conftest import tree_digest
 
 VARIATION = "close_drawer/drawer/middle"  # L1, simulated, the quickest expert episodes
@@ -52,11 +52,23 @@ def test_an_artibrain_runs_command_spells_out_every_setting_as_it_ran():
     assert _artibrain_flags({"agent": "expert"}) == ""
 
 
-def test_confidence_interval_is_students_t_over_seeds():
-    r = LevelResult("L0", "m", [0.5, 1.0, 0.75], 12, 9)
-    assert r.mean == pytest.approx(0.75)
-    assert r.ci95 == pytest.approx(4.302653 * 0.25 / np.sqrt(3), rel=1e-5)
-    assert np.isnan(LevelResult("L0", "m", [1.0], 2, 2).ci95)
+@pytest.mark.parametrize("k, n, low, high", [  # Newcombe (1998), Statistics in Medicine 17:857, Table I
+    (81, 263, 0.2553, 0.3662), (15, 148, 0.0624, 0.1605), (0, 20, 0.0, 0.1611), (1, 29, 0.0061, 0.1718)])
+def test_a_cells_interval_is_wilsons_over_episodes(k, n, low, high):
+    r = LevelResult("L0", "m", [0.5, 1.0, 0.75], n, k)
+    assert r.rate == pytest.approx(k / n)
+    assert r.ci == pytest.approx((low, high), abs=5e-5)
+    assert 0.0 <= r.ci[0] <= r.rate <= r.ci[1] <= 1.0
+
+
+def test_every_interval_stays_inside_0_to_100_and_a_cell_shows_it():
+    table = ResultsTable([LevelResult("L0", "m", [1.0, 1.0], 24, 24), LevelResult("L1", "m", [0.0], 6, 0)])
+    assert all(0.0 <= x <= 1.0 for r in table.rows for x in r.ci)
+    assert "| L0 | 100.0 [86.2, 100.0] (24/24) |" in table.markdown()
+    assert table.csv().splitlines()[0].startswith("level,method,successes,episodes,ci_low,ci_high")
+    # the half-width the study needs: 60 episodes at a 50 % rate
+    low, high = LevelResult("L0", "m", [], 60, 30).ci
+    assert (high - low) / 2 < 0.13
 
 
 @pytest.fixture(scope="module")
@@ -77,10 +89,10 @@ def test_an_evaluation_stores_rollouts_and_writes_results(expert_eval):
     assert run[:2] == ("eval", "finished")
     cell = s.table.cell("L1", "expert")
     assert cell.episodes == 2 and cell.successes == sum(r.success for r in rows)
-    assert json.loads(run[2])["success/L1"] == pytest.approx(cell.mean)
+    assert json.loads(run[2])["success/L1"] == pytest.approx(cell.rate)
     assert s.table.cell("L3", "expert").episodes == 0  # requested, none of its variations selected
     assert "| L3 | not run |" in (s.run_dir / "results.md").read_text()
-    assert (s.run_dir / "results.csv").read_text().startswith("level,method,mean,ci95")
+    assert (s.run_dir / "results.csv").read_text().startswith("level,method,successes,episodes,ci_low,ci_high")
     assert (s.run_dir / "results.png").read_bytes()[:4] == b"\x89PNG"
     assert list((s.run_dir / "wandb").glob("offline-run-*")), "no offline W&B run"
 
@@ -91,7 +103,7 @@ def test_results_regenerates_the_table_from_the_catalog_with_provenance(expert_e
     assert text == s.table.markdown()
     doc = (tmp_path / "RESULTS.md").read_text()
     assert "artibench eval --agent expert" in doc and "prismatic_closed@1" in doc
-    assert "--max-steps 200 --run-id ev" in doc
+    assert "--max-steps" not in doc and "each env's max_episode_steps (200 frames" in doc  # the budget, stated
     assert f"| {code_version()} | finished |" in doc  # the code the run's episodes came from
     assert (tmp_path / "RESULTS.csv").is_file() and (tmp_path / "RESULTS.png").is_file()
     with pytest.raises(KeyError, match="no evaluation run 'nope'"):
