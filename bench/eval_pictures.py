@@ -10,7 +10,10 @@ twice in the data root ``H`` (which holds the checkpoint's demonstrations and th
 run first pays the process's one-off costs (imports, the renderer's shaders) for both. Each run's
 memory scope is its own run, so neither retrieves the other's rollouts.
 
-Prints per agent: episodes, wall seconds and episodes per hour of each path, their ratio, whether
+Prints per agent: episodes, seconds per episode and episodes per hour of each path, their ratio,
+for the whole job (what a user waits for: start-up, the physics gate, scenes, the commit) and for
+the steady state (the median gap between consecutive episodes' creation times: what a long study
+pays per episode once it runs), whether
 every paired episode has the same outcome (success, failure reason, failing frame, frame count) and
 the same actions, and the floor of an observed-path episode: physics (the stored actions replayed
 without a camera), the pictures the agent read (a render of both cameras times the frames it
@@ -55,6 +58,14 @@ def _episodes(root: DataRoot, run_id: str) -> dict:
         out[(r.variation, r.seed)] = (r.success, r.failure_reason, r.failed_step, r.frames,
                                       np.stack(rows["action"].to_numpy()), r)
     return out
+
+
+def _steady(eps: dict) -> float:
+    """Median seconds between consecutive episodes' creation times."""
+    from datetime import datetime
+
+    stamps = sorted(datetime.fromisoformat(e[5].created_at).timestamp() for e in eps.values())
+    return float(np.median(np.diff(stamps))) if len(stamps) > 1 else float("nan")
 
 
 def _floor(root: DataRoot, eps: dict) -> tuple[float, float, float, float]:
@@ -108,20 +119,22 @@ def main() -> None:
         n = len(eps["all"])
         phys, pics, infer, read = _floor(root, eps["observed"])
         frames = float(np.mean([e[3] for e in eps["observed"].values()]))
-        rows.append((agent, n, frames, secs, same_outcome, same_actions, phys, pics, infer, read))
-    print("| agent | episodes | frames / episode | all: s / episode | observed: s / episode | all: episodes / h | "
-          "observed: episodes / h | ratio | same outcomes | same actions |")
-    print("|---|---|---|---|---|---|---|---|---|---|")
-    for agent, n, frames, secs, so, sa, *_ in rows:
-        a, o = secs["all"] / n, secs["observed"] / n
-        print(f"| {agent} | {n} | {frames:.0f} | {a:.2f} | {o:.2f} | {3600 / a:.0f} | {3600 / o:.0f} | "
-              f"{a / o:.2f} | {'yes' if so else 'NO'} | {'yes' if sa else 'NO'} |")
+        rows.append((agent, n, frames, secs, same_outcome, same_actions, phys, pics, infer, read,
+                     {p: _steady(eps[p]) for p in ids}))
+    print("| agent | episodes | frames / episode | measure | all: s / episode | observed: s / episode | "
+          "all: episodes / h | observed: episodes / h | ratio | same outcomes | same actions |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|")
+    for agent, n, frames, secs, so, sa, *_, steady in rows:
+        for measure, a, o in (("whole job", secs["all"] / n, secs["observed"] / n),
+                              ("steady state", steady["all"], steady["observed"])):
+            print(f"| {agent} | {n} | {frames:.0f} | {measure} | {a:.2f} | {o:.2f} | {3600 / a:.0f} | {3600 / o:.0f} | "
+                  f"{a / o:.2f} | {'yes' if so else 'NO'} | {'yes' if sa else 'NO'} |")
     print()
-    print("| agent | observed: s / episode | physics | pictures read (frames) | policy inference | floor | "
+    print("| agent | observed: s / episode (steady) | physics | pictures read (frames) | policy inference | floor | "
           "rest (recording, storing, agent) |")
     print("|---|---|---|---|---|---|---|")
-    for agent, n, _frames, secs, _so, _sa, phys, pics, infer, read in rows:
-        o = secs["observed"] / n
+    for agent, _n, _frames, _secs, _so, _sa, phys, pics, infer, read, steady in rows:
+        o = steady["observed"]
         floor = phys + pics + infer
         print(f"| {agent} | {o:.2f} | {phys:.2f} | {pics:.2f} ({read:.1f}) | {infer:.2f} | {floor:.2f} | "
               f"{o - floor:.2f} |")

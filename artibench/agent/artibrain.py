@@ -216,6 +216,7 @@ class ArtiBrainController:
         self.keyframes: dict = {}
         self.opened: dict = {}  # part → how a trajectory step opened it (``trajectory_step.Opening``)
         self.verifier, self.geo = Verifier(), GeoKeyframe(self.cfg.geo)
+        self._first_chunk = len(self.policy_ctl.chunk_ms) if self.policy_ctl is not None else 0
         if self.policy_ctl is None and self.cfg.motion != "expert":
             raise AgentFailure("no_policy: articulated steps by the policy need a checkpoint")
         obs = env.get_obs()
@@ -248,7 +249,8 @@ class ArtiBrainController:
 
     def summary(self) -> dict:
         ctl = self.policy_ctl
-        policy_ms = float(np.sum(ctl.chunk_ms)) if ctl is not None and ctl.chunk_ms else 0.0
+        # the policy controller is reset per step attempt: the episode's chunks start where this reset found them
+        policy_ms = float(np.sum(ctl.chunk_ms[getattr(self, "_first_chunk", 0):])) if ctl is not None else 0.0
         plan = {"phases": dict(getattr(self, "phases", {})), "controller": "artibrain", **getattr(self, "log", {}),
                 "steps": [dict(s) for s in getattr(self, "step_logs", [])],
                 "keyframes": dict(getattr(self, "keyframes", {})),

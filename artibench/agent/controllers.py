@@ -90,11 +90,13 @@ class PolicyController:
         self.policy, self.affordance_source, self.recorder = policy, affordance, recorder
         self.max_steps, self.sampler, self.num_steps, self.name = max_steps, sampler, num_steps, name
         self.lead_gain = check_lead_gain(lead_gain, "PolicyController.lead_gain")
-        self.chunk_ms: list[float] = []
+        self.chunk_ms: list[float] = []  # every chunk this controller predicted, over its episodes
+        self._episode_start = 0  # where the current episode's chunks start in ``chunk_ms``
         self.affordance: dict | None = None
 
     def reset(self, env) -> None:
         self.env, self.ground, self.queue = env, ground_ids(env), []
+        self._episode_start = len(self.chunk_ms)
         self.policy.reset()
         self.affordance = None  # an oracle that cannot plan this scene raises: the episode records why
         self.affordance = self.affordance_source(env) if self.affordance_source else None
@@ -120,8 +122,13 @@ class PolicyController:
         return {F.OBS_STATE: robot_state(obs),
                 F.OBS_POINTCLOUD: fuse_pointcloud(obs, self.env, self.recorder, self.ground)}
 
+    @property
+    def episode_chunk_ms(self) -> list[float]:
+        """Milliseconds of each chunk predicted in the current episode (a controller drives many)."""
+        return self.chunk_ms[self._episode_start:]
+
     def summary(self) -> dict:
         """The sidecar's plan (one policy step over the whole episode) and the affordance it was given."""
         plan = {"phases": {f"{self.name} ({self.sampler})": 0}, "controller": self.name, "sampler": self.sampler,
-                "lead_gain": self.lead_gain, "chunk_ms": [round(x, 2) for x in self.chunk_ms]}
+                "lead_gain": self.lead_gain, "chunk_ms": [round(x, 2) for x in self.episode_chunk_ms]}
         return {"plan": plan, "affordance": dict(self.affordance or {})}
