@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import gc
+
 import gymnasium as gym
 import sapien
 from mani_skill.render.utils import can_render
@@ -56,6 +58,7 @@ def make_env(spec: TaskSpec, obs_mode: str = OBS_MODE, render_backend: str = DEF
         ValueError: an unknown render backend, or ``gpu`` on a machine without one.
     """
     backend = RENDER_BACKENDS[check_render_backend(render_backend)]
+    freeze_startup_objects()
     kwargs = {**spec.env_kwargs, **overrides}
     env = gym.make(spec.env_id, obs_mode=obs_mode, control_mode=CONTROL_MODE,
                    sim_backend="cpu", render_backend=backend, **kwargs)
@@ -73,6 +76,25 @@ def episode_budget(spec: TaskSpec, max_steps: int | None = None) -> int:
     from mani_skill.utils.registration import REGISTERED_ENVS
 
     return int(max_steps) if max_steps is not None else int(REGISTERED_ENVS[spec.env_id].max_episode_steps)
+
+
+_FROZEN: list[bool] = []
+
+
+def freeze_startup_objects() -> None:
+    """Exempt what is alive before the process's first scene (modules, a loaded policy) from the
+    cyclic garbage collector, once per process.
+
+    Why: every episode starts from a rebuilt scene (``recorder._record``), and ManiSkill ends the old
+    one with ``gc.collect()``, which walks every object alive: about half a million once torch and
+    LeRobot are imported, 0.3 s a reset on these machines, against 0.06 s once they are frozen
+    (``gc.freeze``). Frozen objects are still freed when their last reference goes; only a cycle
+    that was already garbage at the freeze stays.
+    """
+    if not _FROZEN:
+        gc.collect()  # what is garbage now is freed, not frozen
+        gc.freeze()
+        _FROZEN.append(True)
 
 
 def renderer_of(env) -> str:

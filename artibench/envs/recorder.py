@@ -296,8 +296,8 @@ def record_episode(env, controller: Controller, seed: int, variation: str, level
         level: generalization level, stored per frame.
         cfg: recorder options.
         max_frames: the episode's budget, the same for every controller: after this many actions
-            the episode ends, failed with ``budget_exhausted`` unless its predicate holds (None: the
-            controller's own end).
+            the episode ends; a controller that would act on is cut off, failed with
+            ``budget_exhausted`` unless the predicate holds (None: the controller's own end).
 
     An episode whose predicate already holds at reset fails with ``success_at_reset``, whatever
     the controller does: it shows nothing of the controller.
@@ -339,8 +339,9 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
     failure_reason: str | None = None
     failed_step: int | None = None
     t, exhausted = 0, False
-    while not (exhausted := max_frames is not None and t >= max_frames):
-        if (action := controller.act(t, obs)) is None:
+    while (action := controller.act(t, obs)) is not None:
+        # asked once past the budget, a controller that ends there itself (its verdict logged) is not cut
+        if exhausted := max_frames is not None and t >= max_frames:
             break
         buf.add_observation(obs, action)
         for name in (k for k, v in phases_now().items() if v == t):

@@ -121,7 +121,7 @@ def test_an_existing_evaluation_is_refused_unchanged(expert_eval):
 
 def test_a_killed_evaluation_resumes_without_repeating_or_dropping(tmp_path):
     home = tmp_path / "home"
-    args = [sys.executable, "-m", "artibench.cli", "eval", "--agent", "expert", "--levels", "L1", "--seeds", "3",
+    args = [sys.executable, "-m", "artibench.cli", "eval", "--agent", "expert", "--levels", "L1", "--seeds", "6",
             "--episodes", "1", "--only", VARIATION, "--run-id", "k", "--home", str(home), "--wandb-mode", "disabled",
             "--no-progress"]
     proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
@@ -129,17 +129,17 @@ def test_a_killed_evaluation_resumes_without_repeating_or_dropping(tmp_path):
     staging = home / "staging" / "eval" / "k"
     deadline = time.time() + 600
     while time.time() < deadline and not list(staging.glob("*/record.json")):
-        time.sleep(0.5)
+        time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     staged = {p.parent.name: json.loads(p.read_text())["created_at"] for p in staging.glob("*/record.json")}
-    assert 1 <= len(staged) < 3, f"kill came too late or too early: {len(staged)} staged"
-    s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=3, episodes=1, only=(VARIATION,), run_id="k",
+    assert 1 <= len(staged) < 6, f"kill came too late or too early: {len(staged)} staged"
+    s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=6, episodes=1, only=(VARIATION,), run_id="k",
                             resume=True, home=home, wandb_mode="disabled", progress=False))
     with DataRoot(home).catalog(read_only=True) as c:
         rows = c.episodes("eval/k")
-    assert len(rows) == 3 and len({r.uid for r in rows}) == 3 and len({r.seed for r in rows}) == 3
-    assert s.new_episodes == 3 - len(staged)
+    assert len(rows) == 6 and len({r.uid for r in rows}) == 6 and len({r.seed for r in rows}) == 6
+    assert s.new_episodes == 6 - len(staged)
     for r in rows:  # the episodes finished before the kill are kept, not re-simulated
         if r.uid in staged:  # (the catalog's TIMESTAMP drops the UTC offset the record carries)
             stamp = datetime.fromisoformat(staged[r.uid]).replace(tzinfo=None)
@@ -156,7 +156,7 @@ def test_a_resume_keeps_the_runs_settings_and_may_add_levels(tmp_path):
 
     assert ev().new_episodes == 1  # the L1 variation only
     before = tree_digest(home / "datasets"), (home / "runs" / "r" / "eval_config.json").read_bytes()
-    with pytest.raises(ValueError, match=r"--resume r: .*max_steps \(stored 200, now 150\)"):
+    with pytest.raises(ValueError, match=r"--resume r: .*max_steps \(stored None, now 150\)"):
         ev(resume=True, max_steps=150)
     with pytest.raises(ValueError, match=r"seeds \(stored 1, now 2\)"):
         ev(resume=True, levels=("L0",), seeds=2)

@@ -39,7 +39,7 @@ levels = ["L1"]
 only = ["close_drawer/drawer/middle"]
 seeds = 1
 episodes = 1
-max_steps = 8
+max_steps = 150
 """
 
 
@@ -76,8 +76,11 @@ def test_a_tiny_experiment_runs_then_does_nothing_then_reruns_only_what_changed(
     assert (home / train_out["wandb"]).is_dir() and (home / policy_out["wandb"]).is_dir()  # W&B offline runs
     lineage = json.loads((home / train_out["run_dir"] / "lineage.json").read_text())
     assert lineage["stage"] == "train" and lineage["inputs"] == {"generate": stages_hash(home, first.run_id)}
-    (rec,) = policy_out["recordings"]  # the 8-step policy fails: its recording is there to inspect
-    assert (home / rec).is_file()
+    with DataRoot(home).catalog(read_only=True) as c:
+        failed = c.query("SELECT count(*) FROM episodes WHERE run_id = ? AND NOT success", [policy_out["run_dir"][5:]])
+    # every failed rollout of the 3-step policy has its recording there to inspect
+    assert len(policy_out["recordings"]) == failed[0][0]
+    assert all((home / rec).is_file() for rec in policy_out["recordings"])
     from artibench.pipelines.publish import PublishConfig, publish
 
     gen_key = next(k for n, st, k, ref, _ in first.stages if n == "generate")
@@ -114,7 +117,7 @@ def test_keys_change_exactly_for_the_dependents_of_what_changed(tmp_path):
                                                                'methods = ["expert", "policy", "artibrain"]'))))
     changed = {
         "train config": (TINY.replace("steps = 3", "steps = 5"), {"train", "eval:policy", "eval:artibrain", "results"}),
-        "eval config": (TINY.replace("max_steps = 8", "max_steps = 9"),
+        "eval config": (TINY.replace("max_steps = 150", "max_steps = 151"),
                         {"eval:expert", "eval:policy", "eval:artibrain", "results"}),
         "generation": (TINY.replace("episodes_per_variation = 2", "episodes_per_variation = 3"),
                        {"generate", "memory", "train", "eval:policy", "eval:artibrain", "results"}),

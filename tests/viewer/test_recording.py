@@ -141,3 +141,25 @@ def test_bad_view_arguments_are_named():
         ViewConfig(compare=("abcdef",))
     with pytest.raises(ValueError, match="--layout 'grid' is not one of"):
         ViewConfig(episode="abcdef", layout="grid")
+
+
+def test_an_episode_stored_without_pictures_is_recorded_with_every_frames_pictures(rolled_out, tmp_path):
+    """A rollout stores only state and actions (``--pictures observed``); its recording replays it and
+    shows every camera on every frame, as a recording of an episode stored with pictures does."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    from artibench.datasets.sidecar import read_sidecar
+
+    home, summary = rolled_out
+    with DataRoot(home).catalog(read_only=True) as c:
+        (rec,) = c.episodes(summary.dataset)
+    sidecar = read_sidecar(home / rec.sidecar_path)
+    assert sidecar.pictures["mode"] == "observed" and sidecar.cameras == {} and 0 in sidecar.observed_frames
+    ds = LeRobotDataset(f"artibench/{summary.dataset.replace('/', '__')}", root=summary.dataset_path)
+    assert not any(k.startswith("observation.images") for k in ds.features) and len(ds) == rec.frames
+    out = view(ViewConfig(episode=rec.uid, out=tmp_path / "lean.rrd", home=home))
+    missing = [e for e in EXPECTED if e not in entities(out) and not e.startswith(("/events", "/world/affordance"))]
+    assert not missing, f"missing entities {missing}"
+    for cam in ("/world/cameras/front/rgb", "/world/cameras/wrist/depth", "/world/pointcloud"):
+        table = rd.load_recording(str(out)).view(index="frame", contents=cam).select().read_all()
+        assert table.num_rows == rec.frames
