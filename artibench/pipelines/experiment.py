@@ -18,6 +18,22 @@
     seeds = 3
     episodes = 2
 
+A study names its methods instead, each with its own settings over ``[evaluate]``'s, and may train
+more policies than ``[train]``'s:
+
+    [policies.dp]                  # another policy (TrainConfig fields), trained on the same demos
+    policy = "dp"
+
+    [methods.artibrain-no-reasoner]   # a results column: an agent and the EvalConfig fields it changes
+    agent = "artibrain"
+    ablate = ["reasoner"]
+    levels = ["L1", "L2", "L3"]
+    [methods.dp]
+    agent = "policy"
+    policy = "dp"                  # which policy it runs: [policies.<name>], or [train]'s by default
+
+    results = "../docs/RESULTS.md" # also write the results there (relative to this file)
+
 Everything is checked before any work starts, and each error names the file and the field: an
 unknown key (a typo never silently falls back to a default), a suite that does not load, a level
 that does not exist or has no test variation selected, ``only`` patterns that select nothing, a
@@ -48,12 +64,26 @@ MANAGED = {"generate": {"task", "episodes", "seed_start", "suite", "split", "spl
                         "resume", "overwrite", "progress"},
            "train": {"dataset", "run_id", "resume", "home", "progress"},
            "evaluate": {"agent", "suite", "split_seed", "checkpoint", "run_id", "resume", "home", "progress"}}
-TOP = {"name", "suite", "split_seed", "generate", "train", "evaluate"}
+TOP = {"name", "suite", "split_seed", "generate", "train", "evaluate", "policies", "methods", "results"}
+#: the policy ``[train]`` trains, which a method runs unless it names one of ``[policies]``
+DEFAULT_POLICY = "default"
+LABEL = re.compile(r"[a-z0-9][a-z0-9_\-]*")
 CONFIGS = {"generate": GenerateConfig, "train": TrainConfig, "evaluate": EvalConfig}
 
 
 class ExperimentError(ValueError):
     """An experiment file is malformed; the message names the file and the field."""
+
+
+@dataclass(frozen=True)
+class Method:
+    """One compared method, a results column: ``agent`` with ``settings`` over ``[evaluate]``'s, running
+    policy ``policy`` (a key of ``Experiment.policies``; None for an agent that needs none)."""
+
+    label: str
+    agent: str
+    policy: str | None = None
+    settings: dict = field(default_factory=dict)
 
 
 @dataclass(frozen=True)
@@ -67,7 +97,9 @@ class Experiment:
     generate: dict = field(default_factory=dict)
     train: dict | None = None
     evaluate: dict | None = None
-    methods: tuple[str, ...] = ()
+    methods: tuple[Method, ...] = ()
+    policies: dict = field(default_factory=dict)  # name → TrainConfig fields; DEFAULT_POLICY is [train]'s
+    results: Path | None = None  # where the results stage also writes the results document
 
     @property
     def suite_name(self) -> str:
@@ -187,20 +219,80 @@ def load_experiment(path: Path | str) -> Experiment:
     train = _section(path, data, "train")
     if train is not None:
         _check_config(path, "train", train, dataset=f"{name}/train")
+    policies = {DEFAULT_POLICY: train} if train is not None else {}
+    policies.update(_policies(path, data))
     ev = _section(path, data, "evaluate")
-    methods: tuple[str, ...] = ()
-    if ev is not None:
-        methods = tuple(ev.pop("methods", ("expert",)))
-        if not methods or len(set(methods)) != len(methods):
-            raise ExperimentError(f"{path}: [evaluate].methods must name each agent once, got {list(methods)}")
+    methods: tuple[Method, ...] = ()
+    if ev is not None or "methods" in data:
+        ev = ev if ev is not None else {}
+        methods = _methods(path, data, ev, policies)
         for m in methods:
-            if m not in AGENTS:
-                raise ExperimentError(f"{path}: [evaluate].methods: {m!r} is not one of {sorted(AGENTS)}")
-            if m in NEEDS_CHECKPOINT and train is None:
-                raise ExperimentError(f"{path}: [evaluate].methods: {m!r} needs a policy, but there is no [train]")
-        for m in methods:
-            extra = {"checkpoint": Path("checkpoint")} if m in NEEDS_CHECKPOINT else {}
-            values = {k: v for k, v in ev.items() if m == "artibrain" or k not in ARTIBRAIN_ONLY}
-            _check_config(path, "evaluate", values, agent=m, suite=suite.name, split_seed=split_seed, **extra)
-        _check_levels(path, suite, ev)
-    return Experiment(path, name, suite, split_seed, gen, train, ev, methods)
+            extra = {"checkpoint": Path("checkpoint")} if m.policy else {}
+            values = {k: v for k, v in {**ev, **m.settings}.items()
+                      if m.agent == "artibrain" or k not in ARTIBRAIN_ONLY}
+            _check_config(path, "evaluate", values, agent=m.agent, suite=suite.name, split_seed=split_seed, **extra)
+            _check_levels(path, suite, values)
+    results = data.get("results")
+    if results is not None and (not isinstance(results, str) or not results.endswith(".md")):
+        raise ExperimentError(f"{path}: results must be the path of a Markdown file, got {results!r}")
+    return Experiment(path, name, suite, split_seed, gen, train, ev, methods, policies,
+                      (path.parent / results).resolve() if results else None)
+
+
+def _policies(path: Path, data: dict) -> dict:
+    out = {}
+    tables = data.get("policies", {})
+    if not isinstance(tables, dict):
+        raise ExperimentError(f"{path}: [policies] must be a table of [policies.<name>] tables")
+    for pname, sec in tables.items():
+        if not LABEL.fullmatch(pname) or pname == DEFAULT_POLICY:
+            raise ExperimentError(f"{path}: [policies.{pname}]: a name of lowercase letters, digits, '_' or '-', "
+                                  f"not {DEFAULT_POLICY!r}")
+        try:
+            values = _section(path, {"train": sec}, "train")
+            _check_config(path, "train", values, dataset=f"{data.get('name')}/train")
+        except ExperimentError as exc:  # named as the file names it
+            raise ExperimentError(str(exc).replace("[train]", f"[policies.{pname}]")) from None
+        out[pname] = values
+    return out
+
+
+def _methods(path: Path, data: dict, ev: dict, policies: dict) -> tuple[Method, ...]:
+    """``[methods.<label>]`` tables, or ``[evaluate].methods``, a list of agent names (one column each)."""
+    listed = ev.pop("methods", None)
+    tables = data.get("methods")
+    if listed is not None and tables is not None:
+        raise ExperimentError(f"{path}: name the methods either in [evaluate].methods or as [methods.<label>], "
+                              "not both")
+    if tables is None:
+        listed = tuple(listed or ("expert",))
+        if not listed or len(set(listed)) != len(listed):
+            raise ExperimentError(f"{path}: [evaluate].methods must name each agent once, got {list(listed)}")
+        tables = {m: {"agent": m} for m in listed}
+        where = "[evaluate].methods"
+    else:
+        where = "[methods]"
+        if not isinstance(tables, dict) or not tables:
+            raise ExperimentError(f"{path}: [methods] must hold one [methods.<label>] table per method")
+    allowed = {f.name for f in fields(EvalConfig)} - MANAGED["evaluate"]
+    out = []
+    for label, sec in tables.items():
+        if not LABEL.fullmatch(label):
+            raise ExperimentError(f"{path}: {where}: {label!r} is not a label of lowercase letters, digits, '_', '-'")
+        if not isinstance(sec, dict) or "agent" not in sec:
+            raise ExperimentError(f"{path}: [methods.{label}] needs agent = one of {sorted(AGENTS)}")
+        agent = sec["agent"]
+        if agent not in AGENTS:
+            raise ExperimentError(f"{path}: {where}: {agent!r} is not one of {sorted(AGENTS)}")
+        settings = {k: tuple(v) if isinstance(v, list) else v for k, v in sec.items() if k not in ("agent", "policy")}
+        for key in settings:
+            if key not in allowed:
+                raise ExperimentError(f"{path}: [methods.{label}].{key} is not a field; fields: "
+                                      f"{sorted(allowed | {'agent', 'policy'})}")
+        needs = agent in NEEDS_CHECKPOINT and {**ev, **settings}.get("motion") != "expert"
+        policy = sec.get("policy", DEFAULT_POLICY if needs else None)
+        if policy is not None and policy not in policies:
+            raise ExperimentError(f"{path}: {where}: {label!r} needs a policy, but there is no "
+                                  + ("[train]" if policy == DEFAULT_POLICY else f"[policies.{policy}]"))
+        out.append(Method(label, agent, policy, settings))
+    return tuple(out)

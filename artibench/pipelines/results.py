@@ -239,6 +239,14 @@ def as_ran(conf: dict) -> dict:
     return {**conf, **{k: v for k, v in LEGACY_SETTINGS.items() if conf.get(k) is None}}
 
 
+def _portable(path: str, root: DataRoot) -> str:
+    """``path`` as ``$ARTIBENCH_HOME/…`` when it lies in the data root: no machine's folders in a command."""
+    try:
+        return "$ARTIBENCH_HOME/" + Path(path).resolve().relative_to(root.path.resolve()).as_posix()
+    except ValueError:
+        return path
+
+
 def _budgets(confs: dict[str, dict]) -> str:
     """The frame budgets the runs' episodes ran under, for every method alike."""
     given = sorted({c["max_steps"] for c in confs.values() if c.get("max_steps") is not None})
@@ -267,6 +275,13 @@ class ResultsConfig:
     run: tuple[str, ...]  # evaluation run ids (one column each)
     out: Path | None = None  # a Markdown file to write (e.g. docs/RESULTS.md); its .csv/.png beside it
     home: Path | None = None
+    # the command the document says regenerates it (default: this `artibench results` call)
+    regenerate: str | None = None
+    labels: tuple[str, ...] = ()  # the runs' column names, in order (default: agent, motion and ablations)
+
+    def __post_init__(self) -> None:
+        if self.labels and len(self.labels) != len(self.run):
+            raise ValueError(f"ResultsConfig.labels: {len(self.labels)} labels for {len(self.run)} runs")
 
 
 def results(cfg: ResultsConfig) -> str:
@@ -291,8 +306,9 @@ def results(cfg: ResultsConfig) -> str:
             conf["unsupported"] = sorted(set(conf.get("unsupported", []))
                                          | set(json.loads(rows[0][2] or "{}").get("not_simulated", [])))
             confs[run_id] = (conf, rows[0][1])
-        labels = {run_id: method_label(conf["agent"], conf.get("motion") or "policy", conf.get("ablate", ()))
-                  for run_id, (conf, _) in confs.items()}
+        labels = dict(zip(cfg.run, cfg.labels, strict=True)) if cfg.labels else {
+            run_id: method_label(conf["agent"], conf.get("motion") or "policy", conf.get("ablate", ()))
+            for run_id, (conf, _) in confs.items()}
         for run_id, (conf, status) in confs.items():
             suite = load_suite(conf["suite"])
             if suite.sha256 != conf["suite_sha256"]:
@@ -314,8 +330,9 @@ def results(cfg: ResultsConfig) -> str:
             comparisons_markdown(paired)
     if cfg.out is not None:
         out = Path(cfg.out)
-        lines = ["# Results", "", "Regenerate: `artibench results --run " + " ".join(cfg.run)
-                 + f" --out {out}` (from the catalog; code {code_version()}).", "", table.markdown(), "",
+        again = cfg.regenerate or "artibench results --run " + " ".join(cfg.run) + f" --out {out}"
+        lines = ["# Results", "", f"Regenerate: `{again}` (from the catalog; code {code_version()}).", "",
+                 table.markdown(), "",
                  "Cells: success rate in % (the predicate after the episode's last action) with its Wilson 95 % "
                  "interval over episodes, (successes/episodes). Budget: " + _budgets(conf_of) + ".", "",
                  "Per cell: successes after any action · episodes whose predicate held at reset (counted as "
@@ -329,7 +346,7 @@ def results(cfg: ResultsConfig) -> str:
         for run_id, conf, status, preds, msha in provenance:
             cmd = (f"artibench eval --agent {conf['agent']} --suite {conf['suite']} --levels {' '.join(conf['levels'])}"
                    f" --seeds {conf['seeds']} --episodes {conf['episodes']} --split-seed {conf['split_seed']}"
-                   + (f" --checkpoint {conf['checkpoint']}" if conf.get("checkpoint") else "")
+                   + (f" --checkpoint {_portable(conf['checkpoint'], root)}" if conf.get("checkpoint") else "")
                    + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
                    + _artibrain_flags(conf)

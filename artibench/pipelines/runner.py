@@ -29,7 +29,9 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import shutil
+import sys
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -38,7 +40,7 @@ from pathlib import Path
 
 import tyro
 
-from artibench.agent.registry import GROWS_MEMORY, NEEDS_CHECKPOINT
+from artibench.agent.registry import GROWS_MEMORY
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.provenance import code_version, source_hash
 from artibench.datasets.splits import build_manifest, write_manifest
@@ -46,7 +48,7 @@ from artibench.datasets.store import DataRoot, default_home
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 from artibench.models.checkpoint import resolve_checkpoint
 from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig, evaluate
-from artibench.pipelines.experiment import Experiment, load_experiment
+from artibench.pipelines.experiment import DEFAULT_POLICY, Experiment, load_experiment
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.generate import GenerateConfig, check_writable, generate
 from artibench.pipelines.memory import MemorySyncConfig, sync_memory
@@ -132,7 +134,8 @@ def run_memory(ctx: StageContext) -> StageResult:
 
 
 def run_train(ctx: StageContext) -> StageResult:
-    run_id = f"{ctx.exp.name}-train-{ctx.tag}"
+    name = ctx.stage.config.get("policy", DEFAULT_POLICY)
+    run_id = f"{ctx.exp.name}-train-{ctx.tag}" if name == DEFAULT_POLICY else f"{ctx.exp.name}-{name}-{ctx.tag}"
     run_dir = ctx.root.runs_dir / run_id
     try:
         resolve_checkpoint(run_dir)
@@ -141,7 +144,7 @@ def run_train(ctx: StageContext) -> StageResult:
         resume = False
     if run_dir.exists() and not resume:
         shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to continue from
-    s = train(TrainConfig(**ctx.exp.train, dataset=ctx.done["generate"].ref, run_id=run_id, resume=resume,
+    s = train(TrainConfig(**ctx.exp.policies[name], dataset=ctx.done["generate"].ref, run_id=run_id, resume=resume,
                           home=ctx.root.path, progress=ctx.progress))
     return StageResult(run_id, _sha_tree(s.checkpoint),
                        {"run_dir": ctx.rel(s.run_dir), "checkpoint": ctx.rel(s.checkpoint),
@@ -150,9 +153,9 @@ def run_train(ctx: StageContext) -> StageResult:
 
 
 def run_eval(ctx: StageContext) -> StageResult:
-    agent = ctx.stage.config["agent"]
-    run_id = f"{ctx.exp.name}-{agent}-{ctx.tag}"
-    ckpt = ctx.root.path / ctx.done["train"].outputs["run_dir"] if agent in NEEDS_CHECKPOINT else None
+    agent, policy = ctx.stage.config["agent"], ctx.stage.config.get("policy_stage")
+    run_id = f"{ctx.exp.name}-{ctx.stage.name.split(':', 1)[1]}-{ctx.tag}"
+    ckpt = ctx.root.path / ctx.done[policy].outputs["run_dir"] if policy else None
     scale = {k: v for k, v in (ctx.exp.evaluate or {}).items() if k in SCALE_FIELDS}  # not part of the key
     s = evaluate(EvalConfig(**ctx.stage.config["evaluate"], **scale, agent=agent, suite=ctx.exp.suite_name,
                             split_seed=ctx.exp.split_seed, checkpoint=ckpt, run_id=run_id, resume=True,
@@ -160,7 +163,7 @@ def run_eval(ctx: StageContext) -> StageResult:
     f = failures(FailuresConfig(run=run_id, home=ctx.root.path, progress=ctx.progress))
     metrics = {}
     for lv in s.table.levels:
-        cell = s.table.cell(lv, agent)
+        cell = s.table.cell(lv, s.table.methods[0])
         if cell is not None and cell.episodes:
             metrics[f"success/{lv}"] = cell.rate
             metrics[f"episodes/{lv}"] = cell.episodes
@@ -173,22 +176,58 @@ def run_eval(ctx: StageContext) -> StageResult:
                         "recordings": [ctx.rel(x.recording) for x in f.failures if x.recording]}, metrics)
 
 
-def lineage_markdown(done: dict[str, StageResult], keys: dict[str, str]) -> str:
-    lines = ["## Lineage", "", "| stage | key | output | output sha256 |", "|---|---|---|---|"]
+def lineage_markdown(done: dict[str, StageResult], keys: dict[str, str], exp: Experiment | None = None) -> str:
+    """The stages' keys, outputs and output hashes: the split manifest (splits), the dataset's
+    episode manifest (generate), each checkpoint (train), each evaluation's results."""
+    lines = ["## Lineage", ""]
+    if exp is not None:
+        lines += [f"Suite `{exp.suite_name}` sha256 `{exp.suite.sha256[:16]}`, split seed {exp.split_seed}, "
+                  f"experiment `{exp.path.name}`.", ""]
+    lines += ["| stage | key | output | output sha256 |", "|---|---|---|---|"]
     lines += [f"| {name} | `{keys[name][:12]}` | `{r.ref}` | `{r.hash[:16]}` |" for name, r in done.items()]
     return "\n".join(lines)
 
 
+def _one_clean_code(root: DataRoot, runs: tuple[str, ...]) -> str | None:
+    """Why the evaluation runs ``runs`` do not come from one clean code version, or None when they do."""
+    versions: set[str] = set()
+    with root.catalog(read_only=True) as c:
+        for run_id in runs:
+            (conf,) = c.query("SELECT config FROM runs WHERE run_id = ?", [run_id])[0]
+            versions |= set(json.loads(conf).get("code", ["not recorded"]))
+    if len(versions) > 1:
+        return f"its runs come from {len(versions)} code versions ({', '.join(sorted(versions))})"
+    if any(v.endswith(".dirty") or v == "not recorded" for v in versions):
+        return f"its code version {next(iter(versions))} is not a clean commit"
+    return None
+
+
 def run_results(ctx: StageContext) -> StageResult:
+    """The results of every method's evaluation, with the pipeline's lineage; also written to the
+    experiment's ``results`` document when every run comes from one clean code version."""
     runs = tuple(ctx.done[d].ref for d in ctx.stage.deps)
     out = ctx.root.runs_dir / f"{ctx.exp.name}-results-{ctx.tag}" / "results.md"
     out.parent.mkdir(parents=True, exist_ok=True)
-    results(ResultsConfig(run=runs, out=out, home=ctx.root.path))
+    command = f"artibench run {ctx.exp.path.name}" if ctx.exp.results is None else \
+        f"artibench run {os.path.relpath(ctx.exp.path, ctx.exp.results.parent.parent)}"
+    results(ResultsConfig(run=runs, out=out, home=ctx.root.path, regenerate=command,
+                          labels=tuple(d.split(":", 1)[1] for d in ctx.stage.deps)))
     keys = ctx.stage.config["keys"]
-    out.write_text(out.read_text().rstrip() + "\n\n" + lineage_markdown(ctx.done, keys) + "\n")
+    write_bytes_atomic(out, (out.read_text().rstrip() + "\n\n" + lineage_markdown(ctx.done, keys, ctx.exp)
+                             + "\n").encode())
+    outputs = {"results": ctx.rel(out), "runs": list(runs)}
+    if ctx.exp.results is not None:
+        refused = _one_clean_code(ctx.root, runs)
+        if refused is None:
+            for suffix in (".md", ".csv", ".png"):
+                write_bytes_atomic(ctx.exp.results.with_suffix(suffix), out.with_suffix(suffix).read_bytes())
+            outputs["document"] = str(ctx.exp.results)
+        else:
+            outputs["document_refused"] = f"{ctx.exp.results} not written: {refused}"
+            print(f"results: {outputs['document_refused']}", file=sys.stderr)
     metrics = {f"{d.split(':', 1)[1]}/{k}": v for d in ctx.stage.deps for k, v in ctx.done[d].metrics.items()
                if k.startswith("success/")}
-    return StageResult(ctx.rel(out), _sha_file(out), {"results": ctx.rel(out), "runs": list(runs)}, metrics)
+    return StageResult(ctx.rel(out), _sha_file(out), outputs, metrics)
 
 
 STAGES: dict[str, Callable[[StageContext], StageResult]] = {
@@ -202,16 +241,24 @@ def plan(exp: Experiment) -> list[Stage]:
               Stage("generate", "generate", ("splits",),  # the dataset is the same for any number of workers
                     {"generate": {k: v for k, v in exp.generate.items() if k not in SCALE_FIELDS}}),
               Stage("memory", "memory", ("generate",), {"embedder": exp.generate.get("embedder", DEFAULT_EMBEDDER)})]
-    if exp.train is not None:
-        stages.append(Stage("train", "train", ("generate",), {"train": exp.train}))
+    for name, values in exp.policies.items():
+        # [train]'s config alone keys its stage, as before more policies could be named
+        config = {"train": values} if name == DEFAULT_POLICY else {"train": values, "policy": name}
+        stages.append(Stage(_train_stage(name), "train", ("generate",), config))
     for m in exp.methods:
-        deps = ("splits",) + (("train",) if m in NEEDS_CHECKPOINT else ()) + (("memory",) if m in GROWS_MEMORY else ())
-        ev = {k: v for k, v in (exp.evaluate or {}).items()  # the stored run is the same for any number of workers
-              if (m == "artibrain" or k not in ARTIBRAIN_ONLY) and k not in SCALE_FIELDS}
-        stages.append(Stage(f"eval:{m}", "eval", deps, {"agent": m, "evaluate": ev}))
+        policy = _train_stage(m.policy) if m.policy else None
+        deps = ("splits",) + ((policy,) if policy else ()) + (("memory",) if m.agent in GROWS_MEMORY else ())
+        ev = {k: v for k, v in {**(exp.evaluate or {}), **m.settings}.items()  # the same for any number of workers
+              if (m.agent == "artibrain" or k not in ARTIBRAIN_ONLY) and k not in SCALE_FIELDS}
+        config = {"agent": m.agent, "evaluate": ev, **({"policy_stage": policy} if policy else {})}
+        stages.append(Stage(f"eval:{m.label}", "eval", deps, config))
     if exp.methods:
-        stages.append(Stage("results", "results", tuple(f"eval:{m}" for m in exp.methods), {}))
+        stages.append(Stage("results", "results", tuple(f"eval:{m.label}" for m in exp.methods), {}))
     return stages
+
+
+def _train_stage(policy: str) -> str:
+    return "train" if policy == DEFAULT_POLICY else f"train:{policy}"
 
 
 def stage_key(exp: Experiment, stage: Stage, done: dict[str, StageResult]) -> str:

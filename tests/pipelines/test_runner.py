@@ -231,3 +231,98 @@ def test_a_policy_method_needs_a_train_section(tmp_path):
 def test_the_shipped_experiment_files_are_valid(path):
     exp = load_experiment(path)
     assert exp.methods and [s.name for s in plan(exp)][-1] == "results"
+
+
+STUDY = TINY.replace('''methods = ["expert", "policy"]
+''', "") + '''
+[policies.dp]
+policy = "dp"
+preset = "tiny"
+steps = 2
+batch_size = 4
+num_workers = 0
+
+[methods.expert]
+agent = "expert"
+
+[methods.expert-cut]
+agent = "expert"
+max_steps = 20
+
+[methods.dp]
+agent = "policy"
+policy = "dp"
+
+[methods.no-reasoner]
+agent = "artibrain"
+ablate = ["reasoner"]
+'''
+
+
+def test_a_study_names_its_methods_and_policies(tmp_path):
+    exp = load_experiment(_write(tmp_path, STUDY))
+    assert [m.label for m in exp.methods] == ["expert", "expert-cut", "dp", "no-reasoner"]
+    assert {m.label: m.policy for m in exp.methods} == {"expert": None, "expert-cut": None, "dp": "dp",
+                                                        "no-reasoner": "default"}
+    stages = {s.name: s for s in plan(exp)}
+    assert list(stages) == ["splits", "generate", "memory", "train", "train:dp", "eval:expert", "eval:expert-cut",
+                            "eval:dp", "eval:no-reasoner", "results"]
+    assert stages["eval:dp"].deps == ("splits", "train:dp")
+    assert stages["eval:no-reasoner"].deps == ("splits", "train", "memory")
+    assert stages["eval:expert-cut"].config["evaluate"]["max_steps"] == 20  # the method's own over [evaluate]'s
+    assert stages["eval:expert"].config["evaluate"]["max_steps"] == 150
+    assert "ablate" not in stages["eval:dp"].config["evaluate"]
+    bad = {
+        "unknown field": (STUDY.replace("ablate = [", "ablates = ["), "[methods.no-reasoner].ablates is not a field"),
+        "unknown policy": (STUDY.replace('policy = "dp"\nlevels', 'policy = "dq"\nlevels').replace(
+            'agent = "policy"\npolicy = "dp"', 'agent = "policy"\npolicy = "dq"'), "there is no [policies.dq]"),
+        "both forms": (STUDY.replace("[evaluate]", '[evaluate]\nmethods = ["expert"]'), "not both"),
+        "bad label": (STUDY.replace("[methods.expert-cut]", "[methods.Expert]"), "'Expert' is not a label"),
+        "bad policy field": (STUDY.replace("steps = 2\nbatch", "steps = 0\nbatch"),
+                             "[policies.dp]: TrainConfig.steps must be >= 1"),
+    }
+    for what, (text, message) in bad.items():
+        with pytest.raises(ExperimentError) as err:
+            load_experiment(_write(tmp_path, text, "bad.toml"))
+        assert message in str(err.value), what
+
+
+def test_a_studys_results_are_published_only_from_one_clean_code_version(tmp_path):
+    from artibench.pipelines.runner import _one_clean_code
+
+    root = DataRoot(tmp_path / "home")
+    with root.catalog() as c:
+        for run_id, code in (("a", ["0.1.0+g1234567"]), ("b", ["0.1.0+g1234567"]), ("c", ["0.1.0+g7654321"]),
+                             ("d", ["0.1.0+g1234567.dirty"])):
+            c.start_run(run_id, "eval", json.dumps({"code": code}), "runs/" + run_id)
+    assert _one_clean_code(root, ("a", "b")) is None
+    assert "2 code versions" in _one_clean_code(root, ("a", "c"))
+    assert "not a clean commit" in _one_clean_code(root, ("d",))
+
+
+def test_a_study_with_method_tables_runs_and_labels_its_columns(tmp_path):
+    text = STUDY[:STUDY.index("[policies.dp]")] + '''
+[methods.expert]
+agent = "expert"
+
+[methods.expert-cut]
+agent = "expert"
+max_steps = 20
+'''
+    text = text.replace('name = "tiny"', 'name = "tiny"\nresults = "docs/RESULTS.md"')
+    home = tmp_path / "home"
+    s = run_pipeline(RunConfig(_write(tmp_path, text), home=home, progress=False))
+    assert s.executed == ["splits", "generate", "memory", "train", "eval:expert", "eval:expert-cut", "results"]
+    doc = s.results.read_text()
+    assert "| level | expert | expert-cut |" in doc and "| L1 | 100.0 [" in doc and "(0/1) |" in doc
+    assert "Regenerate: `artibench run exp.toml`" in doc and "Suite `artibench-s` sha256" in doc
+    assert "--max-steps 20" in doc and str(home) not in doc.split("## Lineage")[0]
+    with DataRoot(home).catalog(read_only=True) as c:
+        (outputs,) = c.query("SELECT outputs FROM pipeline_stages WHERE run_id = ? AND stage = 'results'",
+                             [s.run_id])[0]
+    outputs = json.loads(outputs)
+    written = (tmp_path / "docs" / "RESULTS.md").is_file()
+    # the document is written only from one clean code version (a working tree with changes is not one)
+    assert written == ("document" in outputs) and written != ("document_refused" in outputs)
+    if written:
+        assert (tmp_path / "docs" / "RESULTS.md").read_text() == doc
