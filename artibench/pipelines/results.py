@@ -353,6 +353,7 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --lead-gain {as_ran(conf)['lead_gain']}" if conf["agent"] != "expert" else "")
                    + (f" --render-backend {conf['render_backend']}" if conf.get("render_backend", "cpu") != "cpu"
                       else "")
+                   + (f" --pictures {as_ran(conf)['pictures']}" if as_ran(conf)["pictures"] != "observed" else "")
                    + (f" --max-steps {conf['max_steps']}" if conf.get("max_steps") is not None else "")
                    + (f" --affordance {conf['affordance']}" if conf.get("affordance", "oracle") != "oracle" else "")
                    + (f" --n-points {conf['n_points']}" if conf.get("n_points") else "")
