@@ -131,7 +131,10 @@ def runs_cmd(cfg: Annotated[RunsConfig, Flags]) -> None:
 def doctor_cmd(cfg: Annotated[DoctorConfig, Flags]) -> None:
     """Check a dataset (loader, indices, frame counts, sidecar checksums, catalog); --repair keeps the verified
     episodes."""
-    print(doctor(cfg).render())
+    report = doctor(cfg)
+    print(report.render())
+    if report.exit_code:  # a script or CI can tell an unhealthy dataset from a healthy one
+        raise SystemExit(report.exit_code)
 
 
 class Terminated(KeyboardInterrupt):

@@ -51,6 +51,11 @@ class DoctorReport:
     removed: list[str]  # uids removed by --repair
     repaired: bool
 
+    @property
+    def exit_code(self) -> int:
+        """What ``artibench doctor`` exits with: 1 while a problem it found is left unrepaired, else 0."""
+        return 1 if self.problems and not self.repaired else 0
+
     def render(self) -> str:
         if not self.problems:
             return (f"{self.dataset}: healthy — {self.episodes} stored episodes, {self.frames} frames; loader, index, "

@@ -83,3 +83,22 @@ def test_a_corrupted_parquet_is_named_and_left_alone(home):
     with pytest.raises(RuntimeError, match="cannot repair automatically"):
         doctor(DoctorConfig(NAME, repair=True, home=home))
     assert tree_digest(home / "datasets") == before
+
+
+def test_the_doctor_command_exits_non_zero_while_a_problem_is_left(home):
+    import subprocess
+    import sys
+
+    def run(*extra):
+        return subprocess.run([sys.executable, "-m", "artibench.cli", "doctor", NAME, "--home", str(home), *extra],
+                              capture_output=True, text=True, timeout=300)
+
+    healthy = run()
+    assert healthy.returncode == 0 and "healthy" in healthy.stdout
+    _, last = read_manifest(_dir(home))
+    path = _dir(home) / "sidecars" / f"{last.uid}.mcap"
+    path.write_bytes(path.read_bytes()[: path.stat().st_size // 2])
+    found = run()
+    assert found.returncode == 1 and "problem(s)" in found.stdout and "nothing changed" in found.stdout
+    repaired = run("--repair")
+    assert repaired.returncode == 0 and "repaired: removed 1 episode(s)" in repaired.stdout
