@@ -54,7 +54,7 @@ class PublishConfig:
     repo_id: str = ""  # <org>/<name> on the Hub
     # evaluation run ids: alone, publish that run's results; with a dataset, add their tables to its card
     results: tuple[str, ...] = ()
-    private: bool = False
+    private: bool = False  # create the Hub repo as private (visible to its owner and organisation only)
     dry_run: bool = False  # validate and stage only
     license: str = "apache-2.0"
     suite: str = "artibench-s"  # what leakage is checked against when the dataset names no suite
