@@ -391,6 +391,16 @@ class Catalog:
             raise KeyError(f"{what} with uid {uid!r} in catalog {self.path}")
         return hits[0]
 
+    def confine_to(self, directories: list[Path]) -> None:
+        """Let this connection read files only under ``directories``, for good: DuckDB's own sandbox
+        (``allowed_directories``, then ``enable_external_access = false``, then ``lock_configuration``;
+        DuckDB refuses the other order). Writes inside those folders would still work, so a caller
+        that runs a user's SQL also lets only queries through (``pipelines.memory.memory_sql``)."""
+        dirs = ", ".join("'" + str(Path(d).resolve()).replace("'", "''") + "/'" for d in directories)
+        self.con.execute(f"SET allowed_directories = [{dirs}]")
+        self.con.execute("SET enable_external_access = false")
+        self.con.execute("SET lock_configuration = true")
+
     def query(self, sql: str, params: list | None = None) -> list[tuple]:
         """Run SQL and return all rows."""
         return self.con.execute(sql, params or []).fetchall()

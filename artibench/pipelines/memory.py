@@ -78,14 +78,42 @@ class MemorySqlConfig:
     home: Path | None = None
 
 
+#: the statements ``memory sql`` runs: queries (SELECT, WITH, DESCRIBE, SHOW, SUMMARIZE, read-only PRAGMAs, which
+#: DuckDB parses as SELECT) and EXPLAIN; a write, COPY, EXPORT, ATTACH, INSTALL/LOAD, SET or CALL is refused
+QUERY_STATEMENTS = (duckdb.StatementType.SELECT, duckdb.StatementType.EXPLAIN)
+
+
 def memory_sql(cfg: MemorySqlConfig) -> str:
-    """Run ``cfg.sql`` on a read-only connection; a write is refused with a clear message."""
+    """Run the queries of ``cfg.sql`` on a read-only connection that may read files only under the
+    data root's ``datasets/`` (the LeRobot parquet files); the last one's rows are returned.
+
+    Raises:
+        PermissionError: a statement that is not a query (named, before anything runs), or a file
+            outside the datasets.
+        ValueError: SQL that does not parse or fails.
+    """
+    try:
+        statements = duckdb.extract_statements(cfg.sql)
+    except duckdb.Error as exc:
+        raise ValueError(f"SQL error: {exc}") from None
+    if not statements:
+        raise ValueError("memory sql: no statement given")
+    for st in statements:
+        if st.type not in QUERY_STATEMENTS:
+            raise PermissionError(f"memory sql runs queries only; refused the {st.type.name} statement "
+                                  f"{' '.join(st.query.split())[:80]!r}, and ran nothing")
     root = _root(cfg.home)
+    datasets = root.path / "datasets"
     with root.catalog(read_only=True) as catalog:
+        catalog.confine_to([datasets])
         try:
-            rel = catalog.con.execute(cfg.sql)
+            for st in statements:
+                rel = catalog.con.execute(st.query)
             rows = rel.fetchall()
             names = [d[0] for d in rel.description] if rel.description else []
+        except duckdb.PermissionException as exc:
+            raise PermissionError(f"memory sql reads files only under {datasets}/: "
+                                  f"{str(exc).splitlines()[0]}") from None
         except duckdb.Error as exc:
             if "read-only" in str(exc).lower():
                 raise PermissionError(f"memory sql is read-only; the statement was refused: {exc}") from None

@@ -62,10 +62,48 @@ def test_leave_one_out_retrieves_the_other_cabinet(two_cabinets):
 def test_sql_is_read_only(two_cabinets):
     out = memory_sql(MemorySqlConfig("SELECT count(*) AS n FROM affordance_memory", home=two_cabinets))
     assert out.splitlines()[:2] == ["n", "3"]
-    with pytest.raises(PermissionError, match="read-only"):
+    with pytest.raises(PermissionError, match="queries only; refused the DELETE statement"):
         memory_sql(MemorySqlConfig("DELETE FROM affordance_memory", home=two_cabinets))
     with DataRoot(two_cabinets).catalog(read_only=True) as c:
         assert MemoryBank(c).count() == 3
+
+
+ESCAPES = {  # each an exfiltration or write path of a plain read-only connection (README: memory sql)
+    "a system file": ("SELECT * FROM read_text('/etc/passwd')", "reads files only under"),
+    "a csv outside": ("SELECT * FROM read_csv('/etc/passwd')", "reads files only under"),
+    "a home directory": ("SELECT * FROM glob('~/*')", "reads files only under"),
+    "a path out of the datasets": ("SELECT * FROM read_text('{home}/datasets/../secret.txt')", "files only under"),
+    "COPY": ("COPY episodes TO '{tmp}/out.csv'", "refused the COPY statement"),
+    "EXPORT": ("EXPORT DATABASE '{tmp}/dump'", "refused the EXPORT statement"),
+    "INSTALL": ("INSTALL httpfs", "refused the LOAD statement"),
+    "LOAD": ("LOAD httpfs", "refused the LOAD statement"),
+    "ATTACH": ("ATTACH '{tmp}/other.duckdb' AS o", "refused the ATTACH statement"),
+    "SET": ("SET enable_external_access = true", "refused the SET statement"),
+    "a write after a query": ("SELECT 1; CREATE TABLE t AS SELECT 1", "refused the CREATE statement"),
+}
+
+
+@pytest.mark.parametrize("case", list(ESCAPES))
+def test_sql_cannot_leave_the_catalog_and_the_datasets(two_cabinets, tmp_path, case):
+    sql, message = ESCAPES[case]
+    (two_cabinets / "secret.txt").write_text("not for memory sql")  # in the data root, outside its datasets
+    before = sorted(p.name for p in tmp_path.iterdir())
+    with pytest.raises(PermissionError, match=message):
+        memory_sql(MemorySqlConfig(sql.format(home=two_cabinets, tmp=tmp_path), home=two_cabinets))
+    assert sorted(p.name for p in tmp_path.iterdir()) == before  # nothing written anywhere
+
+
+def test_sql_reads_the_datasets_parquet_as_the_readme_shows(two_cabinets):
+    """The README's query over the LeRobot parquet files, through the data root's datasets folder."""
+    with DataRoot(two_cabinets).catalog(read_only=True) as c:
+        ((name,),) = c.query("SELECT name FROM datasets LIMIT 1")
+    files = f"'{two_cabinets}/datasets/{name}/data/*/*.parquet'"
+    out = memory_sql(MemorySqlConfig(f"SELECT episode_index, count(*) FROM {files} GROUP BY 1 ORDER BY 1",
+                                     home=two_cabinets)).splitlines()
+    assert out[0] == "episode_index\tcount_star()" and len(out) > 2
+    views = memory_sql(MemorySqlConfig("SELECT level, success_rate FROM success_by_level; SHOW TABLES",
+                                       home=two_cabinets))
+    assert "affordance_memory" in views
 
 
 def test_views_match_their_definitions(two_cabinets):
