@@ -219,6 +219,7 @@ def run_results(ctx: StageContext) -> StageResult:
     if ctx.exp.results is not None:
         refused = _one_clean_code(ctx.root, runs)
         if refused is None:
+            ctx.exp.results.parent.mkdir(parents=True, exist_ok=True)
             for suffix in (".md", ".csv", ".png"):
                 write_bytes_atomic(ctx.exp.results.with_suffix(suffix), out.with_suffix(suffix).read_bytes())
             outputs["document"] = str(ctx.exp.results)
