@@ -86,10 +86,10 @@ def freeze_startup_objects() -> None:
     cyclic garbage collector, once per process.
 
     Why: every episode starts from a rebuilt scene (``recorder._record``), and ManiSkill ends the old
-    one with ``gc.collect()``, which walks every object alive: about half a million once torch and
-    LeRobot are imported, 0.3 s a reset on these machines, against 0.06 s once they are frozen
-    (``gc.freeze``). Frozen objects are still freed when their last reference goes; only a cycle
-    that was already garbage at the freeze stays.
+    one with ``gc.collect()``, which walks every object alive, and once torch and LeRobot are
+    imported those are most of a rebuild's cost (docs/BENCHMARKS.md, "Pictures where the agent
+    looks"). Frozen objects are still freed when their last reference goes; only a cycle that was
+    already garbage at the freeze stays.
     """
     if not _FROZEN:
         gc.collect()  # what is garbage now is freed, not frozen
