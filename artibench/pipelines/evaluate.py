@@ -19,7 +19,10 @@ from __future__ import annotations
 
 import contextlib
 import json
+import math
 import os
+from collections import Counter
+from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields
 from datetime import UTC, datetime
 from pathlib import Path
@@ -61,8 +64,8 @@ ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "mem
 #: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
-                  "rerank", "suite", "seeds", "episodes", "split_seed", "only", "checkpoint", "affordance", "max_steps",
-                  "n_points", "lead_gain", "render_backend", "pictures")
+                  "rerank", "suite", "seeds", "episodes", "level_episodes", "split_seed", "only", "checkpoint",
+                  "affordance", "max_steps", "n_points", "lead_gain", "render_backend", "pictures")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
@@ -91,6 +94,10 @@ class EvalConfig:
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")  # the generalization levels to evaluate
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
     episodes: int = 2  # episodes per variation and evaluation seed
+    # at least this many episodes per level: a level with few variations runs more episodes on each
+    # (ceil(level_episodes / (seeds × its variations)) per variation and seed, never fewer than episodes),
+    # so every level's interval is as narrow without multiplying the levels that have many. None: episodes
+    level_episodes: int | None = None
     split_seed: int = 0  # the split manifest's seed
     only: tuple[str, ...] = ()  # restrict to these variation ids
     checkpoint: Path | None = None  # for --agent policy: a run or checkpoint directory
@@ -154,8 +161,9 @@ class EvalConfig:
         check_render_backend(self.render_backend, "EvalConfig.render_backend")
         if self.pictures not in PICTURE_MODES:
             raise ValueError(f"EvalConfig.pictures={self.pictures!r} is not one of {' | '.join(PICTURE_MODES)}")
-        if self.seeds < 1 or self.episodes < 1 or (self.max_steps is not None and self.max_steps < 1):
-            raise ValueError("EvalConfig.seeds, episodes and max_steps must be >= 1")
+        if self.seeds < 1 or self.episodes < 1 or any(v is not None and v < 1 for v in (self.max_steps,
+                                                                                          self.level_episodes)):
+            raise ValueError("EvalConfig.seeds, episodes, level_episodes and max_steps must be >= 1")
         if self.resume and not self.run_id:
             raise ValueError("--resume needs the --run-id of the evaluation to continue")
         if self.ablate and self.agent != "artibrain":
@@ -202,33 +210,53 @@ class EvalSummary:
 
 def eval_manifest(suite, split_seed: int, seeds: int, episodes: int):
     """The split manifest an evaluation draws from: the standard one (25 test episodes per variation)
-    unless ``seeds × episodes`` needs more."""
+    unless ``seeds × episodes`` (``episodes``: the most any level runs per variation and seed) needs more."""
     return build_manifest(suite, split_seed, test_episodes=max(25, seeds * episodes))
 
 
+def episodes_by_level(episodes: int, level_episodes: int | None, seeds: int,
+                      variations: Mapping[str, int]) -> dict[str, int]:
+    """Episodes per variation and evaluation seed at each level of ``variations`` (level → how many
+    variations it runs): ``episodes``, or more where ``level_episodes`` asks for at least that many
+    episodes at the level."""
+    if level_episodes is None:
+        return {lv: episodes for lv in variations}
+    return {lv: max(episodes, math.ceil(level_episodes / (seeds * n))) for lv, n in variations.items() if n}
+
+
 def plan_episodes(cfg: EvalConfig, home: Path):
-    """The (spec, eval seed index, episode seed) jobs, the unsupported variation ids and the manifest path."""
+    """The (spec, eval seed index, episode seed) jobs, the unsupported variation ids, the manifest path,
+    the manifest and the episodes per variation and seed at each level."""
     suite = load_suite(cfg.suite)
-    manifest = eval_manifest(suite, cfg.split_seed, cfg.seeds, cfg.episodes)
-    name = f"seed-{cfg.split_seed}" if len(manifest.rows_of("test")) == 25 * len(suite.variations_of("test")) \
-        else f"seed-{cfg.split_seed}-test{cfg.seeds * cfg.episodes}"
-    path = write_manifest(manifest, home / "splits" / suite.name / name)
-    rows = [r for r in manifest.rows_of("test") if r.level in cfg.levels and (not cfg.only or r.variation in cfg.only)]
-    if cfg.only and not rows:
+    specs, unsupported = {}, []
+    for v in suite.variations_of("test"):
+        if not cfg.only or v.id in cfg.only:
+            try:
+                specs[v.id] = task_spec_for(suite, v)
+            except UnsupportedVariation:
+                unsupported += [v.id] if v.level in cfg.levels else []
+    run = {vid for vid in specs if suite.variations[vid].level in cfg.levels}
+    if cfg.only and not run and not unsupported:
         raise ValueError(f"--only {list(cfg.only)} matches no test variation of levels {list(cfg.levels)}")
+    # counted over every level (not only cfg.levels), so a resume that adds levels keeps the same
+    # episodes, manifest and seed blocks
+    per_level = episodes_by_level(cfg.episodes, cfg.level_episodes, cfg.seeds,
+                                  Counter(suite.variations[vid].level for vid in specs))
+    most = max(per_level.values(), default=cfg.episodes)
+    manifest = eval_manifest(suite, cfg.split_seed, cfg.seeds, most)
+    name = f"seed-{cfg.split_seed}" if len(manifest.rows_of("test")) == 25 * len(suite.variations_of("test")) \
+        else f"seed-{cfg.split_seed}-test{cfg.seeds * most}"
+    path = write_manifest(manifest, home / "splits" / suite.name / name)
     by_var: dict[str, list[int]] = {}
-    for r in rows:
-        by_var.setdefault(r.variation, []).append(r.episode_seed)
-    jobs, unsupported = [], []
+    for r in manifest.rows_of("test"):
+        if r.variation in run:
+            by_var.setdefault(r.variation, []).append(r.episode_seed)
+    jobs = []
     for vid, seeds in by_var.items():
-        try:
-            spec = task_spec_for(suite, suite.variations[vid])
-        except UnsupportedVariation:
-            unsupported.append(vid)
-            continue
+        n = per_level[suite.variations[vid].level]
         for k in range(cfg.seeds):
-            jobs += [(spec, k, s) for s in seeds[k * cfg.episodes:(k + 1) * cfg.episodes]]
-    return jobs, unsupported, path, manifest
+            jobs += [(specs[vid], k, s) for s in seeds[k * n:(k + 1) * n]]
+    return jobs, unsupported, path, manifest, per_level
 
 
 def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ...], list[str]]:
@@ -276,7 +304,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     run_id = cfg.run_id or f"eval-{cfg.agent}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
     run_dir = root.runs_dir / run_id
     dataset = validate_name(f"eval/{run_id.lower()}")
-    jobs, unsupported, manifest_path, manifest = plan_episodes(cfg, home)
+    jobs, unsupported, manifest_path, manifest, per_level = plan_episodes(cfg, home)
     n_points = cfg.n_points
     if n_points is None and cfg.checkpoint is not None:
         from artibench.models.checkpoint import read_checkpoint_config
@@ -294,7 +322,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     config = {**json.loads(json.dumps(asdict(cfg), default=str)), "levels": list(levels), "code": codes,
               "run_id": run_id,
               "dataset": dataset,
-              "manifest": str(manifest_path), "manifest_sha256": manifest.sha256,
+              "manifest": str(manifest_path), "manifest_sha256": manifest.sha256, "episodes_per_level": per_level,
               "suite_sha256": manifest.suite_sha256, "unsupported": unsupported}
     (run_dir / "eval_config.json").write_text(json.dumps(config, indent=2))
     wb = _start_wandb(cfg, run_id, run_dir)
@@ -345,7 +373,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 # reference acted with the experts' affordances, not the agent's: it does not
                 if cfg.agent in GROWS_MEMORY and cfg.motion != "expert":
                     memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
-                table = results_for_run(records, manifest, cfg.seeds, cfg.episodes,
+                table = results_for_run(records, manifest, cfg.seeds, per_level,
                                         label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=levels)
                 catalog.finish_run(run_id, status, {**table.metrics(), "not_simulated": sorted(set(unsupported))})
     write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")

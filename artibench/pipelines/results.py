@@ -18,6 +18,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -186,18 +187,19 @@ def method_label(agent: str, motion: str = DEFAULT_MOTION, ablate: tuple[str, ..
     return label
 
 
-def results_for_run(records: list[EpisodeRecord], manifest: Manifest, seeds: int, episodes: int,
+def results_for_run(records: list[EpisodeRecord], manifest: Manifest, seeds: int, episodes: Mapping[str, int],
                     label: str, levels: tuple[str, ...] = ()) -> ResultsTable:
     """Per-level results of one evaluation run's ``records``; a level of ``levels`` without episodes
     (nothing simulated there yet) is a row with no episodes, shown as "not run".
 
     Episode seed → evaluation seed ``k`` by its position in the manifest's list for its variation
-    (block ``k`` of ``episodes``), exactly as ``evaluate.plan_episodes`` assigned it.
+    (block ``k`` of ``episodes[level]``, the episodes per variation and seed at the variation's level),
+    exactly as ``evaluate.plan_episodes`` assigned it.
     """
     block: dict[tuple[str, int], int] = {}
-    for vid in {r.variation for r in manifest.rows_of("test")}:
+    for vid, lv in {(r.variation, r.level) for r in manifest.rows_of("test") if r.level in episodes}:
         seeds_of = [r.episode_seed for r in manifest.rows_of("test") if r.variation == vid]
-        block.update({(vid, s): i // episodes for i, s in enumerate(seeds_of)})
+        block.update({(vid, s): i // episodes[lv] for i, s in enumerate(seeds_of)})
     table = ResultsTable()
     for lv in LEVELS:
         mine = [r for r in records if r.level == lv and block.get((r.variation, r.seed), seeds) < seeds]
@@ -314,12 +316,14 @@ def results(cfg: ResultsConfig) -> str:
             if suite.sha256 != conf["suite_sha256"]:
                 raise ValueError(f"run {run_id!r} used suite {conf['suite']} with sha256 {conf['suite_sha256'][:12]}, "
                                  f"the file now hashes to {suite.sha256[:12]}: its episode seeds no longer pair")
-            manifest = eval_manifest(suite, conf["split_seed"], conf["seeds"], conf["episodes"])
+            # runs before level_episodes stored no episodes_per_level: theirs were conf["episodes"] at every level
+            per_level = conf.get("episodes_per_level") or {lv: conf["episodes"] for lv in LEVELS}
+            manifest = eval_manifest(suite, conf["split_seed"], conf["seeds"], max(per_level.values()))
             label = labels[run_id]
             if list(labels.values()).count(label) > 1:  # two runs of one method: tell them apart
                 label = f"{label} [{run_id}]"
             records = catalog.episodes(conf["dataset"])
-            part = results_for_run(records, manifest, conf["seeds"], conf["episodes"], label, tuple(conf["levels"]))
+            part = results_for_run(records, manifest, conf["seeds"], per_level, label, tuple(conf["levels"]))
             table.rows += part.rows
             by_label[label], conf_of[label] = records, conf
             provenance.append((run_id, conf, status, part.notes["predicates"], manifest.sha256))
@@ -341,11 +345,13 @@ def results(cfg: ResultsConfig) -> str:
             lines += ["", "Paired comparisons on the same episodes (by variation and seed): how the pairs split, "
                       "the difference of the success rates and the exact McNemar test on the discordant pairs "
                       "(two-sided):", "", comparisons_markdown(paired)]
-        lines += ["", "| run | agent | command | seeds × episodes | suite sha256 | split seed / manifest sha256 | "
-                  "predicates | code | status |", "|---|---|---|---|---|---|---|---|---|"]
+        lines += ["", "| run | agent | command | seeds × episodes per variation | suite sha256 | "
+                  "split seed / manifest sha256 | predicates | code | status |",
+                  "|---|---|---|---|---|---|---|---|---|"]
         for run_id, conf, status, preds, msha in provenance:
             cmd = (f"artibench eval --agent {conf['agent']} --suite {conf['suite']} --levels {' '.join(conf['levels'])}"
                    f" --seeds {conf['seeds']} --episodes {conf['episodes']} --split-seed {conf['split_seed']}"
+                   + (f" --level-episodes {conf['level_episodes']}" if conf.get("level_episodes") else "")
                    + (f" --checkpoint {_portable(conf['checkpoint'], root)}" if conf.get("checkpoint") else "")
                    + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
@@ -358,7 +364,10 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --affordance {conf['affordance']}" if conf.get("affordance", "oracle") != "oracle" else "")
                    + (f" --n-points {conf['n_points']}" if conf.get("n_points") else "")
                    + f" --run-id {run_id}")
-            lines.append(f"| {run_id} | {conf['agent']} | `{cmd}` | {conf['seeds']} × {conf['episodes']} | "
+            per = conf.get("episodes_per_level") or {}
+            blocks = (f"{conf['episodes']}" if len(set(per.values())) < 2 else
+                      "(" + ", ".join(f"{lv} {n}" for lv, n in sorted(per.items()) if lv in conf["levels"]) + ")")
+            lines.append(f"| {run_id} | {conf['agent']} | `{cmd}` | {conf['seeds']} × {blocks} | "
                          f"{conf['suite_sha256'][:12]} | {conf['split_seed']} / {msha[:12]} | {', '.join(preds)} | "
                          f"{', '.join(conf.get('code', ['not recorded']))} | {status} |")
         unsupported = sorted({v for _, conf, *_ in provenance for v in conf.get("unsupported", [])})

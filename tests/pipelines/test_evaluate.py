@@ -256,3 +256,37 @@ def test_bad_worker_settings_of_an_evaluation_are_named():
         EvalConfig(workers=-1)
     with pytest.raises(ValueError, match="executor='dask' is not one of"):
         EvalConfig(executor="dask")
+
+
+def test_level_episodes_gives_every_level_at_least_that_many_episodes():
+    from artibench.pipelines.evaluate import episodes_by_level
+
+    # ArtiBench-S's test variations per level; 3 seeds and at least 60 episodes a level
+    counts = {"L0": 12, "L1": 3, "L2": 4, "L3": 3, "L4": 14}
+    per = episodes_by_level(1, 60, 3, counts)
+    assert per == {"L0": 2, "L1": 7, "L2": 5, "L3": 7, "L4": 2}
+    assert all(60 <= 3 * counts[lv] * n < 60 + 3 * counts[lv] for lv, n in per.items())  # the fewest that reach it
+    assert episodes_by_level(4, 60, 3, counts)["L0"] == 4  # never fewer than --episodes
+    assert episodes_by_level(2, None, 3, counts) == dict.fromkeys(counts, 2)
+    with pytest.raises(ValueError, match="level_episodes"):
+        EvalConfig(level_episodes=0)
+
+
+def test_a_level_with_one_variation_runs_more_episodes_and_the_table_counts_them(tmp_path):
+    from artibench.pipelines.evaluate import plan_episodes
+
+    home = tmp_path / "home"
+    only = (VARIATION, "close_drawer/drawer/top@L0", "close_drawer/drawer/bottom@L0")
+    cfg = EvalConfig(agent="expert", levels=("L0", "L1"), seeds=2, episodes=1, level_episodes=4, only=only,
+                     run_id="lv", home=home, wandb_mode="disabled", progress=False)
+    jobs, _, _, _, per_level = plan_episodes(cfg, home)
+    assert per_level == {"L0": 1, "L1": 2}
+    of_l1 = [(k, seed) for spec, k, seed in jobs if spec.variation == VARIATION]
+    assert [k for k, _ in of_l1] == [0, 0, 1, 1] and len({seed for _, seed in of_l1}) == 4
+    assert len(jobs) == 8
+    s = evaluate(replace(cfg, levels=("L1",)))  # the L1 variation alone: its blocks as planned with both levels
+    assert s.table.cell("L1", "expert").episodes == 4
+    conf = json.loads((s.run_dir / "eval_config.json").read_text())
+    assert conf["episodes_per_level"] == per_level
+    text = results(ResultsConfig(run=("lv",), home=home))
+    assert text == s.table.markdown()
