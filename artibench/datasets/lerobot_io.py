@@ -193,8 +193,69 @@ def _aggregate(sources: list[Path], dest: Path, repo_id: str) -> None:
     quiet_libav()
 
 
+class DatasetCorrupt(ValueError):
+    """A stored dataset's file is missing or unreadable: the message names the file, says what is
+    wrong with it and points to ``artibench doctor`` (a data problem, shown without a traceback)."""
+
+    def __init__(self, path: Path, what: str, repo_id: str):
+        self.path, self.what = Path(path), what
+        super().__init__(f"{path}: {what}; {doctor_hint(repo_id)}")
+
+
+def first_line(exc: BaseException) -> str:
+    """An exception's first line, printable characters only (a damaged file's bytes end up in messages)."""
+    text = (str(exc).splitlines() or [""])[0]
+    return "".join(ch for ch in text if ch.isprintable())[:160] or type(exc).__name__
+
+
+def doctor_hint(repo_id: str) -> str:
+    return f"check and repair it with `artibench doctor {repo_id.split('/', 1)[-1].replace('__', '/')}`"
+
+
+def check_files(root: Path, repo_id: str, episodes: list[int] | None = None) -> None:
+    """Raise ``DatasetCorrupt`` naming the first missing or unreadable file that ``episodes`` (default
+    all) are stored in: the metadata, the data parquet files (their footers), the videos (opened).
+    LeRobot would otherwise fail deep inside with a type that does not name the file (a missing
+    video surfaces as an ``OfflineModeIsEnabled`` error about the Hub)."""
+    import pyarrow.parquet as pq
+    from lerobot.datasets.lerobot_dataset import LeRobotDatasetMetadata
+
+    root = Path(root)
+    try:
+        meta = LeRobotDatasetMetadata(repo_id, root=root)
+    except Exception as exc:  # noqa: BLE001 - whatever LeRobot raises, the finding is the folder
+        raise DatasetCorrupt(root / "meta", f"the episode metadata is unreadable ({first_line(exc)})",
+                             repo_id) from None
+    idx = range(meta.total_episodes) if episodes is None else episodes
+    data = sorted({root / meta.get_data_file_path(i) for i in idx})
+    videos = sorted({root / meta.get_video_file_path(i, k) for i in idx for k in meta.video_keys})
+    for path in data + videos:
+        if not path.is_file():
+            raise DatasetCorrupt(path, "missing", repo_id)
+    for path in data:
+        try:
+            pq.read_metadata(path)
+        except Exception as exc:  # noqa: BLE001 - pyarrow raises ArrowInvalid or OSError for a cut file
+            raise DatasetCorrupt(path, f"not a readable parquet file ({first_line(exc)})", repo_id) from None
+    for path in videos:
+        try:
+            with av.open(str(path)):
+                pass
+        except Exception as exc:  # noqa: BLE001 - PyAV's error types vary with the damage
+            raise DatasetCorrupt(path, f"not a readable video ({first_line(exc)})", repo_id) from None
+
+
 def load_dataset(root: Path, repo_id: str, **kwargs):
-    """The stock ``LeRobotDataset`` over a local root (no Hub access)."""
+    """The stock ``LeRobotDataset`` over a local root (no Hub access).
+
+    Raises:
+        DatasetCorrupt: a file the requested episodes need is missing or unreadable (named).
+    """
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
-    return LeRobotDataset(repo_id, root=Path(root), **kwargs)
+    check_files(root, repo_id, kwargs.get("episodes"))
+    try:
+        return LeRobotDataset(repo_id, root=Path(root), **kwargs)
+    except Exception as exc:  # noqa: BLE001 - its files passed check_files: what is left is their content
+        raise DatasetCorrupt(root, f"LeRobotDataset cannot load it ({type(exc).__name__}: {first_line(exc)})",
+                             repo_id) from None

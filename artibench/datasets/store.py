@@ -37,6 +37,7 @@ from artibench.datasets.atomic import fsync_dir, write_bytes_atomic
 from artibench.datasets.catalog import Catalog
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import OBS_POINTCLOUD, Feature, pointcloud_shape
+from artibench.datasets.health import debris, staged_episodes
 from artibench.datasets.lerobot_io import aggregate, write_episode_dataset
 from artibench.datasets.sidecar import SidecarData, write_sidecar
 
@@ -204,14 +205,9 @@ class DatasetStore:
             self._lock_file = None
 
     def _remove_debris(self) -> None:
-        for p in self.staging.glob(".tmp-*"):
-            shutil.rmtree(p, ignore_errors=True)
-        # this dataset's versions only (``new_version_dirs``' names): "s/train-2"'s also start "s__train-"
-        mine = re.compile(rf"^(\.tmp-)?{re.escape(self.name.replace('/', '__'))}-\d{{8}}T\d{{6}}-\d{{9}}(-merge\d+)?$")
         current = self.link.resolve() if self.link.is_symlink() else None
-        for p in self.root.versions_dir.glob("*"):
-            if mine.match(p.name) and p.resolve() != current:  # unfinished, or replaced but not removed
-                shutil.rmtree(p, ignore_errors=True)
+        for p in debris(self.staging, self.root.versions_dir, self.name.replace("/", "__"), current):
+            shutil.rmtree(p, ignore_errors=True)
 
     # ------------------------------------------------------------------ reading
     def exists(self) -> bool:
@@ -225,12 +221,7 @@ class DatasetStore:
     def staged(self) -> list[tuple[Path, EpisodeRecord]]:
         """Finished but uncommitted episodes, ordered by (seed, variation, uid): the commit order, which
         therefore does not depend on which worker staged an episode first."""
-        out = []
-        for d in self.staging.iterdir() if self.staging.is_dir() else []:
-            rec = d / "record.json"
-            if d.is_dir() and not d.name.startswith(".") and rec.is_file():
-                out.append((d, EpisodeRecord.from_dict(json.loads(rec.read_text()))))
-        return sorted(out, key=lambda x: (x[1].seed, x[1].variation, x[1].uid))
+        return sorted(staged_episodes(self.staging), key=lambda x: (x[1].seed, x[1].variation, x[1].uid))
 
     def known_uids(self) -> set[str]:
         return {r.uid for r in self.manifest()} | {r.uid for _, r in self.staged()}

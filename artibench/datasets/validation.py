@@ -26,6 +26,7 @@ import pyarrow.parquet as pq
 from mcap.reader import make_reader
 
 from artibench.datasets.episode import EpisodeRecord
+from artibench.datasets.lerobot_io import DatasetCorrupt, check_files, first_line
 from artibench.datasets.sidecar import sha256_file
 from artibench.datasets.suite import Suite
 
@@ -76,6 +77,10 @@ def check_loader(dataset_dir: Path, repo_id: str) -> list[Problem]:
     """The stock loader opens the dataset and reads its first and last frame."""
     from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
+    try:
+        check_files(dataset_dir, repo_id)
+    except DatasetCorrupt as exc:  # the file at fault, named (LeRobot's own error would name the folder)
+        return [Problem("loader", str(exc.path), exc.what)]
     try:
         ds = LeRobotDataset(repo_id, root=dataset_dir)
         if len(ds):
@@ -152,18 +157,17 @@ def check_frames(dataset_dir: Path, records: list[EpisodeRecord], sidecar_of: di
     for path, expected in sorted(per_video.items()):
         try:
             n = video_frame_count(path)
-        except Exception as exc:
-            out.append(Problem("frames", str(path), f"video unreadable: {exc}"))
+        except Exception as exc:  # every episode stored in the file is at fault
+            what = "video missing" if not path.is_file() else f"video unreadable ({first_line(exc)})"
+            out += [Problem("frames", str(path), f"{what}, holds episode {rec.uid}", rec.uid) for rec in in_video[path]]
             continue
-        if n != expected:  # the first episode whose frames are not all in the file is at fault
-            covered, first_bad = 0, None
+        if n != expected:  # the episodes whose frames are not all in the file are at fault, each one
+            covered = 0
             for rec in in_video[path]:
                 covered += rec.frames
                 if covered > n:
-                    first_bad = rec
-                    break
-            out.append(Problem("frames", str(path), f"{n} video frames, the episodes stored in it have {expected}",
-                               first_bad.uid if first_bad else None))
+                    out.append(Problem("frames", str(path), f"{n} video frames, the episodes stored in it have "
+                                       f"{expected}: episode {rec.uid}'s are not all there", rec.uid))
     return out
 
 

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import TypeVar
 
+import requests
 from huggingface_hub import HfApi, constants, get_token
 from huggingface_hub.errors import HfHubHTTPError, RevisionNotFoundError
 
@@ -67,6 +68,14 @@ class Retrier:
         for attempt in range(self.retries + 1):
             try:
                 return fn()
+            except (requests.ConnectionError, requests.Timeout) as exc:  # no HTTP answer at all
+                if attempt == self.retries:
+                    raise HubError(f"{what}: cannot reach {endpoint()} ({type(exc).__name__}); check the network or "
+                                   "HF_ENDPOINT. Nothing was published; the staged upload is kept") from None
+                self.count += 1
+                self.log(f"{what}: {type(exc).__name__}, retry {attempt + 1}/{self.retries} in "
+                         f"{self.wait_s * 2**attempt:.1f} s")
+                time.sleep(self.wait_s * 2**attempt)
             except HfHubHTTPError as exc:
                 status = exc.response.status_code if exc.response is not None else None
                 if status == 401:

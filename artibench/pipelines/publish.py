@@ -60,7 +60,7 @@ class PublishConfig:
     suite: str = "artibench-s"  # what leakage is checked against when the dataset names no suite
     sidecars_per_chunk: int = 1000
     large_folder: Literal["auto", "always", "never"] = "auto"
-    retries: int = 5  # per Hub call, on HTTP 429 / 5xx
+    retries: int = 5  # per Hub call, on HTTP 429 / 5xx and on no answer (connection refused, timeout)
     retry_wait: float = 2.0  # seconds before the first retry (doubling; Retry-After wins)
     home: Path | None = None
     progress: bool = True

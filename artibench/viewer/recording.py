@@ -40,7 +40,7 @@ import rerun as rr
 
 from artibench.datasets import features as F
 from artibench.datasets.episode import EpisodeRecord
-from artibench.datasets.lerobot_io import load_dataset
+from artibench.datasets.lerobot_io import DatasetCorrupt, load_dataset
 from artibench.datasets.sidecar import SidecarData, read_sidecar
 from artibench.datasets.store import REPO_ORG, DataRoot
 from artibench.viewer.blueprints import BLUEPRINTS, compare_blueprint
@@ -86,7 +86,11 @@ def episode_frames(root: DataRoot, record: EpisodeRecord) -> dict[str, np.ndarra
         k for k in (F.OBS_STATE, F.OBS_POINTCLOUD, F.ACTION, F.SUCCESS) if k in ds.features]
     out: dict[str, list] = {k: [] for k in keys}
     for i in range(len(ds)):
-        item = ds[i]
+        try:
+            item = ds[i]
+        except Exception as exc:  # noqa: BLE001 - its files opened (load_dataset): a frame inside is damaged
+            raise DatasetCorrupt(ds_root, f"frame {i} of episode {record.uid} cannot be read "
+                                 f"({type(exc).__name__})", repo_id) from None
         for k in keys:
             v = item[k].numpy()
             if k.startswith(F.OBS_IMAGE_PREFIX):  # (3, H, W) float in [0, 1] → (H, W, 3) uint8

@@ -1,5 +1,6 @@
-"""`artibench doctor`: a healthy dataset passes; a cut sidecar is reported, and --repair keeps the
-verified episodes; a catalog that disagrees is re-synced; what cannot be repaired changes nothing."""
+"""`artibench doctor`: a healthy dataset passes; a cut sidecar is reported, and --repair keeps every
+verified episode; a catalog that disagrees is re-synced, a lost one rebuilt; staged episodes are
+reported and committed; what cannot be repaired changes nothing."""
 
 
 import pytest
@@ -102,3 +103,119 @@ def test_the_doctor_command_exits_non_zero_while_a_problem_is_left(home):
     assert found.returncode == 1 and "problem(s)" in found.stdout and "nothing changed" in found.stdout
     repaired = run("--repair")
     assert repaired.returncode == 0 and "repaired: removed 1 episode(s)" in repaired.stdout
+
+
+def _frames_of(home, uid):
+    """The stored actions of episode ``uid``, read through the stock loader."""
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    (rec,) = [r for r in read_manifest(_dir(home)) if r.uid == uid]
+    ds = LeRobotDataset("artibench/quickstart__open_drawer", root=_dir(home), episodes=[rec.episode_index])
+    return [ds.hf_dataset[i]["action"].tolist() for i in range(len(ds.hf_dataset))]
+
+
+def test_a_broken_first_episode_is_dropped_and_every_later_one_kept(home):
+    first, last = read_manifest(_dir(home))
+    actions = _frames_of(home, last.uid)
+    path = _dir(home) / "sidecars" / f"{first.uid}.mcap"
+    path.write_bytes(path.read_bytes()[:-7])  # cut: the summary is gone
+    report = doctor(DoctorConfig(NAME, home=home))
+    assert {p.uid for p in report.problems if p.uid} == {first.uid} and report.exit_code == 1
+    fixed = doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert fixed.removed == [first.uid] and fixed.episodes == 1 and fixed.frames == last.frames
+    (kept,) = read_manifest(_dir(home))
+    assert kept.uid == last.uid and kept.episode_index == 0  # renumbered as LeRobot renumbered its data
+    assert _frames_of(home, last.uid) == actions  # the kept episode's frames, unchanged
+    assert doctor(DoctorConfig(NAME, home=home)).problems == []
+
+
+def test_a_missing_video_names_the_file_and_each_episode_in_it(home):
+    video = next((_dir(home) / "videos").rglob("*.mp4"))
+    video.unlink()
+    report = doctor(DoctorConfig(NAME, home=home))
+    at_fault = [p for p in report.problems if p.where == str(video) and p.check == "frames"]
+    assert {p.uid for p in at_fault} == {r.uid for r in read_manifest(_dir(home))}, report.render()
+    before = tree_digest(home / "datasets")
+    with pytest.raises(RuntimeError, match="cannot repair automatically|no episode verifies"):
+        doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert tree_digest(home / "datasets") == before
+
+
+def _memory(home):
+    with DataRoot(home).catalog(read_only=True) as c:
+        return sorted(c.query("SELECT source_episode, embedding FROM affordance_memory"))
+
+
+def test_a_deleted_catalog_is_reported_and_rebuilt_with_every_row_and_memory_entry(home):
+    with DataRoot(home).catalog(read_only=True) as c:
+        episodes = [r.to_dict() for r in c.episodes(NAME)]
+    memory = _memory(home)
+    assert memory, "the fixture's demos are in memory"
+    DataRoot(home).catalog_path.unlink()
+    report = doctor(DoctorConfig(NAME, home=home))
+    assert [p.check for p in report.problems] == ["catalog"] and "catalog is missing" in report.render()
+    assert report.exit_code == 1 and not DataRoot(home).catalog_path.exists()  # a check writes nothing
+    fixed = doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert fixed.repaired and fixed.removed == [] and "catalog rebuilt: 2 episode rows" in fixed.render()
+    with DataRoot(home).catalog(read_only=True) as c:
+        assert [r.to_dict() for r in c.episodes(NAME)] == episodes
+    assert _memory(home) == memory  # the same entries, embedded again to the same vectors
+    assert doctor(DoctorConfig(NAME, home=home)).problems == []
+
+
+def test_rebuild_catalog_keeps_the_old_one_beside_it(home):
+    fixed = doctor(DoctorConfig(NAME, rebuild_catalog=True, home=home))
+    kept = list(home.glob("catalog.duckdb.replaced-*"))
+    assert len(kept) == 1 and str(kept[0]) in fixed.render() and fixed.problems == []
+
+
+def test_a_staged_copy_of_a_committed_episode_and_debris_are_reported_then_removed(home):
+    import json
+    import shutil
+
+    first, _ = read_manifest(_dir(home))
+    staging = home / "staging" / "quickstart" / "open_drawer"
+    copy = staging / first.uid  # what a kill after the commit's swap, before the clean-up, leaves
+    copy.mkdir(parents=True)
+    shutil.copy2(_dir(home) / "sidecars" / f"{first.uid}.mcap", copy / "sidecar.mcap")
+    (copy / "record.json").write_text(json.dumps(first.to_dict()))
+    (staging / ".tmp-x-1").mkdir()
+    report = doctor(DoctorConfig(NAME, home=home))
+    assert {(p.check, p.where) for p in report.problems} == {("staging", str(copy)),
+                                                             ("debris", str(staging / ".tmp-x-1"))}
+    fixed = doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert fixed.removed == [] and fixed.episodes == 2
+    assert not copy.exists() and not (staging / ".tmp-x-1").exists()
+    assert doctor(DoctorConfig(NAME, home=home)).problems == []
+
+
+def test_episodes_staged_by_a_killed_generation_are_reported_and_committed(tmp_path):
+    import json
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    from tests.conftest import N_POINTS
+
+    home = tmp_path / "home"
+    proc = subprocess.Popen([sys.executable, "-m", "artibench.cli", "generate", "--episodes", "3", "--home", str(home),
+                             "--n-points", str(N_POINTS), "--no-progress"], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": "1"})
+    staging = home / "staging" / "quickstart" / "open_drawer"
+    deadline = time.time() + 600
+    while time.time() < deadline and not list(staging.glob("*/record.json")):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    staged = {json.loads(p.read_text())["uid"] for p in staging.glob("*/record.json")}
+    assert 1 <= len(staged) < 3 and not DataRoot(home).dataset_path(NAME).exists()
+    report = doctor(DoctorConfig(NAME, home=home))  # no committed version yet: the staged episodes are named
+    assert [p.check for p in report.problems] == ["staging"] and report.exit_code == 1
+    assert f"{len(staged)} finished episode(s) staged but not committed" in report.render()
+    fixed = doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert f"committed {len(staged)} staged episode(s)" in fixed.render()
+    assert {r.uid for r in read_manifest(_dir(home))} == staged and fixed.episodes == len(staged)
+    assert {u for u, _ in _memory(home)} == {r.uid for r in read_manifest(_dir(home)) if r.success}
+    assert doctor(DoctorConfig(NAME, home=home)).problems == []

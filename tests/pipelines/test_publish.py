@@ -207,3 +207,18 @@ def test_the_card_is_byte_identical_across_processes(home):
                             env={**os.environ, "PYTHONHASHSEED": seed}) for seed in ("1", "2", "3")]
     assert all(c.returncode == 0 for c in cards), cards[0].stderr
     assert len({c.stdout for c in cards}) == 1 and cards[0].stdout.startswith("---\n")
+
+
+def test_an_unreachable_endpoint_is_one_line_and_keeps_the_staged_upload(home, tmp_path):
+    import socket
+    from types import SimpleNamespace
+
+    with socket.socket() as s:  # a loopback port that nothing listens on once this block ends
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    env = _env(SimpleNamespace(endpoint=f"http://127.0.0.1:{port}"), tmp_path)
+    out = _publish_cli(env, home, NAME, "--repo-id", "org/drawers", "--retries", "1")
+    assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr
+    (line,) = [ln for ln in out.stderr.splitlines() if ln.startswith("artibench: error:")]
+    assert f"cannot reach http://127.0.0.1:{port}" in line and "Nothing was published" in line
+    assert list((home / "publish").iterdir())  # what was staged stays for the next try

@@ -86,7 +86,7 @@ def _break_leakage(home):
 
 def _break_loader(home):
     (_dataset_dir(home) / "meta" / "info.json").write_text("{")
-    return ["[loader]", "LeRobotDataset cannot load it"]
+    return ["[loader]", "/meta: the episode metadata is unreadable"]
 
 
 BREAKAGES = {"sidecar missing": _break_sidecar_missing, "sidecar changed": _break_sidecar_changed,

@@ -163,3 +163,31 @@ def test_an_episode_stored_without_pictures_is_recorded_with_every_frames_pictur
     for cam in ("/world/cameras/front/rgb", "/world/cameras/wrist/depth", "/world/pointcloud"):
         table = rd.load_recording(str(out)).view(index="frame", contents=cam).select().read_all()
         assert table.num_rows == rec.frames
+
+
+@pytest.mark.parametrize("damage", ["flipped parquet", "missing video"])
+def test_view_on_damaged_data_names_the_file_and_the_doctor_in_one_line(generated, tmp_path, damage):
+    import subprocess
+    import sys
+
+    home, _ = generated
+    copy = tmp_path / "home"
+    shutil.copytree(home, copy, symlinks=True)
+    with DataRoot(copy).catalog(read_only=True) as c:
+        rec = [r for r in c.episodes() if r.episode_index is not None][0]
+    version = DataRoot(copy).dataset_path(rec.dataset).resolve()
+    if damage == "flipped parquet":
+        path = next((version / "data").rglob("*.parquet"))
+        data = bytearray(path.read_bytes())
+        for i in range(len(data) - 40, len(data) - 8):  # flipped bytes in the footer: the file cannot be read
+            data[i] ^= 0xFF
+        path.write_bytes(bytes(data))
+    else:
+        path = next((version / "videos").rglob("*.mp4"))
+        path.unlink()
+    out = subprocess.run([sys.executable, "-m", "artibench.cli", "view", "--episode", rec.uid, "--out",
+                          str(tmp_path / "x.rrd"), "--home", str(copy)], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 2 and "Traceback" not in out.stderr, out.stderr[-2000:]
+    (line,) = [ln for ln in out.stderr.splitlines() if ln.startswith("artibench: error:")]
+    assert str(path.relative_to(version)) in line and f"artibench doctor {rec.dataset}" in line, line
+    assert not (tmp_path / "x.rrd").exists()
