@@ -111,6 +111,17 @@ class DataRoot:
         return self.path / "staging" / validate_name(name)
 
     def catalog(self, read_only: bool = False) -> Catalog:
+        """The root's catalog, created on first use.
+
+        Raises:
+            FileNotFoundError: the catalog is gone but the root holds committed datasets: a new, empty
+                one would hide them (and their memory), so none is created; ``doctor`` rebuilds it.
+        """
+        if not self.catalog_path.is_file() and self.versions_dir.is_dir() and any(self.versions_dir.iterdir()):
+            held = sorted(p.name for p in self.versions_dir.iterdir())
+            raise FileNotFoundError(f"no catalog at {self.catalog_path}, but {self.versions_dir} holds "
+                                    f"{len(held)} dataset version(s): rebuild it from them with `artibench doctor "
+                                    "<dataset> --repair` (nothing was created)")
         if not read_only:
             self.path.mkdir(parents=True, exist_ok=True)
         return Catalog(self.catalog_path, read_only=read_only)

@@ -22,6 +22,8 @@ from pathlib import Path
 import yaml
 
 from artibench.datasets.features import LEVELS
+from artibench.datasets.schema import check_model
+from artibench.datasets.suite_schema import SuiteFile, where_in
 
 SUITES_DIR = Path(__file__).parent / "suites"
 PRIMITIVES = ("open", "close", "pick", "place")
@@ -199,6 +201,9 @@ def load_suite(name_or_path: str | Path) -> Suite:
         doc = yaml.safe_load(raw_bytes)
     except yaml.YAMLError as exc:
         raise SuiteError(f"{path}: not valid YAML ({exc})") from None
+    if not isinstance(doc, dict):
+        raise SuiteError(f"{path}: suite: expected a mapping of fields, got {type(doc).__name__}")
+    check_model(SuiteFile, doc, lambda loc: where_in(doc, loc), lambda msg: SuiteError(f"{path}: {msg}"))
     name = ctx.get(doc, "suite", "suite", None, str)
     version = ctx.get(doc, "version", "suite", None, int)
     placements = {}

@@ -53,6 +53,7 @@ import yaml
 
 from artibench.agent.registry import AGENTS, NEEDS_CHECKPOINT
 from artibench.datasets.features import LEVELS
+from artibench.datasets.schema import check_fields, did_you_mean
 from artibench.datasets.suite import Suite, SuiteError, load_suite
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig
@@ -137,8 +138,10 @@ def _section(path: Path, data: dict, name: str) -> dict | None:
         if key in MANAGED[name]:
             raise ExperimentError(f"{path}: [{name}].{key} is set by the pipeline, not by the experiment file")
         if key not in allowed:
-            raise ExperimentError(f"{path}: [{name}].{key} is not a field; fields: {sorted(allowed)}")
-    return {k: tuple(v) if isinstance(v, list) else v for k, v in sec.items()}
+            raise ExperimentError(f"{path}: [{name}].{key} is not a field{did_you_mean(key, allowed)}")
+    values = {k: tuple(v) if isinstance(v, list) else v for k, v in sec.items()}
+    check_fields(CONFIGS[name], values, f"{path}: [{name}]", ExperimentError)
+    return values
 
 
 def _check_config(path: Path, name: str, values: dict, **managed) -> None:
@@ -198,7 +201,7 @@ def load_experiment(path: Path | str) -> Experiment:
     data = _read(path)
     for key in data:
         if key not in TOP:
-            raise ExperimentError(f"{path}: {key!r} is not a field; fields: {sorted(TOP)}")
+            raise ExperimentError(f"{path}: {key!r} is not a field{did_you_mean(key, TOP)}")
     name = data.get("name")
     if not isinstance(name, str) or not re.fullmatch(r"[a-z0-9][a-z0-9_\-]*", name):
         raise ExperimentError(f"{path}: name must be lowercase letters, digits, '_' or '-', got {name!r}")
@@ -287,8 +290,9 @@ def _methods(path: Path, data: dict, ev: dict, policies: dict) -> tuple[Method, 
         settings = {k: tuple(v) if isinstance(v, list) else v for k, v in sec.items() if k not in ("agent", "policy")}
         for key in settings:
             if key not in allowed:
-                raise ExperimentError(f"{path}: [methods.{label}].{key} is not a field; fields: "
-                                      f"{sorted(allowed | {'agent', 'policy'})}")
+                raise ExperimentError(f"{path}: [methods.{label}].{key} is not a field"
+                                      f"{did_you_mean(key, allowed | {'agent', 'policy'})}")
+        check_fields(EvalConfig, settings, f"{path}: [methods.{label}]", ExperimentError)
         needs = agent in NEEDS_CHECKPOINT and {**ev, **settings}.get("motion") != "expert"
         policy = sec.get("policy", DEFAULT_POLICY if needs else None)
         if policy is not None and policy not in policies:

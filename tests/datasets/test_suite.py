@@ -61,9 +61,20 @@ def _variation(doc, vid):
          "variation 'open_drawer/drawer/top': field 'part': instance 'drawer' has no part 'handle'"),
         (lambda d: _variation(d, "close_drawer/drawer/top@L0").update(base="nope"),
          "variation 'close_drawer/drawer/top@L0': field 'base'"),
+        (lambda d: d.update(bogus_key=42), "suite: field 'bogus_key': unknown field"),
+        (lambda d: _variation(d, "open_drawer/drawer/middle").update(levle="L1"),
+         "variation 'open_drawer/drawer/middle': field 'levle': unknown field; did you mean 'level'?"),
+        (lambda d: d["instances"][0]["parts"][0].update(jiont=d["instances"][0]["parts"][0].pop("joint")),
+         "part 'drawer.top': field 'jiont': unknown field; did you mean 'joint'?"),
+        (lambda d: d.update(version="one"), "suite: field 'version': input should be a valid integer, got 'one'"),
+        (lambda d: d["placements"]["train"].update(yaw_deg="ten"),
+         "placement 'train': field 'yaw_deg': input should be a valid number, got 'ten'"),
+        (lambda d: d["tasks"][0]["steps"][0].update(targt="item"),
+         "task 'open_drawer' step 0: field 'targt': unknown field; did you mean 'target'?"),
     ],
     ids=["missing-field", "unknown-category", "duplicate-id", "L2-with-train-instance",
-         "L3-with-train-category", "L1-with-train-part", "unknown-part", "bad-base"],
+         "L3-with-train-category", "L1-with-train-part", "unknown-part", "bad-base", "unknown-top-key",
+         "misspelt-level", "misspelt-part-key", "string-version", "string-number", "misspelt-step-key"],
 )
 def test_malformed_suites_name_the_culprit(tmp_path, mutate, culprit):
     doc = copy.deepcopy(SPEC)

@@ -155,6 +155,11 @@ def test_a_deleted_catalog_is_reported_and_rebuilt_with_every_row_and_memory_ent
     report = doctor(DoctorConfig(NAME, home=home))
     assert [p.check for p in report.problems] == ["catalog"] and "catalog is missing" in report.render()
     assert report.exit_code == 1 and not DataRoot(home).catalog_path.exists()  # a check writes nothing
+    from artibench.pipelines.memory import MemorySyncConfig, sync_memory
+
+    with pytest.raises(FileNotFoundError, match="no catalog at .* --repair` \\(nothing was created\\)"):
+        sync_memory(MemorySyncConfig(home=home))  # not a new, empty catalog hiding the data
+    assert not DataRoot(home).catalog_path.exists()
     fixed = doctor(DoctorConfig(NAME, repair=True, home=home))
     assert fixed.repaired and fixed.removed == [] and "catalog rebuilt: 2 episode rows" in fixed.render()
     with DataRoot(home).catalog(read_only=True) as c:

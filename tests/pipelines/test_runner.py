@@ -192,6 +192,11 @@ BAD = {
     "generation selects nothing": (TINY.replace('only = ["close_drawer/drawer/top"]', 'only = ["nope/*"]'),
                                    "[generate].only pattern 'nope/*' matches no train variation"),
     "not TOML": ("name = [", "not valid TOML"),
+    "misspelt section field": (TINY.replace("steps = 3", "stesp = 3"),
+                               "[train].stesp is not a field; did you mean 'steps'?"),
+    "a string for a number": (TINY.replace("steps = 3", 'steps = "3"'),
+                              "[train].steps: input should be a valid integer, got '3' (expected int)"),
+    "a number for a list": (TINY.replace('levels = ["L1"]', "levels = 1"), "[evaluate].levels: input should be"),
 }
 
 
