@@ -224,3 +224,29 @@ def test_episodes_staged_by_a_killed_generation_are_reported_and_committed(tmp_p
     assert {r.uid for r in read_manifest(_dir(home))} == staged and fixed.episodes == len(staged)
     assert {u for u, _ in _memory(home)} == {r.uid for r in read_manifest(_dir(home)) if r.success}
     assert doctor(DoctorConfig(NAME, home=home)).problems == []
+
+
+def test_a_missing_memory_entry_is_reported_and_added_again(home):
+    memory = _memory(home)
+    first, _ = read_manifest(_dir(home))
+    with DataRoot(home).catalog() as c:  # what a kill between a commit and the memory insert leaves
+        c.con.execute("DELETE FROM affordance_memory WHERE source_episode = ?", [first.uid])
+    report = doctor(DoctorConfig(NAME, home=home))
+    assert [p.check for p in report.problems] == ["memory"] and first.uid in report.render()
+    fixed = doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert "added 1 memory entries" in fixed.render() and fixed.removed == []
+    assert _memory(home) == memory
+
+
+def test_a_deleted_manifest_line_is_named_and_left_alone(home):
+    manifest = _dir(home) / "artibench" / "episodes.jsonl"
+    lines = manifest.read_text().splitlines(keepends=True)
+    manifest.write_text(lines[1])  # the first episode's record is gone; its frames are still in the data
+    before = tree_digest(home / "datasets")
+    report = doctor(DoctorConfig(NAME, home=home))
+    checks = {p.check for p in report.problems}
+    assert {"index", "frames", "catalog"} <= checks and report.exit_code == 1, report.render()
+    assert any("not in artibench/episodes.jsonl" in p.message for p in report.problems)
+    with pytest.raises(RuntimeError, match="cannot repair automatically"):
+        doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert tree_digest(home / "datasets") == before
