@@ -48,12 +48,15 @@ def check_staging(staging: Path, records: list[EpisodeRecord]) -> list[Problem]:
     return out
 
 
-def debris(staging: Path, versions: Path, flat_name: str, current: Path | None) -> list[Path]:
-    """A killed step's temporary folders: ``.tmp-*`` in staging, and this dataset's versions other
-    than the current one (unfinished, or replaced but not yet removed)."""
-    mine = re.compile(rf"^(\.tmp-)?{re.escape(flat_name)}-\d{{8}}T\d{{6}}-\d{{9}}(-merge\d+)?$")
+def debris(staging: Path, versions: Path, link: Path, current: Path | None) -> list[Path]:
+    """A killed step's temporary folders and links: ``.tmp-*`` in staging, this dataset's versions
+    other than the current one (unfinished, or replaced but not yet removed), a new link not yet
+    swapped in (``.<name>.tmp-<pid>``)."""
+    mine = re.compile(rf"^(\.tmp-)?{re.escape(link.relative_to(versions.parent).as_posix().replace('/', '__'))}"
+                      r"-\d{8}T\d{6}-\d{9}(-merge\d+)?$")
     found = sorted(staging.glob(".tmp-*")) if staging.is_dir() else []
     found += [p for p in sorted(versions.glob("*")) if mine.match(p.name) and p.resolve() != current]
+    found += sorted(p for p in link.parent.glob(f".{link.name}.tmp-*") if p.is_symlink() or p.exists())
     return found
 
 

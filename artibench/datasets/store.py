@@ -29,6 +29,7 @@ import json
 import os
 import re
 import shutil
+import signal
 import time
 from dataclasses import dataclass, replace
 from pathlib import Path
@@ -45,6 +46,16 @@ from artibench.datasets.sidecar import SidecarData, write_sidecar
 LOCK_WAIT_S = 10.0
 #: the lock files this process holds (POSIX locks do not exclude their own process)
 _HELD: set[Path] = set()
+
+#: the commit's steps at which ``ARTIBENCH_KILL_AT=<step>`` SIGKILLs the process: the fault-injection
+#: tests kill a real run exactly there (tests/pipelines/test_commit_faults.py); unset, nothing happens
+KILL_POINTS = ("staged", "merged", "renamed", "linked", "swapped", "synced")
+
+
+def kill_point(step: str) -> None:
+    if os.environ.get("ARTIBENCH_KILL_AT") == step:  # the whole run: its workers stage episodes too
+        os.killpg(os.getpgrp(), signal.SIGKILL)
+
 
 NAME_RE = re.compile(r"^[a-z0-9][a-z0-9_\-]*(/[a-z0-9][a-z0-9_\-]*)?$")
 MANIFEST = Path("artibench") / "episodes.jsonl"
@@ -217,8 +228,11 @@ class DatasetStore:
 
     def _remove_debris(self) -> None:
         current = self.link.resolve() if self.link.is_symlink() else None
-        for p in debris(self.staging, self.root.versions_dir, self.name.replace("/", "__"), current):
-            shutil.rmtree(p, ignore_errors=True)
+        for p in debris(self.staging, self.root.versions_dir, self.link, current):
+            if p.is_symlink():  # a new link that was never swapped in
+                p.unlink()
+            else:
+                shutil.rmtree(p, ignore_errors=True)
 
     # ------------------------------------------------------------------ reading
     def exists(self) -> bool:
@@ -289,6 +303,7 @@ class DatasetStore:
         shutil.rmtree(final, ignore_errors=True)
         os.replace(tmp, final)
         fsync_dir(self.staging)
+        kill_point("staged")
         return record
 
     def commit(self, catalog: Catalog, overwrite: bool = False) -> CommitResult:
@@ -332,6 +347,7 @@ class DatasetStore:
             stored = rec.episode_index is not None
             records.append(replace(rec, episode_index=index if stored else None))
             index += stored
+        kill_point("merged")
         return PendingVersion(tmp, final, version, current, records, len(staged), [d for d, _ in everything])
 
     def install(self, pending: PendingVersion, catalog: Catalog) -> CommitResult:
@@ -357,14 +373,18 @@ class DatasetStore:
         _write_text_atomic(tmp / MANIFEST, "".join(json.dumps(r.to_dict()) + "\n" for r in records))
         fsync_dir(tmp)
         os.replace(tmp, final)
+        kill_point("renamed")
         self.link.parent.mkdir(parents=True, exist_ok=True)
         tmp_link = self.link.with_name(f".{self.link.name}.tmp-{os.getpid()}")
         if tmp_link.is_symlink():
             tmp_link.unlink()
         os.symlink(os.path.relpath(final, self.link.parent), tmp_link)
+        kill_point("linked")
         os.replace(tmp_link, self.link)
         fsync_dir(self.link.parent)
+        kill_point("swapped")
         catalog.sync_dataset(self.name, str(self.link.relative_to(self.root.path)), version, records)
+        kill_point("synced")
 
     def replace_version(self, tmp: Path, final: Path, version: str, records: list[EpisodeRecord],
                         catalog: Catalog) -> None:

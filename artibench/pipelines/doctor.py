@@ -132,7 +132,7 @@ def diagnose(root: DataRoot, name: str) -> tuple[Path | None, list[EpisodeRecord
     if src is not None:
         problems += diagnose_version(root, name, src, records, catalog=root.catalog_path.is_file())
     problems += check_staging(store.staging, records)
-    problems += check_debris(debris(store.staging, root.versions_dir, name.replace("/", "__"), src))
+    problems += check_debris(debris(store.staging, root.versions_dir, link, src))
     if root.catalog_path.is_file():
         problems += _memory_problems(root, records)
     return src, records, problems
