@@ -1,5 +1,6 @@
-"""ArtiDiffusion (and the `dp` baseline): configuration here; the network is imported lazily by
-``artibench.models.factory`` so that reading a config does not load torch modules."""
+"""ArtiDiffusion (and the `dp` baseline): configuration here; the network (``modeling.py``) is
+imported only where a policy is built (``models/checkpoint.py``, ``pipelines/train.py``), so that
+reading a config does not load torch modules."""
 
 from artibench.models.artidiffusion.configuration import (
     POLICIES,
