@@ -115,6 +115,20 @@ class DataRoot:
     def runs_dir(self) -> Path:
         return self.path / "runs"
 
+    def dataset_names(self) -> list[str]:
+        """Every committed dataset: the ``datasets/<name>`` and ``datasets/<group>/<name>`` links
+        (two levels only: ``.versions`` and the versions' own files are never walked)."""
+        out = []
+        for first in sorted(self.datasets_dir.iterdir()) if self.datasets_dir.is_dir() else []:
+            if first.name.startswith("."):
+                continue
+            if first.is_symlink():
+                out.append(first.name)
+            elif first.is_dir():
+                out += [f"{first.name}/{p.name}" for p in sorted(first.iterdir())
+                        if p.is_symlink() and not p.name.startswith(".")]
+        return out
+
     def dataset_path(self, name: str) -> Path:
         return self.datasets_dir / validate_name(name)
 
@@ -128,11 +142,11 @@ class DataRoot:
             FileNotFoundError: the catalog is gone but the root holds committed datasets: a new, empty
                 one would hide them (and their memory), so none is created; ``doctor`` rebuilds it.
         """
-        if not self.catalog_path.is_file() and self.versions_dir.is_dir() and any(self.versions_dir.iterdir()):
-            held = sorted(p.name for p in self.versions_dir.iterdir())
-            raise FileNotFoundError(f"no catalog at {self.catalog_path}, but {self.versions_dir} holds "
-                                    f"{len(held)} dataset version(s): rebuild it from them with `artibench doctor "
-                                    "<dataset> --repair` (nothing was created)")
+        if not self.catalog_path.is_file() and (names := self.dataset_names()):
+            shown = ", ".join(names[:3]) + (", …" if len(names) > 3 else "")
+            raise FileNotFoundError(f"no catalog at {self.catalog_path}, but {self.datasets_dir} holds "
+                                    f"{len(names)} dataset(s) ({shown}): rebuild it from them with `artibench doctor "
+                                    f"{names[0]} --repair` (nothing was created)")
         if not read_only:
             self.path.mkdir(parents=True, exist_ok=True)
         return Catalog(self.catalog_path, read_only=read_only)

@@ -49,16 +49,6 @@ class RebuildReport:
         return "\n".join(lines)
 
 
-def dataset_names(root: DataRoot) -> list[str]:
-    """Every committed dataset of the root: the ``datasets/<name>`` links (``<group>/<name>`` nested)."""
-    out = []
-    for link in sorted(root.datasets_dir.rglob("*")) if root.datasets_dir.is_dir() else []:
-        rel = link.relative_to(root.datasets_dir)
-        if link.is_symlink() and not rel.parts[0].startswith("."):
-            out.append(rel.as_posix())
-    return out
-
-
 def rebuild_catalog(root: DataRoot, memory_expected) -> RebuildReport:
     """Build a catalog from the root's files and swap it in (see the module docstring).
 
@@ -69,7 +59,7 @@ def rebuild_catalog(root: DataRoot, memory_expected) -> RebuildReport:
     tmp.unlink(missing_ok=True)
     try:
         with Catalog(tmp) as c:
-            for name in dataset_names(root):
+            for name in root.dataset_names():
                 link = root.dataset_path(name)
                 records = read_manifest(link)
                 report.datasets[name] = c.sync_dataset(name, str(link.relative_to(root.path)), link.resolve().name,

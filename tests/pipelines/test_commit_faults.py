@@ -31,7 +31,7 @@ def _killed_at(home, step):
     assert out.returncode == -9, out.stderr[-1500:]
     staging = home / "staging" / "quickstart" / "open_drawer"
     return {json.loads(p.read_text())["uid"]: json.loads(p.read_text())["created_at"]
-            for p in staging.glob("*/record.json")}
+            for p in staging.glob("[!.]*/record.json")}
 
 
 def _assert_whole(home, uids):

@@ -210,11 +210,11 @@ def test_episodes_staged_by_a_killed_generation_are_reported_and_committed(tmp_p
                             stderr=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": "1"})
     staging = home / "staging" / "quickstart" / "open_drawer"
     deadline = time.time() + 600
-    while time.time() < deadline and not list(staging.glob("*/record.json")):
+    while time.time() < deadline and not list(staging.glob("[!.]*/record.json")):
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    staged = {json.loads(p.read_text())["uid"] for p in staging.glob("*/record.json")}
+    staged = {json.loads(p.read_text())["uid"] for p in staging.glob("[!.]*/record.json")}
     assert 1 <= len(staged) < 3 and not DataRoot(home).dataset_path(NAME).exists()
     report = doctor(DoctorConfig(NAME, home=home))  # no committed version yet: the staged episodes are named
     assert [p.check for p in report.problems] == ["staging"] and report.exit_code == 1

@@ -128,11 +128,11 @@ def test_a_killed_evaluation_resumes_without_repeating_or_dropping(tmp_path):
                             env={**os.environ, "OMP_NUM_THREADS": "1"})
     staging = home / "staging" / "eval" / "k"
     deadline = time.time() + 600
-    while time.time() < deadline and not list(staging.glob("*/record.json")):
+    while time.time() < deadline and not list(staging.glob("[!.]*/record.json")):
         time.sleep(0.05)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    staged = {p.parent.name: json.loads(p.read_text())["created_at"] for p in staging.glob("*/record.json")}
+    staged = {p.parent.name: json.loads(p.read_text())["created_at"] for p in staging.glob("[!.]*/record.json")}
     assert 1 <= len(staged) < 6, f"kill came too late or too early: {len(staged)} staged"
     s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=6, episodes=1, only=(VARIATION,), run_id="k",
                             resume=True, home=home, wandb_mode="disabled", progress=False))
