@@ -250,3 +250,24 @@ def test_a_deleted_manifest_line_is_named_and_left_alone(home):
     with pytest.raises(RuntimeError, match="cannot repair automatically"):
         doctor(DoctorConfig(NAME, repair=True, home=home))
     assert tree_digest(home / "datasets") == before
+
+
+def test_a_bit_flipped_sidecar_is_named_and_only_its_episode_dropped(home):
+    first, last = read_manifest(_dir(home))
+    path = _dir(home) / "sidecars" / f"{first.uid}.mcap"
+    data = bytearray(path.read_bytes())
+    data[len(data) // 2] ^= 0x01  # one bit: the file still parses, its sha256 does not match
+    path.write_bytes(bytes(data))
+    report = doctor(DoctorConfig(NAME, home=home))
+    assert [(p.check, p.where, p.uid) for p in report.problems] == [("sidecars", str(path), first.uid)]
+    fixed = doctor(DoctorConfig(NAME, repair=True, home=home))
+    assert fixed.removed == [first.uid] and [r.uid for r in read_manifest(_dir(home))] == [last.uid]
+
+
+def test_a_truncated_video_names_the_file_and_each_episode_in_it(home):
+    video = next((_dir(home) / "videos").rglob("*.mp4"))
+    video.write_bytes(video.read_bytes()[: video.stat().st_size // 2])
+    report = doctor(DoctorConfig(NAME, home=home))
+    assert {p.uid for p in report.problems if p.where == str(video) and p.check == "frames"} == {
+        r.uid for r in read_manifest(_dir(home))}, report.render()
+    assert report.exit_code == 1

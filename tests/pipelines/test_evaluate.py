@@ -134,6 +134,10 @@ def test_a_killed_evaluation_resumes_without_repeating_or_dropping(tmp_path):
     proc.wait()
     staged = {p.parent.name: json.loads(p.read_text())["created_at"] for p in staging.glob("[!.]*/record.json")}
     assert 1 <= len(staged) < 6, f"kill came too late or too early: {len(staged)} staged"
+    from artibench.pipelines.doctor import DoctorConfig, doctor
+
+    found = doctor(DoctorConfig("eval/k", home=home))  # what the kill left is named before the resume
+    assert "staging" in {p.check for p in found.problems} and found.exit_code == 1
     s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=6, episodes=1, only=(VARIATION,), run_id="k",
                             resume=True, home=home, wandb_mode="disabled", progress=False))
     with DataRoot(home).catalog(read_only=True) as c:
