@@ -85,3 +85,22 @@ def tree_digest(root: Path) -> str:
         elif p.is_file():
             h.update(p.read_bytes())
     return h.hexdigest()
+
+
+def kill_once_staged(cli_args: list[str], staging: Path) -> dict[str, dict]:
+    """Run ``artibench <cli_args>`` and SIGKILL it as soon as an episode is staged under ``staging``
+    (a renamed folder: ``.tmp-*`` ones are unfinished); returns the staged records by folder name."""
+    import json
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    proc = subprocess.Popen([sys.executable, "-m", "artibench.cli", *cli_args], stdout=subprocess.DEVNULL,
+                            stderr=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": "1"})
+    deadline = time.time() + 600
+    while time.time() < deadline and not list(staging.glob("[!.]*/record.json")):
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    return {p.parent.name: json.loads(p.read_text()) for p in staging.glob("[!.]*/record.json")}

@@ -195,26 +195,11 @@ def test_a_staged_copy_of_a_committed_episode_and_debris_are_reported_then_remov
 
 
 def test_episodes_staged_by_a_killed_generation_are_reported_and_committed(tmp_path):
-    import json
-    import os
-    import signal
-    import subprocess
-    import sys
-    import time
-
-    from tests.conftest import N_POINTS
+    from tests.conftest import N_POINTS, kill_once_staged
 
     home = tmp_path / "home"
-    proc = subprocess.Popen([sys.executable, "-m", "artibench.cli", "generate", "--episodes", "3", "--home", str(home),
-                             "--n-points", str(N_POINTS), "--no-progress"], stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL, env={**os.environ, "OMP_NUM_THREADS": "1"})
-    staging = home / "staging" / "quickstart" / "open_drawer"
-    deadline = time.time() + 600
-    while time.time() < deadline and not list(staging.glob("[!.]*/record.json")):
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
-    staged = {json.loads(p.read_text())["uid"] for p in staging.glob("[!.]*/record.json")}
+    staged = set(kill_once_staged(["generate", "--episodes", "3", "--home", str(home), "--n-points", str(N_POINTS),
+                                   "--no-progress"], home / "staging" / "quickstart" / "open_drawer"))
     assert 1 <= len(staged) < 3 and not DataRoot(home).dataset_path(NAME).exists()
     report = doctor(DoctorConfig(NAME, home=home))  # no committed version yet: the staged episodes are named
     assert [p.check for p in report.problems] == ["staging"] and report.exit_code == 1

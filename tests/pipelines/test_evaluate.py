@@ -1,11 +1,6 @@
 """`artibench eval` and `artibench results`: stored rollouts, paired seeds, resume after a kill, the table."""
 
 import json
-import os
-import signal
-import subprocess
-import sys
-import time
 from dataclasses import asdict, replace
 from datetime import datetime
 
@@ -17,7 +12,7 @@ from artibench.datasets.store import DataRoot, DatasetExistsError
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.results import LevelResult, ResultsConfig, ResultsTable, method_label, results
-from tests.conftest import tree_digest
+from tests.conftest import kill_once_staged, tree_digest
 
 VARIATION = "close_drawer/drawer/middle"  # L1, simulated, the quickest expert episodes
 
@@ -121,18 +116,10 @@ def test_an_existing_evaluation_is_refused_unchanged(expert_eval):
 
 def test_a_killed_evaluation_resumes_without_repeating_or_dropping(tmp_path):
     home = tmp_path / "home"
-    args = [sys.executable, "-m", "artibench.cli", "eval", "--agent", "expert", "--levels", "L1", "--seeds", "6",
-            "--episodes", "1", "--only", VARIATION, "--run-id", "k", "--home", str(home), "--wandb-mode", "disabled",
-            "--no-progress"]
-    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                            env={**os.environ, "OMP_NUM_THREADS": "1"})
-    staging = home / "staging" / "eval" / "k"
-    deadline = time.time() + 600
-    while time.time() < deadline and not list(staging.glob("[!.]*/record.json")):
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
-    staged = {p.parent.name: json.loads(p.read_text())["created_at"] for p in staging.glob("[!.]*/record.json")}
+    found = kill_once_staged(["eval", "--agent", "expert", "--levels", "L1", "--seeds", "6", "--episodes", "1",
+                              "--only", VARIATION, "--run-id", "k", "--home", str(home), "--wandb-mode", "disabled",
+                              "--no-progress"], home / "staging" / "eval" / "k")
+    staged = {name: rec["created_at"] for name, rec in found.items()}
     assert 1 <= len(staged) < 6, f"kill came too late or too early: {len(staged)} staged"
     from artibench.pipelines.doctor import DoctorConfig, doctor
 
