@@ -123,6 +123,13 @@ NEEDS_CHECKPOINT = {"policy", "artibrain"}
 GROWS_MEMORY = {"artibrain"}
 
 
+def grows_memory(agent: str, motion: str | None) -> bool:
+    """Whether an evaluation of ``agent`` with ``motion`` adds its verified successes to the memory: a
+    scripted-motion reference (``motion = "expert"``) acted with the experts' affordances, not the
+    agent's, so it does not (the one rule evaluation and ``doctor`` both apply)."""
+    return agent in GROWS_MEMORY and motion != "expert"
+
+
 def make_agent(name: str, ctx: AgentContext, spec: TaskSpec):
     """A controller of agent ``name`` for ``spec``; an unknown name lists the known ones."""
     if name not in AGENTS:

@@ -258,6 +258,13 @@ def sha256_file(path: Path) -> str:
     return h.hexdigest()
 
 
+def _per_frame(rows: list, width: int) -> np.ndarray:
+    """(frames, width) float32, also for an episode that failed before its first action
+    (``np.array([])`` is 1-D, and every reader indexes ``[t, j]``)."""
+    a = np.array(rows, dtype=np.float32)
+    return a if a.ndim == 2 else a.reshape(len(rows), width)
+
+
 def read_sidecar(path: Path) -> SidecarData:
     """Read a sidecar back into a ``SidecarData`` (the inverse of ``write_sidecar``).
 
@@ -318,14 +325,15 @@ def read_sidecar(path: Path) -> SidecarData:
         payload = json.loads(log.message)
         frame = int(payload.pop("frame"))
         events.append(SidecarEvent(frame=frame, name=log.name, data=payload, level=Log.Level.Name(log.level)))
+    joint_names = [j.name for j in joint_msgs[0].joints] if joint_msgs else []
     return SidecarData(
         fps=int(fps_meta) if fps_meta else 0,
         cameras=cameras,
-        joint_names=[j.name for j in joint_msgs[0].joints] if joint_msgs else [],
-        qpos=np.array([[j.position for j in m.joints] for m in joint_msgs], dtype=np.float32),
-        qvel=np.array([[j.velocity for j in m.joints] for m in joint_msgs], dtype=np.float32),
-        sim_state=np.array([m["state"] for m in per_topic.get("/sim/state", [])], dtype=np.float32),
-        tcp_pose=np.array(tcp, dtype=np.float32),
+        joint_names=joint_names,
+        qpos=_per_frame([[j.position for j in m.joints] for m in joint_msgs], len(joint_names)),
+        qvel=_per_frame([[j.velocity for j in m.joints] for m in joint_msgs], len(joint_names)),
+        sim_state=_per_frame([m["state"] for m in per_topic.get("/sim/state", [])], 0),
+        tcp_pose=_per_frame(tcp, 7),
         events=events,
         plan=(per_topic.get("/plan") or [{}])[0],
         affordance=(per_topic.get("/affordance") or [{}])[0],

@@ -99,6 +99,9 @@ class DataRoot:
 
     path: Path
 
+    def __post_init__(self) -> None:  # ``DataRoot("~/data")`` as users write it from Python
+        object.__setattr__(self, "path", Path(self.path).expanduser())
+
     @property
     def catalog_path(self) -> Path:
         return self.path / "catalog.duckdb"

@@ -31,7 +31,7 @@ from pathlib import Path
 
 import tyro
 
-from artibench.agent.registry import GROWS_MEMORY
+from artibench.agent.registry import grows_memory
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.health import check_debris, check_staging, debris, staged_episodes
 from artibench.datasets.store import DataRoot, DatasetStore, default_home, read_manifest
@@ -101,7 +101,7 @@ def memory_expected(record: EpisodeRecord, runs_dir: Path) -> bool:
     if not record.run_id or not path.is_file():
         return False
     conf = json.loads(path.read_text())
-    return conf.get("agent") in GROWS_MEMORY and conf.get("motion") != "expert"
+    return grows_memory(conf.get("agent"), conf.get("motion"))
 
 
 def _memory_problems(root: DataRoot, records: list[EpisodeRecord]) -> list[Problem]:

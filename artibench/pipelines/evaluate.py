@@ -36,10 +36,10 @@ from artibench.agent.registry import (
     DEFAULT_MOTION,
     DEFAULT_PLACE_OPEN,
     DEFAULT_RERANK,
-    GROWS_MEMORY,
     MEMORY_SCOPES,
     MOTIONS,
     NEEDS_CHECKPOINT,
+    grows_memory,
 )
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS
@@ -369,9 +369,8 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 if pending is not None:
                     store.install(pending, catalog)
                 records = store.manifest()
-                # verified articulated successes join the memory (idempotent); a scripted-motion
-                # reference acted with the experts' affordances, not the agent's: it does not
-                if cfg.agent in GROWS_MEMORY and cfg.motion != "expert":
+                # verified articulated successes join the memory (idempotent)
+                if grows_memory(cfg.agent, cfg.motion):
                     memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
                 table = results_for_run(records, manifest, cfg.seeds, per_level,
                                         label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=levels)

@@ -3,6 +3,8 @@
     name = "drawers"               # names the pipeline's datasets and runs
     suite = "artibench-s"
     split_seed = 0
+    results = "../docs/RESULTS.md" # also write the results there (relative to this file)
+    recordings = 1                 # failure recordings per level and evaluation (`failures` writes the rest)
 
     [generate]                     # the training split's demonstrations (GenerateConfig fields)
     episodes_per_variation = 50
@@ -31,8 +33,6 @@ more policies than ``[train]``'s:
     [methods.dp]
     agent = "policy"
     policy = "dp"                  # which policy it runs: [policies.<name>], or [train]'s by default
-
-    results = "../docs/RESULTS.md" # also write the results there (relative to this file)
 
 Everything is checked before any work starts, and each error names the file and the field: an
 unknown key (a typo never silently falls back to a default), a suite that does not load, a level
@@ -65,7 +65,9 @@ MANAGED = {"generate": {"task", "episodes", "seed_start", "suite", "split", "spl
                         "resume", "overwrite", "progress"},
            "train": {"dataset", "run_id", "resume", "home", "progress"},
            "evaluate": {"agent", "suite", "split_seed", "checkpoint", "run_id", "resume", "home", "progress"}}
-TOP = {"name", "suite", "split_seed", "generate", "train", "evaluate", "policies", "methods", "results"}
+TOP = {"name", "suite", "split_seed", "generate", "train", "evaluate", "policies", "methods", "results",
+       "recordings"}
+DEFAULT_RECORDINGS = 1
 #: the policy ``[train]`` trains, which a method runs unless it names one of ``[policies]``
 DEFAULT_POLICY = "default"
 LABEL = re.compile(r"[a-z0-9][a-z0-9_\-]*")
@@ -101,6 +103,10 @@ class Experiment:
     methods: tuple[Method, ...] = ()
     policies: dict = field(default_factory=dict)  # name → TrainConfig fields; DEFAULT_POLICY is [train]'s
     results: Path | None = None  # where the results stage also writes the results document
+    # failure recordings each evaluation stage writes per level (its first failures by task and seed):
+    # a recording renders every frame again (~1 min for 800 frames on 2 cores), so a method with 100
+    # failures would spend longer recording than simulating; `artibench failures --run` writes the rest
+    recordings: int = DEFAULT_RECORDINGS
 
     @property
     def suite_name(self) -> str:
@@ -238,8 +244,12 @@ def load_experiment(path: Path | str) -> Experiment:
     results = data.get("results")
     if results is not None and (not isinstance(results, str) or not results.endswith(".md")):
         raise ExperimentError(f"{path}: results must be the path of a Markdown file, got {results!r}")
+    recordings = data.get("recordings", DEFAULT_RECORDINGS)
+    if not isinstance(recordings, int) or isinstance(recordings, bool) or recordings < 0:
+        raise ExperimentError(f"{path}: recordings must be an integer >= 0 (failure recordings per level and "
+                              f"evaluation), got {recordings!r}")
     return Experiment(path, name, suite, split_seed, gen, train, ev, methods, policies,
-                      (path.parent / results).resolve() if results else None)
+                      (path.parent / results).resolve() if results else None, recordings)
 
 
 def _policies(path: Path, data: dict) -> dict:

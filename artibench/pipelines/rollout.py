@@ -77,7 +77,7 @@ class RolloutConfig:
     # which frames' cameras are rendered and stored: observed (those the policy reads; `view` renders the rest
     # from the stored states) | all (every frame, stored as videos and clouds: rollouts to train on)
     pictures: str = "observed"
-    progress: bool = True
+    progress: bool = True  # progress bars on stderr
 
     def __post_init__(self) -> None:
         if self.episodes < 1 or self.max_steps < 1:

@@ -160,7 +160,9 @@ def run_eval(ctx: StageContext) -> StageResult:
     s = evaluate(EvalConfig(**ctx.stage.config["evaluate"], **scale, agent=agent, suite=ctx.exp.suite_name,
                             split_seed=ctx.exp.split_seed, checkpoint=ckpt, run_id=run_id, resume=True,
                             home=ctx.root.path, progress=ctx.progress))
-    f = failures(FailuresConfig(run=run_id, home=ctx.root.path, progress=ctx.progress))
+    recorded = [x.recording for lv in s.table.levels if ctx.exp.recordings
+                for x in failures(FailuresConfig(run=run_id, level=lv, limit=ctx.exp.recordings,
+                                                 home=ctx.root.path, progress=ctx.progress)).failures if x.recording]
     metrics = {}
     for lv in s.table.levels:
         cell = s.table.cell(lv, s.table.methods[0])
@@ -173,7 +175,7 @@ def run_eval(ctx: StageContext) -> StageResult:
     return StageResult(run_id, digest.hexdigest(),
                        {"run_dir": ctx.rel(s.run_dir), "dataset": f"datasets/eval/{run_id}",
                         "wandb": ctx.rel(wandb) if wandb.exists() else None,
-                        "recordings": [ctx.rel(x.recording) for x in f.failures if x.recording]}, metrics)
+                        "recordings": [ctx.rel(r) for r in recorded]}, metrics)
 
 
 def lineage_markdown(done: dict[str, StageResult], keys: dict[str, str], exp: Experiment | None = None) -> str:

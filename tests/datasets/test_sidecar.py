@@ -41,6 +41,19 @@ def test_round_trip(tmp_path):
     assert back.metadata["uid"] == "abc"
 
 
+def test_an_episode_without_frames_reads_back_as_arrays_of_no_rows(tmp_path):
+    """An episode that failed before its first action: every per-frame array is (0, width), as readers index it."""
+    empty = np.zeros((0, 0), np.float32)
+    write_sidecar(tmp_path / "e.mcap", SidecarData(
+        fps=20, cameras={}, joint_names=[], qpos=empty, qvel=empty, sim_state=empty,
+        tcp_pose=np.zeros((0, 7), np.float32), events=[SidecarEvent(0, "failure", {"reason": "ik_unreachable"})],
+        plan={}, affordance={}, metadata={"uid": "abc"}))
+    back = read_sidecar(tmp_path / "e.mcap")
+    assert back.num_frames == 0 and back.tcp_pose.shape == (0, 7) and back.qpos.shape == (0, 0)
+    assert back.tcp_pose[:, :3].shape == (0, 3) and back.sim_state.ndim == 2
+    assert [(e.frame, e.name) for e in back.events] == [(0, "failure")]
+
+
 def test_standard_schemas_for_the_mcap_reader(tmp_path):
     write_sidecar(tmp_path / "e.mcap", _data())
     with open(tmp_path / "e.mcap", "rb") as f:

@@ -232,3 +232,10 @@ def test_a_store_whose_features_differ_from_the_datasets_is_named_before_it_writ
     with pytest.raises(ValueError, match=r"holds 'observation.images.wrist' as no such feature.*or remove "
                                          r".*staging/s/fresh/\w+ to discard that staged episode"):
         staged.require_features()
+
+
+def test_a_data_root_takes_a_string_as_users_write_it(tmp_path):
+    root = DataRoot(str(tmp_path))
+    assert root.path == tmp_path and root.catalog_path == tmp_path / "catalog.duckdb"
+    with root.catalog() as c:
+        assert c.episodes() == []

@@ -5,6 +5,7 @@ import shutil
 import pytest
 
 from artibench.datasets.store import DataRoot
+from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.memory import MemorySqlConfig, memory_sql
 from artibench.pipelines.view import ViewConfig, view
@@ -81,3 +82,21 @@ def test_compare_puts_a_demo_and_a_rollout_of_the_same_seed_side_by_side(rolled_
     with pytest.raises(ValueError, match="must share variation and seed"):
         view(ViewConfig(compare=(other.uid, ro.uid), out=tmp_path / "d.rrd", home=home))
     assert not (tmp_path / "d.rrd").exists()
+
+
+#: an expert episode whose first motion is out of the arm's reach (found in the ArtiBench-S study):
+#: the 11th standard test seed of this L2 variation fails before its first action and stores no frame
+NO_FRAME_VARIATION, NO_FRAME_SEED = "close_microwave2/microwave2/door", 1758469977
+
+
+def test_an_episode_that_failed_before_its_first_action_gets_a_recording_and_a_view(tmp_path):
+    home = tmp_path / "home"
+    evaluate(EvalConfig(agent="expert", levels=("L2",), seeds=1, episodes=11, only=(NO_FRAME_VARIATION,),
+                        run_id="nf", home=home, wandb_mode="disabled", progress=False))
+    s = failures(FailuresConfig(run="nf", out=tmp_path / "rrd", home=home, progress=False))
+    (f,) = [f for f in s.failures if f.seed == NO_FRAME_SEED]
+    assert (f.frames, f.failed_step, f.stored, f.reason) == (0, 0, False, "ik_unreachable:push")
+    assert f.recording.is_file() and properties(f.recording)["failure_reason"] == "ik_unreachable:push"
+    assert {"/episode", "/events/failure"} <= entities(f.recording)
+    out = view(ViewConfig(episode=f.uid, out=tmp_path / "v.rrd", home=home))
+    assert "/events/failure" in entities(out)

@@ -78,8 +78,8 @@ def test_a_tiny_experiment_runs_then_does_nothing_then_reruns_only_what_changed(
     assert lineage["stage"] == "train" and lineage["inputs"] == {"generate": stages_hash(home, first.run_id)}
     with DataRoot(home).catalog(read_only=True) as c:
         failed = c.query("SELECT count(*) FROM episodes WHERE run_id = ? AND NOT success", [policy_out["run_dir"][5:]])
-    # every failed rollout of the 3-step policy has its recording there to inspect
-    assert len(policy_out["recordings"]) == failed[0][0]
+    # the first failure of each level (recordings = 1 by default) has its recording there to inspect
+    assert len(policy_out["recordings"]) == min(failed[0][0], 1)
     assert all((home / rec).is_file() for rec in policy_out["recordings"])
     from artibench.pipelines.publish import PublishConfig, publish
 
@@ -197,6 +197,8 @@ BAD = {
     "a string for a number": (TINY.replace("steps = 3", 'steps = "3"'),
                               "[train].steps: input should be a valid integer, got '3' (expected int)"),
     "a number for a list": (TINY.replace('levels = ["L1"]', "levels = 1"), "[evaluate].levels: input should be"),
+    "negative recordings": (TINY.replace('suite = "artibench-s"', 'suite = "artibench-s"\nrecordings = -1'),
+                            "recordings must be an integer >= 0"),
 }
 
 
