@@ -119,8 +119,12 @@ def publish_cmd(cfg: Annotated[PublishConfig, Flags]) -> None:
 
 def run_cmd(cfg: Annotated[RunConfig, Flags]) -> None:
     """Run an experiment file's pipeline (splits → demos → memory → policy → evaluation → results), reusing
-    every stage whose inputs did not change."""
-    print(run_pipeline(cfg).render())
+    every stage whose inputs did not change. Exits 1 when something went wrong outside the stages' data
+    (a failure recording that could not be written)."""
+    summary = run_pipeline(cfg)
+    print(summary.render())
+    if summary.problems:
+        raise SystemExit(1)
 
 
 def runs_cmd(cfg: Annotated[RunsConfig, Flags]) -> None:

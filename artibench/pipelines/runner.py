@@ -160,9 +160,16 @@ def run_eval(ctx: StageContext) -> StageResult:
     s = evaluate(EvalConfig(**ctx.stage.config["evaluate"], **scale, agent=agent, suite=ctx.exp.suite_name,
                             split_seed=ctx.exp.split_seed, checkpoint=ckpt, run_id=run_id, resume=True,
                             home=ctx.root.path, progress=ctx.progress))
-    recorded = [x.recording for lv in s.table.levels if ctx.exp.recordings
-                for x in failures(FailuresConfig(run=run_id, level=lv, limit=ctx.exp.recordings,
-                                                 home=ctx.root.path, progress=ctx.progress)).failures if x.recording]
+    recorded, broken = [], []
+    for lv in s.table.levels if ctx.exp.recordings else ():
+        try:
+            recorded += [x.recording for x in failures(FailuresConfig(
+                run=run_id, level=lv, limit=ctx.exp.recordings, home=ctx.root.path, progress=ctx.progress)).failures
+                if x.recording]
+        except Exception as exc:  # noqa: BLE001 -- a recording is a view of committed episodes: the study
+            # goes on, and the run names it and exits non-zero at its end (`artibench failures` retries it)
+            broken.append(f"{run_id} {lv}: {type(exc).__name__}: {exc}")
+            print(f"eval: recording a failure of {broken[-1]}", file=sys.stderr)
     metrics = {}
     for lv in s.table.levels:
         cell = s.table.cell(lv, s.table.methods[0])
@@ -175,7 +182,7 @@ def run_eval(ctx: StageContext) -> StageResult:
     return StageResult(run_id, digest.hexdigest(),
                        {"run_dir": ctx.rel(s.run_dir), "dataset": f"datasets/eval/{run_id}",
                         "wandb": ctx.rel(wandb) if wandb.exists() else None,
-                        "recordings": [ctx.rel(r) for r in recorded]}, metrics)
+                        "recordings": [ctx.rel(r) for r in recorded], "recording_errors": broken}, metrics)
 
 
 def lineage_markdown(done: dict[str, StageResult], keys: dict[str, str], exp: Experiment | None = None) -> str:
@@ -286,6 +293,8 @@ class RunSummary:
     stages: list[tuple[str, str, str, str, float]]  # name, status (ran | cached), key, output ref, seconds
     results: Path | None
 
+    problems: list[str] = field(default_factory=list)  # what went wrong outside the stages' data
+
     @property
     def executed(self) -> list[str]:
         return [s[0] for s in self.stages if s[1] == "ran"]
@@ -298,6 +307,7 @@ class RunSummary:
         rows = [f"  {n:<16} {st:<7} {k[:12]}  {ref}" + (f"  ({sec:.0f} s)" if st == "ran" else "")
                 for n, st, k, ref, sec in self.stages]
         tail = [f"results   {self.results}"] if self.results else []
+        tail += [f"PROBLEM   {p}" for p in self.problems]
         return "\n".join([head, *rows, *tail, f"details   artibench runs show {self.run_id}"])
 
 
@@ -359,7 +369,9 @@ def run_pipeline(cfg: RunConfig) -> RunSummary:
         report.append((stage.name, "ran", key, res.ref, sec))
     _finish(root, run_id, "finished")
     out = done.get("results")
-    return RunSummary(run_id, report, root.path / out.ref if out else None)
+    problems = [f"recording failed: {e}" for name, st, *_ in report if st == "ran"
+                for e in done[name].outputs.get("recording_errors", [])]
+    return RunSummary(run_id, report, root.path / out.ref if out else None, problems)
 
 
 def _record(root: DataRoot, run_id: str, stage: str, pos: int, key: str, inputs: str, status: str,

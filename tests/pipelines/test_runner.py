@@ -333,3 +333,35 @@ max_steps = 20
     assert written == ("document" in outputs) and written != ("document_refused" in outputs)
     if written:
         assert (tmp_path / "docs" / "RESULTS.md").read_text() == doc
+
+
+NO_FRAME = """
+name = "noframe"
+suite = "artibench-s"
+
+[generate]
+episodes_per_variation = 1
+only = ["close_drawer/drawer/top"]
+n_points = 256
+
+[evaluate]
+methods = ["expert"]
+levels = ["L2"]
+only = ["close_microwave2/microwave2/door"]
+seeds = 1
+episodes = 11
+"""
+
+
+def test_a_recording_that_cannot_be_written_is_named_and_the_study_goes_on(tmp_path):
+    """The 11th seed's expert episode fails before its first action (tests/pipelines/test_failures.py);
+    a file where the recordings' folder should be stops its recording, not the evaluation."""
+    home = tmp_path / "home"
+    home.mkdir()
+    (home / "recordings").write_text("not a folder")
+    s = run_pipeline(RunConfig(_write(tmp_path, NO_FRAME), home=home, progress=False))
+    assert s.executed[-2:] == ["eval:expert", "results"] and s.results.is_file()
+    (problem,) = s.problems
+    assert problem.startswith("recording failed: noframe-expert-") and " L2: " in problem
+    assert "PROBLEM   recording failed" in s.render()
+    assert _stages(home, s.run_id)["eval:expert"][0] == "finished"
