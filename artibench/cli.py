@@ -1,38 +1,22 @@
-"""The `artibench` command: one verb per subcommand, each a thin call into `pipelines/`."""
+"""The `artibench` command: one verb per subcommand, each a thin call into `pipelines/`.
+
+A verb's module is imported only when that verb runs: `artibench --help` lists the verbs from the
+table below without importing torch, LeRobot or SAPIEN, and `artibench memory sql` imports DuckDB's
+side of the project only (``bench/cli_start.py`` measures both).
+"""
 
 from __future__ import annotations
 
+import difflib
+import importlib
+import os
 import signal
 import sys
-from pathlib import Path
+from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Annotated, Literal
 
 import tyro
-
-from artibench.pipelines.doctor import DoctorConfig, doctor
-from artibench.pipelines.evaluate import EvalConfig, evaluate
-from artibench.pipelines.failures import FailuresConfig, failures
-from artibench.pipelines.generate import GenerateConfig, generate
-from artibench.pipelines.memory import (
-    MemoryQueryConfig,
-    MemoryReembedConfig,
-    MemorySqlConfig,
-    MemorySyncConfig,
-    memory_sql,
-    query_memory,
-    reembed_memory,
-    sync_memory,
-)
-from artibench.pipelines.publish import PublishConfig, publish
-from artibench.pipelines.quickstart import QuickstartConfig, quickstart
-from artibench.pipelines.results import ResultsConfig, results
-from artibench.pipelines.rollout import RolloutConfig, rollout
-from artibench.pipelines.runner import RunConfig, run_pipeline
-from artibench.pipelines.runs import RunsConfig, runs
-from artibench.pipelines.splits import SplitsConfig, make_splits, show_suite
-from artibench.pipelines.stats import StatsConfig, stats
-from artibench.pipelines.train import TrainConfig, train
-from artibench.pipelines.view import ViewConfig, view
 
 #: flags without a ``--cfg.`` prefix
 Flags = tyro.conf.arg(name="")
@@ -41,104 +25,118 @@ Flags = tyro.conf.arg(name="")
 USER_ERRORS = (ValueError, KeyError, FileNotFoundError, FileExistsError, PermissionError, RuntimeError)
 
 
-def quickstart_cmd(cfg: Annotated[QuickstartConfig, Flags]) -> None:
-    """Generate a few drawer-opening demos, record one in Rerun, and print where everything went."""
-    print(quickstart(cfg).render())
+def _render(result) -> int:
+    print(result.render())
+    return 0
 
 
-def generate_cmd(cfg: Annotated[GenerateConfig, Flags]) -> None:
-    """Generate scripted demonstrations into a LeRobot dataset + MCAP sidecars + catalog."""
-    print(generate(cfg).render())
+def _print(result) -> int:
+    print(result)
+    return 0
 
 
-def view_cmd(cfg: Annotated[ViewConfig, Flags]) -> None:
-    """Write a Rerun recording (.rrd) of a stored episode, or of two side by side (--compare)."""
-    out: Path = view(cfg)
+def _view(out) -> int:
     print(f"recording {out}   (open it: rerun {out})")
+    return 0
 
 
-def failures_cmd(cfg: Annotated[FailuresConfig, Flags]) -> None:
-    """List a run's failed episodes and write one recording each, opening on the failing frame."""
-    print(failures(cfg).render())
-
-
-def suite_cmd(action: tyro.conf.Positional[Literal["show"]], name: tyro.conf.Positional[str] = "artibench-s") -> None:
-    """Print a suite: counts, then every variation with its level (`artibench suite show artibench-s`)."""
-    print(show_suite(name))
-
-
-def splits_cmd(cfg: Annotated[SplitsConfig, Flags]) -> None:
-    """Write a suite's split manifest (level, split, task, variation, episode seed) with its content hash."""
-    print(make_splits(cfg))
-
-
-MemoryCommand = (
-    Annotated[MemoryQueryConfig, tyro.conf.subcommand("query")]
-    | Annotated[MemorySqlConfig, tyro.conf.subcommand("sql")]
-    | Annotated[MemoryReembedConfig, tyro.conf.subcommand("reembed")]
-    | Annotated[MemorySyncConfig, tyro.conf.subcommand("sync")]
-)
-MEMORY_ACTIONS = {MemoryQueryConfig: query_memory, MemorySqlConfig: memory_sql,
-                  MemoryReembedConfig: reembed_memory, MemorySyncConfig: sync_memory}
-
-
-def memory_cmd(cmd: Annotated[MemoryCommand, Flags]) -> None:
-    """The affordance memory bank: query, sql (read-only), reembed, sync."""
-    print(MEMORY_ACTIONS[type(cmd)](cmd))
-
-
-def stats_cmd(cfg: Annotated[StatsConfig, Flags]) -> None:
-    """Success and memory-growth tables, and PNG plots of both."""
-    print(stats(cfg))
-
-
-def train_cmd(cfg: Annotated[TrainConfig, Flags]) -> None:
-    """Train ArtiDiffusion (or the `dp` baseline) on a stored dataset; checkpoints under runs/<run_id>/."""
-    print(train(cfg).render())
-
-
-def rollout_cmd(cfg: Annotated[RolloutConfig, Flags]) -> None:
-    """Roll a trained policy out closed-loop on held-out seeds of a task and report its success rate."""
-    print(rollout(cfg).render())
-
-
-def eval_cmd(cfg: Annotated[EvalConfig, Flags]) -> None:
-    """Evaluate an agent over a suite's test levels on paired seeds; rollouts stored, results table written."""
-    print(evaluate(cfg).render())
-
-
-def results_cmd(cfg: Annotated[ResultsConfig, Flags]) -> None:
-    """Merge evaluation runs from the catalog into one level × method table (--out docs/RESULTS.md)."""
-    print(results(cfg))
-
-
-def publish_cmd(cfg: Annotated[PublishConfig, Flags]) -> None:
-    """Validate a dataset (or an evaluation's results), stage it with its card, upload it to the Hub."""
-    print(publish(cfg).render())
-
-
-def run_cmd(cfg: Annotated[RunConfig, Flags]) -> None:
-    """Run an experiment file's pipeline (splits → demos → memory → policy → evaluation → results), reusing
-    every stage whose inputs did not change. Exits 1 when something went wrong outside the stages' data
-    (a failure recording that could not be written)."""
-    summary = run_pipeline(cfg)
-    print(summary.render())
-    if summary.problems:
-        raise SystemExit(1)
-
-
-def runs_cmd(cfg: Annotated[RunsConfig, Flags]) -> None:
-    """Past pipeline runs (`artibench runs`), or one in full (`artibench runs show <id>`)."""
-    print(runs(cfg))
-
-
-def doctor_cmd(cfg: Annotated[DoctorConfig, Flags]) -> None:
-    """Check a dataset (loader, indices, frame counts, sidecar checksums, catalog); --repair keeps the verified
-    episodes."""
-    report = doctor(cfg)
+def _doctor(report) -> int:
     print(report.render())
-    if report.exit_code:  # a script or CI can tell an unhealthy dataset from a healthy one
-        raise SystemExit(report.exit_code)
+    return report.exit_code  # a script or CI can tell an unhealthy dataset from a healthy one
+
+
+def _run(summary) -> int:
+    print(summary.render())
+    return 1 if summary.problems else 0  # something went wrong outside the stages' data
+
+
+@dataclass(frozen=True)
+class Verb:
+    """One subcommand: ``run`` of ``module``, called with a ``config`` parsed from the flags (or, with
+    no ``config``, ``run`` parsed as a function of its own arguments)."""
+
+    module: str
+    run: str
+    summary: str  # what `artibench --help` lists and the verb's --help opens with
+    config: str | None = None
+    show: Callable[[object], int] = _render  # prints the result and returns the exit code
+
+
+def suite_cmd(action: tyro.conf.Positional[Literal["show"]], name: tyro.conf.Positional[str] = "artibench-s") -> str:
+    """Print a suite: counts, then every variation with its level (`artibench suite show artibench-s`)."""
+    from artibench.pipelines.splits import show_suite
+
+    return show_suite(name)
+
+
+P = "artibench.pipelines."
+VERBS: dict[str, Verb] = {
+    "quickstart": Verb(P + "quickstart", "quickstart", "Generate a few drawer-opening demos, record one in Rerun, "
+                       "and print where everything went.", "QuickstartConfig"),
+    "generate": Verb(P + "generate", "generate", "Generate scripted demonstrations into a LeRobot dataset + MCAP "
+                     "sidecars + catalog.", "GenerateConfig"),
+    "view": Verb(P + "view", "view", "Write a Rerun recording (.rrd) of a stored episode, or of two side by side "
+                 "(--compare).", "ViewConfig", _view),
+    "suite": Verb("artibench.cli", "suite_cmd", "Print a suite: counts, then every variation with its level.",
+                  show=_print),
+    "splits": Verb(P + "splits", "make_splits", "Write a suite's split manifest (level, split, task, variation, "
+                   "episode seed) with its content hash.", "SplitsConfig", _print),
+    "memory": Verb(P + "memory", "memory_cmd", "The affordance memory bank: query, sql (read-only), reembed, sync.",
+                   show=_print),
+    "stats": Verb(P + "stats", "stats", "Success and memory-growth tables, and PNG plots of both.", "StatsConfig",
+                  _print),
+    "train": Verb(P + "train", "train", "Train ArtiDiffusion (or the `dp` baseline) on a stored dataset; "
+                  "checkpoints under runs/<run_id>/.", "TrainConfig"),
+    "rollout": Verb(P + "rollout", "rollout", "Roll a trained policy out closed-loop on held-out seeds of a task "
+                    "and report its success rate.", "RolloutConfig"),
+    "failures": Verb(P + "failures", "failures", "List a run's failed episodes and write one recording each, "
+                     "opening on the failing frame.", "FailuresConfig"),
+    "eval": Verb(P + "evaluate", "evaluate", "Evaluate an agent over a suite's test levels on paired seeds; "
+                 "rollouts stored, results table written.", "EvalConfig"),
+    "results": Verb(P + "results", "results", "Merge evaluation runs from the catalog into one level × method "
+                    "table (--out docs/RESULTS.md).", "ResultsConfig", _print),
+    "publish": Verb(P + "publish", "publish", "Validate a dataset (or an evaluation's results), stage it with its "
+                    "card, upload it to the Hub.", "PublishConfig"),
+    "run": Verb(P + "runner", "run_pipeline", "Run an experiment file's pipeline (splits → demos → memory → policy "
+                "→ evaluation → results), reusing every stage whose inputs did not change; exits 1 when a failure "
+                "recording could not be written.", "RunConfig", _run),
+    "runs": Verb(P + "runs", "runs", "Past pipeline runs (`artibench runs`), or one in full "
+                 "(`artibench runs show <id>`).", "RunsConfig", _print),
+    "doctor": Verb(P + "doctor", "doctor", "Check a dataset (loader, indices, frame counts, sidecar checksums, "
+                   "catalog); --repair keeps the verified episodes.", "DoctorConfig", _doctor),
+}
+
+
+def usage() -> str:
+    width = max(map(len, VERBS))
+    lines = ["usage: artibench <command> [options]   (artibench <command> --help for its options)", "",
+             "commands:"]
+    lines += [f"  {name:<{width}}  {v.summary}" for name, v in VERBS.items()]
+    return "\n".join(lines)
+
+
+def _call(verb: Verb, name: str, args: list[str]) -> int:
+    module = importlib.import_module(verb.module)
+    run = getattr(module, verb.run)
+    prog = f"artibench {name}"
+    if verb.config is None:
+        result = tyro.cli(run, args=args, prog=prog, description=verb.summary)
+    else:
+        result = tyro.cli(_taking(getattr(module, verb.config), run), args=args, prog=prog,
+                          description=verb.summary)
+    return verb.show(result)
+
+
+def _taking(config: type, run: Callable) -> Callable:
+    """``run`` as a function of one flattened ``config``: tyro parses a function's arguments and lets a
+    config's own validation error (``__post_init__``) through to the one-line report, where a config
+    parsed as the root type would turn it into a usage error."""
+
+    def call(cfg):
+        return run(cfg)
+
+    call.__annotations__ = {"cfg": Annotated[config, Flags]}
+    return call
 
 
 class Terminated(KeyboardInterrupt):
@@ -158,14 +156,26 @@ def _terminate(signum: int, _frame) -> None:
 def main(argv: list[str] | None = None) -> int:
     """Entry point of the console script. Returns the exit code (128 + the signal's number when
     stopped by SIGINT or SIGTERM)."""
-    signal.signal(signal.SIGTERM, _terminate)
-    commands = {"quickstart": quickstart_cmd, "generate": generate_cmd, "view": view_cmd,
-                "suite": suite_cmd, "splits": splits_cmd, "memory": memory_cmd, "stats": stats_cmd,
-                "train": train_cmd, "rollout": rollout_cmd, "failures": failures_cmd,
-                "eval": eval_cmd, "results": results_cmd, "publish": publish_cmd,
-                "run": run_cmd, "runs": runs_cmd, "doctor": doctor_cmd}
     try:
-        tyro.extras.subcommand_cli_from_dict(commands, args=argv, prog="artibench")
+        return _main(sys.argv[1:] if argv is None else list(argv))
+    except BrokenPipeError:  # `artibench … | head`: the reader left; say nothing more
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 0
+
+
+def _main(argv: list[str]) -> int:
+    if not argv or argv[0] in ("-h", "--help"):
+        print(usage(), file=sys.stdout if argv else sys.stderr)
+        return 0 if argv else 2
+    name, args = argv[0], argv[1:]
+    if name not in VERBS:
+        close = difflib.get_close_matches(name, VERBS, n=1)
+        print(f"artibench: error: unknown command {name!r}" + (f"; did you mean {close[0]!r}?" if close else "")
+              + f" (commands: {', '.join(VERBS)})", file=sys.stderr)
+        return 2
+    signal.signal(signal.SIGTERM, _terminate)
+    try:
+        return _call(VERBS[name], name, args)
     except USER_ERRORS as exc:
         msg = exc.args[0] if isinstance(exc, KeyError) and exc.args else exc
         print(f"artibench: error: {msg}", file=sys.stderr)
@@ -175,7 +185,6 @@ def main(argv: list[str] | None = None) -> int:
         print(f"artibench: stopped by {signal.Signals(signum).name}; what finished is kept "
               "(generate, train, eval and rollout continue with --resume)", file=sys.stderr)
         return 128 + signum
-    return 0
 
 
 if __name__ == "__main__":

@@ -19,7 +19,7 @@ import time
 from pathlib import Path
 
 from artibench.datasets.lerobot_io import aggregate, load_dataset
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.pipelines.generate import GenerateConfig, generate
 
 REPO = "artibench/quickstart__open_drawer"

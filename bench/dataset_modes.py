@@ -20,7 +20,7 @@ import numpy as np
 
 from artibench.datasets.features import ACTION, VARIATION
 from artibench.datasets.lerobot_io import load_dataset
-from artibench.datasets.store import REPO_ORG, DataRoot
+from artibench.datasets.root import REPO_ORG, DataRoot
 
 
 def largest_gap(values: np.ndarray) -> float:

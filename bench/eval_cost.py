@@ -19,8 +19,8 @@ from pathlib import Path
 
 import numpy as np
 
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_json_topic
-from artibench.datasets.store import DataRoot
 
 
 def main() -> None:

@@ -30,8 +30,8 @@ from pathlib import Path
 import numpy as np
 import pyarrow.parquet as pq
 
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.envs.replay import env_for, replay_states
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 

@@ -34,7 +34,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from artibench.datasets.store import DataRoot, read_manifest
+from artibench.datasets.root import DataRoot, read_manifest
 from artibench.envs.factory import DEFAULT_RENDER_BACKEND, RENDER_BACKENDS, check_render_backend
 from artibench.pipelines.generate import GenerateConfig, generate
 

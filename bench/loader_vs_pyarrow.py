@@ -23,7 +23,7 @@ import pyarrow.parquet as pq
 import torch
 from torch.utils.data import DataLoader
 
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.models.artidiffusion import make_config
 from artibench.models.policy_dataset import PolicyDataset
 from artibench.pipelines.train import EpochSampler

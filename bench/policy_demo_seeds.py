@@ -33,8 +33,8 @@ import torch
 
 from artibench.agent.controllers import DEFAULT_LEAD_GAIN, PolicyController, oracle_affordance
 from artibench.datasets import features as F
+from artibench.datasets.root import DataRoot
 from artibench.datasets.splits import build_manifest
-from artibench.datasets.store import DataRoot
 from artibench.datasets.suite import load_suite
 from artibench.envs.factory import make_env
 from artibench.envs.recorder import RecorderConfig, record_episode

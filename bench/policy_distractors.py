@@ -27,7 +27,7 @@ import numpy as np
 import torch
 
 from artibench.agent.registry import AgentContext, make_agent
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.datasets.suite import load_suite
 from artibench.envs.factory import make_env
 from artibench.envs.recorder import RecorderConfig, record_episode

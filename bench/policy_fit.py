@@ -21,7 +21,7 @@ import numpy as np
 import torch
 
 from artibench.datasets import features as F
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.models.checkpoint import load_policy, resolve_checkpoint
 from artibench.models.policy_dataset import PolicyDataset
 from artibench.models.relative_actions import to_absolute

@@ -30,8 +30,8 @@ import numpy as np
 import torch
 
 from artibench.datasets import features as F
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_affordance
-from artibench.datasets.store import DataRoot
 from artibench.models.checkpoint import load_policy, resolve_checkpoint
 from artibench.models.policy_dataset import PolicyDataset
 from artibench.models.tcp_actions import joint_to_tcp

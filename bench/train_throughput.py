@@ -23,7 +23,7 @@ from pathlib import Path
 import torch
 from torch.utils.data import DataLoader
 
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.models.artidiffusion import make_config
 from artibench.models.artidiffusion.modeling import ArtiDiffusionPolicy
 from artibench.models.policy_dataset import PolicyDataset, SampleCache

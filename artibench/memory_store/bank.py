@@ -25,8 +25,8 @@ from scipy.spatial.transform import Rotation
 
 from artibench.datasets.catalog import Catalog
 from artibench.datasets.episode import EpisodeRecord
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.memory_store.embedders import Embedder
 from artibench.memory_store.resident import snapshot
 

@@ -28,8 +28,8 @@ from torch.utils.data import Dataset
 
 from artibench.datasets import features as F
 from artibench.datasets.lerobot_io import quiet_libav
+from artibench.datasets.root import read_manifest
 from artibench.datasets.sidecar import read_affordance
-from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig, Normalization
 from artibench.models.artidiffusion.processor import affordance_arrays, crop_centers, crop_points
 from artibench.models.relative_actions import relative_range, to_relative

@@ -24,7 +24,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from artibench.datasets.catalog import Catalog
-from artibench.datasets.store import DataRoot, read_manifest
+from artibench.datasets.root import DataRoot, read_manifest
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 

@@ -34,7 +34,8 @@ import tyro
 from artibench.agent.registry import grows_memory
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.health import check_debris, check_staging, debris, staged_episodes
-from artibench.datasets.store import DataRoot, DatasetStore, default_home, read_manifest
+from artibench.datasets.root import DataRoot, default_home, read_manifest
+from artibench.datasets.store import DatasetStore
 from artibench.datasets.validation import Problem
 from artibench.memory_store.bank import BUCKETS, ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder

@@ -8,7 +8,8 @@ from dataclasses import replace
 from pathlib import Path
 
 from artibench.datasets.episode import EpisodeRecord
-from artibench.datasets.store import DataRoot, DatasetStore
+from artibench.datasets.root import DataRoot
+from artibench.datasets.store import DatasetStore
 from artibench.datasets.validation import (
     Problem,
     check_catalog,

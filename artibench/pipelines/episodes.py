@@ -17,7 +17,8 @@ from pathlib import Path
 
 from artibench.datasets.episode import EpisodeRecord, episode_uid
 from artibench.datasets.features import episode_features
-from artibench.datasets.store import DataRoot, DatasetStore
+from artibench.datasets.root import DataRoot
+from artibench.datasets.store import DatasetStore
 from artibench.datasets.tasks import TaskSpec
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, make_env, renderer_of
 from artibench.envs.physics_gate import PhysicsGateError, require_gate

@@ -18,7 +18,8 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from artibench.agent.registry import DEFAULT_PLACE_OPEN, DEFAULT_RERANK, AgentContext, make_agent
-from artibench.datasets.store import DataRoot, DatasetStore
+from artibench.datasets.root import DataRoot
+from artibench.datasets.store import DatasetStore
 from artibench.datasets.suite import load_suite
 from artibench.datasets.tasks import TaskSpec
 from artibench.envs.factory import CONTROL_FREQ, DEFAULT_RENDER_BACKEND, episode_budget, make_env, renderer_of

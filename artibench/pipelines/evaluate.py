@@ -44,8 +44,9 @@ from artibench.agent.registry import (
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS
 from artibench.datasets.provenance import code_version
+from artibench.datasets.root import DataRoot, default_home, validate_name
 from artibench.datasets.splits import build_manifest, write_manifest
-from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
+from artibench.datasets.store import DatasetExistsError, DatasetStore
 from artibench.datasets.suite import load_suite
 from artibench.envs.factory import CONTROL_FREQ, DEFAULT_RENDER_BACKEND, check_render_backend
 from artibench.envs.recorder import PICTURE_MODES, RecorderConfig, dataset_features

@@ -19,8 +19,8 @@ from pathlib import Path
 from tqdm.auto import tqdm
 
 from artibench.datasets.features import LEVELS
+from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.sidecar import read_json_topic
-from artibench.datasets.store import DataRoot, default_home
 from artibench.pipelines.view import load_with_pictures, open_in_viewer
 from artibench.viewer.recording import write_recording
 from artibench.viewer.timeline import failed_plan_step, plan_steps

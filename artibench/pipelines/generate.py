@@ -28,14 +28,9 @@ from tqdm import tqdm
 
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import episode_features
+from artibench.datasets.root import DataRoot, default_home, validate_name
 from artibench.datasets.splits import build_manifest, manifest_dirname, write_manifest
-from artibench.datasets.store import (
-    DataRoot,
-    DatasetExistsError,
-    DatasetStore,
-    default_home,
-    validate_name,
-)
+from artibench.datasets.store import DatasetExistsError, DatasetStore
 from artibench.datasets.suite import SPLITS, load_suite
 from artibench.datasets.tasks import TaskSpec, get_task
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ, DEFAULT_RENDER_BACKEND, check_render_backend

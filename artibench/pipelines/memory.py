@@ -4,14 +4,21 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 import duckdb
 import tyro
 
-from artibench.datasets.store import DataRoot, default_home
-from artibench.memory_store.bank import MemoryBank, ingest, load_part_view
+from artibench.datasets.root import DataRoot, default_home
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+
+
+def _bank():
+    """The memory bank's module, imported by the verbs that use it: it brings SciPy and the sidecar's
+    codecs, which `memory sql` does not need (``bench/cli_start.py``)."""
+    from artibench.memory_store import bank
+
+    return bank
 
 
 def _root(home: Path | None) -> DataRoot:
@@ -53,8 +60,8 @@ def query_memory(cfg: MemoryQueryConfig) -> str:
             raise ValueError("give --episode, or --task with --variation")
         if record.articulation not in ("prismatic", "revolute"):
             raise ValueError(f"episode {record.uid} has no articulation bucket ({record.articulation!r})")
-        crop, cloud, _ = load_part_view(root, record.sidecar_path)
-        hits = MemoryBank(catalog).query(
+        crop, cloud, _ = _bank().load_part_view(root, record.sidecar_path)
+        hits = _bank().MemoryBank(catalog).query(
             embedder.embed(crop, cloud), embedder.name, embedder.version, record.articulation, cfg.k,
             task=record.task if cfg.same_task else None, exclude_uid=record.uid,
             exclude_variation=record.variation if cfg.exclude_variation else None,
@@ -135,7 +142,7 @@ def reembed_memory(cfg: MemoryReembedConfig) -> str:
     embedder = make_embedder(cfg.embedder, cfg.embedder_path)  # a missing path fails here, before any write
     root = _root(cfg.home)
     with root.catalog() as catalog:
-        n = MemoryBank(catalog).reembed(root, embedder)
+        n = _bank().MemoryBank(catalog).reembed(root, embedder)
     return f"re-embedded {n} memory entries with {embedder.name}@{embedder.version} (dim {embedder.dim})"
 
 
@@ -152,6 +159,21 @@ def sync_memory(cfg: MemorySyncConfig) -> str:
     embedder = make_embedder(cfg.embedder, cfg.embedder_path)
     root = _root(cfg.home)
     with root.catalog() as catalog:
-        added = ingest(catalog, root, catalog.episodes(), embedder)
-        total = MemoryBank(catalog).count()
+        added = _bank().ingest(catalog, root, catalog.episodes(), embedder)
+        total = _bank().MemoryBank(catalog).count()
     return f"memory: +{len(added)} entries, {total} in all"
+
+
+MemoryCommand = (
+    Annotated[MemoryQueryConfig, tyro.conf.subcommand("query")]
+    | Annotated[MemorySqlConfig, tyro.conf.subcommand("sql")]
+    | Annotated[MemoryReembedConfig, tyro.conf.subcommand("reembed")]
+    | Annotated[MemorySyncConfig, tyro.conf.subcommand("sync")]
+)
+MEMORY_ACTIONS = {MemoryQueryConfig: query_memory, MemorySqlConfig: memory_sql,
+                  MemoryReembedConfig: reembed_memory, MemorySyncConfig: sync_memory}
+
+
+def memory_cmd(cmd: Annotated[MemoryCommand, tyro.conf.arg(name="")]) -> str:
+    """The affordance memory bank: query, sql (read-only), reembed, sync."""
+    return MEMORY_ACTIONS[type(cmd)](cmd)

@@ -36,9 +36,9 @@ from tqdm.auto import tqdm
 
 from artibench.datasets.card import CardInfo, CountRow, check_card, dataset_card, results_card
 from artibench.datasets.provenance import code_version
+from artibench.datasets.root import MANIFEST, DataRoot, default_home, read_manifest, validate_name
 from artibench.datasets.sidecar import sha256_file
 from artibench.datasets.splits import build_manifest, manifest_dirname
-from artibench.datasets.store import MANIFEST, DataRoot, default_home, read_manifest, validate_name
 from artibench.datasets.suite import load_suite
 from artibench.datasets.validation import validate_dataset
 from artibench.pipelines.hub import endpoint, folder_limits, require_token, upload_dataset

@@ -9,7 +9,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from artibench.datasets.store import DataRoot, default_home
+from artibench.datasets.root import DataRoot, default_home
 from artibench.pipelines.generate import GenerateConfig, GenerateSummary, generate
 from artibench.pipelines.view import ViewConfig, view
 

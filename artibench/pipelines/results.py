@@ -30,8 +30,8 @@ from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import LEVELS
 from artibench.datasets.provenance import code_version
+from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.splits import Manifest
-from artibench.datasets.store import DataRoot, default_home
 from artibench.datasets.suite import load_suite
 from artibench.pipelines.paired import comparisons, comparisons_markdown, default_pairs
 

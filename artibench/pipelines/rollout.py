@@ -33,7 +33,8 @@ from tqdm.auto import tqdm
 from artibench.agent.controllers import AFFORDANCE_SOURCES, DEFAULT_LEAD_GAIN, PolicyController, check_lead_gain
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import episode_uid
-from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore, default_home, validate_name
+from artibench.datasets.root import DataRoot, default_home, validate_name
+from artibench.datasets.store import DatasetExistsError, DatasetStore
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import (
     CONTROL_FREQ,

@@ -43,8 +43,8 @@ import tyro
 from artibench.agent.registry import GROWS_MEMORY
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.provenance import code_version, source_hash
+from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.splits import build_manifest, write_manifest
-from artibench.datasets.store import DataRoot, default_home
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 from artibench.models.checkpoint import resolve_checkpoint
 from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig, evaluate

@@ -9,7 +9,7 @@ from typing import Literal
 
 import tyro
 
-from artibench.datasets.store import DataRoot, default_home
+from artibench.datasets.root import DataRoot, default_home
 from artibench.pipelines.results import as_ran
 
 

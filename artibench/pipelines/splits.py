@@ -5,8 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from artibench.datasets.root import default_home
 from artibench.datasets.splits import build_manifest, write_manifest
-from artibench.datasets.store import default_home
 from artibench.datasets.suite import load_suite, render_suite
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
-from artibench.datasets.store import DataRoot, default_home
+from artibench.datasets.root import DataRoot, default_home
 
 
 @dataclass

@@ -36,7 +36,7 @@ from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 from artibench.datasets.atomic import write_bytes_atomic
-from artibench.datasets.store import DataRoot, default_home, validate_name
+from artibench.datasets.root import DataRoot, default_home, validate_name
 from artibench.models.artidiffusion.configuration import POLICIES, PRESETS, ArtiDiffusionConfig, make_config
 from artibench.models.checkpoint import load_train_state, resolve_checkpoint, save_checkpoint
 from artibench.models.policy_dataset import PolicyDataset, SampleCache

@@ -17,7 +17,7 @@ from pathlib import Path
 
 from artibench.datasets import features as F
 from artibench.datasets.episode import EpisodeRecord
-from artibench.datasets.store import DataRoot, default_home
+from artibench.datasets.root import DataRoot, default_home
 from artibench.viewer.blueprints import BLUEPRINTS
 from artibench.viewer.recording import StoredEpisode, load_episode, write_comparison, write_recording
 

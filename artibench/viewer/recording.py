@@ -41,8 +41,8 @@ import rerun as rr
 from artibench.datasets import features as F
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.lerobot_io import DatasetCorrupt, load_dataset
+from artibench.datasets.root import REPO_ORG, DataRoot
 from artibench.datasets.sidecar import SidecarData, read_sidecar
-from artibench.datasets.store import REPO_ORG, DataRoot
 from artibench.viewer.blueprints import BLUEPRINTS, compare_blueprint
 from artibench.viewer.timeline import failed_plan_step, plan_markdown, plan_steps
 

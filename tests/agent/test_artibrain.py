@@ -3,8 +3,8 @@
 import pytest
 
 from artibench.agent.artibrain import ArtiBrainConfig
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.memory_store.bank import MemoryBank, ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.evaluate import EvalConfig, evaluate

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 from artibench.agent.geokeyframe import GeoFailure, GeoKeyframeConfig, _in_hand_column, grasp_candidates, place_goal
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 
 CFG = GeoKeyframeConfig()

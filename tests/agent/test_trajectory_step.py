@@ -12,8 +12,8 @@ from artibench.agent.artibrain import ArtiBrainConfig
 from artibench.agent.reasoner import PlanStep
 from artibench.agent.trajectory_step import Opening, TrajectoryStep
 from artibench.agent.verifier import Verifier, part_state
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.envs.registry import EXPERTS
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.generate import GenerateConfig, generate

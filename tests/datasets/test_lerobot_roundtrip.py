@@ -6,8 +6,8 @@ import pytest
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from artibench.datasets import features as F
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
 from artibench.envs.registry import EXPERTS

@@ -14,8 +14,9 @@ from lerobot.datasets.lerobot_dataset import LeRobotDataset
 from artibench.datasets import features as F
 from artibench.datasets import store as store_mod
 from artibench.datasets.episode import EpisodeRecord, episode_uid
+from artibench.datasets.root import DataRoot, validate_name
 from artibench.datasets.sidecar import SidecarData, sha256_file
-from artibench.datasets.store import DataRoot, DatasetStore, validate_name
+from artibench.datasets.store import DatasetStore
 
 T, SIZE, NPTS = 6, 64, 4
 FEATS = F.episode_features(["front"], SIZE, NPTS)
@@ -146,8 +147,9 @@ def test_the_lock_is_not_inherited_by_forked_children(tmp_path, monkeypatch):
     """A child forked while a store is open (LeRobot's video encoders are) does not keep the dataset
     locked once its parent is gone: the lock is the writer process's own."""
     monkeypatch.setattr(store_mod, "LOCK_WAIT_S", 0.5)
-    code = ("import os, sys, time; from pathlib import Path; from artibench.datasets.store import DataRoot, "
-            "DatasetStore; s = DatasetStore(DataRoot(Path(sys.argv[1])), 's/train', {}, 20).__enter__(); "
+    code = ("import os, sys, time; from pathlib import Path; from artibench.datasets.store import "
+            "DatasetStore; from artibench.datasets.root import DataRoot\n"
+            "s = DatasetStore(DataRoot(Path(sys.argv[1])), 's/train', {}, 20).__enter__(); "
             "pid = os.fork()\n"
             "if pid == 0: time.sleep(30); os._exit(0)\n"
             "print(pid, flush=True); time.sleep(30)")

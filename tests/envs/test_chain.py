@@ -6,8 +6,8 @@ import pytest
 import torch
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.datasets.suite import load_suite
 from artibench.envs.assets.items import ItemSpec
 from artibench.envs.experts.chain_expert import ChainExpert

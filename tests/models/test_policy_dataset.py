@@ -10,8 +10,8 @@ from torch.utils.data import DataLoader
 
 from artibench.datasets import features as F
 from artibench.datasets.lerobot_io import load_dataset
+from artibench.datasets.root import read_manifest
 from artibench.datasets.sidecar import read_affordance
-from artibench.datasets.store import read_manifest
 from artibench.models.artidiffusion import make_config
 from artibench.models.artidiffusion.processor import crop_centers, crop_points, resample_trajectory
 from artibench.models.policy_dataset import PolicyDataset, SampleCache, _FramesOnly, delta_timestamps

@@ -10,7 +10,8 @@ import sys
 
 import pytest
 
-from artibench.datasets.store import KILL_POINTS, DataRoot, read_manifest
+from artibench.datasets.root import DataRoot, read_manifest
+from artibench.datasets.store import KILL_POINTS
 from artibench.pipelines.doctor import DoctorConfig, doctor
 from artibench.pipelines.generate import GenerateConfig, generate
 from tests.conftest import N_POINTS

@@ -5,7 +5,7 @@ reported and committed; what cannot be repaired changes nothing."""
 
 import pytest
 
-from artibench.datasets.store import DataRoot, read_manifest
+from artibench.datasets.root import DataRoot, read_manifest
 from artibench.memory_store.bank import MemoryBank
 from artibench.pipelines.doctor import DoctorConfig, doctor
 from tests.conftest import tree_digest

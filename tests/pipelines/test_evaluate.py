@@ -8,7 +8,8 @@ import numpy as np
 import pytest
 
 from artibench.datasets.provenance import code_version
-from artibench.datasets.store import DataRoot, DatasetExistsError
+from artibench.datasets.root import DataRoot
+from artibench.datasets.store import DatasetExistsError
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.results import LevelResult, ResultsConfig, ResultsTable, method_label, results

@@ -4,7 +4,7 @@ import shutil
 
 import pytest
 
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.pipelines.evaluate import EvalConfig, evaluate
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.memory import MemorySqlConfig, memory_sql

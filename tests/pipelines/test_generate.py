@@ -4,8 +4,9 @@ import shutil
 import pytest
 
 from artibench.datasets.features import episode_features
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar, sha256_file
-from artibench.datasets.store import DataRoot, DatasetExistsError, DatasetStore
+from artibench.datasets.store import DatasetExistsError, DatasetStore
 from artibench.envs.factory import CAMERA_SIZE, CONTROL_FREQ
 from artibench.envs.recorder import RecorderConfig
 from artibench.pipelines.generate import GenerateConfig, generate, require_same_source

@@ -11,7 +11,7 @@ import sys
 import time
 
 from artibench.datasets.catalog import Catalog
-from artibench.datasets.store import DataRoot, read_manifest
+from artibench.datasets.root import DataRoot, read_manifest
 from artibench.pipelines.doctor import DoctorConfig, doctor
 from artibench.pipelines.generate import GenerateConfig, generate
 from tests.conftest import N_POINTS

@@ -8,8 +8,8 @@ import torch
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from artibench.datasets.features import image_key
+from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
-from artibench.datasets.store import DataRoot
 from artibench.pipelines.generate import GenerateConfig, generate
 from tests.conftest import N_POINTS
 

@@ -2,8 +2,8 @@
 
 import pytest
 
+from artibench.datasets.root import DataRoot
 from artibench.datasets.splits import build_manifest
-from artibench.datasets.store import DataRoot
 from artibench.datasets.suite import load_suite
 from artibench.envs.suite_envs import UnsupportedVariation
 from artibench.pipelines.generate import GenerateConfig, generate

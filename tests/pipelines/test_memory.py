@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from artibench.datasets.catalog import MIGRATIONS, SCHEMA_VERSION, Catalog
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.memory_store.bank import MemoryBank
 from artibench.pipelines.generate import GenerateConfig, generate
 from artibench.pipelines.memory import (

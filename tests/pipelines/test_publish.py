@@ -15,7 +15,7 @@ import pytest
 from huggingface_hub import DatasetCard, constants
 
 from artibench.datasets.card import check_card
-from artibench.datasets.store import DataRoot, read_manifest
+from artibench.datasets.root import DataRoot, read_manifest
 from artibench.pipelines.hub import HubError
 from artibench.pipelines.publish import PublishConfig, publish
 from tests.hub_server import LoopbackHub

@@ -7,7 +7,7 @@ from dataclasses import replace
 import av
 import pytest
 
-from artibench.datasets.store import MANIFEST, DataRoot, read_manifest
+from artibench.datasets.root import MANIFEST, DataRoot, read_manifest
 from artibench.datasets.validation import DatasetInvalid, sidecar_frame_count, video_frame_count
 from artibench.pipelines.publish import PublishConfig, publish
 from tests.conftest import tree_digest

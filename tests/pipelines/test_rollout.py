@@ -10,7 +10,8 @@ from lerobot.datasets.lerobot_dataset import LeRobotDataset
 from artibench.agent.controllers import oracle_affordance
 from artibench.datasets import features as F
 from artibench.datasets.lerobot_io import load_dataset
-from artibench.datasets.store import DataRoot, DatasetExistsError
+from artibench.datasets.root import DataRoot
+from artibench.datasets.store import DatasetExistsError
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
 from artibench.models.checkpoint import read_checkpoint_config

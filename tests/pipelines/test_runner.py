@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from artibench.datasets.store import DataRoot, read_manifest
+from artibench.datasets.root import DataRoot, read_manifest
 from artibench.pipelines.experiment import ExperimentError, load_experiment
 from artibench.pipelines.runner import RunConfig, StageResult, plan, run_pipeline, stage_key
 from artibench.pipelines.runs import RunsConfig, runs

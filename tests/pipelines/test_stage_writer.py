@@ -14,7 +14,8 @@ import pytest
 
 from artibench.datasets import features as F
 from artibench.datasets.episode import EpisodeRecord
-from artibench.datasets.store import DataRoot, DatasetStore
+from artibench.datasets.root import DataRoot
+from artibench.datasets.store import DatasetStore
 from artibench.envs.recorder import RecordedEpisode, RecorderConfig, sample_cloud
 from artibench.pipelines.stage_writer import StageWriter, finish_and_stage
 from tests.datasets.test_store import FEATS, NPTS, T, _episode

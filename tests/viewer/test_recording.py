@@ -10,7 +10,7 @@ from pathlib import Path
 import pytest
 import rerun.dataframe as rd
 
-from artibench.datasets.store import DataRoot
+from artibench.datasets.root import DataRoot
 from artibench.pipelines.view import ViewConfig, view
 from artibench.viewer.recording import write_recording
 
