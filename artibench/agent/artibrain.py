@@ -45,18 +45,17 @@ import numpy as np
 
 from artibench.agent.controllers import PolicyController, check_lead_gain, default_lead_gain
 from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
-from artibench.agent.reasoner import REASONERS, SUCCESS, PlanStep, SceneObject, Ungroundable, make_reasoner
-from artibench.agent.registry import APPROACH_TARGETS, DEFAULT_PLACE_OPEN, DEFAULT_RERANK
-from artibench.agent.steps import ApproachStep, ArticulatedStep, RigidStep, ScriptedStep
+from artibench.agent.reasoner import SUCCESS, PlanStep, SceneObject, Ungroundable
+from artibench.agent.reasoners import REASONERS, make_reasoner
+from artibench.agent.segmenters import SEGMENTERS
+from artibench.agent.steps import AgentFailure, ApproachStep, ArticulatedStep, RigidStep, ScriptedStep
 from artibench.agent.trajectory_step import TrajectoryStep
 from artibench.agent.transfer import TransferConfig
 from artibench.agent.verifier import Verifier
 from artibench.datasets.sidecar import SidecarEvent
 from artibench.envs.experts.chain_expert import PART_EXPERTS, part_kind
 from artibench.envs.part_view import (
-    capture_region,
     link_segmentation_id,
-    object_segmentation_ids,
     part_link_of_joint,
     visible_pixels,
 )
@@ -67,25 +66,19 @@ RUNNERS = {"policy": {"open": ArticulatedStep, "close": ArticulatedStep, "pick":
            "approach": {"open": ApproachStep, "close": ApproachStep, "pick": RigidStep, "place": RigidStep},
            "trajectory": {"open": TrajectoryStep, "close": TrajectoryStep, "pick": RigidStep, "place": RigidStep},
            "expert": {"open": ScriptedStep, "close": ScriptedStep, "pick": RigidStep, "place": RigidStep}}
+#: ArtiBrain's sources of articulated motion: every one but ``expert`` runs the policy
+#: (``trajectory`` only where it has no transferred grasp to follow the trajectory from)
 MOTIONS = tuple(RUNNERS)
-
-
-def _sim_segmenter(obs: dict, env, link, camera: str, whole_object: bool) -> dict:
-    """The simulator's segmentation: the part's link (or, ablated, every link of the object)."""
-    ids = object_segmentation_ids(env) if whole_object else {link_segmentation_id(env, link.name)}
-    return {**capture_region(obs, env, ids, camera), "segmentation_ids": sorted(ids)}
-
-
-#: segmenter name → fn(obs, env, part link, camera, whole_object) → {crop, cloud, segmentation_ids}
-SEGMENTERS = {"sim": _sim_segmenter}
-
-
-class AgentFailure(RuntimeError):
-    """The agent cannot act on this episode; ``reason`` is recorded as the failure reason."""
-
-    def __init__(self, reason: str):
-        super().__init__(reason)
-        self.reason = reason
+#: ArtiBrain's motion unless one is named: keyframes to the transferred grasp, then the policy
+DEFAULT_MOTION = "approach"
+#: how far (a fraction of the part's range) ArtiBrain opens a part that a later step puts an item into
+#: (``--place-open``; the condition asks 0.5): the experts open drawers to 0.75, doors and lids to 0.6-0.7
+DEFAULT_PLACE_OPEN = 0.7
+#: how many times ``k`` memory entries ArtiBrain retrieves by embedding before it keeps the ``k`` that
+#: register best onto the part (``--rerank``; 1: the embedding's order alone)
+DEFAULT_RERANK = 1
+#: where the keyframe approach hands over to the policy (``--approach-to``)
+APPROACH_TARGETS = ("grasp", "pre_grasp")
 
 
 @dataclass(frozen=True)
@@ -97,7 +90,7 @@ class ArtiBrainConfig:
     # articulated steps by a keyframe approach then ArtiDiffusion ("approach", the default), by ArtiDiffusion
     # from the start ("policy"), by the keyframe approach then the transferred trajectory itself, no policy
     # ("trajectory", ``trajectory_step.py``), or by the part's scripted expert ("expert", a reference)
-    motion: str = "approach"
+    motion: str = DEFAULT_MOTION
     approach_retract: float = 0.10  # metres the hand backs out of the body before the approach's joint move
     # where the keyframe approach hands over to the policy: at the transferred grasp (the contact; the
     # policy closes the hand and pulls) or 10 cm before it (the policy also does the last approach)

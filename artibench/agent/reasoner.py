@@ -18,7 +18,6 @@ a lexicon does; a hosted VLM is the optional heavier path).
 from __future__ import annotations
 
 import re
-from collections.abc import Callable
 from dataclasses import asdict, dataclass, field
 
 import jsonschema
@@ -275,20 +274,3 @@ def choose_view(target_pixels: dict[str, int]) -> str:
     if not target_pixels or max(target_pixels.values()) <= 0:
         raise ValueError(f"no camera sees the target part (pixels per camera: {target_pixels})")
     return max(target_pixels, key=lambda cam: (target_pixels[cam], -list(target_pixels).index(cam)))
-
-
-def _chat(suite: Suite):
-    from artibench.agent.chat_reasoner import ChatReasoner  # httpx: only when asked for
-
-    return ChatReasoner.for_suite(suite)
-
-
-#: reasoner name → factory(suite) → an object with ``plan(instruction, scene) -> Plan``
-REASONERS: dict[str, Callable[[Suite], object]] = {"rules": RuleReasoner.for_suite, "openai": _chat}
-
-
-def make_reasoner(name: str, suite: Suite):
-    """A reasoner by registry name, with the suite's vocabulary; an unknown name lists the known ones."""
-    if name not in REASONERS:
-        raise ValueError(f"unknown reasoner {name!r}; known: {sorted(REASONERS)}")
-    return REASONERS[name](suite)

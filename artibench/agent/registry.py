@@ -20,6 +20,13 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from artibench.agent.artibrain import (
+    DEFAULT_MOTION,
+    DEFAULT_PLACE_OPEN,
+    DEFAULT_RERANK,
+    ArtiBrainConfig,
+    ArtiBrainController,
+)
 from artibench.agent.controllers import AFFORDANCE_SOURCES, PolicyController, default_lead_gain
 from artibench.datasets.tasks import TaskSpec
 from artibench.envs.recorder import RecorderConfig
@@ -63,7 +70,6 @@ def _policy(ctx: AgentContext, spec: TaskSpec):
 
 
 def _artibrain(ctx: AgentContext, spec: TaskSpec):
-    from artibench.agent.artibrain import ArtiBrainConfig, ArtiBrainController
     from artibench.agent.reasoner import scene_from_variation, scene_of
     from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 
@@ -98,20 +104,6 @@ def _artibrain(ctx: AgentContext, spec: TaskSpec):
 AGENTS: dict[str, Callable[[AgentContext, TaskSpec], object]] = {"expert": _expert, "policy": _policy,
                                                                  "artibrain": _artibrain}
 
-#: artibrain's sources of articulated motion (``agent.artibrain.RUNNERS``): every one but ``expert`` runs the
-#: policy (``trajectory`` only where it has no transferred grasp to follow the trajectory from)
-MOTIONS = ("policy", "approach", "trajectory", "expert")
-#: artibrain's motion unless one is named: keyframes to the transferred grasp, then the policy
-#: (openings 11/16 against 3/16 with the policy alone, docs/BENCHMARKS.md "ArtiBrain with a keyframe approach")
-DEFAULT_MOTION = "approach"
-#: how far (a fraction of the part's range) artibrain opens a part that a later step puts an item into
-#: (``--place-open``; the condition asks 0.5): the experts open drawers to 0.75, doors and lids to 0.6-0.7
-DEFAULT_PLACE_OPEN = 0.7
-#: how many times ``k`` memory entries artibrain retrieves by embedding before it keeps the ``k`` that
-#: register best onto the part (``--rerank``; 1: the embedding's order alone)
-DEFAULT_RERANK = 1
-#: where artibrain's keyframe approach hands over to the policy (``--approach-to``)
-APPROACH_TARGETS = ("grasp", "pre_grasp")
 #: which memory entries an evaluation retrieves: ``run`` the demonstrations and its own verified
 #: rollouts (runs in one data root stay independent: an ablation does not draw on the full agent's
 #: growth), ``all`` every entry of the bank (memory accumulated over evaluations)

@@ -33,6 +33,7 @@ import numpy as np
 import sapien
 
 from artibench.agent.geokeyframe import GeoFailure, door_of, receptacle_of
+from artibench.agent.segmenters import SEGMENTERS
 from artibench.agent.verifier import PREDICATES, part_state
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
 from artibench.envs.experts.chain_expert import open_follow_ups, plan_follow_up
@@ -43,6 +44,14 @@ from artibench.memory_store.bank import MemoryBank
 
 #: the open fraction a wide opening must gain within ``place_open_frames`` to keep going
 PLACE_OPEN_GAIN = 0.01
+
+
+class AgentFailure(RuntimeError):
+    """The agent cannot act on this episode; ``reason`` is recorded as the failure reason."""
+
+    def __init__(self, reason: str):
+        super().__init__(reason)
+        self.reason = reason
 
 
 class _Runner:
@@ -101,7 +110,6 @@ class ArticulatedStep(_Runner):
     """ArtiDiffusion on a transferred affordance; ``brain`` is the ``ArtiBrainController``."""
 
     def start(self, env, obs: dict, t: int) -> None:
-        from artibench.agent.artibrain import SEGMENTERS, AgentFailure
         from artibench.agent.reasoner import choose_view
 
         b, cfg = self.brain, self.brain.cfg
@@ -311,7 +319,6 @@ class ScriptedStep(_Runner):
     """The scene's part expert for an articulated step (a reference: it plans from simulator state)."""
 
     def start(self, env, obs: dict, t: int) -> None:
-        from artibench.agent.artibrain import AgentFailure
         from artibench.envs.registry import EXPERTS
 
         if self.joint != env.target_joint.name:

@@ -102,6 +102,13 @@ def build_manifest(suite: Suite, seed: int, train_episodes: int = 50, test_episo
     return manifest
 
 
+
+def eval_manifest(suite: Suite, split_seed: int, seeds: int, episodes: int) -> Manifest:
+    """The split manifest an evaluation draws from: the standard one (25 test episodes per variation)
+    unless ``seeds × episodes`` (``episodes``: the most any level runs per variation and seed) needs more."""
+    return build_manifest(suite, split_seed, test_episodes=max(25, seeds * episodes))
+
+
 def check_leakage(suite: Suite, manifest: Manifest) -> None:
     """Raise LeakageError naming the first leak: a test novelty present in the training rows."""
     train = manifest.rows_of("train")

@@ -1,7 +1,5 @@
 """The explicit list of ArtiBench environments. Importing this module registers them all."""
 
-from functools import partial
-
 from artibench.envs.tasks.chain import ArtiChainDrawerEnv, ArtiChainHingedEnv
 from artibench.envs.tasks.drawer import ArtiCloseDrawerEnv, ArtiOpenDrawerEnv
 from artibench.envs.tasks.hinged import ArtiCloseHingedEnv, ArtiOpenHingedEnv
@@ -12,92 +10,11 @@ ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv, "ArtiCloseDrawer-v1": ArtiCloseD
         "ArtiChainDrawer-v1": ArtiChainDrawerEnv, "ArtiChainHinged-v1": ArtiChainHingedEnv}
 
 from artibench.envs.experts.chain_expert import ChainExpert  # noqa: E402
-from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig  # noqa: E402
-from artibench.envs.experts.hinge_expert import HingeExpertConfig, HingePushExpert  # noqa: E402
-from artibench.envs.experts.hinge_pull import HingePullConfig, HingePullExpert  # noqa: E402
+from artibench.envs.experts.part_experts import PART_EXPERT_IDS  # noqa: E402
 
 #: expert id (name@version, stored with every demo) → controller factory
 EXPERTS = {
-    "drawer_ik@1": DrawerExpert,
-    # the finger axis fixed (TCP y down): every demo in the same wrist mode, which a policy can
-    # learn; @1 splits demos between two wrist modes by the random initial pose (docs/TRAINING.md)
-    "drawer_ik@2": partial(DrawerExpert, DrawerExpertConfig(finger_axis=-1.0)),
-    # the suite's drawer opening: @2's finger axis, approached 35° downward, the pre-grasp in the
-    # posture nearest the rest pose. @2 held its fixed sign but its IK, seeded at the random pose,
-    # clamped bottom handles at joint 5's limit (bottom@L0 66 %) and split them across it (±2.9 rad);
-    # 35° keeps joint 5 off its limit (bench/suite_experts.py: 100 % on all 12 drawer openings)
-    "drawer_ik@3": partial(DrawerExpert, DrawerExpertConfig(finger_axis=-1.0, approach_pitch_deg=35.0,
-                                                            posture_restarts=16)),
-    # pushes 2 % past home so the drawer seats against its limit; approaches 30° downward, which keeps
-    # joint 6 inside its range for handles near the base (bench/suite_experts.py: 0° 74–86 %,
-    # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
-    "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
-    # the suite's drawer closing: @1 with drawer_ik@3's hand (finger axis down, 35°, the pre-grasp
-    # posture nearest rest): one wrist mode per task (@1 split its demos in two; bench/suite_experts.py)
-    "drawer_close_ik@2": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
-                                                                  finger_axis=-1.0, posture_restarts=16)),
-    # @2 letting go of the handle once the drawer is shut: under novel placements the bottom drawer
-    # was levered back open by the closed fingers on 2 of 50 seeds (47/50 → 49/50, its training
-    # variation 49/50 either way; docs/BENCHMARKS.md)
-    "drawer_close_ik@3": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
-                                                                  finger_axis=-1.0, posture_restarts=16,
-                                                                  release_at_end=True)),
-    "hinge_push@1": HingePushExpert,
-    # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
-    "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),
-    # the suite's lid closing (the laptop): @2 with the finger axis fixed (along world x, the hand
-    # pressing from above), so every demo holds one wrist mode: @2 picked the sign nearest the random
-    # initial hand, joint 7 at the first push -1.0..+2.5 rad over 50 seeds; fixed +1: -1.0..-0.7, -1:
-    # +2.2..+2.5, each 50/50 on train and L0 (bench/suite_experts.py)
-    "hinge_push@4": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, finger_axis=1.0)),
-    # version 2, its move to the pre-push pose routed round the door where the direct move would
-    # strike it (close_cabinet2@L0: 45/50 → see docs/BENCHMARKS.md)
-    "hinge_push@3": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
-    # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
-    # rim stands beyond a straight-down hand's reach)
-    "hinge_push_tilted@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),
-    # a chain's oven door, which the pull leaves 55–60 % open (where the arm passing to the item
-    # and back over the door struck its top edge), pressed down by its outer face to 95 %
-    "hinge_press_open@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, press_open_to=0.95)),
-    "hinge_pull@1": HingePullExpert,
-    # the suite's door and lid opening: the finger axis tilted up and the pre-grasp in the posture
-    # nearest the rest pose, so every demo of a task holds one wrist mode (@1: two, by the random
-    # initial pose; bench/suite_experts.py, docs/BENCHMARKS.md "One wrist mode per opening task")
-    "hinge_pull@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
-    # a chain's lid opening: to 60 % of the range (a lid at 70 % stands so high that taking its tab
-    # again to close it was out of reach: box chain 15/20 → 20/20), and the arc may end from 52 %
-    # where the arm runs out of reach (revolute_open@1 asks for 50 %; the toolbox's 0.40 m lid: 13/20 → 19/20)
-    "hinge_pull_reach@1": partial(HingePullExpert, HingePullConfig(target_fraction=0.6, min_fraction=0.52)),
-    # a chain closes the lid it opened by taking the tab again and swinging it back down its arc,
-    # 3 % into the stop (hinge_push@1 presses lids from above, out of reach once they stand open)
-    "hinge_close_pull@1": partial(HingePullExpert, HingePullConfig(closing=True, target_fraction=-0.03,
-                                                                   min_fraction=0.05)),
-    # a chain's side door (microwave, cabinet): @2's hand (the finger axis toward the free edge, the
-    # approach turned 30° toward it) to 65 % of the range, the arc allowed to end from 55 % (the
-    # pushing expert below shuts it again from there; opened wider, its outer face is out of reach);
-    # the hand turns by half the door's turn along the arc: with a fixed hand the pull dragged the
-    # bar toward one finger and the grasp was lost near 43 % open on 13 of 20 microwave and 20 of
-    # 20 cabinet chains (ManiSkill's is_grasping; bench/suite_experts.py counts it); half: 0 and 6 of 20;
-    # a rigid grasp (all of the turn) left the retreat out of reach (7 and 11 of 20)
-    "hinge_pull_side@1": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
-                                                                  target_fraction=0.65, min_fraction=0.55,
-                                                                  hand_turn=0.5)),
-    # version 2: the arc at 1° per step instead of 2° (at 2°, the 0.70 m cabinet door's load on the
-    # bar left one finger without contact force near half open, and the grasp read lost on 17 of
-    # 50 cabinet chains; at 1°, none of 20); where backing off the handle along the approach axis
-    # leaves the arm's reach (a body standing far aside), backing off turned toward the arm's base
-    # (3 of 20 cabinet chains). docs/BENCHMARKS.md "Side-door chains"
-    "hinge_pull_side@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
-                                                                  target_fraction=0.65, min_fraction=0.55,
-                                                                  hand_turn=0.5, arc_step_deg=1.0,
-                                                                  retreat_home=(0.5, 1.0, 2.0))),
-    # a chain's side door, shut after the item went in: the hand starts inside the opening, so its
-    # move to the door's outer face goes round the free edge, 20 cm beyond it; pressed at 75 % of
-    # the width from the hinge (at 60 % the pre-push pose beside a door 65° open was out of reach
-    # on 3 of 20 cabinet chains), from 6 cm off it (10 cm: out of reach beside an object standing
-    # 0.22 m aside, 5 of 50 microwave chains). docs/BENCHMARKS.md "Side-door chains"
-    "hinge_push_side@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, round_free_edge=0.2,
-                                                                    width_fraction=0.75, pre_distance=0.06)),
+    **PART_EXPERT_IDS,
     # long-horizon chains: the part experts above for open/close, IK keyframes for pick/place
     "chain@1": ChainExpert,
 }

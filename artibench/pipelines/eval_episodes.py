@@ -17,7 +17,8 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from artibench.agent.registry import DEFAULT_PLACE_OPEN, DEFAULT_RERANK, AgentContext, make_agent
+from artibench.agent.artibrain import DEFAULT_PLACE_OPEN, DEFAULT_RERANK
+from artibench.agent.registry import AgentContext, make_agent
 from artibench.datasets.root import DataRoot
 from artibench.datasets.store import DatasetStore
 from artibench.datasets.suite import load_suite

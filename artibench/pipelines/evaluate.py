@@ -29,23 +29,14 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
+from artibench.agent.artibrain import APPROACH_TARGETS, DEFAULT_MOTION, DEFAULT_PLACE_OPEN, DEFAULT_RERANK, MOTIONS
 from artibench.agent.controllers import check_lead_gain, default_lead_gain
-from artibench.agent.registry import (
-    AGENTS,
-    APPROACH_TARGETS,
-    DEFAULT_MOTION,
-    DEFAULT_PLACE_OPEN,
-    DEFAULT_RERANK,
-    MEMORY_SCOPES,
-    MOTIONS,
-    NEEDS_CHECKPOINT,
-    grows_memory,
-)
+from artibench.agent.registry import AGENTS, MEMORY_SCOPES, NEEDS_CHECKPOINT, grows_memory
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.features import LEVELS
 from artibench.datasets.provenance import code_version
 from artibench.datasets.root import DataRoot, default_home, validate_name
-from artibench.datasets.splits import build_manifest, write_manifest
+from artibench.datasets.splits import eval_manifest, write_manifest
 from artibench.datasets.store import DatasetExistsError, DatasetStore
 from artibench.datasets.suite import load_suite
 from artibench.envs.factory import CONTROL_FREQ, DEFAULT_RENDER_BACKEND, check_render_backend
@@ -174,7 +165,7 @@ class EvalConfig:
         bad = [a for a in self.ablate if a not in ABLATIONS]
         if bad:
             raise ValueError(f"--ablate {bad} not in {list(ABLATIONS)}")
-        from artibench.agent.reasoner import REASONERS
+        from artibench.agent.reasoners import REASONERS
 
         if self.reasoner not in REASONERS:
             raise ValueError(f"--reasoner {self.reasoner!r} is not one of {sorted(REASONERS)}")
@@ -207,12 +198,6 @@ class EvalSummary:
         lines += [f"dataset   {self.dataset_path}", f"results   {self.run_dir}/results.md, results.csv, results.png",
                   f"failures  artibench failures --run {self.run_id}"]
         return "\n".join(lines)
-
-
-def eval_manifest(suite, split_seed: int, seeds: int, episodes: int):
-    """The split manifest an evaluation draws from: the standard one (25 test episodes per variation)
-    unless ``seeds × episodes`` (``episodes``: the most any level runs per variation and seed) needs more."""
-    return build_manifest(suite, split_seed, test_episodes=max(25, seeds * episodes))
 
 
 def episodes_by_level(episodes: int, level_episodes: int | None, seeds: int,

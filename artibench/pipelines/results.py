@@ -25,13 +25,13 @@ from pathlib import Path
 import numpy as np
 from scipy import stats as st
 
-from artibench.agent.registry import DEFAULT_MOTION
+from artibench.agent.artibrain import DEFAULT_MOTION
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import LEVELS
 from artibench.datasets.provenance import code_version
 from artibench.datasets.root import DataRoot, default_home
-from artibench.datasets.splits import Manifest
+from artibench.datasets.splits import Manifest, eval_manifest
 from artibench.datasets.suite import load_suite
 from artibench.pipelines.paired import comparisons, comparisons_markdown, default_pairs
 
@@ -293,8 +293,6 @@ def results(cfg: ResultsConfig) -> str:
         KeyError: a run is not an evaluation in the catalog.
         ValueError: the suite file changed since a run (its hash differs): its seeds would not pair.
     """
-    from artibench.pipelines.evaluate import eval_manifest  # evaluate imports this module
-
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
     table, provenance, by_label, conf_of = ResultsTable(), [], {}, {}
     with root.catalog(read_only=True) as catalog:

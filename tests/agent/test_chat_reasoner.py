@@ -8,7 +8,8 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 import pytest
 
 from artibench.agent.chat_reasoner import ChatReasoner
-from artibench.agent.reasoner import RuleReasoner, make_reasoner, scene_from_variation
+from artibench.agent.reasoner import RuleReasoner, scene_from_variation
+from artibench.agent.reasoners import make_reasoner
 from artibench.datasets.suite import load_suite
 
 SUITE = load_suite("artibench-s")

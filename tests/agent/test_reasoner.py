@@ -2,13 +2,8 @@
 
 import pytest
 
-from artibench.agent.reasoner import (
-    Ungroundable,
-    choose_view,
-    make_reasoner,
-    scene_from_variation,
-    validate_plan,
-)
+from artibench.agent.reasoner import Ungroundable, choose_view, scene_from_variation, validate_plan
+from artibench.agent.reasoners import make_reasoner
 from artibench.datasets.suite import load_suite
 
 SUITE = load_suite("artibench-s")

@@ -68,7 +68,7 @@ def test_sql_is_read_only(two_cabinets):
         assert MemoryBank(c).count() == 3
 
 
-ESCAPES = {  # each an exfiltration or write path of a plain read-only connection (README: memory sql)
+ESCAPES = {  # each an exfiltration or write path of a plain read-only connection (docs/MEMORY.md: memory sql)
     "a system file": ("SELECT * FROM read_text('/etc/passwd')", "reads files only under"),
     "a csv outside": ("SELECT * FROM read_csv('/etc/passwd')", "reads files only under"),
     "a home directory": ("SELECT * FROM glob('~/*')", "reads files only under"),

@@ -25,6 +25,7 @@ import numpy as np
 import sapien
 
 from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.part_experts import PART_EXPERT_IDS
 from artibench.envs.experts.pick_place import PickPlaceConfig, PickPlacePlanner, Segment, off_handle
 
 #: (object kind, primitive) → expert id of an articulated step
@@ -63,8 +64,6 @@ def open_follow_ups(env) -> list[str]:
 def plan_follow_up(env, planner: PickPlacePlanner, what: str) -> Segment:
     """The segment of one of ``open_follow_ups``, planned from the current state (``planner``
     bound to ``env``). Raises ``ExpertFailure``."""
-    from artibench.envs.registry import EXPERTS  # the registry imports this module
-
     seg = Segment()
     if what == "release":
         planner.release(seg, off_handle(env))
@@ -72,7 +71,7 @@ def plan_follow_up(env, planner: PickPlacePlanner, what: str) -> Segment:
     if what == ROUND_EDGE:
         planner.round_door_edge(seg, env)
         return seg
-    expert = EXPERTS[what]()
+    expert = PART_EXPERT_IDS[what]()
     expert.reset(env)
     seg.rows.extend(np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions)
     seg.phases.update({f"press_{k}": v for k, v in expert.current_plan.phases.items()})
@@ -129,13 +128,11 @@ class ChainExpert:
                            "start": start, "end": len(self.actions) - 1, "verdict": None})
 
     def _plan(self, k: int) -> None:
-        from artibench.envs.registry import EXPERTS  # the registry imports this module
-
         env, primitive = self.env, self.env.chain_steps[k]
         seg = Segment()
         if primitive in ("open", "close"):
             # a part step starts with the hand free: first in the chain, or after a place's retreat
-            expert = EXPERTS[PART_EXPERTS[(self._kind(), primitive)]]()
+            expert = PART_EXPERT_IDS[PART_EXPERTS[(self._kind(), primitive)]]()
             try:
                 expert.reset(env)
             except ExpertFailure as exc:
