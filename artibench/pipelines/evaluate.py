@@ -20,7 +20,6 @@ from __future__ import annotations
 import contextlib
 import json
 import math
-import os
 from collections import Counter
 from collections.abc import Mapping
 from dataclasses import asdict, dataclass, field, fields
@@ -50,6 +49,7 @@ from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
 from artibench.pipelines.results import ResultsTable, method_label, results_for_run, write_results
 from artibench.pipelines.runs import settings_diff, stored_run_config
 from artibench.pipelines.stage_writer import drain_background_writer
+from artibench.pipelines.tracked_run import WandbSpec, check_wandb_mode, tracked_run
 
 #: EvalConfig fields that only --agent artibrain takes (an experiment passes them to its artibrain run only)
 ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open", "rerank")
@@ -118,7 +118,7 @@ class EvalConfig:
     # reads; every frame's state, action and simulator state are stored, and `view`/`failures` render the rest
     # again from them) | all (every frame rendered, stored as videos and clouds). Outcomes are the same
     pictures: str = "observed"
-    wandb_mode: str = "offline"  # offline | online | disabled
+    wandb_mode: str | None = None  # offline | online | disabled; default: $WANDB_MODE, else offline
     wandb_project: str = "artibench"
     progress: bool = True
 
@@ -169,8 +169,7 @@ class EvalConfig:
 
         if self.reasoner not in REASONERS:
             raise ValueError(f"--reasoner {self.reasoner!r} is not one of {sorted(REASONERS)}")
-        if self.wandb_mode not in ("offline", "online", "disabled"):
-            raise ValueError(f"EvalConfig.wandb_mode={self.wandb_mode!r} is not offline | online | disabled")
+        check_wandb_mode("EvalConfig", self.wandb_mode)
         if self.run_id is not None:
             validate_name(f"eval/{self.run_id.lower()}")
         load_suite(self.suite)  # names the file and field of a bad suite before anything is written
@@ -273,16 +272,6 @@ def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ..
     return tuple(lv for lv in LEVELS if lv in set(stored.get("levels", ())) | set(cfg.levels)), codes
 
 
-def _start_wandb(cfg: EvalConfig, run_id: str, run_dir: Path):
-    if cfg.wandb_mode == "disabled":
-        return None
-    import wandb
-
-    os.environ.setdefault("WANDB_SILENT", "true")
-    return wandb.init(project=cfg.wandb_project, id=run_id, name=run_id, dir=str(run_dir), mode=cfg.wandb_mode,
-                      job_type="eval", config=json.loads(json.dumps(asdict(cfg), default=str)), resume="allow")
-
-
 def evaluate(cfg: EvalConfig) -> EvalSummary:
     """Run every missing episode, store it, commit, then write the results and log them."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
@@ -311,16 +300,14 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
               "manifest": str(manifest_path), "manifest_sha256": manifest.sha256, "episodes_per_level": per_level,
               "suite_sha256": manifest.suite_sha256, "unsupported": unsupported}
     (run_dir / "eval_config.json").write_text(json.dumps(config, indent=2))
-    wb = _start_wandb(cfg, run_id, run_dir)
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
                        recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
                        cfg.memory_scope, cfg.place_open, cfg.rerank, cfg.lead_gain, cfg.render_backend,
                        cfg.pictures)
     new, wins, memory_added = 0, 0, 0
-    with store:
-        with root.catalog() as catalog:  # held only around writes: the agent and other readers open it meanwhile
-            catalog.start_run(run_id, "eval", json.dumps(config), str(run_dir.relative_to(home)))
+    tracking = WandbSpec(cfg.wandb_project, cfg.wandb_mode, "eval", run_dir, asdict(cfg))
+    with store, tracked_run(root, run_id, "eval", config, str(run_dir.relative_to(home)), tracking) as run:
         known = store.known_uids()
         todo = [j for j in jobs if episode_uid(j[0].env_id, j[0].variation, j[2], "rollout", run_id) not in known]
         todo = gate_variations(todo, unsupported)
@@ -329,7 +316,6 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
         chunks = [EvalChunk(setup, tuple((spec, seed) for spec, _k, seed in c), behind)
                   for c in chunked(todo, key=lambda j: j[0].variation, size=CHUNK_EPISODES)]
-        status = "failed"
         bar = tqdm(total=len(todo), desc=f"eval {cfg.agent}", unit="ep", disable=not cfg.progress)
         try:
             for _, outcomes in EXECUTORS[cfg.executor](evaluate_chunk, chunks, workers, address=cfg.ray_address):
@@ -338,10 +324,6 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 bar.update(len(outcomes))
                 bar.set_postfix(success=f"{wins}/{new}")
             drain_background_writer()  # every episode staged (or its error raised) before the merge
-            status = "finished"
-        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
-            status = "killed"
-            raise
         finally:
             if behind:  # what the writer holds is staged before the merge, and none lands after it
                 with contextlib.suppress(Exception):
@@ -358,13 +340,11 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
                 # verified articulated successes join the memory (idempotent)
                 if grows_memory(cfg.agent, cfg.motion):
                     memory_added = len(ingest(catalog, root, records, make_embedder(DEFAULT_EMBEDDER)))
-                table = results_for_run(records, manifest, cfg.seeds, per_level,
-                                        label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=levels)
-                catalog.finish_run(run_id, status, {**table.metrics(), "not_simulated": sorted(set(unsupported))})
-    write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
-    if wb is not None:
-        wb.log(table.metrics())
-        wb.summary.update(table.metrics())
-        wb.finish()
+            table = results_for_run(records, manifest, cfg.seeds, per_level,
+                                    label=method_label(cfg.agent, cfg.motion, cfg.ablate), levels=levels)
+            run.metrics = {**table.metrics(), "not_simulated": sorted(set(unsupported))}
+        write_results(table, run_dir, title=f"{run_id} ({cfg.agent}, {cfg.suite}, split seed {cfg.split_seed})")
+        if run.wandb is not None:
+            run.wandb.log(table.metrics())
     return EvalSummary(run_id, run_dir, store.link, table, len(records), new, sorted(set(unsupported)), memory_added,
                        workers)

@@ -42,6 +42,7 @@ from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, si
 from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
 from artibench.pipelines.runs import settings_diff
 from artibench.pipelines.stage_writer import drain_background_writer
+from artibench.pipelines.tracked_run import tracked_run
 
 #: episodes per worker call: small, so a worker's progress shows and a killed worker loses little
 CHUNK_EPISODES = 2
@@ -293,10 +294,9 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
 
     started = time.time()
     run_id = f"generate-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
-    with store:
-        with root.catalog() as catalog:  # held only around writes: readers elsewhere may open it meanwhile
-            catalog.start_run(run_id, "generate", json.dumps(asdict(cfg), default=str))
-            if store.link.is_symlink():  # heal a run killed between its swap and its catalog sync
+    with store, tracked_run(root, run_id, "generate", asdict(cfg)):
+        if store.link.is_symlink():  # heal a run killed between its swap and its catalog sync
+            with root.catalog() as catalog:
                 catalog.sync_dataset(cfg.dataset, str(store.link.relative_to(home)), store.link.resolve().name,
                                      store.manifest())
         if cfg.overwrite:
@@ -321,7 +321,6 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
             # after the commit, so memory only ever points at committed episodes; idempotent, so a
             # run killed before this line is healed by the next one
             added = ingest(catalog, root, store.manifest(), make_embedder(cfg.embedder))
-            catalog.finish_run(run_id, "finished")
     return GenerateSummary(
         dataset=cfg.dataset, dataset_path=store.link, catalog_path=root.catalog_path,
         attempted=sum(n for n, _ in per_var.values()), succeeded=succeeded, skipped=len(jobs) - len(todo),

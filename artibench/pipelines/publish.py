@@ -42,6 +42,7 @@ from artibench.datasets.splits import build_manifest, manifest_dirname
 from artibench.datasets.suite import load_suite
 from artibench.datasets.validation import validate_dataset
 from artibench.pipelines.hub import endpoint, folder_limits, require_token, upload_dataset
+from artibench.pipelines.tracked_run import tracked_run
 
 LARGE_FOLDER_FILES = 2_000  # ``--large-folder auto`` switches to upload_large_folder above this many files
 
@@ -393,21 +394,14 @@ def publish(cfg: PublishConfig) -> PublishSummary:
 
     large = cfg.large_folder == "always" or (cfg.large_folder == "auto" and n_files > LARGE_FOLDER_FILES)
     run_id = f"publish-{cfg.repo_id.replace('/', '__')}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"
-    with root.catalog() as c:
-        c.start_run(run_id, "publish", json.dumps(asdict(cfg), default=str), str(staged.relative_to(root.path)))
-    try:
+    with tracked_run(root, run_id, "publish", asdict(cfg), str(staged.relative_to(root.path))) as run:
         up = upload_dataset(staged, cfg.repo_id, cfg.private, large, CODEBASE_VERSION if kind == "dataset" else None,
                             f"ArtiBench: publish {source} ({version})", cfg.retries, cfg.retry_wait,
                             log=lambda m: tqdm.write(m))
-    except BaseException:
         with root.catalog() as c:
-            c.finish_run(run_id, "failed")
-        raise
-    with root.catalog() as c:
-        c.record_publication({"repo_id": cfg.repo_id, "endpoint": endpoint(), "kind": kind, "source": source,
-                              "source_version": version, "commit_oid": up.commit_oid, "tag": up.tag,
-                              "files": n_files, "bytes": n_bytes,
-                              "card_sha256": sha256_file(staged / "README.md"), "code_version": code_version()})
-        c.finish_run(run_id, "finished", {"files": n_files, "bytes": n_bytes, "commit": up.commit_oid,
-                                          "retries": up.retries})
+            c.record_publication({"repo_id": cfg.repo_id, "endpoint": endpoint(), "kind": kind, "source": source,
+                                  "source_version": version, "commit_oid": up.commit_oid, "tag": up.tag,
+                                  "files": n_files, "bytes": n_bytes,
+                                  "card_sha256": sha256_file(staged / "README.md"), "code_version": code_version()})
+        run.metrics = {"files": n_files, "bytes": n_bytes, "commit": up.commit_oid, "retries": up.retries}
     return replace(summary, url=up.url, commit=up.commit_oid, tag=up.tag, method=up.method, retries=up.retries)

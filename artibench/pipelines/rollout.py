@@ -48,6 +48,7 @@ from artibench.models.checkpoint import load_policy, read_checkpoint_config, res
 from artibench.pipelines.episodes import make_record, sidecar_metadata
 from artibench.pipelines.runs import settings_diff, stored_run_config
 from artibench.pipelines.stage_writer import background_writer, drain_background_writer
+from artibench.pipelines.tracked_run import tracked_run
 
 #: held-out seeds start here by default: generation uses seeds 0 … episodes-1
 HELD_OUT_SEED = 100_000
@@ -191,14 +192,11 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
     seeds = range(cfg.seed_start, cfg.seed_start + cfg.episodes)
     meta = {"checkpoint": str(ckpt), "affordance": cfg.affordance, "sampler": cfg.sampler, "lead_gain": cfg.lead_gain}
     rows = []
-    with store:
-        with root.catalog() as catalog:  # held only around writes, not while the policy runs
-            catalog.start_run(run_id, "rollout", json.dumps({**asdict(cfg), **meta, "train_run": train_run},
-                                                            default=str), str(store.link.relative_to(home)))
+    config = {**asdict(cfg), **meta, "train_run": train_run}
+    with store, tracked_run(root, run_id, "rollout", config, str(store.link.relative_to(home))) as run:
         known = store.known_uids()
         env = make_env(spec, render_backend=cfg.render_backend)
         behind = replace(recorder, defer_clouds=True)  # the clouds are sampled in the writer
-        status = "failed"
         try:
             for seed in tqdm(seeds, desc=f"rollout {cfg.task}", unit="ep", disable=not cfg.progress):
                 if episode_uid(spec.env_id, spec.variation, seed, "rollout", run_id) in known:
@@ -214,10 +212,6 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
                 # staged by the writer process while the next episode runs (``stage_writer``)
                 background_writer().submit(store, record, ep, ep.num_frames > 0, behind)
             drain_background_writer()
-            status = "finished"
-        except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
-            status = "killed"
-            raise
         finally:
             with contextlib.suppress(Exception):  # staged before the merge; none lands after it
                 drain_background_writer()
@@ -228,12 +222,11 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
                 if pending is not None:
                     store.install(pending, catalog)
                 records = store.manifest()  # the run's episodes: this call's seeds and any a resume kept
-                rows = [{"seed": r.seed, "success": r.success, "failure_reason": r.failure_reason,
-                         "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid}
-                        for r in records if r.seed in seeds]
-                wins = sum(r.success for r in records)
-                catalog.finish_run(run_id, status, {"episodes": len(records), "successes": wins,
-                                                    "success_rate": wins / max(len(records), 1)})
+            rows = [{"seed": r.seed, "success": r.success, "failure_reason": r.failure_reason,
+                     "failed_step": r.failed_step, "frames": r.frames, "uid": r.uid}
+                    for r in records if r.seed in seeds]
+            wins = sum(r.success for r in records)
+            run.metrics = {"episodes": len(records), "successes": wins, "success_rate": wins / max(len(records), 1)}
     out = ckpt.parent.parent / "rollouts" / f"{cfg.task}-{seeds[0]}-{seeds[-1]}.jsonl"
     out.parent.mkdir(parents=True, exist_ok=True)
     write_bytes_atomic(out, "".join(json.dumps({**r, **meta, "run_id": run_id}) + "\n" for r in rows).encode())

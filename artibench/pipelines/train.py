@@ -23,7 +23,6 @@ LR-scheduler state. Steps after the last checkpoint are redone (at most ``save_e
 from __future__ import annotations
 
 import json
-import os
 import time
 from dataclasses import asdict, dataclass, field
 from datetime import UTC, datetime
@@ -41,8 +40,7 @@ from artibench.models.artidiffusion.configuration import POLICIES, PRESETS, Arti
 from artibench.models.checkpoint import load_train_state, resolve_checkpoint, save_checkpoint
 from artibench.models.policy_dataset import PolicyDataset, SampleCache
 from artibench.pipelines.sampling import EpochSampler, parse_oversample, sample_repeats
-
-WANDB_MODES = ("offline", "online", "disabled")
+from artibench.pipelines.tracked_run import WandbSpec, check_wandb_mode, tracked_run
 
 
 @dataclass
@@ -106,8 +104,7 @@ class TrainConfig:
             raise ValueError(f"TrainConfig.lr must be > 0, got {self.lr!r}")
         if self.weight_decay < 0:
             raise ValueError(f"TrainConfig.weight_decay must be >= 0, got {self.weight_decay!r}")
-        if self.wandb_mode is not None and self.wandb_mode not in WANDB_MODES:
-            raise ValueError(f"TrainConfig.wandb_mode={self.wandb_mode!r} is not one of {list(WANDB_MODES)}")
+        check_wandb_mode("TrainConfig", self.wandb_mode)
         if self.resume and not self.run_id:
             raise ValueError("--resume needs --run-id (the run to continue)")
         if self.run_id is not None:
@@ -235,18 +232,6 @@ def _save_averaged(ckpt_root: Path, policy: torch.nn.Module, ema, step: int, tra
         ema.restore(params)
 
 
-def _start_wandb(cfg: TrainConfig, run_id: str, run_dir: Path, full_config: dict):
-    mode = cfg.wandb_mode or os.environ.get("WANDB_MODE") or "offline"
-    if mode == "disabled":
-        return None
-    import wandb
-
-    # never let W&B reach for the network in offline mode, nor print its banner over the bar
-    os.environ.setdefault("WANDB_SILENT", "true")
-    return wandb.init(project=cfg.wandb_project, id=run_id, name=run_id, dir=str(run_dir), mode=mode,
-                      job_type="train", config=full_config, resume="allow")
-
-
 def _truncate_metrics(path: Path, after_step: int) -> None:
     """Drop metric lines past ``after_step`` (a resumed run redoes them)."""
     if not path.is_file():
@@ -330,70 +315,61 @@ def train(cfg: TrainConfig) -> TrainSummary:
     write_bytes_atomic(stored_path, json.dumps(full_config, indent=2).encode())
     metrics_path = run_dir / "metrics.jsonl"
     _truncate_metrics(metrics_path, start)
-    with root.catalog() as catalog:
-        catalog.start_run(run_id, "train", json.dumps(full_config), str(run_dir.relative_to(home)))
-    wb = _start_wandb(cfg, run_id, run_dir, full_config)
-
-    if cache is not None:
-        loader = cache.batches(sampler, cfg.batch_size)
-    else:
-        loader = DataLoader(data, batch_size=cfg.batch_size, sampler=sampler, num_workers=cfg.num_workers,
-                            drop_last=True, persistent_workers=cfg.num_workers > 0,
-                            prefetch_factor=4 if cfg.num_workers else None)
-    meta = {"run_id": run_id, "dataset": cfg.dataset, "dataset_dir": full_config["dataset_dir"],
-            "cloud_points": data.cloud_points}
-    policy.train()
-    started, loss_value, t_log, n_log = time.time(), float("nan"), time.time(), 0
-    step, status = start, "failed"
-    bar = tqdm(total=cfg.steps, initial=start, desc=f"train {cfg.policy}", unit="step", disable=not cfg.progress)
-    try:
-        batches = iter(loader)
-        with open(metrics_path, "a") as mf:
-            while step < cfg.steps:
-                batch = _to_device(next(batches), cfg.device)
-                gen = torch.Generator(device=cfg.device).manual_seed(cfg.seed * 1_000_003 + step)
-                loss = policy.compute_loss(batch, generator=gen)
-                optimizer.zero_grad(set_to_none=True)
-                loss.backward()
-                torch.nn.utils.clip_grad_norm_(policy.parameters(), 10.0)
-                optimizer.step()
-                lr_sched.step()
-                if ema is not None:
-                    ema.step(policy.parameters())
-                step += 1
-                n_log += cfg.batch_size
-                loss_value = float(loss.detach())
-                bar.update(1)
-                if step % cfg.log_every == 0 or step == cfg.steps:
-                    rate = n_log / max(time.time() - t_log, 1e-9)
-                    row = {"step": step, "loss": loss_value, "lr": lr_sched.get_last_lr()[0], "samples_per_s": rate}
-                    mf.write(json.dumps(row) + "\n")
-                    mf.flush()
-                    if wb is not None:
-                        wb.log({"train/loss": loss_value, "train/lr": row["lr"], "train/samples_per_s": rate},
-                               step=step)
-                    bar.set_postfix(loss=f"{loss_value:.4f}")
-                    t_log, n_log = time.time(), 0
-                if step % cfg.save_every == 0 or step == cfg.steps:
-                    train_state = {"optimizer": optimizer.state_dict(), "lr_scheduler": lr_sched.state_dict()}
-                    if ema is None:
-                        save_checkpoint(ckpt_root, policy, step, train_state, meta)
-                    else:
-                        _save_averaged(ckpt_root, policy, ema, step, train_state, meta)
-        status = "finished"
-    except KeyboardInterrupt:  # Ctrl-C, or SIGTERM through the CLI
-        status = "killed"
-        raise
-    finally:
-        bar.close()
-        seconds = time.time() - started
-        metrics = {"final_loss": loss_value, "steps": step, "start_step": start,
-                   "samples_per_s": (step - start) * cfg.batch_size / max(seconds, 1e-9)}
-        if wb is not None:
-            wb.summary.update({"final_loss": loss_value, "steps": step})
-            wb.finish(exit_code=0 if status == "finished" else 1)
-        with root.catalog() as catalog:
-            catalog.finish_run(run_id, status, metrics)
+    tracking = WandbSpec(cfg.wandb_project, cfg.wandb_mode, "train", run_dir, full_config)
+    with tracked_run(root, run_id, "train", full_config, str(run_dir.relative_to(home)), tracking) as run:
+        wb = run.wandb
+        if cache is not None:
+            loader = cache.batches(sampler, cfg.batch_size)
+        else:
+            loader = DataLoader(data, batch_size=cfg.batch_size, sampler=sampler, num_workers=cfg.num_workers,
+                                drop_last=True, persistent_workers=cfg.num_workers > 0,
+                                prefetch_factor=4 if cfg.num_workers else None)
+        meta = {"run_id": run_id, "dataset": cfg.dataset, "dataset_dir": full_config["dataset_dir"],
+                "cloud_points": data.cloud_points}
+        policy.train()
+        started, loss_value, t_log, n_log = time.time(), float("nan"), time.time(), 0
+        step = start
+        bar = tqdm(total=cfg.steps, initial=start, desc=f"train {cfg.policy}", unit="step", disable=not cfg.progress)
+        try:
+            batches = iter(loader)
+            with open(metrics_path, "a") as mf:
+                while step < cfg.steps:
+                    batch = _to_device(next(batches), cfg.device)
+                    gen = torch.Generator(device=cfg.device).manual_seed(cfg.seed * 1_000_003 + step)
+                    loss = policy.compute_loss(batch, generator=gen)
+                    optimizer.zero_grad(set_to_none=True)
+                    loss.backward()
+                    torch.nn.utils.clip_grad_norm_(policy.parameters(), 10.0)
+                    optimizer.step()
+                    lr_sched.step()
+                    if ema is not None:
+                        ema.step(policy.parameters())
+                    step += 1
+                    n_log += cfg.batch_size
+                    loss_value = float(loss.detach())
+                    bar.update(1)
+                    if step % cfg.log_every == 0 or step == cfg.steps:
+                        rate = n_log / max(time.time() - t_log, 1e-9)
+                        row = {"step": step, "loss": loss_value, "lr": lr_sched.get_last_lr()[0],
+                               "samples_per_s": rate}
+                        mf.write(json.dumps(row) + "\n")
+                        mf.flush()
+                        if wb is not None:
+                            wb.log({"train/loss": loss_value, "train/lr": row["lr"], "train/samples_per_s": rate},
+                                   step=step)
+                        bar.set_postfix(loss=f"{loss_value:.4f}")
+                        t_log, n_log = time.time(), 0
+                    if step % cfg.save_every == 0 or step == cfg.steps:
+                        train_state = {"optimizer": optimizer.state_dict(), "lr_scheduler": lr_sched.state_dict()}
+                        if ema is None:
+                            save_checkpoint(ckpt_root, policy, step, train_state, meta)
+                        else:
+                            _save_averaged(ckpt_root, policy, ema, step, train_state, meta)
+        finally:
+            bar.close()
+            seconds = time.time() - started
+            run.metrics = metrics = {"final_loss": loss_value, "steps": step, "start_step": start,
+                                     "samples_per_s": (step - start) * cfg.batch_size / max(seconds, 1e-9)}
     plot_loss(metrics_path, run_dir / "loss.png", f"{run_id} ({cfg.policy} on {cfg.dataset})")
     wandb_dir = None
     if wb is not None:
