@@ -150,6 +150,33 @@ _OPEN_WORDS = ("open", "out", "lift", "raise")
 _PUSH_WORDS = ("push", "in")  # "push the drawer", "slide it in"
 
 
+#: what this parser does not understand and must not guess at: an instruction that uses one is
+#: refused, naming what it found and the candidates, instead of planned on the words it does know
+#: ("pull out the 2nd drawer from the top" would otherwise open the top drawer). Each entry:
+#: (pattern over the normalised text, what the refusal says)
+_NOT_UNDERSTOOD = (
+    (re.compile(r" (?:then|afterwards|after that|again|before|next|finally|once) "),
+     "a sequence of motions is not understood (one motion, or one item put away, per instruction)"),
+    (re.compile(r" (?:not|don t|dont|never|leave|except|without|instead|but) "),
+     "what not to do is not understood; say only what to do"),
+    (re.compile(r" (?:whichever|which is|that is|that s|already|currently|still|is open|is closed) "),
+     "the parts' state is not given to this reasoner"),
+    (re.compile(r" (?:\d+(?:st|nd|rd|th)|first|second|third|fourth|fifth|last|two|three|four) "
+                r"| from the (?:top|bottom|left|right) "),
+     "counting or ordering parts is not understood"),
+    (re.compile(r" one | the other | (?:it|that|this) (?:too|also|as well) "),
+     "a reference to another part is not understood"),
+)
+
+
+def _not_understood(instruction: str, text: str, target: SceneObject) -> None:
+    """Refuse what ``_NOT_UNDERSTOOD`` names, with the target's parts as the question's candidates."""
+    for pattern, why in _NOT_UNDERSTOOD:
+        if m := pattern.search(text):
+            raise Ungroundable(instruction, f"{why} ({m.group(0).strip()!r}); which part of the {target.id}: "
+                                            f"{', '.join(target.parts)}?")
+
+
 def _normalise(text: str) -> str:
     text = text.lower().replace("'s", " ")
     return " " + re.sub(r"[^a-z0-9 ]+", " ", text).strip() + " "
@@ -190,6 +217,7 @@ class RuleReasoner:
         if item is not None:
             text = text.replace(f" {_mentions(text, item.nouns)} ", " ", 1)
         target = self._object(instruction, text, containers)
+        _not_understood(instruction, text, target)
         part = self._part(instruction, text, target)
         if item is not None:
             if not any(_has(text, v) for v in _PUT_VERBS):
@@ -252,6 +280,8 @@ class RuleReasoner:
 
     @staticmethod
     def _primitive(instruction: str, text: str, target: SceneObject) -> str:
+        if any(_has(text, w) for w in _CLOSE_WORDS) and any(_has(text, w) for w in ("open", "lift", "raise")):
+            raise Ungroundable(instruction, "it asks to open and to close: one motion per instruction, which one?")
         if any(_has(text, w) for w in _CLOSE_WORDS):
             return "close"
         if any(_has(text, w) for w in _OPEN_WORDS) or _has(text, "flip"):

@@ -89,3 +89,28 @@ def test_the_view_that_sees_most_of_the_target_is_chosen():
     assert choose_view({"front": 300, "wrist": 300}) == "front"
     with pytest.raises(ValueError, match="no camera sees the target part"):
         choose_view({"front": 0, "wrist": 0})
+
+
+#: instructions the parser used to plan on the words it knew, silently wrong (issue 55): each is
+#: now refused with what it did not understand and the candidates
+SILENT_WRONG = {  # instruction → (what the refusal says, the words it found)
+    "Pull out the 2nd drawer from the top": ("counting or ordering parts is not understood", "'2nd'"),
+    "Open the drawer that is third from the top": ("the parts' state is not given", "'that is'"),
+    "Open the bottom drawer and after that close it": ("a sequence of motions is not understood", "'after that'"),
+    "Open the bottom drawer, then the top one": ("a sequence of motions is not understood", "'then'"),
+    "Leave the middle drawer alone and open the top one": ("what not to do is not understood", "'leave'"),
+    "Close the drawer that is open": ("the parts' state is not given to this reasoner", "'that is'"),
+    "Open the lowest drawer from the left": ("counting or ordering parts is not understood", "'from the left'"),
+    "Open and close the top drawer": ("it asks to open and to close", "which one?"),
+    "Open the top drawer and the other one": ("a reference to another part is not understood", "'the other'"),
+}
+
+
+@pytest.mark.parametrize("text", list(SILENT_WRONG))
+def test_what_the_parser_does_not_understand_is_refused_not_guessed(text):
+    drawer = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    with pytest.raises(Ungroundable) as err:
+        REASONER.plan(text, drawer)
+    why, found = SILENT_WRONG[text]
+    assert why in str(err.value) and found in str(err.value)
+    assert "top, middle, bottom" in str(err.value) or "one motion per instruction" in str(err.value)
