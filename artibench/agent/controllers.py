@@ -35,11 +35,9 @@ AFFORDANCE_SOURCES: dict[str, Callable] = {"oracle": oracle_affordance}
 
 #: How far past the policy's arm targets the controller commands, from the current joints. The
 #: demonstrations' joint targets lead the arm by the PD controller's lag (a median 0.15 rad while it
-#: moves), and every trained policy measured under-predicts that lead by 11–20 % (docs/BENCHMARKS.md,
-#: "Relative actions"): it approaches too slowly and closes the gripper short of the handle. 1.2 ≈
-#: 1 / 0.85 restores it; the default checkpoints then opened 24 of 36 unseen scenes of the training
-#: variations against 18, and 18 of 32 held-out L0/L2 parts against 14 (docs/BENCHMARKS.md, "A lead
-#: gain on the arm's targets").
+#: moves), and a trained policy under-predicts that lead: it approaches too slowly and closes the
+#: gripper short of the handle. 1.2 ≈ 1 / 0.85 restores the demonstrations' lead (the measurements:
+#: docs/BENCHMARKS.md, "Relative actions" and "A lead gain on the arm's targets").
 DEFAULT_LEAD_GAIN = 1.2
 #: the gains a controller accepts: above 0 (0 would freeze the arm), at most 3 (beyond any measured use)
 LEAD_GAIN_RANGE = (0.0, 3.0)

@@ -119,8 +119,8 @@ def make_record(spec: TaskSpec, seed: int, ep, *, dataset: str, source: str, run
 def sidecar_metadata(spec, seed: int, fps: int, run_id: str, uid: str, controller: str, *, renderer: str
                      ) -> dict[str, str]:
     """The sidecar's ``episode`` metadata record: the episode's identity, readable without the catalog,
-    and the renderer its pictures came from (``envs.factory.renderer_of``; absent before 2026-12-22,
-    when every episode was rendered on the CPU)."""
+    and the renderer its pictures came from (``envs.factory.renderer_of``; absent from
+    episodes stored before the GPU renderer existed, which were all rendered on the CPU)."""
     return {
         "uid": uid, "task": spec.task,
         "variation": spec.variation, "level": spec.level, "seed": str(seed), "env_id": spec.env_id,

@@ -95,8 +95,8 @@ class EvalConfig:
     checkpoint: Path | None = None  # for --agent policy: a run or checkpoint directory
     affordance: str = "oracle"  # where a policy-alone run's affordance comes from
     # a policy's executed arm targets are q + lead_gain · (target − q) from the frame's joints q (1: as
-    # predicted, as every run before 2026-12-21); None: agent.controllers.DEFAULT_LEAD_GAIN for --agent policy,
-    # 1 for artibrain, whose policy motion is measured at 1 only
+    # predicted, which a run stored without the setting used); None: agent.controllers.DEFAULT_LEAD_GAIN
+    # for --agent policy, 1 for artibrain, whose policy motion was tuned at 1
     lead_gain: float | None = None
     # every episode's frame budget, the same for every agent (the expert's included): after it the episode ends,
     # failed unless its predicate holds. None: its env's max_episode_steps (200 for a part, 800 for a chain)

@@ -29,9 +29,8 @@ PART_EXPERT_IDS = {
     # posture nearest rest): one wrist mode per task (@1 split its demos in two; bench/suite_experts.py)
     "drawer_close_ik@2": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16)),
-    # @2 letting go of the handle once the drawer is shut: under novel placements the bottom drawer
-    # was levered back open by the closed fingers on 2 of 50 seeds (47/50 → 49/50, its training
-    # variation 49/50 either way; docs/BENCHMARKS.md)
+    # @2 letting go of the handle once the drawer is shut: the closed fingers could lever a bottom
+    # drawer back open (docs/BENCHMARKS.md)
     "drawer_close_ik@3": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16,
                                                                   release_at_end=True)),
@@ -39,12 +38,11 @@ PART_EXPERT_IDS = {
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
     "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),
     # the suite's lid closing (the laptop): @2 with the finger axis fixed (along world x, the hand
-    # pressing from above), so every demo holds one wrist mode: @2 picked the sign nearest the random
-    # initial hand, joint 7 at the first push -1.0..+2.5 rad over 50 seeds; fixed +1: -1.0..-0.7, -1:
-    # +2.2..+2.5, each 50/50 on train and L0 (bench/suite_experts.py)
+    # pressing from above), so every demo holds one wrist mode (@2 picked the sign nearest the random
+    # initial hand, which split the demos in two; bench/suite_experts.py)
     "hinge_push@4": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, finger_axis=1.0)),
     # version 2, its move to the pre-push pose routed round the door where the direct move would
-    # strike it (close_cabinet2@L0: 45/50 → see docs/BENCHMARKS.md)
+    # strike it and swing the door open (docs/BENCHMARKS.md)
     "hinge_push@3": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
     # rim stands beyond a straight-down hand's reach)
@@ -57,9 +55,9 @@ PART_EXPERT_IDS = {
     # nearest the rest pose, so every demo of a task holds one wrist mode (@1: two, by the random
     # initial pose; bench/suite_experts.py, docs/BENCHMARKS.md "One wrist mode per opening task")
     "hinge_pull@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
-    # a chain's lid opening: to 60 % of the range (a lid at 70 % stands so high that taking its tab
-    # again to close it was out of reach: box chain 15/20 → 20/20), and the arc may end from 52 %
-    # where the arm runs out of reach (revolute_open@1 asks for 50 %; the toolbox's 0.40 m lid: 13/20 → 19/20)
+    # a chain's lid opening: to 60 % of the range (a lid opened further stands so high that taking
+    # its tab again to close it is out of reach), and the arc may end from 52 % where the arm runs
+    # out of reach (revolute_open@1 asks for 50 %; a long lid such as the toolbox's needs it)
     "hinge_pull_reach@1": partial(HingePullExpert, HingePullConfig(target_fraction=0.6, min_fraction=0.52)),
     # a chain closes the lid it opened by taking the tab again and swinging it back down its arc,
     # 3 % into the stop (hinge_push@1 presses lids from above, out of reach once they stand open)
@@ -68,27 +66,25 @@ PART_EXPERT_IDS = {
     # a chain's side door (microwave, cabinet): @2's hand (the finger axis toward the free edge, the
     # approach turned 30° toward it) to 65 % of the range, the arc allowed to end from 55 % (the
     # pushing expert below shuts it again from there; opened wider, its outer face is out of reach);
-    # the hand turns by half the door's turn along the arc: with a fixed hand the pull dragged the
-    # bar toward one finger and the grasp was lost near 43 % open on 13 of 20 microwave and 20 of
-    # 20 cabinet chains (ManiSkill's is_grasping; bench/suite_experts.py counts it); half: 0 and 6 of 20;
-    # a rigid grasp (all of the turn) left the retreat out of reach (7 and 11 of 20)
+    # the hand turns by half the door's turn along the arc: a fixed hand lets the pull drag the bar
+    # toward one finger until the grasp is lost, a rigid grasp (all of the turn) leaves the retreat
+    # out of reach (bench/suite_experts.py counts both)
     "hinge_pull_side@1": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
                                                                   target_fraction=0.65, min_fraction=0.55,
                                                                   hand_turn=0.5)),
-    # version 2: the arc at 1° per step instead of 2° (at 2°, the 0.70 m cabinet door's load on the
-    # bar left one finger without contact force near half open, and the grasp read lost on 17 of
-    # 50 cabinet chains; at 1°, none of 20); where backing off the handle along the approach axis
-    # leaves the arm's reach (a body standing far aside), backing off turned toward the arm's base
-    # (3 of 20 cabinet chains). docs/BENCHMARKS.md "Side-door chains"
+    # version 2: the arc at 1° per step instead of 2° (at 2°, a wide cabinet door's load on the bar
+    # left one finger without contact force near half open, and the grasp read lost); where backing
+    # off the handle along the approach axis leaves the arm's reach (a body standing far aside),
+    # backing off turned toward the arm's base. docs/BENCHMARKS.md "Side-door chains"
     "hinge_pull_side@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
                                                                   target_fraction=0.65, min_fraction=0.55,
                                                                   hand_turn=0.5, arc_step_deg=1.0,
                                                                   retreat_home=(0.5, 1.0, 2.0))),
     # a chain's side door, shut after the item went in: the hand starts inside the opening, so its
     # move to the door's outer face goes round the free edge, 20 cm beyond it; pressed at 75 % of
-    # the width from the hinge (at 60 % the pre-push pose beside a door 65° open was out of reach
-    # on 3 of 20 cabinet chains), from 6 cm off it (10 cm: out of reach beside an object standing
-    # 0.22 m aside, 5 of 50 microwave chains). docs/BENCHMARKS.md "Side-door chains"
+    # the width from the hinge and from 6 cm off it, where the pre-push pose beside a door 65° open
+    # stays in reach (nearer the hinge or further off, it can leave it). docs/BENCHMARKS.md
+    # "Side-door chains"
     "hinge_push_side@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, round_free_edge=0.2,
                                                                     width_fraction=0.75, pre_distance=0.06)),
 }

@@ -149,9 +149,9 @@ ACTION_SPACES: dict[str, int | None] = {"joint": None, "tcp": TCP_ACTION_DIM, "d
 
 #: named model sizes; ``policy`` (artidiffusion | dp) is applied on top with ``make_config``
 PRESETS: dict[str, ArtiDiffusionConfig] = {
-    # the part's neighbourhood only: held out it opened 14/32 against the whole cloud's 11/32 over two
-    # training seeds (docs/BENCHMARKS.md, "The policy's cloud cropped"); the field's own default stays
-    # 0 so checkpoints stored before it existed still load as the whole cloud
+    # the part's neighbourhood only: the rest of the cloud is the scene, which the action does not
+    # depend on (docs/BENCHMARKS.md, "The policy's cloud cropped"); the field's own default stays 0 so
+    # checkpoints stored before it existed still load as the whole cloud
     "default": ArtiDiffusionConfig(crop_radius=0.3),
     "tiny": ArtiDiffusionConfig(
         horizon=8, n_action_steps=4, n_points=128, traj_len=8, pointnet_dims=(32, 64), state_dims=(32,),
