@@ -104,7 +104,7 @@ def main() -> None:
                     help="unseen seeds of the training variations instead of the demos' own")
     ap.add_argument("--split-seed", type=int, default=0, help="the dataset's split seed (with --held-out)")
     ap.add_argument("--lead-gain", type=float, default=DEFAULT_LEAD_GAIN,
-                    help="the controller's gain on the arm's targets (1: as predicted, as before 2026-12-21)")
+                    help="the controller's gain on the arm's targets (1: the targets as predicted)")
     args = ap.parse_args()
 
     torch.set_num_threads(1)

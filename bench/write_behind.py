@@ -3,7 +3,7 @@
     python bench/write_behind.py [--episodes 4] [--rounds 3] [--suite artibench-s --only 'open_drawer/*']
 
 This machine's speed drifts by 30 % and more over minutes (the floor of
-``bench/generation_profile.py`` read 64–93 ms in one session), so two long runs, one per setting,
+``bench/generation_profile.py`` read 64–93 ms within an hour), so two long runs, one per setting,
 measure the drift as much as the change. Here each round generates the same episodes twice, in
 fresh processes and fresh data roots, once with the writer process (``--write-behind``, the
 default) and once staging in line (``--no-write-behind``), in alternating order; it prints each

@@ -169,7 +169,7 @@ def test_a_run_stored_before_a_setting_existed_resumes_only_as_it_ran(tmp_path):
     root = DataRoot(tmp_path / "home")
     cfg = EvalConfig(agent="artibrain", motion="expert", levels=("L4",), run_id="old", home=root.path)
     legacy = {k: v for k, v in json.loads(json.dumps(asdict(cfg), default=str)).items()
-              if k not in ("place_open", "memory_scope", "rerank", "code")}  # as a fifteenth-session run stored it
+              if k not in ("place_open", "memory_scope", "rerank", "code")}  # stored before those settings
     with root.catalog() as c:
         c.start_run("old", "eval", json.dumps(legacy), "runs/old")
     with pytest.raises(ValueError, match=r"memory_scope \(stored 'all', now 'run'\); "
@@ -186,7 +186,7 @@ def test_a_run_stored_before_the_lead_gain_resumes_at_gain_1_and_the_expert_igno
     runs = {"pol": EvalConfig(agent="policy", checkpoint="c", levels=("L0",), run_id="pol", home=root.path),
             "exp": EvalConfig(agent="expert", levels=("L0",), run_id="exp", home=root.path)}
     with root.catalog() as c:
-        for run_id, cfg in runs.items():  # as runs before 2026-12-21 stored them: no lead_gain
+        for run_id, cfg in runs.items():  # as runs stored before the lead gain existed: no lead_gain
             stored = {k: v for k, v in json.loads(json.dumps(asdict(cfg), default=str)).items() if k != "lead_gain"}
             c.start_run(run_id, "eval", json.dumps(stored), f"runs/{run_id}")
     with pytest.raises(ValueError, match=r"lead_gain \(stored 1.0, now 1.2\)"):

@@ -30,7 +30,7 @@ PART_EXPERT_IDS = {
     "drawer_close_ik@2": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16)),
     # @2 letting go of the handle once the drawer is shut: the closed fingers could lever a bottom
-    # drawer back open (docs/BENCHMARKS.md)
+    # drawer back open (docs/BENCHMARKS.md, "Other expert choices")
     "drawer_close_ik@3": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16,
                                                                   release_at_end=True)),
@@ -42,7 +42,7 @@ PART_EXPERT_IDS = {
     # initial hand, which split the demos in two; bench/suite_experts.py)
     "hinge_push@4": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, finger_axis=1.0)),
     # version 2, its move to the pre-push pose routed round the door where the direct move would
-    # strike it and swing the door open (docs/BENCHMARKS.md)
+    # strike it and swing the door open (docs/BENCHMARKS.md, "Other expert choices")
     "hinge_push@3": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
     # rim stands beyond a straight-down hand's reach)
@@ -53,7 +53,7 @@ PART_EXPERT_IDS = {
     "hinge_pull@1": HingePullExpert,
     # the suite's door and lid opening: the finger axis tilted up and the pre-grasp in the posture
     # nearest the rest pose, so every demo of a task holds one wrist mode (@1: two, by the random
-    # initial pose; bench/suite_experts.py, docs/BENCHMARKS.md "One wrist mode per opening task")
+    # initial pose; bench/suite_experts.py, docs/BENCHMARKS.md "One wrist mode per task")
     "hinge_pull@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
     # a chain's lid opening: to 60 % of the range (a lid opened further stands so high that taking
     # its tab again to close it is out of reach), and the arc may end from 52 % where the arm runs
