@@ -51,7 +51,7 @@ from artibench.agent.segmenters import SEGMENTERS
 from artibench.agent.steps import AgentFailure, ApproachStep, ArticulatedStep, RigidStep, ScriptedStep
 from artibench.agent.trajectory_step import TrajectoryStep
 from artibench.agent.transfer import TransferConfig
-from artibench.agent.verifier import Verifier
+from artibench.agent.verifier import Verifier, part_state
 from artibench.datasets.sidecar import SidecarEvent
 from artibench.envs.experts.chain_expert import PART_EXPERTS, part_kind
 from artibench.envs.part_view import (
@@ -184,8 +184,11 @@ class ArtiBrainController:
             part = max(pixels, key=pixels.get)
             primitive = "open" if "open" in env.predicate.key else "close"  # the motion the policy was asked for
             return [PlanStep(primitive, target.id, part, None, {"predicate": SUCCESS[primitive], "part": part})]
+        target = next(o for o in self.scene if not o.is_item)
+        # the parts' open fractions: what "the drawer that is open" is grounded in
+        state = {target.id: {p: part_state(env, j, "open")["open_fraction"] for p, j in self.joints.items()}}
         try:
-            plan = self.reasoner.plan(self.instruction, self.scene)
+            plan = self.reasoner.plan(self.instruction, self.scene, state)
         except Ungroundable as exc:
             raise AgentFailure(f"reasoner:{exc.reason}") from None
         self.log["reasoner"] = plan.to_json()

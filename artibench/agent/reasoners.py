@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from collections.abc import Callable
 
-from artibench.agent.reasoner import RuleReasoner
+from artibench.agent.rule_reasoner import RuleReasoner
 from artibench.datasets.suite import Suite
 
 
@@ -19,7 +19,8 @@ def _chat(suite: Suite):
 
 
 #: reasoner name → factory(suite) → an object with ``plan(instruction, scene) -> Plan``
-REASONERS: dict[str, Callable[[Suite], object]] = {"rules": RuleReasoner.for_suite, "openai": _chat}
+#: (``openai`` is the name runs stored before ``chat`` was)
+REASONERS: dict[str, Callable[[Suite], object]] = {"rules": RuleReasoner.for_suite, "chat": _chat, "openai": _chat}
 
 
 def make_reasoner(name: str, suite: Suite):

@@ -68,7 +68,7 @@ class EvalConfig:
     agent: str = "expert"  # expert | policy | artibrain (see artibench.agent.registry)
     ablate: tuple[str, ...] = ()  # artibrain ablations: reasoner, segmentation
     retries: int = 1  # artibrain: verifier-triggered retries per articulated step
-    reasoner: str = "rules"  # artibrain: rules (offline) | openai (ARTIBENCH_LLM_* environment, docs/EVALUATION.md)
+    reasoner: str = "rules"  # artibrain: rules (offline) | chat (a local or hosted model: docs/LANGUAGE.md)
     # artibrain's articulated steps: approach (the default: a keyframe approach to the transferred grasp, then
     # ArtiDiffusion) | policy (ArtiDiffusion from the start) | trajectory (the approach, then the transferred
     # trajectory by keyframes, no policy) | expert (scripted reference); other agents: policy

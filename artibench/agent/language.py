@@ -1,0 +1,146 @@
+"""An instruction's words → clauses in the order they are to be done, each with what it says beyond
+its nouns: whether it is what not to do, the state or the place in a stack it names a part by, a
+pronoun for something named before, and a purpose it gives.
+
+This is the part of the rule reasoner that knows English word order; which object and part a clause
+means is grounded in the scene by ``reasoner.RuleReasoner``. Patterns run over the normalised words
+(``lexicon.Lexicon.words``), so "is" reads "be" and "drawers" reads "drawer".
+
+Written by hand: the suite's language is small and closed, and no parser library ships an English
+model inside its wheel that would ground "the second drawer from the bottom" better than these
+patterns do; the lexicon, the lemmas, the ordinals and the spelling come from data and libraries.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from artibench.agent.lexicon import Lexicon
+
+#: words after "to" that make it a preposition ("to the drawer"), not the start of a purpose
+_NOT_A_VERB = frozenset("the a an it its this that them my your their our his her one where".split())
+_PRONOUN = re.compile(r" (?:it|them|that one|this one|the same one|the same|that part|this part) ")
+_OTHER = re.compile(r" (?:the )?other(?: one)? ")
+_ONE = re.compile(r" (?:the )?(?P<mod>[a-z]+) one ")
+_STILL = r"(?:still |currently |now |already |right now |at the moment )?"
+_LEAVE = re.compile(r"^ (?:just )?leave .* (?:alone|be|as it be|as be|where it be|as it stand|untouched) $")
+
+
+@dataclass
+class Clause:
+    """One clause: ``text`` is its normalised words (padded with spaces) with what was read out of
+    it removed, so that grounding sees only nouns, modifiers and verbs."""
+
+    text: str
+    negated: bool = False
+    state: str | None = None  # "open" | "closed": "the drawer that is open"
+    ordinal: tuple[int, str] | None = None  # (n, "top" | "bottom"): the n-th part counted from there
+    unanchored: str | None = None  # an ordinal with nothing to count from ("the second drawer")
+    pronoun: bool = False  # "it", "that one": what the clause before named
+    other: bool = False  # "the other one": the part of the same object not named before
+    purpose: str | None = None  # the purpose cut off the clause ("to warm it up")
+    notes: list[str] = field(default_factory=list)
+
+
+def _alternation(phrases) -> str:
+    return "|".join(re.escape(p) for p in sorted(set(phrases), key=len, reverse=True))
+
+
+class ClauseReader:
+    """Reads clauses with one lexicon (see the module docstring); patterns compiled once."""
+
+    def __init__(self, lex: Lexicon):
+        self.lex = lex
+        states = {s: _alternation(v) for s, v in lex.states.items()}
+        self._state = [
+            (s, re.compile(rf" (?:that|which|who) (?:be )?{_STILL}(?:{alt}) ")) for s, alt in states.items()] + [
+            (s, re.compile(rf" whichever (?P<noun>(?:[a-z]+ ){{1,3}}?)(?:be )?{_STILL}(?:{alt}) "))
+            for s, alt in states.items()] + [
+            (s, re.compile(rf" the (?:{_STILL})?(?:{alt}) (?=[a-z])")) for s, alt in states.items()] + [
+            (s, re.compile(rf" (?:be|be left) {_STILL}(?:{alt}) $")) for s, alt in states.items()]
+        ords = _alternation(lex.ordinals)
+        self._ordinals = [
+            (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<noun>(?:[a-z]+ ){{0,2}}?)(?:from|count from|counting from) "
+                        r"(?:the )?(?P<a>top|bottom|above|below|up|down|left|right) "), None),
+            (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<a>highest|lowest|topmost|bottommost|lowermost|uppermost|"
+                        r"top|bottom) "), None),
+            (re.compile(r" (?:the )?(?:second to last|second last|last but one|penultimate|next to last) "),
+             (2, "bottom")),
+            (re.compile(r" (?:the )?(?:very )?last "), (1, "bottom")),
+        ]
+        self._unanchored = re.compile(rf" (?:the )?(?P<n>{ords}) ")
+        self._fillers = re.compile(rf" (?:{_alternation(lex.fillers)}) ")
+        self._negation = re.compile(rf" (?:{_alternation(lex.negations)}) ")
+        seps = [(p, "excl") for p in lex.exclusions] + [(p, "rev") for p in lex.reversed] + [
+            (p, "seq") for p in lex.sequence] + [(",", "seq")]
+        self._kind = dict(seps)
+        self._sep = re.compile(rf" ({_alternation(p for p, _ in seps)}) ")
+        self._purpose = re.compile(rf" (?:{_alternation(p for p in lex.purposes if p != 'to')}) | to (?P<w>[a-z]+) ")
+
+    def read(self, words: list[str]) -> list[Clause]:
+        """The clauses of an instruction's words, in the order they are to be done (empty ones dropped)."""
+        text = " " + " ".join(words) + " "
+        while (m := self._fillers.search(text)) is not None:
+            text = text[:m.start()] + " " + text[m.end():]
+        pieces, kind, pos = [], "seq", 0
+        for m in self._sep.finditer(text):
+            pieces.append((kind, text[pos:m.start()]))
+            kind, pos = self._kind[m.group(1)], m.end()
+        pieces.append((kind, text[pos:]))
+        ordered: list[Clause] = []
+        for kind, piece in pieces:
+            body = " ".join(piece.split())
+            if body.startswith("first "):  # "first open the drawer, then …" (ordinals say "the first")
+                body = body[len("first "):]
+            if not body:
+                continue
+            clause = self._clause(f" {body} ", negated=kind == "excl")
+            if kind == "rev" and ordered:  # "close the drawer after opening the box": the box first
+                ordered.insert(len(ordered) - 1, clause)
+            else:
+                ordered.append(clause)
+        return ordered
+
+    def _clause(self, text: str, negated: bool) -> Clause:
+        c = Clause(text)
+        c.negated = negated or bool(_LEAVE.match(text))
+        for state, pattern in self._state:  # before the negation: "not closed" is a state
+            if m := pattern.search(c.text):
+                c.state = state
+                keep = f" {m.group('noun')}" if "noun" in pattern.groupindex else " the "
+                c.text = c.text[:m.start()] + keep + " " + c.text[m.end():]
+                break
+        if m := self._purpose.search(c.text):  # before the negation: "… so it does not get lost"
+            if m.group("w") is None or m.group("w") not in _NOT_A_VERB:
+                c.purpose, c.text = c.text[m.start():].strip(), c.text[:m.start()] + " "
+        if self._negation.search(c.text):
+            c.negated = True
+        for pattern, fixed in self._ordinals:
+            if m := pattern.search(c.text):
+                if fixed is not None:
+                    c.ordinal = fixed
+                else:
+                    n, anchor = self.lex.ordinals[m.group("n")], m.group("a")
+                    if anchor in ("left", "right"):
+                        c.notes.append(f"counting from the {anchor}")
+                    anchor = "top" if anchor in ("top", "above", "up", "highest", "topmost", "uppermost") else (
+                        "bottom" if anchor in ("bottom", "below", "down", "lowest", "bottommost", "lowermost")
+                        else anchor)
+                    c.ordinal = (n, anchor)
+                noun = m.groupdict().get("noun") or ""
+                c.text = c.text[:m.start()] + f" the {noun} " + c.text[m.end():]
+                break
+        else:
+            if m := self._unanchored.search(c.text):
+                c.unanchored = m.group("n")
+                c.text = c.text[:m.start()] + " the " + c.text[m.end():]
+        c.other = bool(_OTHER.search(c.text))
+        c.pronoun = not c.other and bool(_PRONOUN.search(c.text))
+        c.text = " " + " ".join(c.text.split()) + " "
+        return c
+
+    def one_modifier(self, text: str) -> str | None:
+        """The word before "one" ("the top one" → "top"), if any."""
+        m = _ONE.search(text)
+        return m.group("mod") if m and m.group("mod") not in ("the", "a", "that", "this", "other", "same") else None

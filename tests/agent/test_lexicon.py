@@ -1,0 +1,30 @@
+"""The reasoner's lexicon: normalisation as instructions get it, and a malformed file named."""
+
+import pytest
+
+from artibench.agent.lexicon import LEXICON, correct_spelling, load_lexicon
+
+
+def test_words_are_lemmatised_except_those_kept_and_ordinals_read_as_words():
+    lex = load_lexicon()
+    assert lex.words("Opened the Drawers, then the 2nd one!") == ["open", "the", "drawer", ",", "then", "the",
+                                                                   "second", "one"]
+    assert lex.words("lower the lowest lid") == ["lower", "the", "lowest", "lid"]  # not "low"
+    assert lex.words("don't touch the cabinet's door") == ["do", "not", "touch", "the", "cabinet", "door"]
+
+
+def test_a_misspelling_is_put_right_only_when_one_known_word_is_clearly_meant():
+    known = frozenset({"drawer", "microwave", "close", "open"})
+    assert correct_spelling(["drawr", "mircowave", "kitchen", "opne"], known) == ["drawer", "microwave", "kitchen",
+                                                                                   "opne"]  # opne: too short
+
+
+@pytest.mark.parametrize("edit, error", [
+    (lambda t: t.replace("pull: [pull, out, 'off',", "pull: [pull, out, off,"), "must be quoted strings"),
+    (lambda t: t.replace("negations:", "negation:"), "'negations' must be a list"),
+])
+def test_a_malformed_lexicon_is_refused_naming_the_key(tmp_path, edit, error):
+    path = tmp_path / "lexicon.yaml"
+    path.write_text(edit(LEXICON.read_text()))
+    with pytest.raises(ValueError, match=error):
+        load_lexicon(path)

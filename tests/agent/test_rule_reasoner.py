@@ -1,0 +1,153 @@
+"""The offline rule reasoner: every suite instruction, the L4 chains, what it now understands, and what it
+must refuse."""
+
+import re
+
+import pytest
+
+from artibench.agent.reasoner import Ungroundable, scene_from_variation
+from artibench.agent.reasoners import make_reasoner
+from artibench.datasets.suite import load_suite
+
+SUITE = load_suite("artibench-s")
+REASONER = make_reasoner("rules", SUITE)
+
+
+def instructions_of(v):
+    return v.instructions or SUITE.variations[v.base].instructions
+
+
+@pytest.mark.parametrize("vid", sorted(SUITE.variations))
+def test_every_instruction_of_the_suite_grounds_to_its_variation(vid):
+    v = SUITE.variations[vid]
+    scene = scene_from_variation(SUITE, v)
+    want = [s.primitive for s in SUITE.tasks[v.task].steps]
+    for text in instructions_of(v):
+        plan = REASONER.plan(text, scene)
+        assert [s.primitive for s in plan.steps] == want, text
+        for s in plan.steps:
+            if s.primitive == "pick":
+                assert s.target in v.items and s.success == {"predicate": "item_grasped", "item": s.target}
+            else:
+                assert (s.target, s.part) == (v.instance, v.part), text
+
+
+def test_the_l4_chains_are_exact():
+    plans = {vid: REASONER.plan(instructions_of(v)[0], scene_from_variation(SUITE, v))
+             for vid, v in SUITE.variations.items() if v.level == "L4"}
+    assert len(plans) == 14
+    microwave = plans["microwave_heat_food/microwave/apple"]
+    assert [(s.primitive, s.target, s.part, s.item) for s in microwave.steps] == [
+        ("open", "microwave", "door", None), ("pick", "apple", None, None),
+        ("place", "microwave", "door", "apple"), ("close", "microwave", "door", None)]
+    assert microwave.steps[2].success == {"predicate": "item_inside", "part": "door", "item": "apple"}
+    bin_can = plans["bin_dispose_trash/bin/can"]  # "can" is the item here, not part of a "trash can"
+    assert [(s.primitive, s.target) for s in bin_can.steps] == [("open", "bin"), ("pick", "can"), ("place", "bin")]
+    notebook = plans["drawer_store_stationery/drawer2/top/notebook"]
+    assert {s.target for s in notebook.steps} == {"drawer2", "notebook"} and notebook.steps[0].part == "top"
+
+
+def test_direction_words_follow_the_hinge():
+    oven = scene_from_variation(SUITE, SUITE.variations["open_oven/oven3/door"])
+    toilet = scene_from_variation(SUITE, SUITE.variations["close_toilet/toilet/seat"])
+    assert REASONER.plan("pull the oven door down", oven).steps[0].primitive == "open"  # bottom hinge
+    assert REASONER.plan("put the toilet seat down", toilet).steps[0].primitive == "close"
+
+
+@pytest.mark.parametrize("text, reason", [
+    ("make me a sandwich", "names no object of the scene"),
+    ("open the fridge", "names no object of the scene; the scene has drawer"),
+    ("open the top drawer of the grey cabinet", "no object of the scene is grey"),
+    ("open the cabinet", "which part of the drawer: top, middle, bottom"),
+    ("dance with the top drawer", "no known verb"),
+    ("put the apple in the top drawer", "an item that is not in the scene"),
+])
+def test_nonsense_is_rejected_with_a_reason(text, reason):
+    scene = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    with pytest.raises(Ungroundable, match=reason):
+        REASONER.plan(text, scene)
+
+
+def steps(plan):
+    return [(s.primitive, s.part or s.target) for s in plan.steps]
+
+
+#: instructions an earlier keyword parser planned silently wrong (issue 55), each with the plan it
+#: must give now in the three-drawer scene
+ONCE_SILENT_WRONG = {
+    "Pull out the 2nd drawer from the top": [("open", "middle")],
+    "Open the drawer that is third from the top": [("open", "bottom")],
+    "Open the bottom drawer and after that close it": [("open", "bottom"), ("close", "bottom")],
+    "Open the bottom drawer, then the top one": [("open", "bottom"), ("open", "top")],
+    "Leave the middle drawer alone and open the top one": [("open", "top")],
+    "Open and close the top drawer": [("open", "top"), ("close", "top")],
+    "close the bottom drawer after opening the top one": [("open", "top"), ("close", "bottom")],
+    "open the second-lowest drawer": [("open", "middle")],
+    "open the topmost drawer": [("open", "top")],
+}
+
+
+@pytest.mark.parametrize("text", list(ONCE_SILENT_WRONG))
+def test_sequences_ordinals_and_negations_plan_what_they_say(text):
+    drawer = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    assert steps(REASONER.plan(text, drawer)) == ONCE_SILENT_WRONG[text]
+
+
+#: what it must refuse with a question naming the candidates, not guess at
+REFUSED = {
+    "Open the lowest drawer from the left": "left and right are not understood",
+    "Open the top drawer and the other one": "which part of the drawer: middle, bottom?",
+    "open the second drawer": "'second' counted from the top or from the bottom?",
+    "open a drawer but not the top one": "which part of the drawer: middle, bottom?",
+    "open the fourth drawer from the top": "the drawer has 3 parts from the top: top, middle, bottom",
+    "Close the drawer that is open": "the parts' state is not given to this reasoner",
+    "open all the drawers": "more than one part at a time",
+    "open the drawer halfway": "how far to move a part",
+    "open the top drawer if it is closed": "conditions are not understood",
+    "open the drawer under the top one": "a part's place relative to another",
+    "open the top drawer to put the pen in": "a purpose that asks for another motion",
+    "never open the top drawer": "it says only what not to do",
+    "open it": "what 'it' or 'the other one' refers to",
+}
+
+
+@pytest.mark.parametrize("text", list(REFUSED))
+def test_what_it_cannot_ground_to_one_reading_is_refused_not_guessed(text):
+    drawer = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    with pytest.raises(Ungroundable, match=re.escape(REFUSED[text])):
+        REASONER.plan(text, drawer)
+
+
+def test_a_part_named_by_its_state_is_grounded_in_the_state_given():
+    drawer = scene_from_variation(SUITE, SUITE.variations["close_drawer/drawer/top"])
+    one_open = {"drawer": {"top": 0.0, "middle": 0.6, "bottom": 0.0}}
+    assert steps(REASONER.plan("close the drawer that is open", drawer, one_open)) == [("close", "middle")]
+    assert steps(REASONER.plan("close the open drawer", drawer, one_open)) == [("close", "middle")]
+    two_open = {"drawer": {"top": 0.6, "middle": 0.6, "bottom": 0.0}}
+    with pytest.raises(Ungroundable, match="which part of the drawer: top, middle?"):
+        REASONER.plan("close whichever drawer is open", drawer, two_open)
+    ajar = {"drawer": {"top": 0.05, "middle": 0.0, "bottom": 0.0}}  # neither open nor closed: not meant
+    with pytest.raises(Ungroundable, match="no part it can mean is open"):
+        REASONER.plan("close the drawer that is open", drawer, ajar)
+
+
+def test_up_and_down_follow_the_hinge_and_are_refused_where_there_is_none():
+    oven = scene_from_variation(SUITE, SUITE.variations["open_oven/oven3/door"])
+    box = scene_from_variation(SUITE, SUITE.variations["open_box/box/lid"])
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    assert steps(REASONER.plan("lower the door of the oven", oven)) == [("open", "door")]
+    assert steps(REASONER.plan("raise the oven door", oven)) == [("close", "door")]
+    assert steps(REASONER.plan("take the lid off the box", box)) == [("open", "lid")]
+    with pytest.raises(Ungroundable, match="'up' does not say which way the fridge's door swings"):
+        REASONER.plan("lift the fridge door", fridge)
+
+
+def test_synonyms_come_from_the_lexicon_and_misspellings_only_when_clear():
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    toolbox = scene_from_variation(SUITE, SUITE.variations["toolbox_store_tools/toolbox/wrench"])
+    assert steps(REASONER.plan("Close the refrigerator door", fridge)) == [("close", "door")]
+    assert steps(REASONER.plan("close the frige", fridge)) == [("close", "door")]
+    assert [s.target for s in REASONER.plan("Put the spanner in the toolbox", toolbox).steps] == [
+        "toolbox", "wrench", "toolbox"]
+    with pytest.raises(Ungroundable, match="no known verb"):
+        REASONER.plan("opne the fridge", fridge)  # four letters: too short to correct safely
