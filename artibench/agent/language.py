@@ -75,7 +75,8 @@ class ClauseReader:
         seps = [(p, "excl") for p in lex.exclusions] + [(p, "rev") for p in lex.reversed] + [
             (p, "seq") for p in lex.sequence] + [(",", "seq")]
         self._kind = dict(seps)
-        self._sep = re.compile(rf" ({_alternation(p for p, _ in seps)}) ")
+        # the space after a separator is looked at, not taken, so that two in a row (", after that,") both split
+        self._sep = re.compile(rf" ({_alternation(p for p, _ in seps)})(?= )")
         self._purpose = re.compile(rf" (?:{_alternation(p for p in lex.purposes if p != 'to')}) | to (?P<w>[a-z]+) ")
 
     def read(self, words: list[str]) -> list[Clause]:

@@ -29,3 +29,8 @@ def test_negations_states_ordinals_and_purposes_are_read_out_of_the_clause():
     assert c.purpose == "so it be warm" and "warm" not in c.text
     excluded = clauses("open a drawer but not the top one")[1]
     assert excluded.negated and "top" in excluded.text
+
+
+def test_two_separators_in_a_row_both_split():
+    first, second = clauses("open the bottom drawer; after that, close it again")
+    assert first.text == " open the bottom drawer " and second.text == " close it " and second.pronoun
