@@ -163,5 +163,28 @@ def score(reasoner, suite: Suite, rows: list[Row]) -> Scores:
     return Scores(dict(by), times)
 
 
+def task_plan(suite: Suite, variation_id: str) -> tuple[tuple, ...]:
+    """The plan a variation's own task is: its steps on its part and item, as ``plan_key`` gives them."""
+    v = suite.variations[variation_id]
+    item = v.items[0] if v.items else None
+    return tuple((s.primitive, item if s.primitive == "pick" else v.instance, None if s.primitive == "pick" else v.part,
+                  item if s.primitive == "place" else None) for s in suite.tasks[v.task].steps)
+
+
+def phrasings(suite: Suite, variation_id: str, split: str, path: Path | None = None) -> tuple[str, ...]:
+    """The corpus's ``split`` instructions that ask for exactly ``variation_id``'s own task in its scene
+    (no state given): what ``artibench eval --instructions <split>`` gives that variation's episodes.
+
+    Raises:
+        ValueError: the corpus holds no such instruction for the variation.
+    """
+    want = task_plan(suite, variation_id)
+    out = tuple(r.instruction for r in load_corpus(suite, path, split)
+                if r.variation == variation_id and r.state is None and r.expected == want)
+    if not out:
+        raise ValueError(f"the {split} language corpus of {suite.name!r} has no instruction for {variation_id!r}")
+    return out
+
+
 def median_ms(scores: Scores) -> float:
     return statistics.median(scores.plan_ms) if scores.plan_ms else 0.0

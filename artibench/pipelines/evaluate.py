@@ -22,7 +22,7 @@ import json
 import math
 from collections import Counter
 from collections.abc import Mapping
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import asdict, dataclass, field, fields, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -56,8 +56,10 @@ ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "mem
 #: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
-                  "rerank", "suite", "seeds", "episodes", "level_episodes", "split_seed", "only", "checkpoint",
+                  "rerank", "instructions", "suite", "seeds", "episodes", "level_episodes", "split_seed", "only", "checkpoint",
                   "affordance", "max_steps", "n_points", "lead_gain", "render_backend", "pictures")
+#: where an episode's instruction comes from: the suite, or a part of its language corpus
+INSTRUCTIONS = ("suite", "dev", "held-out")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
 
 
@@ -82,6 +84,9 @@ class EvalConfig:
     # artibrain: retrieve this many times the entries it keeps, keep those that register best onto the part
     # (1: the embedding's order alone; ArtiBrainConfig.rerank)
     rerank: int = DEFAULT_RERANK
+    # the phrasing each episode is given: suite (the variation's own instructions) | dev | held-out (the
+    # language corpus's paraphrases of the variation's task, docs/LANGUAGE.md); stored with every episode
+    instructions: str = "suite"
     suite: str = "artibench-s"  # the suite whose test split is evaluated
     levels: tuple[str, ...] = ("L0", "L1", "L2", "L3", "L4")  # the generalization levels to evaluate
     seeds: int = 3  # evaluation seeds: the confidence interval is over these
@@ -135,6 +140,8 @@ class EvalConfig:
             raise ValueError(f"EvalConfig.place_open must be in (0, 1] or None, got {self.place_open!r}")
         self.lead_gain = check_lead_gain(default_lead_gain(self.agent) if self.lead_gain is None
                                          else self.lead_gain, "EvalConfig.lead_gain")
+        if self.instructions not in INSTRUCTIONS:
+            raise ValueError(f"EvalConfig.instructions={self.instructions!r} is not {' | '.join(INSTRUCTIONS)}")
         if self.rerank < 1:
             raise ValueError(f"EvalConfig.rerank must be >= 1, got {self.rerank!r}")
         if self.memory_scope not in MEMORY_SCOPES:
@@ -218,6 +225,10 @@ def plan_episodes(cfg: EvalConfig, home: Path):
         if not cfg.only or v.id in cfg.only:
             try:
                 specs[v.id] = task_spec_for(suite, v)
+                if cfg.instructions != "suite":
+                    from artibench.agent.language_bench import phrasings
+
+                    specs[v.id] = replace(specs[v.id], instructions=phrasings(suite, v.id, cfg.instructions))
             except UnsupportedVariation:
                 unsupported += [v.id] if v.level in cfg.levels else []
     run = {vid for vid in specs if suite.variations[vid].level in cfg.levels}

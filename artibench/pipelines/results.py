@@ -353,6 +353,8 @@ def results(cfg: ResultsConfig) -> str:
                    + (f" --checkpoint {_portable(conf['checkpoint'], root)}" if conf.get("checkpoint") else "")
                    + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
                    + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
+                   + (f" --instructions {conf['instructions']}" if conf.get("instructions", "suite") != "suite"
+                      else "")
                    + _artibrain_flags(conf)
                    + (f" --lead-gain {as_ran(conf)['lead_gain']}" if conf["agent"] != "expert" else "")
                    + (f" --render-backend {conf['render_backend']}" if conf.get("render_backend", "cpu") != "cpu"

@@ -1,6 +1,7 @@
 """`artibench eval` and `artibench results`: stored rollouts, paired seeds, resume after a kill, the table."""
 
 import json
+import re
 from dataclasses import asdict, replace
 from datetime import datetime
 
@@ -282,3 +283,19 @@ def test_a_level_with_one_variation_runs_more_episodes_and_the_table_counts_them
     assert conf["episodes_per_level"] == per_level
     text = results(ResultsConfig(run=("lv",), home=home))
     assert text == s.table.markdown()
+
+
+def test_held_out_phrasings_replace_the_suites_and_are_stored_with_each_episode(tmp_path):
+    from artibench.agent.language_bench import phrasings
+    from artibench.datasets.suite import load_suite
+
+    suite = load_suite("artibench-s")
+    held = phrasings(suite, VARIATION, "held-out")
+    assert held and not set(held) & set(suite.variations[VARIATION].instructions)
+    s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=2, episodes=1, only=(VARIATION,), run_id="lang",
+                            instructions="held-out", home=tmp_path, progress=False))
+    with DataRoot(tmp_path).catalog() as c:
+        got = [r[0] for r in c.con.execute("SELECT instruction FROM episodes WHERE run_id = 'lang'").fetchall()]
+    assert len(got) == s.episodes == 2 and set(got) <= set(held)
+    with pytest.raises(ValueError, match=re.escape("EvalConfig.instructions='heldout' is not suite | dev | held-out")):
+        EvalConfig(agent="expert", instructions="heldout")
