@@ -56,8 +56,8 @@ ARTIBRAIN_ONLY = ("ablate", "retries", "reasoner", "motion", "approach_to", "mem
 #: what an episode's outcome depends on: a resume must keep every one of these, or one run id would
 #: mix two methods (levels may grow; workers, executor, logging and the data root may change)
 EPISODE_FIELDS = ("agent", "ablate", "retries", "reasoner", "motion", "approach_to", "memory_scope", "place_open",
-                  "rerank", "instructions", "suite", "seeds", "episodes", "level_episodes", "split_seed", "only", "checkpoint",
-                  "affordance", "max_steps", "n_points", "lead_gain", "render_backend", "pictures")
+                  "rerank", "instructions", "suite", "seeds", "episodes", "level_episodes", "split_seed", "only",
+                  "checkpoint", "affordance", "max_steps", "n_points", "lead_gain", "render_backend", "pictures")
 #: where an episode's instruction comes from: the suite, or a part of its language corpus
 INSTRUCTIONS = ("suite", "dev", "held-out")
 CHUNK_EPISODES = 1  # episodes per worker call (a worker keeps its scene between calls of one variation)
