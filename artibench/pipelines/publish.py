@@ -41,6 +41,7 @@ from artibench.datasets.sidecar import sha256_file
 from artibench.datasets.splits import build_manifest, manifest_dirname
 from artibench.datasets.suite import load_suite
 from artibench.datasets.validation import validate_dataset
+from artibench.pipelines import pipeline_log
 from artibench.pipelines.hub import endpoint, folder_limits, require_token, upload_dataset
 from artibench.pipelines.tracked_run import tracked_run
 
@@ -244,14 +245,12 @@ def _results_sections(root: DataRoot, runs: tuple[str, ...]) -> tuple[tuple[str,
 def pipeline_lineage(root: DataRoot, name: str) -> dict:
     """The pipeline stage that produced dataset ``name`` (``artibench run``): its key and inputs' hashes."""
     with root.catalog(read_only=True) as c:
-        rows = c.query("SELECT run_id, stage, key, inputs, output_hash FROM pipeline_stages WHERE output_ref = ? "
-                       "AND status = 'finished' ORDER BY finished_at DESC LIMIT 1", [name])
-    if not rows:
+        hit = pipeline_log.producing_stage(c, name)
+    if hit is None:
         return {}
-    run_id, stage, key, inputs, digest = rows[0]
-    deps = json.loads(inputs).get("deps", {})
-    return {"pipeline run": run_id, "stage": stage, "stage key": key, "output sha256": digest,
-            **{f"input {d} sha256": h for d, h in deps.items()}}
+    run_id, stage = hit
+    return {"pipeline run": run_id, "stage": stage.stage, "stage key": stage.key, "output sha256": stage.output_hash,
+            **{f"input {d} sha256": h for d, h in stage.inputs.get("deps", {}).items()}}
 
 
 def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:

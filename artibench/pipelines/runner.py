@@ -47,6 +47,7 @@ from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 from artibench.models.checkpoint import resolve_checkpoint
+from artibench.pipelines import pipeline_log
 from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig, evaluate
 from artibench.pipelines.experiment import DEFAULT_POLICY, Experiment, load_experiment
 from artibench.pipelines.failures import FailuresConfig, failures
@@ -313,16 +314,13 @@ class RunSummary:
 
 def _cached(root: DataRoot, key: str) -> StageResult | None:
     with root.catalog(read_only=True) as c:
-        rows = c.query("SELECT output_ref, output_hash, outputs, metrics FROM pipeline_stages WHERE key = ? AND "
-                       "status = 'finished' ORDER BY finished_at DESC LIMIT 1", [key])
-    if not rows:
+        row = pipeline_log.finished_stage(c, key)
+    if row is None:
         return None
-    ref, digest, outputs, metrics = rows[0]
-    outputs = json.loads(outputs or "{}")
-    paths = [v for k, v in outputs.items() if k in ("manifest", "dataset", "checkpoint", "results", "run_dir")]
+    paths = [v for k, v in row.outputs.items() if k in ("manifest", "dataset", "checkpoint", "results", "run_dir")]
     if not all((root.path / p).exists() for p in paths):
         return None  # its outputs were deleted since: recompute
-    return StageResult(ref, digest, outputs, json.loads(metrics or "{}"))
+    return StageResult(row.output_ref, row.output_hash, row.outputs, row.metrics)
 
 
 def run_pipeline(cfg: RunConfig) -> RunSummary:
@@ -333,9 +331,8 @@ def run_pipeline(cfg: RunConfig) -> RunSummary:
     root = DataRoot(home)
     run_id = f"{exp.name}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{time.time_ns() % 10**6:06d}"
     with root.catalog() as c:
-        c.con.execute("INSERT INTO pipeline_runs VALUES (?, ?, ?, ?, ?, ?, 'running', now(), NULL)",
-                      [run_id, exp.name, str(Path(cfg.experiment).resolve()), _sha_file(cfg.experiment),
-                       source_hash(), code_version()])
+        pipeline_log.start_run(c, run_id, exp.name, str(Path(cfg.experiment).resolve()), _sha_file(cfg.experiment),
+                               source_hash(), code_version())
     done: dict[str, StageResult] = {}
     keys: dict[str, str] = {}
     report = []
@@ -377,15 +374,11 @@ def run_pipeline(cfg: RunConfig) -> RunSummary:
 def _record(root: DataRoot, run_id: str, stage: str, pos: int, key: str, inputs: str, status: str,
             res: StageResult | None, seconds: float | None) -> None:
     with root.catalog() as c:
-        c.con.execute(
-            "INSERT OR REPLACE INTO pipeline_stages VALUES (?, ?, ?, ?, ?, ?, ?, ?, ?, ?, "
-            "coalesce((SELECT started_at FROM pipeline_stages WHERE run_id = ? AND stage = ?), now()), "
-            "CASE WHEN ? = 'running' THEN NULL ELSE now() END, ?)",
-            [run_id, stage, pos, key, inputs, status, res.ref if res else None, res.hash if res else None,
-             json.dumps(res.outputs) if res else None, json.dumps(res.metrics) if res else None, run_id, stage,
-             status, seconds])
+        pipeline_log.record_stage(c, run_id, stage, pos, key, inputs, status, res.ref if res else None,
+                                  res.hash if res else None, res.outputs if res else None,
+                                  res.metrics if res else None, seconds)
 
 
 def _finish(root: DataRoot, run_id: str, status: str) -> None:
     with root.catalog() as c:
-        c.con.execute("UPDATE pipeline_runs SET status = ?, finished_at = now() WHERE run_id = ?", [status, run_id])
+        pipeline_log.finish_run(c, run_id, status)

@@ -10,6 +10,7 @@ from typing import Literal
 import tyro
 
 from artibench.datasets.root import DataRoot, default_home
+from artibench.pipelines import pipeline_log
 from artibench.pipelines.results import as_ran
 
 
@@ -62,16 +63,15 @@ def _headline(metrics: dict) -> str:
 
 def list_runs(cfg: RunsConfig) -> str:
     with _root(cfg).catalog(read_only=True) as c:
-        runs = c.query("SELECT run_id, name, status, started_at, finished_at FROM pipeline_runs "
-                       "ORDER BY started_at DESC LIMIT ?", [cfg.limit])
+        runs = pipeline_log.recent_runs(c, cfg.limit)
         lines = [f"{'run':<36} {'status':<9} {'ran':>3} {'cached':>6} {'seconds':>8}  headline"]
-        for run_id, _name, status, started, finished in runs:
-            rows = c.query("SELECT stage, status, seconds, metrics FROM pipeline_stages WHERE run_id = ?", [run_id])
-            ran = sum(s in ("finished", "failed", "running") for _, s, _, _ in rows)
-            cached = sum(s == "cached" for _, s, _, _ in rows)
-            took = (finished - started).total_seconds() if finished else float("nan")
-            results = next((json.loads(m or "{}") for st, _, _, m in rows if st == "results"), {})
-            lines.append(f"{run_id:<36} {status:<9} {ran:>3} {cached:>6} {took:>8.0f}  {_headline(results)}")
+        for run in runs:
+            stages = pipeline_log.stages_of(c, run.run_id)
+            ran = sum(s.status in ("finished", "failed", "running") for s in stages)
+            cached = sum(s.status == "cached" for s in stages)
+            took = (run.finished_at - run.started_at).total_seconds() if run.finished_at else float("nan")
+            results = next((s.metrics for s in stages if s.stage == "results"), {})
+            lines.append(f"{run.run_id:<36} {run.status:<9} {ran:>3} {cached:>6} {took:>8.0f}  {_headline(results)}")
     if not runs:
         return "no pipeline runs yet: `artibench run <experiment.toml>`"
     return "\n".join(lines)
@@ -79,29 +79,28 @@ def list_runs(cfg: RunsConfig) -> str:
 
 def show_run(cfg: RunsConfig) -> str:
     with _root(cfg).catalog(read_only=True) as c:
-        hits = c.query("SELECT run_id, name, experiment_path, experiment_sha256, source_hash, code_version, status, "
-                       "started_at, finished_at FROM pipeline_runs WHERE run_id LIKE ? || '%'", [cfg.run_id])
+        hits = pipeline_log.runs_matching(c, cfg.run_id)
         if len(hits) != 1:
-            known = [r for (r,) in c.query("SELECT run_id FROM pipeline_runs ORDER BY started_at DESC LIMIT 10")]
+            known = [r.run_id for r in pipeline_log.recent_runs(c, 10)]
             raise KeyError(f"{'no' if not hits else len(hits)} pipeline run(s) match {cfg.run_id!r}; recent: {known}")
-        run_id, name, path, exp_sha, src, code, status, started, finished = hits[0]
-        stages = c.query("SELECT stage, key, inputs, status, output_ref, output_hash, outputs, metrics, seconds "
-                         "FROM pipeline_stages WHERE run_id = ? ORDER BY position", [run_id])
-    out = [f"pipeline run {run_id} ({name}): {status}", f"experiment  {path}  (sha256 {exp_sha[:16]})",
-           f"code        {code}  (source sha256 {src[:16]})", f"started     {started}  finished {finished or '—'}", ""]
-    for stage, key, inputs, st, ref, digest, outputs, metrics, sec in stages:
-        deps = json.loads(inputs).get("deps", {})
-        out.append(f"{stage}  [{st}]  key {key[:16]}" + (f"  {sec:.1f} s" if sec else ""))
+        run = hits[0]
+        stages = pipeline_log.stages_of(c, run.run_id)
+    out = [f"pipeline run {run.run_id} ({run.name}): {run.status}",
+           f"experiment  {run.experiment_path}  (sha256 {run.experiment_sha256[:16]})",
+           f"code        {run.code_version}  (source sha256 {run.source_hash[:16]})",
+           f"started     {run.started_at}  finished {run.finished_at or '—'}", ""]
+    for s in stages:
+        deps = s.inputs.get("deps", {})
+        out.append(f"{s.stage}  [{s.status}]  key {s.key[:16]}" + (f"  {s.seconds:.1f} s" if s.seconds else ""))
         out.append("  inputs   " + (", ".join(f"{d} {h[:12]}" for d, h in deps.items()) or "config only"))
-        if ref:
-            out.append(f"  output   {ref}  (sha256 {digest[:16]})")
-        for k, v in json.loads(outputs or "{}").items():
+        if s.output_ref:
+            out.append(f"  output   {s.output_ref}  (sha256 {s.output_hash[:16]})")
+        for k, v in s.outputs.items():
             if v:
                 out.append(f"  {k:<8} " + (", ".join(v) if isinstance(v, list) else str(v)))
-        m = json.loads(metrics or "{}")
-        if m:
+        if s.metrics:
             out.append("  metrics  " + ", ".join(f"{k}={v:.4g}" if isinstance(v, float) else f"{k}={v}"
-                                                 for k, v in m.items()))
+                                                 for k, v in s.metrics.items()))
     return "\n".join(out)
 
 
