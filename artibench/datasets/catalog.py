@@ -320,6 +320,24 @@ class Catalog:
         self.con.execute("UPDATE runs SET status = ?, finished_at = now(), metrics = ? WHERE run_id = ?",
                          [status, json.dumps(metrics or {}), run_id])
 
+    def run_record(self, run_id: str, kind: str) -> tuple[dict, str, dict] | None:
+        """A run's (config, status, metrics), or None when no run of ``kind`` has that id."""
+        rows = self.query("SELECT config, status, metrics FROM runs WHERE run_id = ? AND kind = ?", [run_id, kind])
+        return (json.loads(rows[0][0]), rows[0][1], json.loads(rows[0][2] or "{}")) if rows else None
+
+    def runs_of(self, kind: str) -> list[tuple[str, dict, str]]:
+        """(run id, config, status) of every run of ``kind``, in the order they started."""
+        return [(r, json.loads(c), st) for r, c, st in self.query(
+            "SELECT run_id, config, status FROM runs WHERE kind = ? ORDER BY started_at", [kind])]
+
+    def run_configs(self, run_ids: list[str]) -> list[tuple[str, dict]]:
+        """(run id, config) of those of ``run_ids`` that are stored, in the order they started."""
+        if not run_ids:
+            return []
+        rows = self.query(f"SELECT run_id, config FROM runs WHERE run_id IN ({', '.join('?' * len(run_ids))}) "
+                          "ORDER BY started_at", list(run_ids))
+        return [(r, json.loads(c)) for r, c in rows]
+
     # ------------------------------------------------------------------ publications
     def record_publication(self, row: dict) -> None:
         """Record (or replace) where ``row['source']`` was published: keys are the table's columns
@@ -378,6 +396,26 @@ class Catalog:
             d["created_at"] = d["created_at"].isoformat()
             out.append(EpisodeRecord.from_dict(d))
         return out
+
+    def dataset_names(self) -> list[str]:
+        return [n for (n,) in self.query("SELECT name FROM datasets ORDER BY name")]
+
+    def episode_runs(self) -> list[str]:
+        """The runs that stored episodes, sorted."""
+        return [r for (r,) in self.query("SELECT DISTINCT run_id FROM episodes ORDER BY run_id")]
+
+    def run_failures(self, run_id: str, level: str | None = None, task: str | None = None) -> tuple[int, list[str]]:
+        """(episodes of the run, the uids of its failures ordered by level, task and seed), optionally of one
+        level and task."""
+        where, args = ["run_id = ?"], [run_id]
+        for col, val in (("level", level), ("task", task)):
+            if val is not None:
+                where.append(f"{col} = ?")
+                args.append(val)
+        cond = " AND ".join(where)
+        (total,) = self.query(f"SELECT count(*) FROM episodes WHERE {cond}", args)[0]
+        return total, [u for (u,) in self.query(f"SELECT uid FROM failures WHERE {cond} ORDER BY level, task, seed",
+                                                args)]
 
     def episode(self, uid: str) -> EpisodeRecord:
         """One episode by uid (a unique prefix of at least 6 characters also works).

@@ -152,6 +152,29 @@ class MemoryBank:
             self.con.execute("ROLLBACK")
             raise
 
+    def demo_embeddings(self, dataset: str) -> list[tuple]:
+        """(uid, embedder, version, embedding) of the dataset's demonstration entries, by uid."""
+        return self.con.execute("SELECT uid, embedder, embedder_version, embedding FROM affordance_memory "
+                                "WHERE dataset = ? AND origin = 'demo' ORDER BY uid", [dataset]).fetchall()
+
+    def source_episodes(self) -> set[str]:
+        """The episode uids the bank holds an entry of."""
+        return {u for (u,) in self.con.execute("SELECT source_episode FROM affordance_memory").fetchall()}
+
+    def remove_episodes(self, uids: list[str]) -> None:
+        """Delete the entries of episodes ``uids`` in one transaction (``doctor``, for episodes it removed)."""
+        if not uids:
+            return
+        self.con.execute("BEGIN TRANSACTION")
+        try:
+            self.con.execute(f"DELETE FROM affordance_memory WHERE source_episode IN ({', '.join('?' for _ in uids)})",
+                             uids)
+            self.catalog.touch_memory()
+            self.con.execute("COMMIT")
+        except BaseException:
+            self.con.execute("ROLLBACK")
+            raise
+
     def count(self, bucket: str | None = None) -> int:
         if bucket is None:
             return int(self.con.execute("SELECT count(*) FROM affordance_memory").fetchall()[0][0])

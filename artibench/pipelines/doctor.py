@@ -37,7 +37,7 @@ from artibench.datasets.health import check_debris, check_staging, debris, stage
 from artibench.datasets.root import DataRoot, default_home, read_manifest
 from artibench.datasets.store import DatasetStore
 from artibench.datasets.validation import Problem
-from artibench.memory_store.bank import BUCKETS, ingest
+from artibench.memory_store.bank import BUCKETS, MemoryBank, ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.catalog_rebuild import rebuild_catalog
 from artibench.pipelines.doctor_checks import diagnose_version, rebuild_without
@@ -107,7 +107,7 @@ def memory_expected(record: EpisodeRecord, runs_dir: Path) -> bool:
 
 def _memory_problems(root: DataRoot, records: list[EpisodeRecord]) -> list[Problem]:
     with root.catalog(read_only=True) as c:
-        held = {u for (u,) in c.query("SELECT source_episode FROM affordance_memory")}
+        held = MemoryBank(c).source_episodes()
     missing = [r.uid for r in records if memory_expected(r, root.runs_dir) and r.uid not in held]
     if not missing:
         return []
@@ -171,11 +171,7 @@ def doctor(cfg: DoctorConfig) -> DoctorReport:
                 actions.append(f"removed {d} (already committed)")
         if removed:
             keep = rebuild_without(store, src, records, keep, catalog)
-            catalog.con.execute("BEGIN TRANSACTION")
-            catalog.con.execute(f"DELETE FROM affordance_memory WHERE source_episode IN "
-                                f"({', '.join('?' for _ in removed)})", removed)
-            catalog.touch_memory()
-            catalog.con.execute("COMMIT")
+            MemoryBank(catalog).remove_episodes(removed)
         elif src is not None:  # the catalog may disagree: the manifest is the truth
             catalog.sync_dataset(cfg.dataset, str(store.link.relative_to(root.path)), src.name, records)
         if store.staged():

@@ -86,17 +86,6 @@ class FailuresSummary:
         return "\n".join(lines)
 
 
-def _filters(cfg: FailuresConfig) -> tuple[str, list]:
-    where, args = ["run_id = ?"], [cfg.run]
-    if cfg.level is not None:
-        where.append("level = ?")
-        args.append(cfg.level)
-    if cfg.task is not None:
-        where.append("task = ?")
-        args.append(cfg.task)
-    return " AND ".join(where), args
-
-
 def failures(cfg: FailuresConfig) -> FailuresSummary:
     """List the run's failures and write a recording of each.
 
@@ -104,15 +93,12 @@ def failures(cfg: FailuresConfig) -> FailuresSummary:
         KeyError: the run is not in the catalog (the message lists the runs that have episodes).
     """
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
-    where, args = _filters(cfg)
     with root.catalog(read_only=True) as catalog:
-        runs = [r for (r,) in catalog.query("SELECT DISTINCT run_id FROM episodes ORDER BY run_id")]
+        runs = catalog.episode_runs()
         if cfg.run not in runs:
             raise KeyError(f"no episodes of run {cfg.run!r} in catalog {root.catalog_path}; runs with episodes: "
                            + (", ".join(runs) or "none"))
-        (total,) = catalog.query(f"SELECT count(*) FROM episodes WHERE {where}", args)[0]
-        uids = [u for (u,) in catalog.query(f"SELECT uid FROM failures WHERE {where} ORDER BY level, task, seed",
-                                            args)]
+        total, uids = catalog.run_failures(cfg.run, cfg.level, cfg.task)
         records = [catalog.episode(u) for u in uids]
     out_dir = Path(cfg.out) if cfg.out is not None else root.path / "recordings" / "failures" / cfg.run
     found = []

@@ -191,13 +191,12 @@ def require_same_source(root: DataRoot, store: DatasetStore, cfg: GenerateConfig
     if not run_ids:
         return
     with root.catalog(read_only=True) as catalog:
-        rows = catalog.query(f"SELECT run_id, config FROM runs WHERE run_id IN ({', '.join('?' * len(run_ids))}) "
-                             "ORDER BY started_at", run_ids)
+        rows = catalog.run_configs(run_ids)
     now = json.loads(json.dumps(asdict(cfg), default=str))
     defaults = {f.name: f.default for f in fields(GenerateConfig)}
     keys = SOURCE_FIELDS + (("task",) if cfg.suite is None else ())
     for run_id, config in rows:
-        diff = settings_diff(json.loads(config), now, keys, defaults)
+        diff = settings_diff(config, now, keys, defaults)
         if diff:
             raise ValueError(f"--resume of dataset {store.name!r}: its episodes from run {run_id} were made with other "
                              f"settings, and one dataset would mix two: {'; '.join(diff)}. Pass the stored values, "

@@ -115,8 +115,7 @@ class PublishSummary:
 # ---------------------------------------------------------------------- provenance of a dataset
 def _runs_of(root: DataRoot, kind: str) -> list[tuple[str, dict, str]]:
     with root.catalog(read_only=True) as c:
-        rows = c.query("SELECT run_id, config, status FROM runs WHERE kind = ? ORDER BY started_at", [kind])
-    return [(r, json.loads(cfg), s) for r, cfg, s in rows]
+        return c.runs_of(kind)
 
 
 def _command(cfg: dict) -> str:
@@ -259,7 +258,7 @@ def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:
     link = root.dataset_path(name)
     if not link.exists():
         with root.catalog(read_only=True) as c:
-            names = [n for (n,) in c.query("SELECT name FROM datasets ORDER BY name")]
+            names = c.dataset_names()
         raise FileNotFoundError(f"no dataset {name!r} under {root.datasets_dir}; datasets: {names}")
     src = link.resolve()
     records = read_manifest(src)

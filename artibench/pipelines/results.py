@@ -17,7 +17,6 @@ from __future__ import annotations
 
 import csv
 import io
-import json
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -298,14 +297,12 @@ def results(cfg: ResultsConfig) -> str:
     with root.catalog(read_only=True) as catalog:
         confs = {}
         for run_id in cfg.run:
-            rows = catalog.query("SELECT config, status, metrics FROM runs WHERE run_id = ? AND kind = 'eval'",
-                                 [run_id])
-            if not rows:
+            record = catalog.run_record(run_id, "eval")
+            if record is None:
                 raise KeyError(f"no evaluation run {run_id!r} in catalog {root.catalog_path}")
-            conf = json.loads(rows[0][0])
-            conf["unsupported"] = sorted(set(conf.get("unsupported", []))
-                                         | set(json.loads(rows[0][2] or "{}").get("not_simulated", [])))
-            confs[run_id] = (conf, rows[0][1])
+            conf, status, metrics = record
+            conf["unsupported"] = sorted(set(conf.get("unsupported", [])) | set(metrics.get("not_simulated", [])))
+            confs[run_id] = (conf, status)
         labels = dict(zip(cfg.run, cfg.labels, strict=True)) if cfg.labels else {
             run_id: method_label(conf["agent"], conf.get("motion") or "policy", conf.get("ablate", ()))
             for run_id, (conf, _) in confs.items()}

@@ -45,6 +45,7 @@ from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.provenance import code_version, source_hash
 from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.splits import build_manifest, write_manifest
+from artibench.memory_store.bank import MemoryBank
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 from artibench.models.checkpoint import resolve_checkpoint
 from artibench.pipelines import pipeline_log
@@ -128,8 +129,7 @@ def run_memory(ctx: StageContext) -> StageResult:
     dataset = ctx.done["generate"].ref
     sync_memory(MemorySyncConfig(embedder=ctx.stage.config["embedder"], home=ctx.root.path))
     with ctx.root.catalog(read_only=True) as c:
-        rows = c.query("SELECT uid, embedder, embedder_version, embedding FROM affordance_memory "
-                       "WHERE dataset = ? AND origin = 'demo' ORDER BY uid", [dataset])
+        rows = MemoryBank(c).demo_embeddings(dataset)
     digest = hashlib.sha256(json.dumps([list(r[:3]) + [list(r[3])] for r in rows]).encode()).hexdigest()
     return StageResult(f"affordance_memory:{dataset}", digest, {}, {"entries": len(rows)})
 
@@ -203,8 +203,8 @@ def _one_clean_code(root: DataRoot, runs: tuple[str, ...]) -> str | None:
     versions: set[str] = set()
     with root.catalog(read_only=True) as c:
         for run_id in runs:
-            (conf,) = c.query("SELECT config FROM runs WHERE run_id = ?", [run_id])[0]
-            versions |= set(json.loads(conf).get("code", ["not recorded"]))
+            conf, _, _ = c.run_record(run_id, "eval")
+            versions |= set(conf.get("code", ["not recorded"]))
     if len(versions) > 1:
         return f"its runs come from {len(versions)} code versions ({', '.join(sorted(versions))})"
     if any(v.endswith(".dirty") or v == "not recorded" for v in versions):

@@ -33,8 +33,8 @@ def stored_run_config(root: DataRoot, run_id: str, kind: str) -> dict | None:
     where there is none (a run killed before its catalog row was written). What a ``--resume``
     compares with ``settings_diff``."""
     with root.catalog(read_only=True) as catalog:
-        rows = catalog.query("SELECT config FROM runs WHERE run_id = ? AND kind = ?", [run_id, kind])
-    return as_ran(json.loads(rows[0][0])) if rows else None
+        record = catalog.run_record(run_id, kind)
+    return as_ran(record[0]) if record else None
 
 
 def settings_diff(stored: dict, now: dict, keys, defaults: dict) -> list[str]:

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 from pathlib import Path
 
+from artibench.datasets.reports import report
 from artibench.datasets.root import DataRoot, default_home
 
 
@@ -14,12 +15,6 @@ class StatsConfig:
 
     home: Path | None = None
     out: Path | None = None  # default <home>/stats
-
-
-def _table(con, sql: str) -> tuple[list[str], list[tuple]]:
-    rel = con.execute(sql)
-    rows = rel.fetchall()
-    return [d[0] for d in rel.description], rows
 
 
 def _fmt(names, rows) -> str:
@@ -42,14 +37,7 @@ def stats(cfg: StatsConfig) -> str:
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
     out = Path(cfg.out) if cfg.out is not None else root.path / "stats"
     with root.catalog(read_only=True) as catalog:
-        con = catalog.con
-        by_level = _table(con, "SELECT * FROM success_by_level ORDER BY source, level")
-        by_task = _table(con, "SELECT * FROM success_by_task ORDER BY source, task, level")
-        # bucket size after each run, runs in the order they first added an entry
-        growth = _table(con, "SELECT bucket, source_run, max(bucket_size) AS size, min(inserted_at) AS first "
-                             "FROM memory_growth GROUP BY bucket, source_run ORDER BY first")
-        buckets = _table(con, "SELECT bucket, max(bucket_size) AS entries, count(DISTINCT source_run) AS runs "
-                              "FROM memory_growth GROUP BY bucket ORDER BY bucket")
+        by_level, by_task, growth, buckets = (report(catalog, n) for n in ("by_level", "by_task", "growth", "buckets"))
     out.mkdir(parents=True, exist_ok=True)
     written = []
 

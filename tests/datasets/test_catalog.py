@@ -163,3 +163,20 @@ def test_a_sync_killed_inside_its_transaction_keeps_the_committed_rows(tmp_path)
     with Catalog(path, read_only=True) as c:
         assert [r.seed for r in c.episodes("s/train")] == [0, 1, 2]
         assert c.query("SELECT episodes, version FROM datasets WHERE name = 's/train'") == [(3, "v1")]
+
+
+def test_the_run_and_episode_queries_other_rooms_use(tmp_path):
+    from dataclasses import replace
+
+    with Catalog(tmp_path / "c.duckdb") as c:
+        c.start_run("a", "eval", '{"agent": "expert"}')
+        c.start_run("b", "train", '{"steps": 3}')
+        c.finish_run("a", "finished", {"not_simulated": ["x"]})
+        failed = replace(_record(1, index=1), success=False, failure_reason="budget_exhausted")
+        c.sync_dataset("s/train", "datasets/s/train", "v1", [_record(0), failed])
+        assert c.run_record("a", "eval") == ({"agent": "expert"}, "finished", {"not_simulated": ["x"]})
+        assert c.run_record("a", "train") is None
+        assert c.runs_of("train") == [("b", {"steps": 3}, "running")]
+        assert c.run_configs(["b", "a", "zzz"]) == [("a", {"agent": "expert"}), ("b", {"steps": 3})]
+        assert c.dataset_names() == ["s/train"] and c.episode_runs() == ["r"]
+        assert c.run_failures("r") == (2, [failed.uid]) and c.run_failures("r", level="L1") == (0, [])
