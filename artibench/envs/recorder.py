@@ -40,13 +40,38 @@ WORKSPACE_HIGH = np.array([1.6, 0.9, 1.6])
 
 
 class Controller(Protocol):
-    """What the recorder drives: an expert, a policy, or an agent."""
+    """What the recorder drives: an expert, a policy, or an agent. It may also offer what
+    ``ControllerReport`` lists; the recorder reads each of those where the controller has it
+    (``report_of``)."""
 
     def reset(self, env) -> None:
         """Prepare for a new episode (e.g. plan). May raise ``ExpertFailure``."""
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         """Action (8,) for frame ``t``, or ``None`` when the controller is done."""
+
+
+class ControllerReport(Protocol):
+    """The optional part of a controller that the recorder reads into the episode it stores."""
+
+    phases: dict[str, int]  # phase → its first frame, read every frame (a chain adds phases as it goes)
+    events: list  # SidecarEvents of its own (an agent's verifier verdicts and retries), read at the end
+    failure_reason: str | None  # why it stopped early (a chain's unmet step), where it did
+
+    def summary(self) -> dict:
+        """What the sidecar's ``/plan`` stores of its decisions (keyframes, retrieval, steps)."""
+
+
+#: what ``report_of`` gives for a part of ``ControllerReport`` that a controller does not have
+_REPORT_DEFAULTS = {"phases": dict, "events": list, "failure_reason": lambda: None, "summary": dict}
+
+
+def report_of(controller, name: str):
+    """``ControllerReport``'s ``name`` of ``controller``: its value (``summary`` called), or the empty one."""
+    value = getattr(controller, name, None)
+    if name == "summary":
+        return value() if callable(value) else {}
+    return value if value is not None else _REPORT_DEFAULTS[name]()
 
 
 #: ``RecorderConfig.pictures``: ``all`` renders and stores every frame's cameras (demonstrations: a
@@ -324,7 +349,7 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
     obs, _ = env.reset(seed=seed, options={"reconfigure": True})
     at_reset = bool(u.evaluate()["success"][0])
     buf = EpisodeBuffer(u, cfg, pictures)
-    summary = lambda: getattr(controller, "summary", dict)()  # noqa: E731
+    summary = lambda: report_of(controller, "summary")  # noqa: E731
     try:
         controller.reset(u)
     except Exception as exc:  # ExpertFailure and planner errors: a recorded failure, not a crash
@@ -332,7 +357,7 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
         buf.events.append(SidecarEvent(0, "failure", {"reason": reason}, level="ERROR"))
         return buf.finish(variation, level, summary(), False, reason, 0), at_reset
     # read every frame: a controller that plans step by step (a chain) adds phases as it goes
-    phases_now = lambda: getattr(controller, "phases", None) or {}  # noqa: E731
+    phases_now = lambda: report_of(controller, "phases")  # noqa: E731
 
     grasping = touching = success_seen = success = holding_item = False
     item = getattr(u, "item", None)  # a chain's rigid item: its grasps and drops are events too
@@ -378,14 +403,14 @@ def _record(env, controller: Controller, seed: int, variation: str, level: str, 
     # events the controller itself reports (an agent's verifier verdicts and retries)
     last = max(t - 1, 0)  # a verdict taken after the last action belongs to the last stored frame
     buf.events.extend(SidecarEvent(min(e.frame, last), e.name, e.data, e.level)
-                      for e in getattr(controller, "events", None) or [])
+                      for e in report_of(controller, "events"))
     buf.events.sort(key=lambda e: e.frame)
     if success:
         failure_reason, failed_step = None, None
     elif failure_reason is None:
         # a controller that stopped early says why (a chain's unmet step, an unreachable keyframe)
         failure_reason = ("budget_exhausted" if exhausted else
-                          getattr(controller, "failure_reason", None) or "predicate_false_at_end")
+                          report_of(controller, "failure_reason") or "predicate_false_at_end")
         failed_step = max(t - 1, 0)
     if failure_reason:
         buf.events.append(SidecarEvent(failed_step or 0, "failure", {"reason": failure_reason}, level="ERROR"))

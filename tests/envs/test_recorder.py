@@ -45,3 +45,21 @@ def test_an_episodes_default_budget_is_its_envs():
     short = task_spec_for(suite, suite.variations["close_drawer/drawer/middle"])
     chain = task_spec_for(suite, suite.variations["box_store_toy/box/apple"])
     assert (episode_budget(short), episode_budget(chain), episode_budget(chain, 50)) == (200, 800, 50)
+
+
+def test_a_controller_without_the_optional_report_gives_the_empty_one():
+    from artibench.envs.recorder import report_of
+
+    class Bare:
+        def reset(self, env): ...
+        def act(self, t, obs): ...
+
+    class Reporting(Bare):
+        phases, events, failure_reason = {"approach": 3}, ["e"], "step_failed:open"
+
+        def summary(self):
+            return {"k": 1}
+
+    assert [report_of(Bare(), n) for n in ("phases", "events", "failure_reason", "summary")] == [{}, [], None, {}]
+    assert [report_of(Reporting(), n) for n in ("phases", "events", "failure_reason", "summary")] == [
+        {"approach": 3}, ["e"], "step_failed:open", {"k": 1}]
