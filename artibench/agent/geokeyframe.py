@@ -36,7 +36,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from artibench.agent.front_goal import FrontGoalError, front_goal, side_door_goal, upward
-from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
+from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 from artibench.envs.experts.pick_place import PickPlaceConfig, PickPlacePlanner, Segment, off_handle, top_down
 from artibench.envs.part_view import labelled_points, link_segmentation_id
 

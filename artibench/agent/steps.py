@@ -36,8 +36,8 @@ from artibench.agent.geokeyframe import GeoFailure, door_of, receptacle_of
 from artibench.agent.segmenters import SEGMENTERS
 from artibench.agent.verifier import PREDICATES, part_state
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
+from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 from artibench.envs.experts.chain_expert import open_follow_ups, plan_follow_up
-from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 from artibench.envs.experts.pick_place import PickPlacePlanner
 from artibench.envs.part_view import link_segmentation_id, object_segmentation_ids, part_link_of_joint, visible_pixels
 from artibench.memory_store.bank import MemoryBank

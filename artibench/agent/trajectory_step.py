@@ -31,7 +31,7 @@ import numpy as np
 from scipy.spatial.transform import Rotation
 
 from artibench.agent.steps import ApproachStep
-from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
+from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 
 #: frames the fingers take to close on the handle, the arm to catch up at the end, the fingers to open
 CLOSE_FRAMES, HOLD_FRAMES, RELEASE_FRAMES = 10, 5, 8

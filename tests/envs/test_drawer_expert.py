@@ -4,7 +4,8 @@ import pytest
 
 import artibench.envs.registry  # noqa: F401
 from artibench.envs.experts import runner
-from artibench.envs.experts.drawer_expert import DrawerExpert, ExpertFailure
+from artibench.envs.experts.base import ExpertFailure
+from artibench.envs.experts.drawer_expert import DrawerExpert
 from artibench.envs.registry import EXPERTS
 
 

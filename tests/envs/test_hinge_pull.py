@@ -9,7 +9,7 @@ from scipy.spatial.transform import Rotation
 
 from artibench.datasets.suite import load_suite
 from artibench.envs.experts import runner
-from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.base import ExpertFailure
 from artibench.envs.experts.hinge_pull import HingePullConfig, across_bar
 from artibench.envs.factory import make_env
 from artibench.envs.predicates import get_predicate

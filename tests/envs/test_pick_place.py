@@ -7,7 +7,7 @@ import pytest
 
 from artibench.datasets.splits import build_manifest
 from artibench.datasets.suite import load_suite
-from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.base import ExpertFailure
 from artibench.envs.experts.hinge_pull import HingePullConfig
 from artibench.envs.experts.pick_place import PickPlaceConfig, PickPlacePlanner, Segment
 from artibench.envs.factory import make_env

@@ -24,7 +24,7 @@ from __future__ import annotations
 import numpy as np
 import sapien
 
-from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.base import ExpertFailure
 from artibench.envs.experts.part_experts import PART_EXPERT_IDS
 from artibench.envs.experts.pick_place import PickPlaceConfig, PickPlacePlanner, Segment, off_handle
 

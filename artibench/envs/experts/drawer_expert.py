@@ -16,24 +16,13 @@ The plan (all poses in the world frame, converted to the robot root frame for IK
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 import numpy as np
 import sapien
 from scipy.spatial.transform import Rotation
 
-# ManiSkill's Panda gripper controller normalises its action: -1 → finger target -0.01 m
-# (below zero, so the fingers keep squeezing a thin bar), +1 → 0.04 m (fully open).
-GRIPPER_OPEN = 1.0
-GRIPPER_CLOSED = -1.0
-
-
-class ExpertFailure(RuntimeError):
-    """The expert cannot produce a plan; ``reason`` is stored as the episode's failure reason."""
-
-    def __init__(self, reason: str):
-        super().__init__(reason)
-        self.reason = reason
+from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure, Plan, pose_from
 
 
 @dataclass(frozen=True)
@@ -83,22 +72,6 @@ class DrawerExpertConfig:
                 raise ValueError(f"DrawerExpertConfig.{name} must be > 0, got {getattr(self, name)}")
 
 
-@dataclass
-class Plan:
-    """A planned action sequence with its phase markers.
-
-    ``actions`` is (T, 8): 7 Panda joint targets + 1 gripper target; ``phases`` maps each phase
-    name to the first action index that belongs to it; ``keyframes`` holds the world TCP pose
-    (x, y, z, qw, qx, qy, qz) of each keyframe.
-    """
-
-    actions: np.ndarray
-    phases: dict[str, int] = field(default_factory=dict)
-    keyframes: dict[str, np.ndarray] = field(default_factory=dict)
-    contact_point: np.ndarray | None = None  # world, on the handle
-    trajectory: np.ndarray | None = None  # (K, 3) world TCP positions after contact
-
-
 def grasp_rotation(pull_dir: np.ndarray, current: Rotation, pitch_deg: float = 0.0,
                    finger_axis: float = 0.0) -> Rotation:
     """Hand orientation for a horizontal bar: approach (TCP z) into the cabinet, fingers
@@ -122,12 +95,6 @@ def grasp_rotation(pull_dir: np.ndarray, current: Rotation, pitch_deg: float = 0
     if finger_axis:
         return candidates[0] if finger_axis > 0 else candidates[1]
     return min(candidates, key=lambda r: (r * current.inv()).magnitude())
-
-
-def pose_from(p: np.ndarray, rot: Rotation) -> sapien.Pose:
-    """SAPIEN pose (w-first quaternion) from a position and a scipy rotation (x, y, z, w)."""
-    x, y, z, w = rot.as_quat()
-    return sapien.Pose(p=np.asarray(p, dtype=np.float64), q=[w, x, y, z])
 
 
 _pose = pose_from

@@ -26,15 +26,9 @@ import numpy as np
 import sapien
 from scipy.spatial.transform import Rotation
 
-from artibench.envs.experts.drawer_expert import (
-    GRIPPER_CLOSED,
-    GRIPPER_OPEN,
-    DrawerExpert,
-    DrawerExpertConfig,
-    ExpertFailure,
-    Plan,
-)
-from artibench.envs.experts.drawer_expert import pose_from as _pose
+from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure, Plan
+from artibench.envs.experts.base import pose_from as _pose
+from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig
 
 
 @dataclass(frozen=True)

@@ -17,7 +17,8 @@ import numpy as np
 import sapien
 from scipy.spatial.transform import Rotation, Slerp
 
-from artibench.envs.experts.drawer_expert import GRIPPER_CLOSED, GRIPPER_OPEN, DrawerExpert, ExpertFailure, pose_from
+from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure, pose_from
+from artibench.envs.experts.drawer_expert import DrawerExpert
 from artibench.envs.experts.hinge_expert import free_edge
 
 

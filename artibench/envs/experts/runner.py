@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from artibench.envs.experts.drawer_expert import ExpertFailure
+from artibench.envs.experts.base import ExpertFailure
 
 
 @dataclass
