@@ -9,8 +9,8 @@ on the same paired episode seeds, so their numbers compare.
 * ``policy``: a trained checkpoint alone. An affordance-conditioned checkpoint gets the expert's
   (oracle) affordance; a ``dp`` checkpoint needs none.
 * ``artibrain``: the agent (``agent/artibrain.py``): reasoner, part segmentation, memory retrieval,
-  part-aware transfer, ArtiDiffusion, GeoKeyframe and the verifier; ``extras["ablate"]`` switches
-  off the reasoner and/or the part segmentation; ``extras["motion"] == "expert"`` moves the parts
+  part-aware transfer, ArtiDiffusion, GeoKeyframe and the verifier; ``artibrain.ablate`` switches
+  off the reasoner and/or the part segmentation; ``artibrain.motion == "expert"`` moves the parts
   with their scripted experts instead of the policy (a reference; no checkpoint needed).
 """
 
@@ -20,17 +20,14 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from artibench.agent.artibrain import (
-    DEFAULT_MOTION,
-    DEFAULT_PLACE_OPEN,
-    DEFAULT_RERANK,
-    ArtiBrainConfig,
-    ArtiBrainController,
-)
+from artibench.agent.artibrain import ArtiBrainConfig, ArtiBrainController
 from artibench.agent.controllers import AFFORDANCE_SOURCES, PolicyController, default_lead_gain
+from artibench.datasets.root import DataRoot
+from artibench.datasets.suite import Suite
 from artibench.datasets.tasks import TaskSpec
 from artibench.envs.recorder import RecorderConfig
 from artibench.envs.registry import EXPERTS
+from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 
 
 @dataclass
@@ -44,7 +41,10 @@ class AgentContext:
     # the policy controller's gain on the arm's targets; None: controllers.default_lead_gain(agent)
     # (DEFAULT_LEAD_GAIN for the policy alone, 1 for artibrain)
     lead_gain: float | None = None
-    extras: dict = field(default_factory=dict)  # agent-specific inputs (suite, root, …)
+    suite: Suite | None = None  # artibrain: the suite its reasoner and memory speak
+    root: DataRoot | None = None  # artibrain: the data root its memory lives in
+    artibrain: ArtiBrainConfig | None = None  # artibrain: its settings (None: the defaults)
+    embedder: str = DEFAULT_EMBEDDER  # artibrain: the memory's embedder
     cache: dict = field(default_factory=dict)
 
     def policy(self):
@@ -71,33 +71,27 @@ def _policy(ctx: AgentContext, spec: TaskSpec):
 
 def _artibrain(ctx: AgentContext, spec: TaskSpec):
     from artibench.agent.reasoner import scene_from_variation, scene_of
-    from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+    from artibench.memory_store.embedders import make_embedder
 
-    motion = ctx.extras.get("motion", DEFAULT_MOTION)
-    policy = ctx.policy() if motion != "expert" or ctx.checkpoint is not None else None
+    cfg = ctx.artibrain or ArtiBrainConfig(
+        lead_gain=default_lead_gain("artibrain") if ctx.lead_gain is None else ctx.lead_gain)
+    policy = ctx.policy() if cfg.motion != "expert" or ctx.checkpoint is not None else None
     if policy is not None and not policy.config.use_affordance:
         raise ValueError("--agent artibrain needs an affordance-conditioned checkpoint (policy artidiffusion), "
                          f"{ctx.checkpoint} is {policy.config.policy_name}")
-    suite = ctx.extras["suite"]
+    suite, root = ctx.suite, ctx.root
+    if suite is None or root is None:
+        raise ValueError("--agent artibrain needs the suite and the data root in its AgentContext")
     if spec.instance not in suite.instances:
         raise ValueError(f"task {spec.task!r}: instance {spec.instance!r} is not in suite {suite.name!r}")
     if "embedder" not in ctx.cache:
-        ctx.cache["embedder"] = make_embedder(ctx.extras.get("embedder", DEFAULT_EMBEDDER))
+        ctx.cache["embedder"] = make_embedder(ctx.embedder)
     inst = suite.instances[spec.instance]
     # the scene as the reasoner sees it: the articulated object and the variation's items
     scene = (scene_from_variation(suite, suite.variations[spec.variation]) if spec.variation in suite.variations
              else scene_of(suite, spec.instance))
-    cfg = ArtiBrainConfig(reasoner=ctx.extras.get("reasoner", "rules"), ablate=tuple(ctx.extras.get("ablate", ())),
-                          retries=int(ctx.extras.get("retries", 1)), motion=motion,
-                          approach_to=ctx.extras.get("approach_to", "grasp"),
-                          place_open=ctx.extras.get("place_open", DEFAULT_PLACE_OPEN),
-                          rerank=int(ctx.extras.get("rerank", DEFAULT_RERANK)),
-                          memory_run=ctx.extras.get("run_id") if ctx.extras.get("memory_scope") == "run" else None,
-                          k=max(3, int(ctx.extras.get("retries", 1)) + 1),
-                          lead_gain=default_lead_gain("artibrain") if ctx.lead_gain is None else ctx.lead_gain)
     return ArtiBrainController(policy, cfg, suite, scene, {p.id: p.joint for p in inst.parts}, spec.articulation,
-                               ctx.extras["root"], ctx.cache["embedder"], ctx.recorder, ctx.max_steps,
-                               expert=spec.expert)
+                               root, ctx.cache["embedder"], ctx.recorder, ctx.max_steps, expert=spec.expert)
 
 
 #: agent name → factory(context, spec) → controller

@@ -17,7 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from artibench.agent.artibrain import DEFAULT_PLACE_OPEN, DEFAULT_RERANK
+from artibench.agent.artibrain import ArtiBrainConfig
 from artibench.agent.registry import AgentContext, make_agent
 from artibench.datasets.root import DataRoot
 from artibench.datasets.store import DatasetStore
@@ -31,7 +31,7 @@ from artibench.pipelines.stage_writer import background_writer, finish_and_stage
 
 @dataclass(frozen=True)
 class AgentSetup:
-    """What every worker of one evaluation needs to build its agents (picklable)."""
+    """What every worker of one evaluation needs to build its agents (picklable, hashable)."""
 
     home: str
     dataset: str
@@ -42,27 +42,16 @@ class AgentSetup:
     affordance: str
     max_steps: int | None  # every episode's frame budget; None: its env's (``envs.factory.episode_budget``)
     n_points: int
-    ablate: tuple[str, ...]
-    retries: int
-    reasoner: str
-    motion: str = "policy"
-    approach_to: str = "grasp"
-    memory_scope: str = "run"
-    place_open: float | None = DEFAULT_PLACE_OPEN
-    rerank: int = DEFAULT_RERANK
+    artibrain: ArtiBrainConfig | None = None  # --agent artibrain: its settings, validated once (``evaluate``)
     lead_gain: float | None = None  # EvalConfig resolves it per agent
     render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render (``envs.factory.RENDER_BACKENDS``)
     pictures: str = "all"  # which frames' cameras are rendered and stored (``envs.recorder.PICTURE_MODES``)
 
     def context(self) -> AgentContext:
-        ctx = AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
-                           recorder=RecorderConfig(n_points=self.n_points),
-                           affordance=self.affordance, lead_gain=self.lead_gain)
-        ctx.extras.update(suite=load_suite(self.suite), root=DataRoot(Path(self.home)), ablate=self.ablate,
-                          retries=self.retries, reasoner=self.reasoner, motion=self.motion,
-                          approach_to=self.approach_to, memory_scope=self.memory_scope, run_id=self.run_id,
-                          place_open=self.place_open, rerank=self.rerank)
-        return ctx
+        return AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
+                            recorder=RecorderConfig(n_points=self.n_points), affordance=self.affordance,
+                            lead_gain=self.lead_gain, suite=load_suite(self.suite), root=DataRoot(Path(self.home)),
+                            artibrain=self.artibrain)
 
 
 @dataclass(frozen=True)

@@ -28,7 +28,14 @@ from pathlib import Path
 
 from tqdm.auto import tqdm
 
-from artibench.agent.artibrain import APPROACH_TARGETS, DEFAULT_MOTION, DEFAULT_PLACE_OPEN, DEFAULT_RERANK, MOTIONS
+from artibench.agent.artibrain import (
+    APPROACH_TARGETS,
+    DEFAULT_MOTION,
+    DEFAULT_PLACE_OPEN,
+    DEFAULT_RERANK,
+    MOTIONS,
+    ArtiBrainConfig,
+)
 from artibench.agent.controllers import check_lead_gain, default_lead_gain
 from artibench.agent.registry import AGENTS, MEMORY_SCOPES, NEEDS_CHECKPOINT, grows_memory
 from artibench.datasets.episode import episode_uid
@@ -283,6 +290,15 @@ def resumed(cfg: EvalConfig, root: DataRoot, run_id: str) -> tuple[tuple[str, ..
     return tuple(lv for lv in LEVELS if lv in set(stored.get("levels", ())) | set(cfg.levels)), codes
 
 
+def artibrain_config(cfg: EvalConfig, run_id: str) -> ArtiBrainConfig:
+    """The agent's settings from an evaluation's: its memory scoped to ``run_id`` under ``--memory-scope
+    run``, one memory entry per attempt (at least 3)."""
+    return ArtiBrainConfig(reasoner=cfg.reasoner, ablate=tuple(cfg.ablate), retries=cfg.retries, motion=cfg.motion,
+                           approach_to=cfg.approach_to, place_open=cfg.place_open, rerank=cfg.rerank,
+                           memory_run=run_id if cfg.memory_scope == "run" else None, k=max(3, cfg.retries + 1),
+                           lead_gain=cfg.lead_gain)
+
+
 def evaluate(cfg: EvalConfig) -> EvalSummary:
     """Run every missing episode, store it, commit, then write the results and log them."""
     home = Path(cfg.home) if cfg.home is not None else default_home()
@@ -313,9 +329,8 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
     (run_dir / "eval_config.json").write_text(json.dumps(config, indent=2))
     setup = AgentSetup(str(home), dataset, run_id, cfg.agent, cfg.suite,
                        str(cfg.checkpoint) if cfg.checkpoint else None, cfg.affordance, cfg.max_steps,
-                       recorder.n_points, tuple(cfg.ablate), cfg.retries, cfg.reasoner, cfg.motion, cfg.approach_to,
-                       cfg.memory_scope, cfg.place_open, cfg.rerank, cfg.lead_gain, cfg.render_backend,
-                       cfg.pictures)
+                       recorder.n_points, artibrain_config(cfg, run_id) if cfg.agent == "artibrain" else None,
+                       cfg.lead_gain, cfg.render_backend, cfg.pictures)
     new, wins, memory_added = 0, 0, 0
     tracking = WandbSpec(cfg.wandb_project, cfg.wandb_mode, "eval", run_dir, asdict(cfg))
     with store, tracked_run(root, run_id, "eval", config, str(run_dir.relative_to(home)), tracking) as run:
