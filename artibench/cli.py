@@ -135,7 +135,8 @@ def _taking(config: type, run: Callable) -> Callable:
     def call(cfg):
         return run(cfg)
 
-    call.__annotations__ = {"cfg": Annotated[config, Flags]}
+    # a subcommand's flags (``eval``'s agent) and its parent's may come in any order
+    call.__annotations__ = {"cfg": Annotated[config, Flags, tyro.conf.CascadeSubcommandArgs]}
     return call
 
 

@@ -33,14 +33,15 @@ import pyarrow.parquet as pq
 from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
 from artibench.envs.replay import env_for, replay_states
-from artibench.pipelines.evaluate import EvalConfig, evaluate
+from artibench.pipelines.eval_config import eval_config_of
+from artibench.pipelines.evaluate import evaluate
 
 
 def _run(args, agent: str, pictures: str, run_id: str, episodes: int | None = None, only=None) -> float:
-    cfg = EvalConfig(agent=agent, checkpoint=args.checkpoint, levels=tuple(args.levels), seeds=args.seeds,
-                     episodes=episodes or args.episodes, only=tuple(only if only is not None else args.only),
-                     max_steps=args.max_steps, run_id=run_id, home=args.home, workers=1, pictures=pictures,
-                     wandb_mode="disabled", progress=False)
+    cfg = eval_config_of({"agent": agent, "checkpoint": args.checkpoint, "levels": args.levels, "seeds": args.seeds,
+                          "episodes": episodes or args.episodes, "only": only if only is not None else args.only,
+                          "max_steps": args.max_steps, "run_id": run_id, "home": args.home, "workers": 1,
+                          "pictures": pictures, "wandb_mode": "disabled", "progress": False})
     start = time.perf_counter()
     evaluate(cfg)
     return time.perf_counter() - start

@@ -8,7 +8,7 @@ the object stands farther off its nominal pose (x ± 6 cm, y ± 12 cm, yaw ± 20
 ± 8 cm, ± 10°) and two rigid distractors stand beside it, inside the fused point cloud's workspace
 box. This separates the two. For every L0 episode of ``--run`` whose variation matches ``--only``,
 it rebuilds the scene from the episode's seed and runs the policy alone with the oracle affordance
-(what ``artibench eval --agent policy`` runs) twice: once as evaluated (the rerun should give the
+(what ``artibench eval policy`` runs) twice: once as evaluated (the rerun should give the
 stored outcome: the rollout is deterministic on the CPU), once with ``distractors=0``. The
 distractors are drawn from the episode's RNG after the object's pose, so both runs place the
 object exactly where the evaluation did. Printed per episode: the stored outcome, the two reruns,
@@ -26,14 +26,14 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from artibench.agent.registry import AgentContext, make_agent
+from artibench.agent.registry import AgentContext, PolicyAgentConfig, make_agent
 from artibench.datasets.root import DataRoot
 from artibench.datasets.suite import load_suite
 from artibench.envs.factory import make_env
 from artibench.envs.recorder import RecorderConfig, record_episode
 from artibench.envs.suite_envs import task_spec_for
 from artibench.models.checkpoint import read_checkpoint_config, resolve_checkpoint
-from artibench.pipelines.results import as_ran
+from artibench.pipelines.eval_config import flat_run_config
 
 
 def placement_offset(env) -> tuple[float, float, float]:
@@ -48,7 +48,7 @@ def run_once(spec, seed: int, ctx: AgentContext, recorder: RecorderConfig, **ove
     """One closed-loop episode of the policy agent; returns (episode, placement offset)."""
     env = make_env(spec, **overrides)
     try:
-        ep = record_episode(env, make_agent("policy", ctx, spec), seed, spec.variation, spec.level, recorder)
+        ep = record_episode(env, make_agent(ctx, spec), seed, spec.variation, spec.level, recorder)
         return ep, placement_offset(env)
     finally:
         env.close()
@@ -75,14 +75,14 @@ def main() -> None:
                        "WHERE run_id = ? AND level = 'L0' ORDER BY variation, seed", [args.run]).fetchall()
         stored = cat.con.execute("SELECT config FROM runs WHERE run_id = ?", [args.run]).fetchall()
     # rerun as the run ran: its lead gain (1 for runs stored before the setting existed)
-    lead_gain = as_ran(json.loads(stored[0][0]) if stored else {})["lead_gain"]
+    lead_gain = flat_run_config(json.loads(stored[0][0]) if stored else {})["lead_gain"]
     rows = [r for r in rows if any(fnmatch.fnmatch(r[0], p) for p in args.only)]
     if not rows:
         raise SystemExit(f"--run {args.run!r}: no L0 episodes matching {args.only} in {root.catalog_path}")
     ckpt = resolve_checkpoint(args.checkpoint)
     recorder = RecorderConfig(n_points=int(read_checkpoint_config(ckpt)["meta"].get("cloud_points", 1024)))
-    ctx = AgentContext(checkpoint=ckpt, recorder=recorder, max_steps=args.max_steps, affordance="oracle",
-                       lead_gain=lead_gain)
+    ctx = AgentContext(agent=PolicyAgentConfig(checkpoint=ckpt, lead_gain=lead_gain), recorder=recorder,
+                       max_steps=args.max_steps)
     train = suite.placements["train"]
     print(f"run {args.run}; checkpoint {ckpt}; {len(rows)} L0 episodes; training range x ±{train.xy[0] * 100:.0f} cm, "
           f"y ±{train.xy[1] * 100:.0f} cm, yaw ±{train.yaw_deg:.0f}°")

@@ -40,8 +40,10 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from pathlib import Path
 
 import numpy as np
+from tyro.conf import Suppress
 
 from artibench.agent.controllers import PolicyController, check_lead_gain, default_lead_gain
 from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
@@ -79,41 +81,58 @@ DEFAULT_PLACE_OPEN = 0.7
 DEFAULT_RERANK = 1
 #: where the keyframe approach hands over to the policy (``--approach-to``)
 APPROACH_TARGETS = ("grasp", "pre_grasp")
+#: which memory entries an evaluation retrieves: ``run`` the demonstrations and its own verified
+#: rollouts (runs in one data root stay independent: an ablation does not draw on the full agent's
+#: growth), ``all`` every entry of the bank (memory accumulated over evaluations)
+MEMORY_SCOPES = ("run", "all")
 
 
 @dataclass(frozen=True)
 class ArtiBrainConfig:
-    reasoner: str = "rules"
-    segmenter: str = "sim"
-    k: int = 3  # memory entries retrieved; the ones after the first serve the retries
-    retries: int = 1  # verifier-triggered retries of a step (articulated: the next entry; pick: a new grasp)
-    # articulated steps by a keyframe approach then ArtiDiffusion ("approach", the default), by ArtiDiffusion
-    # from the start ("policy"), by the keyframe approach then the transferred trajectory itself, no policy
-    # ("trajectory", ``trajectory_step.py``), or by the part's scripted expert ("expert", a reference)
+    """ArtiBrain: the reasoner plans the steps, each part is segmented, its affordance retrieved from the
+    memory and transferred, ArtiDiffusion and GeoKeyframe act, the verifier checks every step."""
+
+    # a run or checkpoint directory of an affordance-conditioned policy (artidiffusion); not needed by
+    # --motion expert
+    checkpoint: Path | None = None
+    # the articulated steps: approach (a keyframe approach to the transferred grasp, then ArtiDiffusion) |
+    # policy (ArtiDiffusion from the start) | trajectory (the approach, then the transferred trajectory by
+    # keyframes, no policy) | expert (the part's scripted expert: a reference, no checkpoint needed)
     motion: str = DEFAULT_MOTION
-    approach_retract: float = 0.10  # metres the hand backs out of the body before the approach's joint move
-    # where the keyframe approach hands over to the policy: at the transferred grasp (the contact; the
-    # policy closes the hand and pulls) or 10 cm before it (the policy also does the last approach)
+    # where the keyframe approach (--motion approach | trajectory) ends: grasp (the contact; the policy
+    # closes the hand and pulls) | pre_grasp (10 cm before it: the policy also does the last approach)
     approach_to: str = "grasp"
-    # an open step whose part a later step puts an item into goes on until this fraction of the part's
-    # range (an item placed into a drawer half open was dropped in front of it), or until the part
-    # stalls for ``place_open_frames`` frames. None: every opening ends when its condition holds
+    reasoner: str = "rules"  # the task reasoner: rules (offline) | chat (a local or hosted model: docs/LANGUAGE.md)
+    retries: int = 1  # verifier-triggered retries of a step (articulated: the next memory entry; pick: a new grasp)
+    # the memory it retrieves from: run (the demonstrations and this run's verified rollouts) | all (every entry)
+    memory_scope: str = "run"
+    # an opening that a later step places an item into goes on to this fraction of the part's range (its
+    # condition asks 0.5; an item placed into a drawer half open was dropped in front of it), or until the part
+    # stalls. None: every opening ends when its condition holds
     place_open: float | None = DEFAULT_PLACE_OPEN
-    place_open_frames: int = 30
-    # retrieve ``rerank × k`` entries by embedding, transfer each and keep the ``k`` with the highest
-    # registration fitness (the embedding of a crop can rank an oven door above a box lid; the part's
-    # shape tells them apart). 1: the embedding's order alone
+    # retrieve this many times the entries it keeps and keep those that register best onto the part (the
+    # embedding of a crop can rank an oven door above a box lid; the part's shape tells them apart). 1: the
+    # embedding's order alone
     rerank: int = DEFAULT_RERANK
-    # retrieve only the demonstrations and this run's own rollouts (None: every memory entry)
-    memory_run: str | None = None
-    transfer: TransferConfig = field(default_factory=TransferConfig)
-    geo: GeoKeyframeConfig = field(default_factory=GeoKeyframeConfig)
-    ablate: tuple[str, ...] = ()
-    # the policy's arm targets, from the current joints (PolicyController): 1, as ArtiBrain was measured; the
-    # policy alone runs at DEFAULT_LEAD_GAIN
+    ablate: tuple[str, ...] = ()  # the paper's ablations: reasoner (no plan), segmentation (no part mask)
+    # the policy's executed arm targets are q + lead_gain · (target − q) from the frame's joints q: 1, as
+    # ArtiBrain's policy motion was tuned (the policy alone runs at controllers.DEFAULT_LEAD_GAIN)
     lead_gain: float = default_lead_gain("artibrain")
+    # what follows is the agent's own tuning, not a command-line setting
+    segmenter: Suppress[str] = "sim"  # the part segmenter (SEGMENTERS)
+    # memory entries kept per step (the ones after the first serve the retries); None: max(3, retries + 1)
+    k: Suppress[int | None] = None
+    approach_retract: Suppress[float] = 0.10  # metres the hand backs out of the body before the approach's joint move
+    place_open_frames: Suppress[int] = 30
+    # retrieve only the demonstrations and this run's rollouts (set from memory_scope by the evaluation; None:
+    # every memory entry)
+    memory_run: Suppress[str | None] = None
+    transfer: Suppress[TransferConfig] = field(default_factory=TransferConfig)
+    geo: Suppress[GeoKeyframeConfig] = field(default_factory=GeoKeyframeConfig)
 
     def __post_init__(self) -> None:
+        if self.k is None:
+            object.__setattr__(self, "k", max(3, self.retries + 1))
         if self.reasoner not in REASONERS:
             raise ValueError(f"ArtiBrainConfig.reasoner={self.reasoner!r} is not one of {sorted(REASONERS)}")
         if self.segmenter not in SEGMENTERS:
@@ -134,6 +153,8 @@ class ArtiBrainConfig:
             raise ValueError(f"ArtiBrainConfig.approach_retract must be >= 0 m, got {self.approach_retract!r}")
         if self.rerank < 1:
             raise ValueError(f"ArtiBrainConfig.rerank must be >= 1, got {self.rerank!r}")
+        if self.memory_scope not in MEMORY_SCOPES:
+            raise ValueError(f"ArtiBrainConfig.memory_scope={self.memory_scope!r} is not {' | '.join(MEMORY_SCOPES)}")
         if self.k < 1 or self.retries < 0 or self.retries >= self.k:
             raise ValueError(f"ArtiBrainConfig needs k >= 1 and 0 <= retries < k, got k={self.k}, "
                              f"retries={self.retries}")

@@ -41,6 +41,7 @@ from artibench.memory_store.bank import BUCKETS, MemoryBank, ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
 from artibench.pipelines.catalog_rebuild import rebuild_catalog
 from artibench.pipelines.doctor_checks import diagnose_version, rebuild_without
+from artibench.pipelines.eval_config import flat_run_config
 
 #: problems that leave no episode to tell apart: repairing them automatically would guess
 UNREPAIRABLE = ("loader", "index")
@@ -101,7 +102,7 @@ def memory_expected(record: EpisodeRecord, runs_dir: Path) -> bool:
     path = runs_dir / record.run_id / "eval_config.json"
     if not record.run_id or not path.is_file():
         return False
-    conf = json.loads(path.read_text())
+    conf = flat_run_config(json.loads(path.read_text()))
     return grows_memory(conf.get("agent"), conf.get("motion"))
 
 

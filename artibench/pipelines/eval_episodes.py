@@ -17,8 +17,7 @@ from __future__ import annotations
 from dataclasses import dataclass, replace
 from pathlib import Path
 
-from artibench.agent.artibrain import ArtiBrainConfig
-from artibench.agent.registry import AgentContext, make_agent
+from artibench.agent.registry import AgentConfig, AgentContext, agent_name, make_agent
 from artibench.datasets.root import DataRoot
 from artibench.datasets.store import DatasetStore
 from artibench.datasets.suite import load_suite
@@ -31,27 +30,22 @@ from artibench.pipelines.stage_writer import background_writer, finish_and_stage
 
 @dataclass(frozen=True)
 class AgentSetup:
-    """What every worker of one evaluation needs to build its agents (picklable, hashable)."""
+    """What every worker of one evaluation needs to build its agents (picklable, hashable): the agent's
+    config as the evaluation resolved it, and where its episodes go."""
 
     home: str
     dataset: str
     run_id: str
-    agent: str
+    agent: AgentConfig
     suite: str
-    checkpoint: str | None
-    affordance: str
     max_steps: int | None  # every episode's frame budget; None: its env's (``envs.factory.episode_budget``)
     n_points: int
-    artibrain: ArtiBrainConfig | None = None  # --agent artibrain: its settings, validated once (``evaluate``)
-    lead_gain: float | None = None  # EvalConfig resolves it per agent
     render_backend: str = DEFAULT_RENDER_BACKEND  # where the cameras render (``envs.factory.RENDER_BACKENDS``)
     pictures: str = "all"  # which frames' cameras are rendered and stored (``envs.recorder.PICTURE_MODES``)
 
     def context(self) -> AgentContext:
-        return AgentContext(checkpoint=Path(self.checkpoint) if self.checkpoint else None,
-                            recorder=RecorderConfig(n_points=self.n_points), affordance=self.affordance,
-                            lead_gain=self.lead_gain, suite=load_suite(self.suite), root=DataRoot(Path(self.home)),
-                            artibrain=self.artibrain)
+        return AgentContext(agent=self.agent, recorder=RecorderConfig(n_points=self.n_points),
+                            suite=load_suite(self.suite), root=DataRoot(Path(self.home)))
 
 
 @dataclass(frozen=True)
@@ -94,7 +88,7 @@ def _scene(setup: AgentSetup, spec: TaskSpec):
             _CONTEXT[setup] = setup.context()
         # the agent's own budget is the episode's (its loaded policy is shared through the context's cache)
         ctx = replace(_CONTEXT[setup], max_steps=episode_budget(spec, setup.max_steps))
-        _SCENE[key] = (make_env(spec, render_backend=setup.render_backend), make_agent(setup.agent, ctx, spec))
+        _SCENE[key] = (make_env(spec, render_backend=setup.render_backend), make_agent(ctx, spec))
     return _SCENE[key]
 
 
@@ -117,7 +111,7 @@ def evaluate_chunk(chunk: EvalChunk) -> list[EvalOutcome]:
         fps = env.unwrapped.control_freq
         record = make_record(spec, seed, ep, dataset=setup.dataset, source="rollout", run_id=setup.run_id, fps=fps,
                              predicate=env.unwrapped.predicate.key)
-        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, setup.run_id, record.uid, setup.agent,
+        ep.sidecar.metadata = sidecar_metadata(spec, seed, fps, setup.run_id, record.uid, agent_name(setup.agent),
                                                renderer=renderer_of(env))
         if chunk.write_behind:
             background_writer().submit(store, record, ep, ep.num_frames > 0, recorder)

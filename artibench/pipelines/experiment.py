@@ -14,7 +14,7 @@
     policy = "artidiffusion"
     steps = 6000
 
-    [evaluate]                     # the evaluation (EvalConfig fields) and the methods compared
+    [evaluate]                     # the evaluation (EvalConfig's and the agents' fields) and the methods compared
     methods = ["expert", "policy", "artibrain"]
     levels = ["L0", "L1", "L2"]
     seeds = 3
@@ -26,7 +26,7 @@ more policies than ``[train]``'s:
     [policies.dp]                  # another policy (TrainConfig fields), trained on the same demos
     policy = "dp"
 
-    [methods.artibrain-no-reasoner]   # a results column: an agent and the EvalConfig fields it changes
+    [methods.artibrain-no-reasoner]   # a results column: an agent and the settings it changes
     agent = "artibrain"
     ablate = ["reasoner"]
     levels = ["L1", "L2", "L3"]
@@ -51,12 +51,12 @@ from pathlib import Path
 
 import yaml
 
-from artibench.agent.registry import AGENTS, NEEDS_CHECKPOINT
+from artibench.agent.registry import AGENTS
 from artibench.datasets.features import LEVELS
 from artibench.datasets.schema import check_fields, did_you_mean
 from artibench.datasets.suite import Suite, SuiteError, load_suite
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
-from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig
+from artibench.pipelines.eval_config import EvalConfig, cli_fields, eval_config_of, setting_names
 from artibench.pipelines.generate import GenerateConfig
 from artibench.pipelines.train import TrainConfig
 
@@ -71,7 +71,7 @@ DEFAULT_RECORDINGS = 1
 #: the policy ``[train]`` trains, which a method runs unless it names one of ``[policies]``
 DEFAULT_POLICY = "default"
 LABEL = re.compile(r"[a-z0-9][a-z0-9_\-]*")
-CONFIGS = {"generate": GenerateConfig, "train": TrainConfig, "evaluate": EvalConfig}
+CONFIGS = {"generate": GenerateConfig, "train": TrainConfig, "evaluate": lambda **kw: eval_config_of(kw)}
 
 
 class ExperimentError(ValueError):
@@ -137,17 +137,23 @@ def _section(path: Path, data: dict, name: str) -> dict | None:
         return None
     if not isinstance(sec, dict):
         raise ExperimentError(f"{path}: [{name}] must be a table of fields")
-    allowed = {f.name for f in fields(CONFIGS[name])} - MANAGED[name]
-    if name == "evaluate":
-        allowed.add("methods")
+    allowed = (setting_names() | {"methods"} if name == "evaluate" else {f.name for f in fields(CONFIGS[name])}) \
+        - MANAGED[name]
     for key in sec:
         if key in MANAGED[name]:
             raise ExperimentError(f"{path}: [{name}].{key} is set by the pipeline, not by the experiment file")
         if key not in allowed:
             raise ExperimentError(f"{path}: [{name}].{key} is not a field{did_you_mean(key, allowed)}")
     values = {k: tuple(v) if isinstance(v, list) else v for k, v in sec.items()}
-    check_fields(CONFIGS[name], values, f"{path}: [{name}]", ExperimentError)
+    _check_types(name, values, f"{path}: [{name}]")
     return values
+
+
+def _check_types(name: str, values: dict, label: str) -> None:
+    """Each value strictly of its field's type; an evaluation's against the evaluation's fields and every
+    agent config's (a setting ``[evaluate]`` shares goes to each agent that has it)."""
+    for config in (EvalConfig, *(a.config for a in AGENTS.values())) if name == "evaluate" else (CONFIGS[name],):
+        check_fields(config, values, label, ExperimentError)
 
 
 def _check_config(path: Path, name: str, values: dict, **managed) -> None:
@@ -237,8 +243,7 @@ def load_experiment(path: Path | str) -> Experiment:
         methods = _methods(path, data, ev, policies)
         for m in methods:
             extra = {"checkpoint": Path("checkpoint")} if m.policy else {}
-            values = {k: v for k, v in {**ev, **m.settings}.items()
-                      if m.agent == "artibrain" or k not in ARTIBRAIN_ONLY}
+            values = {**ev, **m.settings}
             _check_config(path, "evaluate", values, agent=m.agent, suite=suite.name, split_seed=split_seed, **extra)
             _check_levels(path, suite, values)
     results = data.get("results")
@@ -287,7 +292,7 @@ def _methods(path: Path, data: dict, ev: dict, policies: dict) -> tuple[Method, 
         where = "[methods]"
         if not isinstance(tables, dict) or not tables:
             raise ExperimentError(f"{path}: [methods] must hold one [methods.<label>] table per method")
-    allowed = {f.name for f in fields(EvalConfig)} - MANAGED["evaluate"]
+    allowed = setting_names() - MANAGED["evaluate"]
     out = []
     for label, sec in tables.items():
         if not LABEL.fullmatch(label):
@@ -302,8 +307,8 @@ def _methods(path: Path, data: dict, ev: dict, policies: dict) -> tuple[Method, 
             if key not in allowed:
                 raise ExperimentError(f"{path}: [methods.{label}].{key} is not a field"
                                       f"{did_you_mean(key, allowed | {'agent', 'policy'})}")
-        check_fields(EvalConfig, settings, f"{path}: [methods.{label}]", ExperimentError)
-        needs = agent in NEEDS_CHECKPOINT and {**ev, **settings}.get("motion") != "expert"
+        _check_types("evaluate", settings, f"{path}: [methods.{label}]")
+        needs = "checkpoint" in cli_fields(AGENTS[agent].config) and {**ev, **settings}.get("motion") != "expert"
         policy = sec.get("policy", DEFAULT_POLICY if needs else None)
         if policy is not None and policy not in policies:
             raise ExperimentError(f"{path}: {where}: {label!r} needs a policy, but there is no "

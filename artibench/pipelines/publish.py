@@ -42,6 +42,7 @@ from artibench.datasets.splits import build_manifest, manifest_dirname
 from artibench.datasets.suite import load_suite
 from artibench.datasets.validation import validate_dataset
 from artibench.pipelines import pipeline_log
+from artibench.pipelines.eval_config import eval_command, flat_run_config
 from artibench.pipelines.hub import endpoint, folder_limits, require_token, upload_dataset
 from artibench.pipelines.tracked_run import tracked_run
 
@@ -131,10 +132,7 @@ def _command(cfg: dict) -> str:
 def _eval_command(run_id: str, cfg: dict) -> str:
     if "levels" not in cfg:  # a `rollout` run
         return f"artibench rollout --checkpoint {cfg.get('checkpoint')} --run-id {run_id}"
-    return (f"artibench eval --agent {cfg['agent']} --suite {cfg['suite']} --levels {' '.join(cfg['levels'])} "
-            f"--seeds {cfg['seeds']} --episodes {cfg['episodes']} --split-seed {cfg['split_seed']}"
-            + "".join(f" --only '{o}'" for o in cfg.get("only") or [])
-            + (f" --checkpoint {cfg['checkpoint']}" if cfg.get("checkpoint") else "") + f" --run-id {run_id}")
+    return eval_command({**cfg, "run_id": run_id})
 
 
 @dataclass(frozen=True)
@@ -336,6 +334,7 @@ def stage_results(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str]:
     if run not in evals:
         raise KeyError(f"--results {run!r} is not an evaluation run in the catalog; evaluations: {sorted(evals)}")
     eval_cfg, status = evals[run]
+    eval_cfg = flat_run_config(eval_cfg)
     if status != "finished":
         raise ValueError(f"evaluation {run!r} is {status!r}, not finished: finish it (eval --resume) before publishing")
     run_dir = root.runs_dir / run

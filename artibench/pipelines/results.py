@@ -32,6 +32,7 @@ from artibench.datasets.provenance import code_version
 from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.splits import Manifest, eval_manifest
 from artibench.datasets.suite import load_suite
+from artibench.pipelines.eval_config import eval_command, flat_run_config
 from artibench.pipelines.paired import comparisons, comparisons_markdown, default_pairs
 
 
@@ -228,18 +229,6 @@ def write_results(table: ResultsTable, out_dir: Path, title: str) -> None:
 
 
 # ---------------------------------------------------------------------------- across runs
-#: how a run from before a setting existed ran (its stored config lacks the field, or holds None):
-#: artibrain acted by the policy alone, retrieved from every memory entry, ended each opening at its condition;
-#: a policy executed its arm targets as predicted (lead gain 1)
-LEGACY_SETTINGS = {"motion": "policy", "memory_scope": "all", "place_open": None, "rerank": 1, "lead_gain": 1.0,
-                   "pictures": "all"}
-
-
-def as_ran(conf: dict) -> dict:
-    """A stored run config with every ``LEGACY_SETTINGS`` field it lacks (or holds as None) as it ran."""
-    return {**conf, **{k: v for k, v in LEGACY_SETTINGS.items() if conf.get(k) is None}}
-
-
 def _portable(path: str, root: DataRoot) -> str:
     """``path`` as ``$ARTIBENCH_HOME/…`` when it lies in the data root: no machine's folders in a command."""
     try:
@@ -256,17 +245,6 @@ def _budgets(confs: dict[str, dict]) -> str:
     if env:
         parts.append("each env's max_episode_steps (200 frames for a part's motion, 800 for a chain)")
     return " or ".join(parts) or "not recorded"
-
-
-def _artibrain_flags(conf: dict) -> str:
-    """An artibrain run's settings as flags, every one spelled out: a default may change, the run does not."""
-    if conf["agent"] != "artibrain":
-        return ""
-    conf = as_ran(conf)
-    motion = conf["motion"]
-    to = f" --approach-to {conf.get('approach_to', 'grasp')}" if motion in ("approach", "trajectory") else ""
-    return (f" --motion {motion}{to} --retries {conf.get('retries', 1)} --reasoner {conf.get('reasoner', 'rules')}"
-            f" --memory-scope {conf['memory_scope']} --place-open {conf.get('place_open')} --rerank {conf['rerank']}")
 
 
 @dataclass
@@ -301,6 +279,7 @@ def results(cfg: ResultsConfig) -> str:
             if record is None:
                 raise KeyError(f"no evaluation run {run_id!r} in catalog {root.catalog_path}")
             conf, status, metrics = record
+            conf = flat_run_config(conf)
             conf["unsupported"] = sorted(set(conf.get("unsupported", [])) | set(metrics.get("not_simulated", [])))
             confs[run_id] = (conf, status)
         labels = dict(zip(cfg.run, cfg.labels, strict=True)) if cfg.labels else {
@@ -344,23 +323,7 @@ def results(cfg: ResultsConfig) -> str:
                   "split seed / manifest sha256 | predicates | code | status |",
                   "|---|---|---|---|---|---|---|---|---|"]
         for run_id, conf, status, preds, msha in provenance:
-            cmd = (f"artibench eval --agent {conf['agent']} --suite {conf['suite']} --levels {' '.join(conf['levels'])}"
-                   f" --seeds {conf['seeds']} --episodes {conf['episodes']} --split-seed {conf['split_seed']}"
-                   + (f" --level-episodes {conf['level_episodes']}" if conf.get("level_episodes") else "")
-                   + (f" --checkpoint {_portable(conf['checkpoint'], root)}" if conf.get("checkpoint") else "")
-                   + (f" --only {' '.join(conf['only'])}" if conf.get("only") else "")
-                   + (f" --ablate {' '.join(conf['ablate'])}" if conf.get("ablate") else "")
-                   + (f" --instructions {conf['instructions']}" if conf.get("instructions", "suite") != "suite"
-                      else "")
-                   + _artibrain_flags(conf)
-                   + (f" --lead-gain {as_ran(conf)['lead_gain']}" if conf["agent"] != "expert" else "")
-                   + (f" --render-backend {conf['render_backend']}" if conf.get("render_backend", "cpu") != "cpu"
-                      else "")
-                   + (f" --pictures {as_ran(conf)['pictures']}" if as_ran(conf)["pictures"] != "observed" else "")
-                   + (f" --max-steps {conf['max_steps']}" if conf.get("max_steps") is not None else "")
-                   + (f" --affordance {conf['affordance']}" if conf.get("affordance", "oracle") != "oracle" else "")
-                   + (f" --n-points {conf['n_points']}" if conf.get("n_points") else "")
-                   + f" --run-id {run_id}")
+            cmd = eval_command({**conf, "run_id": run_id}, lambda path: _portable(path, root))
             per = conf.get("episodes_per_level") or {}
             blocks = (f"{conf['episodes']}" if len(set(per.values())) < 2 else
                       "(" + ", ".join(f"{lv} {n}" for lv, n in sorted(per.items()) if lv in conf["levels"]) + ")")

@@ -34,13 +34,13 @@ import shutil
 import sys
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from datetime import UTC, datetime
 from pathlib import Path
 
 import tyro
 
-from artibench.agent.registry import GROWS_MEMORY
+from artibench.agent.registry import AGENTS
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.provenance import code_version, source_hash
 from artibench.datasets.root import DataRoot, default_home
@@ -49,7 +49,8 @@ from artibench.memory_store.bank import MemoryBank
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 from artibench.models.checkpoint import resolve_checkpoint
 from artibench.pipelines import pipeline_log
-from artibench.pipelines.evaluate import ARTIBRAIN_ONLY, EvalConfig, evaluate
+from artibench.pipelines.eval_config import EvalConfig, cli_fields, eval_config_of
+from artibench.pipelines.evaluate import evaluate
 from artibench.pipelines.experiment import DEFAULT_POLICY, Experiment, load_experiment
 from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.generate import GenerateConfig, check_writable, generate
@@ -158,9 +159,9 @@ def run_eval(ctx: StageContext) -> StageResult:
     run_id = f"{ctx.exp.name}-{ctx.stage.name.split(':', 1)[1]}-{ctx.tag}"
     ckpt = ctx.root.path / ctx.done[policy].outputs["run_dir"] if policy else None
     scale = {k: v for k, v in (ctx.exp.evaluate or {}).items() if k in SCALE_FIELDS}  # not part of the key
-    s = evaluate(EvalConfig(**ctx.stage.config["evaluate"], **scale, agent=agent, suite=ctx.exp.suite_name,
-                            split_seed=ctx.exp.split_seed, checkpoint=ckpt, run_id=run_id, resume=True,
-                            home=ctx.root.path, progress=ctx.progress))
+    s = evaluate(eval_config_of({**ctx.stage.config["evaluate"], **scale, "agent": agent, "suite": ctx.exp.suite_name,
+                                 "split_seed": ctx.exp.split_seed, **({"checkpoint": ckpt} if ckpt else {}),
+                                 "run_id": run_id, "resume": True, "home": ctx.root.path, "progress": ctx.progress}))
     recorded, broken = [], []
     for lv in s.table.levels if ctx.exp.recordings else ():
         try:
@@ -258,9 +259,11 @@ def plan(exp: Experiment) -> list[Stage]:
         stages.append(Stage(_train_stage(name), "train", ("generate",), config))
     for m in exp.methods:
         policy = _train_stage(m.policy) if m.policy else None
-        deps = ("splits",) + ((policy,) if policy else ()) + (("memory",) if m.agent in GROWS_MEMORY else ())
-        ev = {k: v for k, v in {**(exp.evaluate or {}), **m.settings}.items()  # the same for any number of workers
-              if (m.agent == "artibrain" or k not in ARTIBRAIN_ONLY) and k not in SCALE_FIELDS}
+        deps = ("splits",) + ((policy,) if policy else ()) + (("memory",) if AGENTS[m.agent].grows_memory else ())
+        # what the method's agent and the evaluation take (a setting [evaluate] shares with another agent is not
+        # its), the same for any number of workers
+        takes = set(cli_fields(AGENTS[m.agent].config)) | {f.name for f in fields(EvalConfig)}
+        ev = {k: v for k, v in {**(exp.evaluate or {}), **m.settings}.items() if k in takes and k not in SCALE_FIELDS}
         config = {"agent": m.agent, "evaluate": ev, **({"policy_stage": policy} if policy else {})}
         stages.append(Stage(f"eval:{m.label}", "eval", deps, config))
     if exp.methods:

@@ -11,7 +11,7 @@ import tyro
 
 from artibench.datasets.root import DataRoot, default_home
 from artibench.pipelines import pipeline_log
-from artibench.pipelines.results import as_ran
+from artibench.pipelines.eval_config import flat_run_config
 
 
 @dataclass
@@ -29,12 +29,12 @@ class RunsConfig:
 
 
 def stored_run_config(root: DataRoot, run_id: str, kind: str) -> dict | None:
-    """The stored config of catalog run ``run_id`` of ``kind`` as it ran (``results.as_ran``), or None
-    where there is none (a run killed before its catalog row was written). What a ``--resume``
-    compares with ``settings_diff``."""
+    """The stored config of catalog run ``run_id`` of ``kind`` as it ran, in the flat layout
+    (``eval_config.flat_run_config``), or None where there is none (a run killed before its catalog
+    row was written). What a ``--resume`` compares with ``settings_diff``."""
     with root.catalog(read_only=True) as catalog:
         record = catalog.run_record(run_id, kind)
-    return as_ran(record[0]) if record else None
+    return flat_run_config(record[0]) if record else None
 
 
 def settings_diff(stored: dict, now: dict, keys, defaults: dict) -> list[str]:

@@ -3,6 +3,7 @@
 import pytest
 
 from artibench.agent.artibrain import ArtiBrainConfig
+from artibench.agent.registry import ExpertAgentConfig
 from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
 from artibench.memory_store.bank import MemoryBank, ingest
@@ -12,12 +13,13 @@ from artibench.pipelines.evaluate import EvalConfig, evaluate
 VARIATION = "open_drawer/drawer/middle"  # L1: a part no demonstration used
 
 
-def run(trained, run_id, max_steps=16, levels=("L1",), only=(VARIATION,), motion="policy", **kw):
-    """One artibrain episode; ``motion`` "policy" (not the default "approach"): ArtiDiffusion from frame 0."""
+def run(trained, run_id, max_steps=16, levels=("L1",), only=(VARIATION,), motion="policy", **agent):
+    """One artibrain episode; ``motion`` "policy" (not the default "approach"): ArtiDiffusion from frame 0;
+    ``agent``: more of its settings."""
     home = trained.parent.parent
-    s = evaluate(EvalConfig(agent="artibrain", checkpoint=trained, levels=levels, seeds=1, episodes=1,
-                            only=only, max_steps=max_steps, run_id=run_id, home=home, wandb_mode="disabled",
-                            progress=False, motion=motion, **kw))
+    s = evaluate(EvalConfig(agent=ArtiBrainConfig(checkpoint=trained, motion=motion, **agent), levels=levels,
+                            seeds=1, episodes=1, only=only, max_steps=max_steps, run_id=run_id, home=home,
+                            wandb_mode="disabled", progress=False))
     root = DataRoot(home)
     with root.catalog(read_only=True) as c:
         (rec,) = c.episodes(f"eval/{run_id}")
@@ -60,15 +62,15 @@ def test_ablations_change_what_the_agent_sees(trained):
     assert len(side.plan["steps"][0]["segmentation_ids"]) > 1 and side.plan["ablate"] == ["segmentation"]
     _, _, side, _ = run(trained, "ab-rsn", ablate=("reasoner",))
     assert "reasoner" not in side.plan and side.plan["steps"][0]["part"] in ("top", "middle", "bottom")
-    with pytest.raises(ValueError, match="--ablate applies to --agent artibrain"):
-        EvalConfig(agent="expert", ablate=("reasoner",))
+    with pytest.raises(TypeError, match="ablate"):  # the expert has no such setting
+        ExpertAgentConfig(ablate=("reasoner",))
     with pytest.raises(ValueError, match="retries < k"):
         ArtiBrainConfig(k=1, retries=1)
 
 
 def test_verified_rollout_successes_join_the_memory_as_rollouts(tmp_path):
     home = tmp_path / "home"
-    s = evaluate(EvalConfig(agent="expert", levels=("L1",), seeds=1, episodes=1, only=("close_drawer/drawer/middle",),
+    s = evaluate(EvalConfig(levels=("L1",), seeds=1, episodes=1, only=("close_drawer/drawer/middle",),
                             run_id="exp", home=home, wandb_mode="disabled", progress=False))
     root = DataRoot(home)
     with root.catalog() as c:

@@ -3,6 +3,7 @@
 import numpy as np
 import pytest
 
+from artibench.agent.artibrain import ArtiBrainConfig
 from artibench.agent.geokeyframe import GeoFailure, GeoKeyframeConfig, _in_hand_column, grasp_candidates, place_goal
 from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
@@ -69,7 +70,7 @@ def test_configuration_errors_name_the_field():
 def test_a_chain_runs_step_by_step_through_the_agent(tmp_path):
     """Reasoner → scripted open → GeoKeyframe pick and place, each verified; everything in the sidecar."""
     home = tmp_path / "home"
-    s = evaluate(EvalConfig(agent="artibrain", motion="expert", levels=("L4",), seeds=1, episodes=1,
+    s = evaluate(EvalConfig(agent=ArtiBrainConfig(motion="expert"), levels=("L4",), seeds=1, episodes=1,
                             only=("drawer_store_stationery/drawer/top/pen",), run_id="geo", home=home,
                             wandb_mode="disabled", progress=False))
     root = DataRoot(home)
@@ -96,7 +97,7 @@ def test_an_oven_chain_goes_in_through_the_door(tmp_path):
     """The scripted open step lets go of the oven's door and presses it flat; GeoKeyframe finds the
     opening and the cavity's floor in the front view and carries the item in."""
     home = tmp_path / "home"
-    evaluate(EvalConfig(agent="artibrain", motion="expert", levels=("L4",), seeds=1, episodes=1,
+    evaluate(EvalConfig(agent=ArtiBrainConfig(motion="expert"), levels=("L4",), seeds=1, episodes=1,
                         only=("oven_place_food/oven3/apple",), run_id="oven", home=home,
                         wandb_mode="disabled", progress=False))
     with DataRoot(home).catalog(read_only=True) as c:

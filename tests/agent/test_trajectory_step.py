@@ -26,7 +26,7 @@ def test_a_first_step_push_follows_the_transferred_push_from_its_pre_push_pose(t
     shutil.copytree(trained.parent.parent, home, symlinks=True)
     generate(GenerateConfig(suite="artibench-s", split="train", only=("close_microwave/microwave/door",),
                             episodes_per_variation=1, home=home, n_points=256, progress=False))
-    evaluate(EvalConfig(agent="artibrain", checkpoint=home / "runs" / trained.name, motion="trajectory",
+    evaluate(EvalConfig(agent=ArtiBrainConfig(checkpoint=home / "runs" / trained.name, motion="trajectory"),
                         levels=("L0",), only=("close_microwave/microwave/door@L0",), seeds=1, episodes=1, max_steps=200,
                         run_id="push", home=home, wandb_mode="disabled", progress=False))
     with DataRoot(home).catalog(read_only=True) as c:

@@ -91,7 +91,7 @@ NO_FRAME_VARIATION, NO_FRAME_SEED = "close_microwave2/microwave2/door", 17584699
 
 def test_an_episode_that_failed_before_its_first_action_gets_a_recording_and_a_view(tmp_path):
     home = tmp_path / "home"
-    evaluate(EvalConfig(agent="expert", levels=("L2",), seeds=1, episodes=11, only=(NO_FRAME_VARIATION,),
+    evaluate(EvalConfig(levels=("L2",), seeds=1, episodes=11, only=(NO_FRAME_VARIATION,),
                         run_id="nf", home=home, wandb_mode="disabled", progress=False))
     s = failures(FailuresConfig(run="nf", out=tmp_path / "rrd", home=home, progress=False))
     (f,) = [f for f in s.failures if f.seed == NO_FRAME_SEED]

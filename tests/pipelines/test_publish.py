@@ -14,6 +14,7 @@ import pyarrow.parquet as pq
 import pytest
 from huggingface_hub import DatasetCard, constants
 
+from artibench.agent.registry import PolicyAgentConfig
 from artibench.datasets.card import check_card
 from artibench.datasets.root import DataRoot, read_manifest
 from artibench.pipelines.hub import HubError
@@ -135,7 +136,7 @@ def test_results_are_published_and_linked_from_the_cards(trained, tmp_path):
 
     home = tmp_path / "home"
     shutil.copytree(trained.parent.parent, home, symlinks=True)
-    evaluate(EvalConfig(agent="policy", checkpoint=home / "runs" / "r", levels=("L1",), seeds=1, episodes=1,
+    evaluate(EvalConfig(agent=PolicyAgentConfig(checkpoint=home / "runs" / "r"), levels=("L1",), seeds=1, episodes=1,
                         only=("open_drawer/drawer/middle",), max_steps=8, run_id="evr", home=home,
                         wandb_mode="disabled", progress=False))
     with LoopbackHub(TOKEN) as hub:
