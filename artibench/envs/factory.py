@@ -10,7 +10,7 @@ from mani_skill.render.utils import can_render
 
 import artibench.envs.registry  # noqa: F401  (registers the ArtiBench envs)
 from artibench.datasets.tasks import TaskSpec
-from artibench.envs.tasks.drawer import CAMERA_SIZE, CONTROL_FREQ  # noqa: F401  (re-exported)
+from artibench.envs.tasks.articulated import CAMERA_SIZE, CONTROL_FREQ  # noqa: F401  (re-exported)
 
 #: every texture the recorder stores, rendered in one pass per camera
 OBS_MODE = "rgb+depth+segmentation+position"

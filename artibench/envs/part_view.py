@@ -12,7 +12,7 @@ import open3d as o3d
 from mani_skill.envs.utils.observations.observations import sensor_data_to_pointcloud
 from PIL import Image
 
-from artibench.envs.tasks.drawer import CAMERAS
+from artibench.envs.tasks.articulated import CAMERAS
 
 CROP_SIZE = 64  # pixels, square
 CROP_MARGIN = 4  # pixels around the part's bounding box

@@ -32,7 +32,7 @@ from artibench.datasets import features as F
 from artibench.datasets.sidecar import CameraStream, SidecarData, SidecarEvent
 from artibench.envs.observation import deferred_pictures
 from artibench.envs.part_view import capture_part
-from artibench.envs.tasks.drawer import CAMERA_SIZE, CAMERAS
+from artibench.envs.tasks.articulated import CAMERA_SIZE, CAMERAS
 
 #: points kept in the fused cloud lie in this world box (metres): the robot's workspace
 WORKSPACE_LOW = np.array([-0.3, -0.9, 0.005])

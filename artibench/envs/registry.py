@@ -9,12 +9,6 @@ ENVS = {"ArtiOpenDrawer-v1": ArtiOpenDrawerEnv, "ArtiCloseDrawer-v1": ArtiCloseD
         "ArtiCloseHinged-v1": ArtiCloseHingedEnv, "ArtiOpenHinged-v1": ArtiOpenHingedEnv,
         "ArtiChainDrawer-v1": ArtiChainDrawerEnv, "ArtiChainHinged-v1": ArtiChainHingedEnv}
 
-from artibench.envs.experts.chain_expert import ChainExpert  # noqa: E402
-from artibench.envs.experts.part_experts import PART_EXPERT_IDS  # noqa: E402
-
-#: expert id (name@version, stored with every demo) → controller factory
-EXPERTS = {
-    **PART_EXPERT_IDS,
-    # long-horizon chains: the part experts above for open/close, IK keyframes for pick/place
-    "chain@1": ChainExpert,
-}
+# every expert module, so that each has registered its experts (``experts.base.register_expert``)
+from artibench.envs.experts import chain_expert, part_experts  # noqa: E402, F401
+from artibench.envs.experts.base import EXPERTS  # noqa: E402, F401  (expert id → controller factory)

@@ -24,8 +24,8 @@ from __future__ import annotations
 import numpy as np
 import sapien
 
-from artibench.envs.experts.base import ExpertFailure
-from artibench.envs.experts.part_experts import PART_EXPERT_IDS
+from artibench.envs.experts import part_experts  # noqa: F401  (registers the part experts)
+from artibench.envs.experts.base import EXPERTS, ExpertFailure, register_expert
 from artibench.envs.experts.pick_place import PickPlaceConfig, PickPlacePlanner, Segment, off_handle
 
 #: (object kind, primitive) → expert id of an articulated step
@@ -71,13 +71,14 @@ def plan_follow_up(env, planner: PickPlacePlanner, what: str) -> Segment:
     if what == ROUND_EDGE:
         planner.round_door_edge(seg, env)
         return seg
-    expert = PART_EXPERT_IDS[what]()
+    expert = EXPERTS[what]()
     expert.reset(env)
     seg.rows.extend(np.asarray(a, dtype=np.float32) for a in expert.current_plan.actions)
     seg.phases.update({f"press_{k}": v for k, v in expert.current_plan.phases.items()})
     return seg
 
 
+@register_expert("chain@1")
 class ChainExpert:
     """Implements ``artibench.envs.recorder.Controller`` for ``ArtiChain*`` envs (``env.chain_steps``)."""
 
@@ -132,7 +133,7 @@ class ChainExpert:
         seg = Segment()
         if primitive in ("open", "close"):
             # a part step starts with the hand free: first in the chain, or after a place's retreat
-            expert = PART_EXPERT_IDS[PART_EXPERTS[(self._kind(), primitive)]]()
+            expert = EXPERTS[PART_EXPERTS[(self._kind(), primitive)]]()
             try:
                 expert.reset(env)
             except ExpertFailure as exc:

@@ -18,9 +18,8 @@ import numpy as np
 import sapien
 from scipy.spatial.transform import Rotation
 
-from artibench.envs.experts.base import GRIPPER_CLOSED, ExpertFailure, Plan
+from artibench.envs.experts.base import GRIPPER_CLOSED, ExpertFailure, IKConfig, IKExpert, Plan, register_expert
 from artibench.envs.experts.base import pose_from as _pose
-from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig
 
 
 @dataclass(frozen=True)
@@ -113,12 +112,13 @@ def free_edge(env) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     return hinge + along * env.hinged_spec.size[1], along, out
 
 
-class HingePushExpert(DrawerExpert):
-    """Implements ``Controller`` for ``ArtiCloseHinged-v1`` (IK helpers shared with DrawerExpert)."""
+@register_expert("hinge_push@1")
+class HingePushExpert(IKExpert):
+    """Implements ``Controller`` for ``ArtiCloseHinged-v1`` (the IK of ``base.IKExpert``)."""
 
     def __init__(self, config: HingeExpertConfig | None = None):
         # arcs visit wrist orientations far from the IK seeds: allow the solver more iterations
-        super().__init__(DrawerExpertConfig(ik_iterations=(config or HingeExpertConfig()).ik_iterations))
+        super().__init__(IKConfig(ik_iterations=(config or HingeExpertConfig()).ik_iterations))
         self.hinge_config = config or HingeExpertConfig()
         rng = np.random.default_rng(0)  # fixed perturbations: the same state gives the same plan
         self._restarts = [rng.uniform(-0.5, 0.5, 7) for _ in range(self.hinge_config.ik_restarts)]

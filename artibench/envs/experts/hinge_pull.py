@@ -26,9 +26,16 @@ import numpy as np
 import sapien
 from scipy.spatial.transform import Rotation
 
-from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure, Plan
+from artibench.envs.experts.base import (
+    GRIPPER_CLOSED,
+    GRIPPER_OPEN,
+    ExpertFailure,
+    IKConfig,
+    IKExpert,
+    Plan,
+    register_expert,
+)
 from artibench.envs.experts.base import pose_from as _pose
-from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig
 
 
 @dataclass(frozen=True)
@@ -60,7 +67,7 @@ class HingePullConfig:
     # every demo, as ``drawer_ik@2``); 0: the sign nearer the hand's current orientation, which
     # depends on the random initial arm pose and splits the demos between two wrist modes
     finger_axis: float = 0.0
-    # > 0: the pre-grasp keyframe in one arm posture for every demo (``DrawerExpertConfig.posture_restarts``)
+    # > 0: the pre-grasp keyframe in one arm posture for every demo (``IKConfig.posture_restarts``)
     posture_restarts: int = 0
     # the share of the part's turn the hand follows along the arc (0: the hand keeps its grasp
     # orientation, as on ovens and lids; 1: a rigid grasp, turning with the part)
@@ -123,13 +130,14 @@ def across_bar(approach: np.ndarray, bar: np.ndarray, current: Rotation, finger_
     return min(cands, key=lambda r: (r * current.inv()).magnitude())
 
 
-class HingePullExpert(DrawerExpert):
-    """Implements ``Controller`` for ``ArtiOpenHinged-v1`` (IK helpers shared with DrawerExpert)."""
+@register_expert("hinge_pull@1")
+class HingePullExpert(IKExpert):
+    """Implements ``Controller`` for ``ArtiOpenHinged-v1`` (the IK of ``base.IKExpert``)."""
 
     def __init__(self, config: HingePullConfig | None = None):
         cfg = config or HingePullConfig()
-        super().__init__(DrawerExpertConfig(ik_iterations=cfg.ik_iterations, max_joint_step=cfg.max_joint_step,
-                                            posture_restarts=cfg.posture_restarts))
+        super().__init__(IKConfig(ik_iterations=cfg.ik_iterations, max_joint_step=cfg.max_joint_step,
+                                  posture_restarts=cfg.posture_restarts))
         self.pull_config = cfg
         # fixed (seeded) perturbations: the same state always gives the same plan
         rng = np.random.default_rng(0)

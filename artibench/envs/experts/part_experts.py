@@ -1,67 +1,64 @@
-"""The part experts by id (``name@version``, stored with every demo), each a factory of a controller.
+"""The tuned versions of the part experts, registered by id (``name@version``, stored with every demo).
 
-The long-horizon ``chain`` expert composes these; ``envs.registry`` adds it to the full list.
+Each expert class registers its first version itself (``@register_expert``); a later version is the
+same class with another config, registered here. The long-horizon ``chain`` expert composes these.
 """
 
-from functools import partial
-
+from artibench.envs.experts.base import register_expert
 from artibench.envs.experts.drawer_expert import DrawerExpert, DrawerExpertConfig
 from artibench.envs.experts.hinge_expert import HingeExpertConfig, HingePushExpert
 from artibench.envs.experts.hinge_pull import HingePullConfig, HingePullExpert
 
-#: expert id (name@version, stored with every demo) → controller factory, for one part
-PART_EXPERT_IDS = {
-    "drawer_ik@1": DrawerExpert,
+#: expert id → (class, config) of each tuned version
+VERSIONS = {
     # the finger axis fixed (TCP y down): every demo in the same wrist mode, which a policy can
     # learn; @1 splits demos between two wrist modes by the random initial pose (docs/TRAINING.md)
-    "drawer_ik@2": partial(DrawerExpert, DrawerExpertConfig(finger_axis=-1.0)),
+    "drawer_ik@2": (DrawerExpert, DrawerExpertConfig(finger_axis=-1.0)),
     # the suite's drawer opening: @2's finger axis, approached 35° downward, the pre-grasp in the
     # posture nearest the rest pose. @2 held its fixed sign but its IK, seeded at the random pose,
     # clamped bottom handles at joint 5's limit (bottom@L0 66 %) and split them across it (±2.9 rad);
     # 35° keeps joint 5 off its limit (bench/suite_experts.py: 100 % on all 12 drawer openings)
-    "drawer_ik@3": partial(DrawerExpert, DrawerExpertConfig(finger_axis=-1.0, approach_pitch_deg=35.0,
+    "drawer_ik@3": (DrawerExpert, DrawerExpertConfig(finger_axis=-1.0, approach_pitch_deg=35.0,
                                                             posture_restarts=16)),
     # pushes 2 % past home so the drawer seats against its limit; approaches 30° downward, which keeps
     # joint 6 inside its range for handles near the base (bench/suite_experts.py: 0° 74–86 %,
     # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
-    "drawer_close_ik@1": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
+    "drawer_close_ik@1": (DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
     # the suite's drawer closing: @1 with drawer_ik@3's hand (finger axis down, 35°, the pre-grasp
     # posture nearest rest): one wrist mode per task (@1 split its demos in two; bench/suite_experts.py)
-    "drawer_close_ik@2": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
+    "drawer_close_ik@2": (DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16)),
     # @2 letting go of the handle once the drawer is shut: the closed fingers could lever a bottom
     # drawer back open (docs/BENCHMARKS.md, "Other expert choices")
-    "drawer_close_ik@3": partial(DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
+    "drawer_close_ik@3": (DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16,
                                                                   release_at_end=True)),
-    "hinge_push@1": HingePushExpert,
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
-    "hinge_push@2": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12)),
+    "hinge_push@2": (HingePushExpert, HingeExpertConfig(ik_restarts=12)),
     # the suite's lid closing (the laptop): @2 with the finger axis fixed (along world x, the hand
     # pressing from above), so every demo holds one wrist mode (@2 picked the sign nearest the random
     # initial hand, which split the demos in two; bench/suite_experts.py)
-    "hinge_push@4": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, finger_axis=1.0)),
+    "hinge_push@4": (HingePushExpert, HingeExpertConfig(ik_restarts=12, finger_axis=1.0)),
     # version 2, its move to the pre-push pose routed round the door where the direct move would
     # strike it and swing the door open (docs/BENCHMARKS.md, "Other expert choices")
-    "hinge_push@3": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
+    "hinge_push@3": (HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
     # rim stands beyond a straight-down hand's reach)
-    "hinge_push_tilted@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),
+    "hinge_push_tilted@1": (HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),
     # a chain's oven door, which the pull leaves 55–60 % open (where the arm passing to the item
     # and back over the door struck its top edge), pressed down by its outer face to 95 %
-    "hinge_press_open@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, press_open_to=0.95)),
-    "hinge_pull@1": HingePullExpert,
+    "hinge_press_open@1": (HingePushExpert, HingeExpertConfig(ik_restarts=12, press_open_to=0.95)),
     # the suite's door and lid opening: the finger axis tilted up and the pre-grasp in the posture
     # nearest the rest pose, so every demo of a task holds one wrist mode (@1: two, by the random
     # initial pose; bench/suite_experts.py, docs/BENCHMARKS.md "One wrist mode per task")
-    "hinge_pull@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
+    "hinge_pull@2": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
     # a chain's lid opening: to 60 % of the range (a lid opened further stands so high that taking
     # its tab again to close it is out of reach), and the arc may end from 52 % where the arm runs
     # out of reach (revolute_open@1 asks for 50 %; a long lid such as the toolbox's needs it)
-    "hinge_pull_reach@1": partial(HingePullExpert, HingePullConfig(target_fraction=0.6, min_fraction=0.52)),
+    "hinge_pull_reach@1": (HingePullExpert, HingePullConfig(target_fraction=0.6, min_fraction=0.52)),
     # a chain closes the lid it opened by taking the tab again and swinging it back down its arc,
     # 3 % into the stop (hinge_push@1 presses lids from above, out of reach once they stand open)
-    "hinge_close_pull@1": partial(HingePullExpert, HingePullConfig(closing=True, target_fraction=-0.03,
+    "hinge_close_pull@1": (HingePullExpert, HingePullConfig(closing=True, target_fraction=-0.03,
                                                                    min_fraction=0.05)),
     # a chain's side door (microwave, cabinet): @2's hand (the finger axis toward the free edge, the
     # approach turned 30° toward it) to 65 % of the range, the arc allowed to end from 55 % (the
@@ -69,14 +66,14 @@ PART_EXPERT_IDS = {
     # the hand turns by half the door's turn along the arc: a fixed hand lets the pull drag the bar
     # toward one finger until the grasp is lost, a rigid grasp (all of the turn) leaves the retreat
     # out of reach (bench/suite_experts.py counts both)
-    "hinge_pull_side@1": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
+    "hinge_pull_side@1": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
                                                                   target_fraction=0.65, min_fraction=0.55,
                                                                   hand_turn=0.5)),
     # version 2: the arc at 1° per step instead of 2° (at 2°, a wide cabinet door's load on the bar
     # left one finger without contact force near half open, and the grasp read lost); where backing
     # off the handle along the approach axis leaves the arm's reach (a body standing far aside),
     # backing off turned toward the arm's base. docs/BENCHMARKS.md "Side-door chains"
-    "hinge_pull_side@2": partial(HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
+    "hinge_pull_side@2": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
                                                                   target_fraction=0.65, min_fraction=0.55,
                                                                   hand_turn=0.5, arc_step_deg=1.0,
                                                                   retreat_home=(0.5, 1.0, 2.0))),
@@ -85,6 +82,9 @@ PART_EXPERT_IDS = {
     # the width from the hinge and from 6 cm off it, where the pre-push pose beside a door 65° open
     # stays in reach (nearer the hinge or further off, it can leave it). docs/BENCHMARKS.md
     # "Side-door chains"
-    "hinge_push_side@1": partial(HingePushExpert, HingeExpertConfig(ik_restarts=12, round_free_edge=0.2,
+    "hinge_push_side@1": (HingePushExpert, HingeExpertConfig(ik_restarts=12, round_free_edge=0.2,
                                                                     width_fraction=0.75, pre_distance=0.06)),
 }
+
+for _id, (_cls, _config) in VERSIONS.items():
+    register_expert(_id, _config)(_cls)

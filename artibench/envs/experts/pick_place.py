@@ -1,6 +1,6 @@
 """Pick and place keyframes for the long-horizon chains, planned from the current state.
 
-Through the same clamped IK as the drawer expert (``DrawerExpert``): ``pick`` (over the item, then
+Through the clamped IK every expert shares (``base.IKExpert``): ``pick`` (over the item, then
 ``hover`` m above it, fingers closing across its narrow side, pointing down; ``pick_grasp`` then
 descends from where the arm settled, closes and lifts), ``place`` (over a receptacle that opens
 upward, lowered, released, straight up), ``place_through`` (in through a front opening: an oven's
@@ -17,8 +17,7 @@ import numpy as np
 import sapien
 from scipy.spatial.transform import Rotation, Slerp
 
-from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure, pose_from
-from artibench.envs.experts.drawer_expert import DrawerExpert
+from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure, IKExpert, pose_from
 from artibench.envs.experts.hinge_expert import free_edge
 
 
@@ -106,8 +105,8 @@ class Segment:
         self.rows.extend(np.concatenate([q[:7], [gripper]]).astype(np.float32) for q in qs)
 
 
-class PickPlacePlanner(DrawerExpert):
-    """Pick and place keyframes from the current state (the drawer expert's IK and interpolation)."""
+class PickPlacePlanner(IKExpert):
+    """Pick and place keyframes from the current state (``base.IKExpert``'s IK and interpolation)."""
 
     def __init__(self, config: PickPlaceConfig | None = None):
         super().__init__()
@@ -178,7 +177,7 @@ class PickPlacePlanner(DrawerExpert):
         # it, often against a joint limit, where a range-strict solution does not exist
         back, n = [], max(1, int(np.ceil(self.pp.retreat / self.config.cartesian_step)))
         for i in range(1, n + 1):
-            q = DrawerExpert._ik(self, pose_from(p + away * self.pp.retreat * i / n, rot), q, "pick.retreat")
+            q = IKExpert._ik(self, pose_from(p + away * self.pp.retreat * i / n, rot), q, "pick.retreat")
             back.append(q)
         seg.add("retreat", back, GRIPPER_OPEN)
         return back[-1]

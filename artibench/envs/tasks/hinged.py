@@ -8,18 +8,18 @@ import torch
 from mani_skill.utils.registration import register_env
 
 from artibench.envs.assets.hinged import HingedSpec, build_hinged
-from artibench.envs.tasks.drawer import ArtiOpenDrawerEnv
+from artibench.envs.tasks.articulated import ArticulatedTaskEnv
 
 
 @register_env("ArtiCloseHinged-v1", max_episode_steps=200)
-class ArtiCloseHingedEnv(ArtiOpenDrawerEnv):
+class ArtiCloseHingedEnv(ArticulatedTaskEnv):
     """
     **Task Description:**
     Close the door (side- or bottom-hinged) or lid (back-top hinged) of a procedural hinged object,
     which starts open by ``initial_open_fraction`` of its range, by pushing its outer face.
 
     **Randomizations:**
-    As ``ArtiOpenDrawer-v1``: the object's position and yaw, the arm's joint noise, distractors.
+    As ``ArticulatedTaskEnv``: the object's position and yaw, the arm's joint noise, distractors.
     The arm starts from the "retracted" pose.
 
     **Success Conditions:**
@@ -34,8 +34,6 @@ class ArtiCloseHingedEnv(ArtiOpenDrawerEnv):
         if self.part not in self.hinged_spec.parts:
             raise ValueError(f"part: the hinged object has no part {self.part!r} "
                              f"(it has {list(self.hinged_spec.parts)})")
-        kwargs.pop("cabinet", None)
-        kwargs.pop("drawer_index", None)
         super().__init__(*args, initial_open_fraction=initial_open_fraction, predicate=predicate,
                          robot_init=robot_init, cabinet_x=cabinet_x, **kwargs)
 
