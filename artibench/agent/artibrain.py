@@ -4,8 +4,9 @@ Per episode (a ``Controller`` of ``envs.recorder.record_episode``):
 
 1. **Reason**: the instruction and the scene's objects (the articulated object and its items) →
    a plan of steps (``reasoner.py``): ``open``/``close`` a part, ``pick`` an item, ``place`` it in a part.
-2. **Act** on each step in turn with its runner (``steps.py``), started on the observation the
-   step begins from:
+2. **Act** on each step in turn with its runner (``steps.py``), built on a ``StepContext`` and
+   started on the observation the step begins from; the runner's ``StepReport`` (its log, phases,
+   events, timing, affordance) is merged into the episode's sidecar (``step_context.py``):
    * articulated steps: the part is segmented (``SEGMENTERS``; ``sim`` = the simulator's per-link
      segmentation, the default; a learned segmenter registers under another name) in the camera
      that sees most of it; the top-``k`` memory entries of the part's bucket that did the same
@@ -50,6 +51,7 @@ from artibench.agent.geokeyframe import GeoKeyframe, GeoKeyframeConfig
 from artibench.agent.reasoner import SUCCESS, PlanStep, SceneObject, Ungroundable
 from artibench.agent.reasoners import REASONERS, make_reasoner
 from artibench.agent.segmenters import SEGMENTERS
+from artibench.agent.step_context import StepContext, StepReport
 from artibench.agent.steps import AgentFailure, ApproachStep, ArticulatedStep, RigidStep, ScriptedStep
 from artibench.agent.trajectory_step import TrajectoryStep
 from artibench.agent.transfer import TransferConfig
@@ -173,17 +175,33 @@ class ArtiBrainController:
         self.reasoner = make_reasoner(cfg.reasoner, suite)
         self.budget = max(1, max_steps // (cfg.retries + 1))  # frames per attempt of an articulated step
         self.policy_ctl = None if policy is None else PolicyController(
-            policy, lambda env: self.current, recorder, max_steps=10**9, name="artidiffusion",
+            policy, lambda env: self._acting_on(), recorder, max_steps=10**9, name="artidiffusion",
             lead_gain=cfg.lead_gain)
         # a memory entry's primitive, by its task (a chain's entry holds its opening step)
         self._primitives = {tid: t.steps[0].primitive for tid, t in suite.tasks.items()}
         self.instruction = ""
-        self.events: list[SidecarEvent] = []
+        self.reports: list[StepReport] = []  # one per step started, in plan order
+        self.runner = None
 
     def set_episode(self, seed: int, instruction: str) -> None:
         self.instruction = instruction
 
-    # ------------------------------------------------------------------ what the runners ask
+    # ------------------------------------------------------------------ what the steps report
+    @property
+    def events(self) -> list[SidecarEvent]:
+        """Every step's verdicts and retries, in frame order (``recorder.ControllerReport``)."""
+        return [e for r in self.reports for e in r.events]
+
+    @property
+    def phases(self) -> dict[str, int]:
+        """Every step's phases: name → first frame (``recorder.ControllerReport``)."""
+        return {name: t for r in self.reports for name, t in r.phases.items()}
+
+    def _acting_on(self) -> dict | None:
+        """The affordance the step acting now conditions the policy on."""
+        return self.runner.report.affordance if self.runner is not None else None
+
+    # ------------------------------------------------------------------ what the runners are given
     def primitive_of(self, task: str) -> str | None:
         return self._primitives.get(task)
 
@@ -218,19 +236,21 @@ class ArtiBrainController:
     def _start(self, obs: dict, t: int) -> None:
         self.k += 1
         step = self.plan[self.k]
-        self.runner = RUNNERS[self.cfg.motion][step.primitive](self, step, self.joints.get(step.part))
+        ctx = StepContext(cfg=self.cfg, plan=tuple(self.plan), index=self.k, joints=self.joints, budget=self.budget,
+                          verifier=self.verifier, geo=self.geo, policy=self.policy_ctl, root=self.root,
+                          embedder=self.embedder, articulation=self.articulation, primitive_of=self.primitive_of,
+                          part_expert=self.part_expert, holding=self.holding, opened=dict(self.opened))
+        self.runner = RUNNERS[self.cfg.motion][step.primitive](ctx, step, self.joints.get(step.part))
         self.runner.log["start"] = t
-        self.step_logs.append(self.runner.log)
+        self.reports.append(self.runner.report)
         self.runner.start(self.env, obs, t)
 
     def reset(self, env) -> None:
         t0 = time.perf_counter()
-        self.env, self.k, self.runner = env, -1, None
-        self.events, self.phases, self.step_logs = [], {}, []
-        self.timing = {"reason_ms": 0.0, "retrieve_ms": 0.0, "transfer_ms": 0.0, "geo_ms": 0.0}
+        self.env, self.k, self.runner, self.reports = env, -1, None, []
+        self.reason_ms = 0.0
         self.log: dict = {"ablate": list(self.cfg.ablate), "motion": self.cfg.motion, "memory_run": self.cfg.memory_run}
-        self.affordance = self.current = self.last_action = self.failure_reason = None
-        self.keyframes: dict = {}
+        self.last_action = self.failure_reason = None
         self.opened: dict = {}  # part → how a trajectory step opened it (``trajectory_step.Opening``)
         self.verifier, self.geo = Verifier(), GeoKeyframe(self.cfg.geo)
         self._first_chunk = len(self.policy_ctl.chunk_ms) if self.policy_ctl is not None else 0
@@ -238,7 +258,7 @@ class ArtiBrainController:
             raise AgentFailure("no_policy: articulated steps by the policy need a checkpoint")
         obs = env.get_obs()
         self.plan = self._plan(obs, env)
-        self.timing["reason_ms"] = (time.perf_counter() - t0) * 1000
+        self.reason_ms = (time.perf_counter() - t0) * 1000
         self._start(obs, 0)
 
     # ------------------------------------------------------------------ acting
@@ -252,6 +272,8 @@ class ArtiBrainController:
                 return action
             runner = self.runner
             runner.log.update(end=t - 1, verdict="met" if runner.met else "unmet")
+            if runner.met and runner.report.opening is not None:  # a later close of the part may undo it
+                self.opened[runner.step.part] = runner.report.opening
             if not runner.met:
                 self.failure_reason, self.runner = runner.failure or f"step_failed:{runner.step.primitive}", None
             elif self.k + 1 == len(self.plan):
@@ -265,13 +287,17 @@ class ArtiBrainController:
         return None
 
     def summary(self) -> dict:
-        ctl = self.policy_ctl
+        ctl, reports = self.policy_ctl, getattr(self, "reports", [])
         # the policy controller is reset per step attempt: the episode's chunks start where this reset found them
         policy_ms = float(np.sum(ctl.chunk_ms[getattr(self, "_first_chunk", 0):])) if ctl is not None else 0.0
-        plan = {"phases": dict(getattr(self, "phases", {})), "controller": "artibrain", **getattr(self, "log", {}),
-                "steps": [dict(s) for s in getattr(self, "step_logs", [])],
-                "keyframes": dict(getattr(self, "keyframes", {})),
+        timing = {"reason_ms": getattr(self, "reason_ms", 0.0)}
+        for stage in ("retrieve_ms", "transfer_ms", "geo_ms"):
+            timing[stage] = sum(r.timing.get(stage, 0.0) for r in reports)
+        # the sidecar's affordance and keyframes are the first step's: what a memory entry of this episode holds
+        first = reports[0] if reports else None
+        plan = {"phases": self.phases, "controller": "artibrain", **getattr(self, "log", {}),
+                "steps": [dict(r.log) for r in reports],
+                "keyframes": dict(first.keyframes) if first is not None else {},
                 "verifier": list(getattr(getattr(self, "verifier", None), "history", [])),
-                "timing": {**{k: round(v, 2) for k, v in getattr(self, "timing", {}).items()},
-                           "policy_ms": round(policy_ms, 2)}}
-        return {"plan": plan, "affordance": dict(self.affordance or {})}
+                "timing": {**{k: round(v, 2) for k, v in timing.items()}, "policy_ms": round(policy_ms, 2)}}
+        return {"plan": plan, "affordance": dict(first.affordance or {}) if first is not None else {}}

@@ -1,8 +1,12 @@
 """The hybrid controller's step runners: one per plan step, each says when its step is done.
 
-A runner is started on the observation its step begins from (``start``), then asked for an
-action every frame (``act``) until it returns ``None``; by then it has asked the verifier, and
-``met`` (and, when unmet, ``failure``) say how the step ended. Frames are the episode's.
+A runner is built on a ``StepContext`` (the agent's settings, the plan and the step's place in it,
+the memory, the frame budget, the verifier, GeoKeyframe and the policy: ``step_context.py``),
+started on the observation its step begins from (``start``), then asked for an action every frame
+(``act``) until it returns ``None``; by then it has asked the verifier, and its ``StepReport`` says
+how the step ended (``met``, ``failure``) with its log, phases, events, timing, affordance and
+keyframes. It reads nothing else of the agent and writes nothing but its report. Frames are the
+episode's.
 
 * ``ArticulatedStep`` — ArtiDiffusion on the transferred affordance: segment the step's part,
   retrieve the most similar memory entries of its bucket that did the same primitive, transfer
@@ -34,6 +38,7 @@ import sapien
 
 from artibench.agent.geokeyframe import GeoFailure, door_of, receptacle_of
 from artibench.agent.segmenters import SEGMENTERS
+from artibench.agent.step_context import StepContext, StepReport
 from artibench.agent.verifier import PREDICATES, part_state
 from artibench.datasets.sidecar import SidecarEvent, read_json_topic
 from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
@@ -55,14 +60,21 @@ class AgentFailure(RuntimeError):
 
 
 class _Runner:
-    def __init__(self, brain, step, joint: str | None):
-        self.brain, self.step, self.joint = brain, step, joint
-        self.met, self.failure = False, None
-        self.log: dict = {"primitive": step.primitive, "target": step.target, "part": step.part, "item": step.item}
+    """A step's runner: reads its ``StepContext`` only, writes its ``StepReport`` only (``step_context.py``)."""
+
+    def __init__(self, ctx: StepContext, step, joint: str | None):
+        self.ctx, self.step, self.joint = ctx, step, joint
+        self.report = StepReport({"primitive": step.primitive, "target": step.target, "part": step.part,
+                                  "item": step.item})
+
+    # how the step ended and its log: the report's
+    met = property(lambda self: self.report.met, lambda self, v: setattr(self.report, "met", v))
+    failure = property(lambda self: self.report.failure, lambda self, v: setattr(self.report, "failure", v))
+    log = property(lambda self: self.report.log)
 
     def _verdict(self, env, t: int, **extra):
-        verdict = self.brain.verifier.check(env, self.step, self.joint, t)
-        self.brain.events.append(SidecarEvent(t, "verify", {"met": verdict.met, "step": self.step.primitive, **extra,
+        verdict = self.ctx.verifier.check(env, self.step, self.joint, t)
+        self.report.events.append(SidecarEvent(t, "verify", {"met": verdict.met, "step": self.step.primitive, **extra,
                                                             **verdict.evidence},
                                               level="INFO" if verdict.met else "WARNING"))
         return verdict
@@ -107,12 +119,12 @@ def approach_keyframes(keyframes: dict, approach_to: str, later: bool) -> tuple[
 
 
 class ArticulatedStep(_Runner):
-    """ArtiDiffusion on a transferred affordance; ``brain`` is the ``ArtiBrainController``."""
+    """ArtiDiffusion (``StepContext.policy``) on a transferred affordance."""
 
     def start(self, env, obs: dict, t: int) -> None:
         from artibench.agent.reasoner import choose_view
 
-        b, cfg = self.brain, self.brain.cfg
+        ctx, cfg = self.ctx, self.ctx.cfg
         self.env, self.attempt, self.t0 = env, 0, t
         self.link = part_link_of_joint(env, self.joint)
         pixels = visible_pixels(obs, {link_segmentation_id(env, self.link.name)})
@@ -121,12 +133,12 @@ class ArticulatedStep(_Runner):
         start = time.perf_counter()
         # the catalog is opened per retrieval, read-only: the run holds no lock while it simulates, and
         # the resident snapshot outlives the handle (it reloads only if the memory changed)
-        with b.root.catalog(read_only=True) as catalog:
-            embedding = b.embedder.embed(self.view["crop"], self.view["cloud"])
-            self.hits = retrieve_for_primitive(MemoryBank(catalog), embedding, b.embedder, b.articulation,
-                                               self.step.primitive, b.primitive_of, cfg.k * cfg.rerank,
+        with ctx.root.catalog(read_only=True) as catalog:
+            embedding = ctx.embedder.embed(self.view["crop"], self.view["cloud"])
+            self.hits = retrieve_for_primitive(MemoryBank(catalog), embedding, ctx.embedder, ctx.articulation,
+                                               self.step.primitive, ctx.primitive_of, cfg.k * cfg.rerank,
                                                cfg.memory_run)
-        b.timing["retrieve_ms"] += (time.perf_counter() - start) * 1000
+        self.report.spend("retrieve_ms", (time.perf_counter() - start) * 1000)
         self.transfers: dict[str, object] = {}  # entry uid → its TransferResult onto this part
         self.log.update(controller="artidiffusion", link=self.link.name, view=view, pixels=pixels,
                         segmentation_ids=self.view["segmentation_ids"], transfer=[])
@@ -137,8 +149,8 @@ class ArticulatedStep(_Runner):
                                   "variation": h.entry.variation, "object": h.entry.object, "part": h.entry.part,
                                   "task": h.entry.task} for i, h in enumerate(self.hits)]
         if not self.hits:
-            raise AgentFailure(f"memory_empty: no {b.articulation} entry for {self.step.primitive} by embedder "
-                               f"{b.embedder.name}")
+            raise AgentFailure(f"memory_empty: no {ctx.articulation} entry for {self.step.primitive} by embedder "
+                               f"{ctx.embedder.name}")
         self.start = t
         self.aim(t)
         self._transfer(0)
@@ -153,7 +165,7 @@ class ArticulatedStep(_Runner):
                 fitness.append(self._transfer_result(hit).fitness)
             except ValueError:  # a source cloud too small to register: last
                 fitness.append(-1.0)
-        order = sorted(range(len(self.hits)), key=lambda i: (-fitness[i], i))[:self.brain.cfg.k]
+        order = sorted(range(len(self.hits)), key=lambda i: (-fitness[i], i))[:self.ctx.cfg.k]
         self.log["rerank"] = [{"entry": h.entry.uid, "task": h.entry.task, "fitness": round(f, 4)}
                               for h, f in zip(self.hits, fitness, strict=True)]
         self.hits = [self.hits[i] for i in order]
@@ -164,38 +176,35 @@ class ArticulatedStep(_Runner):
 
         if hit.entry.uid not in self.transfers:
             start = time.perf_counter()
-            sidecar = self.brain.root.path / hit.entry.cloud_ref.split("#", 1)[0]
+            sidecar = self.ctx.root.path / hit.entry.cloud_ref.split("#", 1)[0]
             source = read_json_topic(sidecar, "/part/cloud")
             self.transfers[hit.entry.uid] = transfer_affordance(
                 np.asarray(source["points"], dtype=np.float32).reshape(-1, 3), hit.entry.contact_point_world,
-                hit.entry.trajectory, self.view["cloud"], self.brain.cfg.transfer)
-            self.brain.timing["transfer_ms"] += (time.perf_counter() - start) * 1000
+                hit.entry.trajectory, self.view["cloud"], self.ctx.cfg.transfer)
+            self.report.spend("transfer_ms", (time.perf_counter() - start) * 1000)
         return self.transfers[hit.entry.uid]
 
     def aim(self, t: int) -> None:
         """How far to open (``wide_to``, logged as ``place_open``): ``cfg.place_open`` when a later
         step of the plan places an item into this step's part, else ``None`` (the condition)."""
-        b = self.brain
-        into = any(s.primitive == "place" and s.part == self.step.part for s in b.plan[b.k + 1:])
-        self.wide_to = b.cfg.place_open if into and self.step.primitive == "open" else None
+        into = any(s.primitive == "place" and s.part == self.step.part for s in self.ctx.later)
+        self.wide_to = self.ctx.cfg.place_open if into and self.step.primitive == "open" else None
         self.best, self.best_t = -1.0, t
         self.log["place_open"] = self.wide_to
 
     def _transfer(self, rank: int) -> None:
-        b, hit = self.brain, self.hits[rank]
-        self.source_sidecar = b.root.path / hit.entry.cloud_ref.split("#", 1)[0]
+        hit = self.hits[rank]
+        self.source_sidecar = self.ctx.root.path / hit.entry.cloud_ref.split("#", 1)[0]
         self.result = result = self._transfer_result(hit)
-        b.current = {"frame": "world", "contact_point": result.contact_point.tolist(),
-                     "trajectory": result.trajectory.tolist(), "source_entry": hit.entry.uid}
-        if b.k == 0:  # the sidecar keeps the affordance the first step acted on last
-            b.affordance = b.current
+        self.report.affordance = {"frame": "world", "contact_point": result.contact_point.tolist(),
+                                  "trajectory": result.trajectory.tolist(), "source_entry": hit.entry.uid}
         self.log["transfer"].append({"rank": rank, "entry": hit.entry.uid, **result.log()})
-        b.policy_ctl.reset(self.env)  # reads ``b.current``
+        self.ctx.policy.reset(self.env)  # reads ``report.affordance``
         phase = f"{self.step.primitive} {self.step.part}: attempt {rank + 1} (memory {hit.entry.uid[:8]})"
-        b.phases[phase] = self.start
+        self.report.phases[phase] = self.start
 
     def _motion(self, t: int, obs: dict) -> np.ndarray | None:
-        return self.brain.policy_ctl.act(t, obs)
+        return self.ctx.policy.act(t, obs)
 
     def _wide_enough(self, t: int) -> bool:
         """The step's condition holds: is the part open enough to end the step? Yes, unless a later
@@ -209,24 +218,24 @@ class ArticulatedStep(_Runner):
             return True
         if fraction > self.best + PLACE_OPEN_GAIN:
             self.best, self.best_t = fraction, t
-        return t - self.best_t >= self.brain.cfg.place_open_frames
+        return t - self.best_t >= self.ctx.cfg.place_open_frames
 
     def _retry(self, t: int) -> bool:
         """Start the next attempt from frame ``t`` on the next retrieved entry; False when none is left."""
-        if self.attempt + 1 > self.brain.cfg.retries or self.attempt + 1 >= len(self.hits):
+        if self.attempt + 1 > self.ctx.cfg.retries or self.attempt + 1 >= len(self.hits):
             return False
         self.attempt, self.start = self.attempt + 1, t
         self._transfer(self.attempt)
-        self.brain.events.append(SidecarEvent(t, "retry", {"step": self.step.primitive, "attempt": self.attempt + 1,
-                                                           "entry": self.hits[self.attempt].entry.uid},
-                                              level="WARNING"))
+        self.report.events.append(SidecarEvent(t, "retry", {"step": self.step.primitive, "attempt": self.attempt + 1,
+                                                            "entry": self.hits[self.attempt].entry.uid},
+                                               level="WARNING"))
         return True
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         if t > self.start and self._holds(self.env) and self._wide_enough(t):
             self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
             return None
-        if t - self.start >= self.brain.budget:
+        if t - self.start >= self.ctx.budget:
             if self._holds(self.env):  # opened, not as wide as a place would like: still met
                 self.met = self._verdict(self.env, t, attempt=self.attempt + 1).met
                 return None
@@ -264,28 +273,27 @@ class ApproachStep(ArticulatedStep):
         self.queue: list[np.ndarray] = []
         self.approach_end, self.approach_expert = None, None  # the arm's joints at the approach's end, its planner
         keyframes = read_json_topic(self.source_sidecar, "/plan").get("keyframes", {})
-        later = self.brain.k > 0 or self.push_first
-        to, keyframe, grasp = approach_keyframes(keyframes, self.brain.cfg.approach_to, later)
+        later = self.ctx.index > 0 or self.push_first
+        to, keyframe, grasp = approach_keyframes(keyframes, self.ctx.cfg.approach_to, later)
         entry = {"rank": rank, "frames": 0, "to": to}
-        if self.brain.k == 0:  # the sidecar's plan keeps the keyframe of the attempt its affordance is from
-            self.brain.keyframes = {}
+        self.report.keyframes = {}  # the keyframes of the attempt the affordance is from
         if keyframe is None:
             entry["skipped"] = "no pre_grasp/grasp keyframe in the source plan" + (" (nor pre_push)" if later else "")
         else:
-            b = self.brain
+            ctx = self.ctx
             p, q = transfer_pose(np.asarray(keyframe, dtype=np.float64), self.result)
             traj = self.result.trajectory
             # the hand backs off first: out of the part's body along its first motion (an opening), or
             # straight up off the receptacle a place left it over (a step after another; with
             # ``push_first``, every step: the trajectory motion's were measured so, docs/BENCHMARKS.md)
             away = np.array([0.0, 0.0, 1.0]) if later else traj[min(1, len(traj) - 1)] - traj[0]
-            expert = EXPERTS[b.part_expert(self.env, self.step.primitive)]()
+            expert = EXPERTS[ctx.part_expert(self.env, self.step.primitive)]()
             expert.bind(self.env)
             # on to the contact: the grasp keyframe's position, moved as the pre-grasp was
             then = transfer_pose(np.asarray(grasp, dtype=np.float64), self.result)[0] if grasp is not None else None
             try:
                 try:
-                    qs = expert.move_to(sapien.Pose(p, q), away, b.cfg.approach_retract, "approach", then=then)
+                    qs = expert.move_to(sapien.Pose(p, q), away, ctx.cfg.approach_retract, "approach", then=then)
                 except ExpertFailure as exc:
                     if not exc.reason.endswith(".retract"):
                         raise
@@ -303,16 +311,16 @@ class ApproachStep(ArticulatedStep):
                               "pre_push" if push else "pre_grasp": [*p.tolist(), *q.tolist()]})
                 if then is not None:
                     entry["grasp"] = [*then.tolist(), *q.tolist()]
-                if b.k == 0:
-                    b.keyframes = {k: entry[k] for k in ("pre_grasp", "grasp") if k in entry}
-                b.phases[f"{self.step.primitive} {self.step.part}: approach {rank + 1}"] = self.start
-                b.phases[f"{self.step.primitive} {self.step.part}: policy {rank + 1}"] = self.start + len(self.queue)
+                self.report.keyframes = {k: entry[k] for k in ("pre_grasp", "grasp") if k in entry}
+                self.report.phases[f"{self.step.primitive} {self.step.part}: approach {rank + 1}"] = self.start
+                self.report.phases[f"{self.step.primitive} {self.step.part}: policy {rank + 1}"] = \
+                    self.start + len(self.queue)
         self.log.setdefault("approach", []).append(entry)
 
     def _motion(self, t: int, obs: dict) -> np.ndarray | None:
         if self.queue:
             return self.queue.pop(0)
-        return self.brain.policy_ctl.act(t, obs)
+        return self.ctx.policy.act(t, obs)
 
 
 class ScriptedStep(_Runner):
@@ -324,7 +332,7 @@ class ScriptedStep(_Runner):
         if self.joint != env.target_joint.name:
             raise AgentFailure(f"scripted_motion: the plan's part {self.step.part!r} is not the scene's target part "
                                f"(the experts move only that one)")
-        expert = EXPERTS[self.brain.part_expert(env, self.step.primitive)]()
+        expert = EXPERTS[self.ctx.part_expert(env, self.step.primitive)]()
         try:
             expert.reset(env)
         except ExpertFailure as exc:
@@ -333,9 +341,8 @@ class ScriptedStep(_Runner):
         # a chain's door that opens toward the robot (an oven's) is then let go of and pressed down
         # flat, as the chain expert does: half open, it stands where the arm passes
         self.more = open_follow_ups(env) if self.step.primitive == "open" else []
-        if self.brain.k == 0:
-            self.brain.affordance = dict(expert.summary().get("affordance", {}))
-        self.brain.phases[f"{self.step.primitive} {self.step.part}: scripted"] = t
+        self.report.affordance = dict(expert.summary().get("affordance", {}))
+        self.report.phases[f"{self.step.primitive} {self.step.part}: scripted"] = t
         self.log.update(controller="scripted", expert=type(expert).__name__)
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
@@ -348,7 +355,7 @@ class ScriptedStep(_Runner):
             except ExpertFailure as exc:  # the step ends unmet, named by what could not be planned
                 self.failure = f"{self.step.primitive}.{what}.{exc.reason}"
                 return None
-            self.brain.phases[f"{self.step.primitive} {self.step.part}: {what}"] = t
+            self.report.phases[f"{self.step.primitive} {self.step.part}: {what}"] = t
         if self.queue:
             return self.queue.pop(0)
         self.met = self._verdict(self.env, t).met
@@ -365,19 +372,19 @@ class RigidStep(_Runner):
         self._begin(obs, t)
 
     def _begin(self, obs: dict, t: int) -> None:
-        b, step = self.brain, self.step
+        ctx, step = self.ctx, self.step
         if step.primitive == "pick":
             name = f"item_{step.target}"
             if name not in set(self.env.object_names().values()):
                 raise GeoFailure(f"pick.not_in_scene: no {name!r} in the segmentation")
-            then = b.plan[b.k + 1] if b.k + 1 < len(b.plan) else None
+            then = ctx.later[0] if ctx.later else None
             receptacle = None
-            if then is not None and then.primitive == "place" and then.part in b.joints:
-                receptacle = (receptacle_of(self.env, b.joints[then.part]).name, object_segmentation_ids(self.env))
-            self.gen = b.geo.pick(self.env, name, holding_handle=b.holding(), receptacle=receptacle)
+            if then is not None and then.primitive == "place" and then.part in ctx.joints:
+                receptacle = (receptacle_of(self.env, ctx.joints[then.part]).name, object_segmentation_ids(self.env))
+            self.gen = ctx.geo.pick(self.env, name, holding_handle=ctx.holding(), receptacle=receptacle)
         else:
-            joint = b.joints[step.part]
-            self.gen = b.geo.place(self.env, receptacle_of(self.env, joint).name,
+            joint = ctx.joints[step.part]
+            self.gen = ctx.geo.place(self.env, receptacle_of(self.env, joint).name,
                                    object_segmentation_ids(self.env), door_link=door_of(self.env, joint))
         next(self.gen)
         self._send(obs, t)
@@ -390,9 +397,9 @@ class RigidStep(_Runner):
         except StopIteration:
             return False
         finally:
-            self.brain.timing["geo_ms"] += (time.perf_counter() - start) * 1000
+            self.report.spend("geo_ms", (time.perf_counter() - start) * 1000)
         for name, i in seg.phases.items():
-            self.brain.phases[f"{self.step.primitive} {self.step.target}: {name}"] = t + i
+            self.report.phases[f"{self.step.primitive} {self.step.target}: {name}"] = t + i
         self.queue = list(seg.rows)
         return True
 
@@ -402,20 +409,20 @@ class RigidStep(_Runner):
                 if not self._send(obs, t):
                     return self._finish(t, obs)
         except GeoFailure as exc:
-            self.log["tries"].append(dict(self.brain.geo.log.get(self.step.primitive, {})))
+            self.log["tries"].append(dict(self.ctx.geo.log.get(self.step.primitive, {})))
             self.failure = exc.reason
             return None
         return self.queue.pop(0)
 
     def _finish(self, t: int, obs: dict) -> np.ndarray | None:
-        self.log["tries"].append(dict(self.brain.geo.log.get(self.step.primitive, {})))
+        self.log["tries"].append(dict(self.ctx.geo.log.get(self.step.primitive, {})))
         self.met = self._verdict(self.env, t, attempt=self.tries + 1).met
         if self.met:
             return None
-        if self.step.primitive == "pick" and self.tries < self.brain.cfg.retries:
+        if self.step.primitive == "pick" and self.tries < self.ctx.cfg.retries:
             self.tries += 1  # look again and grasp what the cameras show now
-            self.brain.events.append(SidecarEvent(t, "retry", {"step": "pick", "attempt": self.tries + 1},
-                                                  level="WARNING"))
+            self.report.events.append(SidecarEvent(t, "retry", {"step": "pick", "attempt": self.tries + 1},
+                                                   level="WARNING"))
             try:
                 self._begin(obs, t)
             except GeoFailure as exc:

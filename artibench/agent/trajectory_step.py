@@ -8,7 +8,7 @@ ArtiDiffusion on it:
 1. the keyframe approach of ``steps.ApproachStep`` (to the transferred pre-grasp, then the grasp;
    or, for a push, to the transferred pre-push pose, the first step's push included);
 2. a grasp: the fingers close and hold (``close_frames``); a push keeps them closed throughout;
-3. ``τ`` followed by inverse kinematics (``DrawerExpert.follow``), the hand's grasp orientation
+3. ``τ`` followed by inverse kinematics (``IKExpert.follow``), the hand's grasp orientation
    kept, as the suite's hinge and drawer experts pull (the bar turns in the closed fingers: a hand
    that turns with the part drives the Panda's wrist out of its range, ``hinge_pull.py``). Where
    the arm cannot follow ``τ`` any further, the path ends at its last reachable point;
@@ -63,7 +63,7 @@ class TrajectoryStep(ApproachStep):
     push_first = True  # a first-step push follows the transferred push from its pre-push pose
 
     def _transfer(self, rank: int) -> None:
-        own = getattr(self.brain, "opened", {}).get(self.step.part)
+        own = self.ctx.opened.get(self.step.part)
         if rank == 0 and self.step.primitive == "close" and own is not None:
             self._undo(own, rank)
             return
@@ -104,8 +104,8 @@ class TrajectoryStep(ApproachStep):
         entry["trajectory"] = {"points": len(points), "frames": len(rows), "reached": round(reached, 3),
                                "retreat_frames": len(retreat)}
         name = f"{self.step.primitive} {self.step.part}"
-        self.brain.phases[f"{name}: trajectory {rank + 1}"] = self.start + len(self.queue) - len(rows)
-        self.brain.phases.pop(f"{name}: policy {rank + 1}", None)
+        self.report.phases[f"{name}: trajectory {rank + 1}"] = self.start + len(self.queue) - len(rows)
+        self.report.phases.pop(f"{name}: policy {rank + 1}", None)
         self.replay = True
 
     def _undo(self, own: Opening, rank: int) -> None:
@@ -114,16 +114,16 @@ class TrajectoryStep(ApproachStep):
 
         from artibench.envs.registry import EXPERTS
 
-        b = self.brain
+        ctx = self.ctx
         self.queue, self.replay, self.result = [], False, None
         entry: dict = {"rank": rank, "frames": 0, "to": "grasp", "source": "this episode's opening"}
         self.log.setdefault("approach", []).append(entry)
         axis = Rotation.from_quat([*own.q_hand[1:], own.q_hand[0]]).as_matrix()[:, 2]
         pre = own.end - axis * RETREAT  # where the opening's retreat left the hand
-        expert = EXPERTS[b.part_expert(self.env, "open")]()  # the opening's planner: its IK posture
+        expert = EXPERTS[ctx.part_expert(self.env, "open")]()  # the opening's planner: its IK posture
         expert.bind(self.env)
         try:
-            qs = expert.move_to(sapien.Pose(pre, own.q_hand), np.array([0.0, 0.0, 1.0]), b.cfg.approach_retract,
+            qs = expert.move_to(sapien.Pose(pre, own.q_hand), np.array([0.0, 0.0, 1.0]), ctx.cfg.approach_retract,
                                 "approach", then=own.end)
         except ExpertFailure as exc:
             entry["skipped"] = exc.reason
@@ -142,19 +142,19 @@ class TrajectoryStep(ApproachStep):
                      grasp=[*own.end.tolist(), *own.q_hand.tolist()],
                      trajectory={"points": len(back), "frames": len(rows) - len(qs), "reached": 1.0,
                                  "retreat_frames": len(retreat)})
-        b.phases[f"{self.step.primitive} {self.step.part}: undo the opening"] = self.start
+        self.report.phases[f"{self.step.primitive} {self.step.part}: undo the opening"] = self.start
         self.replay = True
 
     def act(self, t: int, obs: dict) -> np.ndarray | None:
         if not self.replay:
             return super().act(t, obs)
-        if self.queue and t - self.start < self.brain.budget:
+        if self.queue and t - self.start < self.ctx.budget:
             return self.queue.pop(0)
         # the trajectory is done (or the attempt's frames are spent): the verifier judges it once
         if self._verdict(self.env, t, attempt=self.attempt + 1).met:
             self.met = True
             if self.step.primitive == "open" and getattr(self, "opening", None) is not None:
-                self.brain.opened[self.step.part] = self.opening
+                self.report.opening = self.opening  # a later close of the part may undo it
             return None
         if not self._retry(t):
             self.failure = f"step_failed:{self.step.primitive}"
@@ -163,7 +163,7 @@ class TrajectoryStep(ApproachStep):
 
 
 def _waypoints(expert, points: np.ndarray, q0: np.ndarray) -> int:
-    """How many IK waypoints ``DrawerExpert.follow`` takes along all of ``points`` from ``q0``."""
+    """How many IK waypoints ``IKExpert.follow`` takes along all of ``points`` from ``q0``."""
     at, n = expert.tcp_position(q0), 0
     for goal in np.asarray(points, dtype=np.float64):
         n += max(1, int(np.ceil(np.linalg.norm(goal - at) / expert.config.cartesian_step)))

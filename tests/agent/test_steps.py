@@ -80,6 +80,7 @@ def _set_open(u, joint: str, fraction: float) -> None:
 def test_an_opening_a_later_place_needs_goes_wider_than_its_condition_until_the_part_stalls():
     from artibench.agent.artibrain import ArtiBrainConfig
     from artibench.agent.reasoner import PlanStep
+    from artibench.agent.step_context import StepContext
     from artibench.agent.steps import ArticulatedStep
 
     env, u, joint = _drawer()
@@ -90,7 +91,8 @@ def test_an_opening_a_later_place_needs_goes_wider_than_its_condition_until_the_
     cfg = ArtiBrainConfig(place_open=0.7, place_open_frames=5)
 
     def runner(plan):
-        step = ArticulatedStep(SimpleNamespace(cfg=cfg, plan=plan, k=0), plan[0], joint)
+        step = ArticulatedStep(StepContext(cfg=cfg, plan=tuple(plan), index=0, joints={"top": joint}, budget=200),
+                               plan[0], joint)
         step.env = env.unwrapped
         step.aim(0)
         return step

@@ -1,7 +1,6 @@
 """The trajectory motion on real ManiSkill drawers: a first-step push, and the undoing of its own opening."""
 
 import shutil
-from types import SimpleNamespace
 
 import gymnasium as gym
 import numpy as np
@@ -10,6 +9,7 @@ from scipy.spatial.transform import Rotation
 import artibench.envs.registry  # noqa: F401
 from artibench.agent.artibrain import ArtiBrainConfig
 from artibench.agent.reasoner import PlanStep
+from artibench.agent.step_context import StepContext
 from artibench.agent.trajectory_step import Opening, TrajectoryStep
 from artibench.agent.verifier import Verifier, part_state
 from artibench.datasets.root import DataRoot
@@ -69,15 +69,16 @@ def test_a_close_after_a_trajectory_opening_takes_the_handle_again_and_undoes_th
     own = Opening(rotation, expert.tcp_position(q_grasp), expert.tcp_position(path[-1]), [q_grasp, *path])
 
     close = PlanStep("close", "drawer", "top", None, {"predicate": "part_closed", "part": "top"})
-    brain = SimpleNamespace(cfg=ArtiBrainConfig(), plan=[close], k=1, opened={"top": own}, phases={}, events=[],
-                            budget=250, verifier=Verifier(), part_expert=lambda env, primitive: "drawer_ik@3")
-    step = TrajectoryStep(brain, close, joint)
+    verifier = Verifier()
+    ctx = StepContext(cfg=ArtiBrainConfig(), plan=(close,), index=0, joints={"top": joint}, budget=250,
+                      verifier=verifier, part_expert=lambda env, primitive: "drawer_ik@3", opened={"top": own})
+    step = TrajectoryStep(ctx, close, joint)
     step.env, step.attempt, step.start, step.hits = u, 0, 0, []
     step._transfer(0)
     (entry,) = step.log["approach"]
     assert entry["source"] == "this episode's opening" and "skipped" not in entry
     assert entry["trajectory"]["points"] == len(path) + 1 and step.replay
-    assert "close top: undo the opening" in brain.phases
+    assert "close top: undo the opening" in step.report.phases
     t, obs = 0, None
     while (action := step.act(t, obs)) is not None:
         env.step(action)
@@ -86,4 +87,5 @@ def test_a_close_after_a_trajectory_opening_takes_the_handle_again_and_undoes_th
     env.close()
     assert closed < 0.1 < opened
     # judged once, after the queue (this scene's own predicate is the opening's: unmet, and no retry is left)
-    assert [v["open_fraction"] for v in brain.verifier.history] == [closed]
+    assert [v["open_fraction"] for v in verifier.history] == [closed]
+    assert step.report.opening is None and not step.met  # a close records no opening
