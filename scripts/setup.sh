@@ -3,8 +3,9 @@
 #   1. system packages: FFmpeg libraries (torchcodec decodes LeRobot videos with them),
 #      the Vulkan loader and Mesa's lavapipe >= 24 (SAPIEN renders on the CPU with it;
 #      Debian 12's own Mesa 22 cannot, so it comes from bookworm-backports there);
-#   2. a virtual environment in .venv with the package and its dev tools, re-installed
-#      only when pyproject.toml changes (a stamp keyed by its hash);
+#   2. a virtual environment in .venv with the package and its dev tools at the exact versions
+#      of requirements.lock (the ones CI passed with; `make lock` refreshes it), re-installed only
+#      when pyproject.toml or the lock changes (a stamp keyed by their hash);
 #   3. a render check: SAPIEN takes one picture, or we say what to do.
 # A second run installs nothing and takes seconds.
 set -euo pipefail
@@ -56,7 +57,7 @@ fi
 
 # ---------------------------------------------------------------- 2. virtual environment
 stamp="$VENV/.artibench-deps"
-want=$(cat pyproject.toml | sha256sum | cut -d' ' -f1)
+want=$(cat pyproject.toml requirements.lock 2>/dev/null | sha256sum | cut -d' ' -f1)
 if [ ! -x "$VENV/bin/python" ]; then
   say "creating $VENV"
   "$PY" -m venv "$VENV"
@@ -78,9 +79,17 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
     say "free space there (old clones' .venv folders are the usual culprit), or set ARTIBENCH_VENV to a roomier disk"
     exit 1
   fi
-  say "installing artibench and its dependencies into $VENV (first time: a few minutes)"
   "$VENV/bin/python" -m pip install -q --no-cache-dir --upgrade pip
-  "$VENV/bin/python" -m pip install -q --no-cache-dir -e ".[dev]"
+  # the lock was resolved for Linux x86_64 and CPython 3.11; elsewhere pyproject.toml's ranges resolve afresh
+  if [ -f requirements.lock ] && [ "$(uname -s)-$(uname -m)" = "Linux-x86_64" ] \
+      && "$VENV/bin/python" -c "import sys; sys.exit(sys.version_info[:2] != (3, 11))"; then
+    say "installing the locked dependencies (requirements.lock) and artibench into $VENV (first time: a few minutes)"
+    "$VENV/bin/python" -m pip install -q --no-cache-dir -r requirements.lock
+    "$VENV/bin/python" -m pip install -q --no-cache-dir --no-deps -e .
+  else
+    say "requirements.lock is for Linux x86_64 and CPython 3.11: installing the newest versions pyproject.toml allows"
+    "$VENV/bin/python" -m pip install -q --no-cache-dir -e ".[dev]"
+  fi
   echo "$want" > "$stamp"
 elif ! "$VENV/bin/python" -c "import artibench" 2>/dev/null; then
   # the stamp matches but the editable link is gone (e.g. a fresh clone reusing a venv)

@@ -52,6 +52,7 @@ class CardInfo:
     results: tuple[str, ...] = ()
     links: dict[str, str] = field(default_factory=dict)  # label → URL (results datasets, source datasets)
     lineage: tuple[str, ...] = ()  # "what: hash" lines of the pipeline stage that produced it (artibench run)
+    lock_sha256: str | None = None  # requirements.lock's hash: the dependency versions the code ran with
 
 
 def _counts_table(rows: tuple[CountRow, ...]) -> str:
@@ -79,6 +80,7 @@ def _description(info: CardInfo) -> str:
     links = "".join(f"- {label}: {url}\n" for label, url in info.links.items())
     results = "\n\n".join(info.results) or "No evaluation results were attached to this card."
     lineage = "".join(f"- {line}\n" for line in info.lineage) or "- not produced by `artibench run`\n"
+    lock = f" (dependencies: `requirements.lock` sha256 `{info.lock_sha256[:16]}`)" if info.lock_sha256 else ""
     return f"""ArtiBench dataset `{info.dataset}` ({info.role} data): manipulation of articulated objects
 (drawers, doors, lids, ovens, laptops, toilets and bins) simulated in ManiSkill3/SAPIEN with
 procedural assets and a scripted expert, stored as a LeRobot {info.lerobot_info.get("codebase_version", "v3.0")}
@@ -87,7 +89,7 @@ dataset with one MCAP sidecar per episode.
 - **Suite:** {suite}
 - **Split manifest sha256:** {manifest}
 - **Success predicates:** {', '.join(f'`{p}`' for p in info.predicates) or 'none'}
-- **Code version:** `{info.code_version}`
+- **Code version:** `{info.code_version}`{lock}
 {links}
 ### Levels, tasks and variations
 
@@ -142,6 +144,7 @@ def dataset_card(info: CardInfo) -> DatasetCard:
         "dataset": info.dataset, "role": info.role, "suite": info.suite, "suite_version": info.suite_version,
         "suite_sha256": info.suite_sha256, "split_seed": info.split_seed, "manifest_sha256": info.manifest_sha256,
         "levels": _levels(info.counts), "predicates": list(info.predicates), "code_version": info.code_version,
+        "lock_sha256": info.lock_sha256,
     }
     return _stable(card)
 

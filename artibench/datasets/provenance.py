@@ -1,7 +1,10 @@
 """Identity of the code that produced an artifact: a human-readable version and a content hash.
 
 ``code_version`` names the installed package and the git commit (``.dirty`` with local changes) —
-what cards and results print. ``source_hash`` is the sha256 of the package's own source files
+what cards and results print. ``lock_sha256`` is the hash of ``requirements.lock``, the exact
+versions of every dependency that ``scripts/setup.sh`` installs (``make lock`` refreshes it): with
+the code version it names the environment a run ran in (``environment``, stored with every catalog
+run). ``source_hash`` is the sha256 of the package's own source files
 (``*.py`` and the suite/data files), independent of git: the pipeline runner keys stages by it, so
 editing docs or tests never invalidates a stage, and editing the code always does.
 """
@@ -15,6 +18,8 @@ from importlib.metadata import PackageNotFoundError, version
 from pathlib import Path
 
 PACKAGE_DIR = Path(__file__).resolve().parent.parent
+#: the exact dependency versions CI passed with, beside pyproject.toml (absent in an installed wheel)
+LOCK_FILE = PACKAGE_DIR.parent / "requirements.lock"
 SOURCE_SUFFIXES = (".py", ".yaml", ".toml", ".json")
 
 
@@ -45,3 +50,14 @@ def source_hash() -> str:
         if p.suffix in SOURCE_SUFFIXES and p.is_file() and "__pycache__" not in p.parts:
             h.update(p.relative_to(PACKAGE_DIR).as_posix().encode() + b"\0" + p.read_bytes() + b"\0")
     return h.hexdigest()
+
+
+@cache
+def lock_sha256() -> str | None:
+    """sha256 of ``requirements.lock``, or None where the package runs without it (a wheel)."""
+    return hashlib.sha256(LOCK_FILE.read_bytes()).hexdigest() if LOCK_FILE.is_file() else None
+
+
+def environment() -> dict:
+    """What a run ran with: the code version and the lock file's hash."""
+    return {"code_version": code_version(), "lock_sha256": lock_sha256()}

@@ -35,7 +35,7 @@ from huggingface_hub.utils import HFValidationError, validate_repo_id
 from tqdm.auto import tqdm
 
 from artibench.datasets.card import CardInfo, CountRow, check_card, dataset_card, results_card
-from artibench.datasets.provenance import code_version
+from artibench.datasets.provenance import code_version, lock_sha256
 from artibench.datasets.root import MANIFEST, DataRoot, default_home, read_manifest, validate_name
 from artibench.datasets.sidecar import sha256_file
 from artibench.datasets.splits import build_manifest, manifest_dirname
@@ -302,7 +302,7 @@ def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:
         manifest_sha256=manifest_sha, counts=_counts(records),
         predicates=tuple(sorted({r.predicate for r in records})), commands=prov.commands, lerobot_info=info,
         code_version=code_version(), sidecars_per_chunk=cfg.sidecars_per_chunk, results=results, links=links,
-        lineage=tuple(f"{k}: {v}" for k, v in lineage.items())))
+        lineage=tuple(f"{k}: {v}" for k, v in lineage.items()), lock_sha256=lock_sha256()))
     (tmp / "README.md").write_text(str(card))
     _check_staged(tmp)
     _finish_staging(tmp, final)

@@ -28,7 +28,7 @@ from artibench.agent.artibrain import DEFAULT_MOTION
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.features import LEVELS
-from artibench.datasets.provenance import code_version
+from artibench.datasets.provenance import code_version, lock_sha256
 from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.splits import Manifest, eval_manifest
 from artibench.datasets.suite import load_suite
@@ -309,7 +309,8 @@ def results(cfg: ResultsConfig) -> str:
     if cfg.out is not None:
         out = Path(cfg.out)
         again = cfg.regenerate or "artibench results --run " + " ".join(cfg.run) + f" --out {out}"
-        lines = ["# Results", "", f"Regenerate: `{again}` (from the catalog; code {code_version()}).", "",
+        lock = f", dependencies requirements.lock {lock_sha256()[:12]}" if lock_sha256() else ""
+        lines = ["# Results", "", f"Regenerate: `{again}` (from the catalog; code {code_version()}{lock}).", "",
                  table.markdown(), "",
                  "Cells: success rate in % (the predicate after the episode's last action) with its Wilson 95 % "
                  "interval over episodes, (successes/episodes). Budget: " + _budgets(conf_of) + ".", "",

@@ -42,7 +42,7 @@ import tyro
 
 from artibench.agent.registry import AGENTS
 from artibench.datasets.atomic import write_bytes_atomic
-from artibench.datasets.provenance import code_version, source_hash
+from artibench.datasets.provenance import code_version, environment, source_hash
 from artibench.datasets.root import DataRoot, default_home
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.memory_store.bank import MemoryBank
@@ -363,7 +363,7 @@ def run_pipeline(cfg: RunConfig) -> RunSummary:
             write_bytes_atomic(root.path / res.outputs["run_dir"] / "lineage.json", json.dumps({
                 "pipeline_run": run_id, "stage": stage.name, "key": key, "output_sha256": res.hash,
                 "inputs": {d: done[d].hash for d in stage.deps}, "source_hash": source_hash(),
-                "code_version": code_version()}, indent=2).encode())
+                **environment()}, indent=2).encode())
         _record(root, run_id, stage.name, pos, key, inputs, "finished", res, sec)
         done[stage.name] = res
         report.append((stage.name, "ran", key, res.ref, sec))

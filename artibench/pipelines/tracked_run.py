@@ -16,6 +16,7 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from artibench.datasets.provenance import environment
 from artibench.datasets.root import DataRoot
 
 WANDB_MODES = ("offline", "online", "disabled")
@@ -68,8 +69,8 @@ def tracked_run(root: DataRoot, run_id: str, kind: str, config: dict, path: str 
     """Record the run as started, yield it, and on the way out store its status and ``run.metrics``
     in the catalog and close its W&B run (exit code 1 unless it finished). The catalog is opened
     only for these two writes, so other jobs and readers of the root use it meanwhile."""
-    with root.catalog() as catalog:
-        catalog.start_run(run_id, kind, json.dumps(config, default=str), path)
+    with root.catalog() as catalog:  # the config as given, and the environment it ran in
+        catalog.start_run(run_id, kind, json.dumps({**config, "environment": environment()}, default=str), path)
     run = TrackedRun(run_id, _start_wandb(run_id, wandb) if wandb is not None else None)
     run.status = "failed"
     try:

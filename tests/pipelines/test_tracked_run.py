@@ -5,6 +5,7 @@ import json
 
 import pytest
 
+from artibench.datasets.provenance import code_version, lock_sha256
 from artibench.datasets.root import DataRoot
 from artibench.pipelines.tracked_run import WandbSpec, check_wandb_mode, tracked_run, wandb_mode
 
@@ -23,6 +24,11 @@ def test_a_run_that_returns_is_finished_with_its_metrics_and_its_wandb_run_close
         run.wandb.log({"success/L0": 0.5})
         run.metrics = {"success/L0": 0.5}
     assert _run(root, "r1") == ("finished", {"success/L0": 0.5}, "eval")
+    with root.catalog(read_only=True) as c:  # the config as given, and the environment it ran in
+        (config,) = c.query("SELECT config FROM runs WHERE run_id = 'r1'")[0]
+    assert json.loads(config) == {"agent": "expert", "environment": {"code_version": code_version(),
+                                                                     "lock_sha256": lock_sha256()}}
+    assert lock_sha256() is not None  # a checkout runs with its lock
     (offline,) = (tmp_path / "wb" / "wandb").glob("offline-run-*-r1")
     assert list(offline.glob("*.wandb")), "no offline W&B run file"
 
