@@ -53,6 +53,7 @@ class CardInfo:
     links: dict[str, str] = field(default_factory=dict)  # label → URL (results datasets, source datasets)
     lineage: tuple[str, ...] = ()  # "what: hash" lines of the pipeline stage that produced it (artibench run)
     lock_sha256: str | None = None  # requirements.lock's hash: the dependency versions the code ran with
+    local_path: str = ""  # not published yet (no repo id): where the dataset's folder is
 
 
 def _counts_table(rows: tuple[CountRow, ...]) -> str:
@@ -81,6 +82,15 @@ def _description(info: CardInfo) -> str:
     results = "\n\n".join(info.results) or "No evaluation results were attached to this card."
     lineage = "".join(f"- {line}\n" for line in info.lineage) or "- not produced by `artibench run`\n"
     lock = f" (dependencies: `requirements.lock` sha256 `{info.lock_sha256[:16]}`)" if info.lock_sha256 else ""
+    # a card in the dataset's own folder (not published yet: no repo id) describes that folder's layout
+    sidecars = "`sidecars/chunk-XXX/<uid>.mcap`" if info.sidecars_per_chunk else "`sidecars/<uid>.mcap`"
+    per_folder = f" ({info.sidecars_per_chunk} per\n  folder)" if info.sidecars_per_chunk else ""
+    published_files = ("- `artibench/splits/`: the split manifest the episodes were drawn from (when from a suite "
+                       "split).\n- `artibench/provenance.json`: the dataset version, the runs that generated it and "
+                       "their configs.\n") if info.repo_id else ""  # what publish adds to the folder
+    load = (f'ds = LeRobotDataset("{info.repo_id}")        # downloads the v3.0 tag; ds.root holds the sidecars too'
+            if info.repo_id else f'ds = LeRobotDataset("{info.dataset}", root="{info.local_path}")\n'
+            f'# not published yet: `artibench publish {info.dataset} --repo-id <org>/<name>` uploads it with this card')
     return f"""ArtiBench dataset `{info.dataset}` ({info.role} data): manipulation of articulated objects
 (drawers, doors, lids, ovens, laptops, toilets and bins) simulated in ManiSkill3/SAPIEN with
 procedural assets and a scripted expert, stored as a LeRobot {info.lerobot_info.get("codebase_version", "v3.0")}
@@ -99,13 +109,11 @@ dataset with one MCAP sidecar per episode.
 
 - `data/`, `videos/`, `meta/`: the LeRobot dataset (camera RGB as video, robot state, fused point
   cloud stored flat, action, instruction as `task`, `variation`, `level`, `next.success`).
-- `sidecars/chunk-XXX/<uid>.mcap`: one MCAP sidecar per episode attempt ({info.sidecars_per_chunk} per
-  folder): depth, segmentation, camera calibration, simulator state, joint states, events, plan and
+- {sidecars}: one MCAP sidecar per episode attempt{per_folder}: depth, segmentation, camera
+  calibration, simulator state, joint states, events, plan and
   affordance, with Foxglove schemas. `artibench/episodes.jsonl` maps each episode to its sidecar
   (`sidecar_path`, `sidecar_sha256`) and holds its seed, level, task and success.
-- `artibench/splits/`: the split manifest the episodes were drawn from (when from a suite split).
-- `artibench/provenance.json`: the dataset version, the runs that generated it and their configs.
-
+{published_files}
 ### Lineage
 
 {lineage}
@@ -119,7 +127,7 @@ dataset with one MCAP sidecar per episode.
 
 ```python
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
-ds = LeRobotDataset("{info.repo_id}")        # downloads the v3.0 tag; ds.root holds the sidecars too
+{load}
 frame = ds[0]
 # a sidecar, with the mcap reader (pip install mcap)
 import json; rec = json.loads(open(ds.root / "artibench/episodes.jsonl").readline())

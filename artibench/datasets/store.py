@@ -30,6 +30,7 @@ import os
 import shutil
 import signal
 import time
+from collections.abc import Callable
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -106,6 +107,9 @@ class DatasetStore:
         self.link = root.dataset_path(name)
         self.staging = root.staging_path(name)
         self._lock_file = None
+        # (version folder, its records) → the version's dataset card, written into it at each commit;
+        # set by the pipelines that commit (``pipelines.dataset_card.describe``); None: no card
+        self.describe: Callable[[Path, list[EpisodeRecord]], str | None] | None = None
         self._lock_path: Path | None = None
 
     # ------------------------------------------------------------------ lifecycle
@@ -274,6 +278,10 @@ class DatasetStore:
             stored = rec.episode_index is not None
             records.append(replace(rec, episode_index=index if stored else None))
             index += stored
+        if self.describe is not None:  # the version's card, in its folder before the swap (README.md)
+            card = self.describe(tmp, records)
+            if card is not None:
+                _write_text_atomic(tmp / "README.md", card)
         kill_point("merged")
         return PendingVersion(tmp, final, version, current, records, len(staged), [d for d, _ in everything])
 

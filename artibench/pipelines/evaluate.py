@@ -42,6 +42,7 @@ from artibench.envs.recorder import RecorderConfig, dataset_features
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+from artibench.pipelines.dataset_card import describe
 from artibench.pipelines.episodes import gate_variations
 from artibench.pipelines.eval_config import (
     EvalConfig,
@@ -223,6 +224,7 @@ def evaluate(cfg: EvalConfig) -> EvalSummary:
             bar.close()
             # what finished is kept, even when a later episode crashed; merged before the catalog is
             # opened, so other runs of the root are not kept waiting for it meanwhile
+            store.describe = describe(root, store.name)  # the card of the version it commits
             pending = store.prepare() if store.staged() else None
             with root.catalog() as catalog:
                 if pending is not None:

@@ -38,6 +38,7 @@ from artibench.envs.recorder import RecorderConfig
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.memory_store.bank import ingest
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER, make_embedder
+from artibench.pipelines.dataset_card import describe
 from artibench.pipelines.episodes import Chunk, close_scene, gate_variations, simulate_chunk
 from artibench.pipelines.executor import EXECUTORS, chunked, resolve_workers
 from artibench.pipelines.runs import settings_diff
@@ -309,6 +310,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
         behind = cfg.write_behind and cfg.executor == "local" and workers <= 1
         succeeded, failures, per_var = _simulate(cfg, todo, home, run_id, workers, behind)
         # the merge runs before the catalog is opened: other runs of the root are not kept waiting for it
+        store.describe = describe(root, store.name)  # the card of the version it commits
         pending = store.prepare(overwrite=cfg.overwrite) if todo or store.staged() or cfg.overwrite else None
         with root.catalog() as catalog:
             if pending is not None:

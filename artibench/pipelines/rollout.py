@@ -45,6 +45,7 @@ from artibench.envs.factory import (
 )
 from artibench.envs.recorder import PICTURE_MODES, RecorderConfig, dataset_features, record_episode
 from artibench.models.checkpoint import load_policy, read_checkpoint_config, resolve_checkpoint
+from artibench.pipelines.dataset_card import describe
 from artibench.pipelines.episodes import make_record, sidecar_metadata
 from artibench.pipelines.runs import settings_diff, stored_run_config
 from artibench.pipelines.stage_writer import background_writer, drain_background_writer
@@ -217,6 +218,7 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
                 drain_background_writer()
             env.close()
             # what finished is kept, even when a later episode crashed (merged outside the catalog's lock)
+            store.describe = describe(root, store.name)  # the card of the version it commits
             pending = store.prepare() if store.staged() else None
             with root.catalog() as catalog:
                 if pending is not None:

@@ -16,6 +16,7 @@ from huggingface_hub import DatasetCard, constants
 
 from artibench.agent.registry import PolicyAgentConfig
 from artibench.datasets.card import check_card
+from artibench.datasets.provenance import lock_sha256
 from artibench.datasets.root import DataRoot, read_manifest
 from artibench.pipelines.hub import HubError
 from artibench.pipelines.publish import PublishConfig, publish
@@ -54,6 +55,30 @@ def _assert_token_nowhere(token: str, *places) -> None:
         for p in Path(place).rglob("*"):
             if p.is_file():
                 assert needle not in p.read_bytes(), f"the token leaked into {p}"
+
+
+def test_every_commit_writes_the_card_publish_would_upload_into_the_datasets_folder(home):
+    from lerobot.datasets.lerobot_dataset import LeRobotDataset
+
+    folder = DataRoot(home).dataset_path(NAME)
+    local = (folder / "README.md").read_text()
+    assert check_card(local) == []
+    s = publish(PublishConfig(NAME, repo_id="org/drawers", dry_run=True, sidecars_per_chunk=1, home=home,
+                              progress=False))
+    staged = (s.staged / "README.md").read_text()
+
+    def section(text: str, heading: str) -> str:
+        return text.split(heading, 1)[1].split("\n### ", 1)[0]
+
+    for heading in ("### Levels, tasks and variations", "### Lineage", "### How it was generated"):
+        assert section(local, heading) == section(staged, heading), heading  # the same card, repo id aside
+    assert "`sidecars/<uid>.mcap`" in local and "`sidecars/chunk-XXX/<uid>.mcap`" in staged
+    assert DatasetCard(local).data.to_dict()["artibench"]["lock_sha256"] == lock_sha256()
+    # its loader line, as written, loads the folder with the stock loader
+    (line,) = [x for x in local.splitlines() if x.startswith("ds = LeRobotDataset(")]
+    ns: dict = {"LeRobotDataset": LeRobotDataset}
+    exec(line, ns)
+    assert ns["ds"].num_episodes == len(read_manifest(folder.resolve()))
 
 
 def test_dry_run_stages_exactly_the_upload_with_a_valid_card(home):
