@@ -147,7 +147,7 @@ def test_a_v1_catalog_is_upgraded_in_place(tmp_path):
     con.execute("INSERT INTO runs VALUES ('r', 'generate', '{}', 'finished', now(), now())")
     con.close()
     with Catalog(path) as c:
-        assert c.schema_version() == SCHEMA_VERSION == 7
+        assert c.schema_version() == SCHEMA_VERSION == 8
         assert c.query("SELECT count(*) FROM publications") == [(0,)] == c.query("SELECT count(*) FROM pipeline_runs")
         assert c.query("SELECT run_id, path, metrics FROM runs") == [("r", "", "{}")]  # v3 columns, defaults
         assert c.query("SELECT count(*) FROM affordance_memory") == [(0,)]
