@@ -5,6 +5,7 @@ the test on ``127.0.0.1``. It speaks the part of the Hub's HTTP API that ``huggi
 ``create_repo``, ``upload_folder`` / ``upload_large_folder`` (preupload, Git LFS batch + basic
 transfer, NDJSON commit), ``create_tag`` / ``delete_tag``, ``list_repo_refs``, ``repo_info``,
 ``validate-yaml`` and ``snapshot_download`` / ``hf_hub_download`` (``resolve`` with HEAD + GET) use,
+for dataset repos and model repos (a published policy: the same endpoints without ``datasets/``),
 and stores everything in memory. It is written by hand because no library ships such a server.
 
 What it checks like the Hub does: a bearer token on every write (401 otherwise), repo ids, the card's
@@ -26,6 +27,10 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from urllib.parse import parse_qs, unquote, urlparse
 
 import yaml
+
+
+#: the key prefix of a model repo in ``HubState.repos`` (a dataset's key is its repo id)
+MODEL = "model:"
 
 
 def git_blob_sha1(data: bytes) -> str:
@@ -150,6 +155,14 @@ class _Handler(BaseHTTPRequestHandler):
         ("PUT", r"/lfs-upload/(?P<oid>[0-9a-f]{64})", "lfs_put"),
         ("GET", r"/datasets/(?P<repo>[^/]+/[^/]+)/resolve/(?P<rev>[^/]+)/(?P<path>.+)", "resolve"),
         ("HEAD", r"/datasets/(?P<repo>[^/]+/[^/]+)/resolve/(?P<rev>[^/]+)/(?P<path>.+)", "resolve"),
+        # model repos (a trained policy): the same endpoints without the ``datasets/`` prefix, their repos
+        # kept apart from the datasets' (``MODEL`` prefixes their key)
+        ("POST", r"/api/models/(?P<model>[^/]+/[^/]+)/preupload/(?P<rev>[^/]+)", "preupload"),
+        ("POST", r"/api/models/(?P<model>[^/]+/[^/]+)/commit/(?P<rev>[^/]+)", "commit"),
+        ("GET", r"/api/models/(?P<model>[^/]+/[^/]+)(?:/revision/(?P<rev>[^/]+))?", "info"),
+        ("POST", r"/(?P<model>[^/]+/[^/]+)\.git/info/lfs/objects/batch", "lfs_batch"),
+        ("GET", r"/(?P<model>[^/]+/[^/]+)/resolve/(?P<rev>[^/]+)/(?P<path>.+)", "resolve"),
+        ("HEAD", r"/(?P<model>[^/]+/[^/]+)/resolve/(?P<rev>[^/]+)/(?P<path>.+)", "resolve"),
     ]
 
     def _dispatch(self) -> None:
@@ -158,6 +171,8 @@ class _Handler(BaseHTTPRequestHandler):
             m = re.fullmatch(pattern, url.path)
             if method == self.command and m:
                 args = {k: unquote(v) for k, v in m.groupdict().items() if v is not None}
+                if "model" in args:
+                    args["repo"] = MODEL + args.pop("model")
                 with self.state.lock:
                     getattr(self, f"do_{name}")(parse_qs(url.query), **args)
                 return
@@ -170,18 +185,20 @@ class _Handler(BaseHTTPRequestHandler):
         body = json.loads(self._body())
         if self._fault("create") or not self._authorized():
             return
-        if body.get("type") != "dataset":
-            return self._error(400, "this server hosts datasets only")
-        repo_id = f"{body['organization']}/{body['name']}"
+        kind = body.get("type") or "model"  # huggingface_hub sends no type for a model repo
+        if kind not in ("dataset", "model"):
+            return self._error(400, "this server hosts datasets and models only")
+        name = f"{body['organization']}/{body['name']}"
+        repo_id, url = (name, f"{self.endpoint}/datasets/{name}") if kind == "dataset" else \
+            (MODEL + name, f"{self.endpoint}/{name}")
         if repo_id in self.state.repos:  # the Hub's 409 names the existing repo's url too
-            return self._send(409, {"error": "You already created this dataset repo",
-                                    "url": f"{self.endpoint}/datasets/{repo_id}"})
+            return self._send(409, {"error": f"You already created this {kind} repo", "url": url})
         repo = Repo(repo_id, bool(body.get("private")))
         root = hashlib.sha1(repo_id.encode()).hexdigest()
         repo.commits[root] = {}
         repo.branches["main"] = root
         self.state.repos[repo_id] = repo
-        self._send(200, {"url": f"{self.endpoint}/datasets/{repo_id}", "name": repo_id})
+        self._send(200, {"url": url, "name": name})
 
     def do_whoami(self, query) -> None:
         if self._authorized():
@@ -211,7 +228,7 @@ class _Handler(BaseHTTPRequestHandler):
         if oid is None:
             return self._error(404, f"Revision not found: {rev}", "RevisionNotFound")
         files = r.commits[oid]
-        self._send(200, {"id": repo, "sha": oid, "private": r.private, "xetEnabled": False,
+        self._send(200, {"id": repo.removeprefix(MODEL), "sha": oid, "private": r.private, "xetEnabled": False,
                          "siblings": [{"rfilename": p, "size": len(self.state.blobs[b])} for p, (b, _) in
                                       sorted(files.items())]})
 
@@ -283,7 +300,9 @@ class _Handler(BaseHTTPRequestHandler):
                            + str(time.time_ns()).encode()).hexdigest()
         r.commits[oid] = files
         r.branches[rev] = oid
-        self._send(200, {"commitUrl": f"{self.endpoint}/datasets/{repo}/commit/{oid}", "commitOid": oid,
+        url = f"{self.endpoint}/{repo.removeprefix(MODEL)}" if repo.startswith(MODEL) else \
+            f"{self.endpoint}/datasets/{repo}"
+        self._send(200, {"commitUrl": f"{url}/commit/{oid}", "commitOid": oid,
                          "success": True})
 
     def do_create_tag(self, query, repo: str, rev: str) -> None:

@@ -30,9 +30,10 @@ import tqdm
 
 from artibench.datasets import episode_stats
 from artibench.datasets.features import TASK, Feature, to_lerobot_features
+from artibench.datasets.hub_offline import default_offline
 
-# Nothing is ever fetched from the Hub at run time; LeRobot must only read local roots.
-os.environ.setdefault("HF_HUB_OFFLINE", "1")
+# Nothing is fetched from the Hub at run time unless the user names it; LeRobot only reads local roots.
+default_offline()
 # SVT-AV1 prints its whole configuration per video at its default level; errors only.
 os.environ.setdefault("SVT_LOG", "1")
 

@@ -12,6 +12,10 @@ Layout of a run's checkpoints::
 A checkpoint directory is written under a temporary name and renamed into place, and ``last`` is
 replaced atomically afterwards, so a kill at any moment leaves the previous checkpoint intact and
 ``last`` always names a complete one.
+
+A policy published as a Hub model repo (``artibench publish --checkpoint``) holds the same
+``model.safetensors`` and ``config.json``; ``hf:<org>/<name>`` (``@<revision>`` optional) names it
+wherever a checkpoint is asked for, and is downloaded once into the Hugging Face cache.
 """
 
 from __future__ import annotations
@@ -76,12 +80,42 @@ def save_checkpoint(ckpt_root: Path, policy: torch.nn.Module, step: int, train_s
     return final
 
 
+#: the prefix of a checkpoint published as a Hub model repo: ``hf:<org>/<name>[@<revision>]``
+HUB_PREFIX = "hf:"
+
+
+def hub_checkpoint(ref: str) -> Path:
+    """The local folder of published policy ``ref`` (``hf:<org>/<name>[@<revision>]``), downloaded into
+    the Hugging Face cache the first time (the endpoint is ``HF_ENDPOINT``'s; with ``HF_HUB_OFFLINE=1``
+    set by the user, only the cache answers).
+
+    Raises:
+        FileNotFoundError: the repo (or revision) cannot be had; the message names it and why.
+    """
+    from huggingface_hub import snapshot_download
+    from huggingface_hub.errors import HfHubHTTPError, LocalEntryNotFoundError, RepositoryNotFoundError
+
+    from artibench.datasets.hub_offline import named_download
+
+    repo_id, _, revision = ref.removeprefix(HUB_PREFIX).partition("@")
+    try:
+        with named_download():  # the user named it: not held back by ArtiBench's offline default
+            return Path(snapshot_download(repo_id, repo_type="model", revision=revision or None,
+                                          allow_patterns=[WEIGHTS, CONFIG, "train_config.json", "README.md"]))
+    except (RepositoryNotFoundError, LocalEntryNotFoundError, HfHubHTTPError, ValueError) as exc:
+        raise FileNotFoundError(f"checkpoint {ref}: the model repo {repo_id!r} cannot be downloaded "
+                                f"({type(exc).__name__}: {str(exc).splitlines()[0]})") from None
+
+
 def resolve_checkpoint(path: Path) -> Path:
-    """A checkpoint directory from itself, a run's ``checkpoints`` directory or a run directory.
+    """A checkpoint directory from itself, a run's ``checkpoints`` directory, a run directory, or a
+    published policy (``hf:<org>/<name>``, see ``hub_checkpoint``).
 
     Raises:
         FileNotFoundError: nothing there holds a complete checkpoint (the message says what was looked at).
     """
+    if str(path).startswith(HUB_PREFIX):
+        path = hub_checkpoint(str(path))
     path = Path(path)
     if (path / CONFIG).is_file() and (path / WEIGHTS).is_file():
         return path

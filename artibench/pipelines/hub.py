@@ -93,8 +93,9 @@ class Retrier:
 
 
 def upload_dataset(folder: Path, repo_id: str, private: bool, large: bool, tag: str | None, message: str,
-                   retries: int, wait_s: float, log: Callable[[str], None]) -> UploadResult:
-    """Create ``repo_id`` (a dataset repo), upload ``folder`` to ``main`` and tag the commit.
+                   retries: int, wait_s: float, log: Callable[[str], None], repo_type: str = "dataset") -> UploadResult:
+    """Create ``repo_id`` (a ``repo_type`` repo: a dataset, or a model for a policy), upload ``folder``
+    to ``main`` and tag the commit.
 
     Args:
         folder: the staged folder (its ``README.md`` is the card).
@@ -104,21 +105,21 @@ def upload_dataset(folder: Path, repo_id: str, private: bool, large: bool, tag: 
     require_token()
     api = HfApi()
     retry = Retrier(retries, wait_s, log)
-    url = retry("create repo", lambda: api.create_repo(repo_id, repo_type="dataset", private=private, exist_ok=True))
+    url = retry("create repo", lambda: api.create_repo(repo_id, repo_type=repo_type, private=private, exist_ok=True))
     if large:
         retry("upload (large folder)", lambda: api.upload_large_folder(
-            repo_id=repo_id, folder_path=folder, repo_type="dataset", private=private,
+            repo_id=repo_id, folder_path=folder, repo_type=repo_type, private=private,
             ignore_patterns=[".cache/**"], print_report=False))
-        oid = retry("read the new commit", lambda: api.dataset_info(repo_id, revision="main").sha)
+        oid = retry("read the new commit", lambda: api.repo_info(repo_id, repo_type=repo_type, revision="main").sha)
     else:
-        info = retry("upload", lambda: api.upload_folder(repo_id=repo_id, folder_path=folder, repo_type="dataset",
+        info = retry("upload", lambda: api.upload_folder(repo_id=repo_id, folder_path=folder, repo_type=repo_type,
                                                          commit_message=message, ignore_patterns=[".cache/**"]))
         oid = info.oid
     if tag:
         def retag() -> None:
             with contextlib.suppress(RevisionNotFoundError):
-                api.delete_tag(repo_id, tag=tag, repo_type="dataset")
-            api.create_tag(repo_id, tag=tag, revision=oid, repo_type="dataset")
+                api.delete_tag(repo_id, tag=tag, repo_type=repo_type)
+            api.create_tag(repo_id, tag=tag, revision=oid, repo_type=repo_type)
         retry(f"tag {tag}", retag)
     return UploadResult(str(url), oid, tag, "upload_large_folder" if large else "upload_folder", retry.count)
 

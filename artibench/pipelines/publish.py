@@ -1,9 +1,10 @@
-"""`artibench publish`: validate a dataset (or an evaluation's results), stage exactly what would be
-uploaded, write its card, and upload it to a Hugging Face Hub.
+"""`artibench publish`: validate a dataset (or an evaluation's results, or a trained policy), stage
+exactly what would be uploaded, write its card, and upload it to a Hugging Face Hub.
 
     artibench publish quickstart/open_drawer --repo-id org/artibench-drawers [--private] [--dry-run]
     artibench publish artibench-s/train --repo-id org/name --results ev-policy    # results in the card
     artibench publish --results ev-policy --repo-id org/name-results               # per-episode results
+    artibench publish --checkpoint <train run> --repo-id org/policy [--results ev-policy]  # a model repo
 
 Order of work (nothing is written before validation passes, nothing uploaded before staging is done):
   1. the config is checked (repo id well-formed, one thing to publish);
@@ -40,9 +41,11 @@ from artibench.datasets.root import MANIFEST, DataRoot, default_home, read_manif
 from artibench.datasets.sidecar import sha256_file
 from artibench.datasets.suite import load_suite
 from artibench.datasets.validation import validate_dataset
+from artibench.models.checkpoint import read_checkpoint_config
 from artibench.pipelines.dataset_card import card_info, pipeline_lineage, provenance_of, runs_of
 from artibench.pipelines.eval_config import flat_run_config
 from artibench.pipelines.hub import endpoint, folder_limits, require_token, upload_dataset
+from artibench.pipelines.publish_policy import check_model_card, stage_checkpoint
 from artibench.pipelines.tracked_run import tracked_run
 
 LARGE_FOLDER_FILES = 2_000  # ``--large-folder auto`` switches to upload_large_folder above this many files
@@ -54,7 +57,10 @@ class PublishConfig:
 
     dataset: tyro.conf.Positional[str | None] = None  # a local dataset name, e.g. quickstart/open_drawer
     repo_id: str = ""  # <org>/<name> on the Hub
-    # evaluation run ids: alone, publish that run's results; with a dataset, add their tables to its card
+    # a trained policy, published as a model repo: a train run id, or a run or checkpoint directory
+    checkpoint: str | None = None
+    # evaluation run ids: alone, publish that run's results; with a dataset or a checkpoint, add their
+    # tables to its card
     results: tuple[str, ...] = ()
     private: bool = False  # create the Hub repo as private (visible to its owner and organisation only)
     dry_run: bool = False  # validate and stage only
@@ -74,8 +80,11 @@ class PublishConfig:
             validate_repo_id(self.repo_id)
         except HFValidationError as exc:
             raise ValueError(f"--repo-id {self.repo_id!r} is not a valid Hub repo id: {exc}") from None
-        if self.dataset is None and len(self.results) != 1:
-            raise ValueError("give a dataset to publish, or exactly one --results <eval run> to publish its results")
+        if self.dataset is not None and self.checkpoint is not None:
+            raise ValueError("give a dataset or a --checkpoint to publish, not both (each is its own Hub repo)")
+        if self.dataset is None and self.checkpoint is None and len(self.results) != 1:
+            raise ValueError("give a dataset or a --checkpoint to publish, or exactly one --results <eval run> to "
+                             "publish its results")
         if self.dataset is not None:
             validate_name(self.dataset)
         if not 1 <= self.sidecars_per_chunk <= 10_000:
@@ -212,8 +221,8 @@ def stage_dataset(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str, str]:
     return final, version, prov.role
 
 
-def _check_staged(folder: Path) -> None:
-    problems = folder_limits(folder) + check_card((folder / "README.md").read_text())
+def _check_staged(folder: Path, card_check=check_card) -> None:
+    problems = folder_limits(folder) + card_check((folder / "README.md").read_text())
     if problems:
         shutil.rmtree(folder, ignore_errors=True)
         raise ValueError("the staged upload breaks the Hub's rules: " + "; ".join(problems))
@@ -271,6 +280,26 @@ def stage_results(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str]:
     return final, run
 
 
+def stage_policy(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str]:
+    """Stage a trained policy as a model repo (``publish_policy.py``); returns (staged folder, checkpoint name)."""
+    results = []
+    for run in cfg.results:
+        md = root.runs_dir / run / "results.md"
+        if not md.is_file():
+            raise FileNotFoundError(f"--results {run!r}: {md} not found (an evaluation run of this data root)")
+        results.append((run, md.read_text()))
+    ckpt_meta = read_checkpoint_config(root.runs_dir / cfg.checkpoint if (root.runs_dir / cfg.checkpoint).is_dir()
+                                       else Path(cfg.checkpoint)).get("meta", {})
+    with root.catalog(read_only=True) as c:  # the training dataset's repo, where it was published
+        pubs = c.publications(ckpt_meta["dataset"]) if ckpt_meta.get("dataset") else []
+    tmp, final = _staging_dirs(root, cfg.repo_id)
+    version = stage_checkpoint(root, cfg.checkpoint, cfg.repo_id, cfg.license, tmp, tuple(results),
+                               pubs[0]["repo_id"] if pubs else None)
+    _check_staged(tmp, check_model_card)
+    _finish_staging(tmp, final)
+    return final, version
+
+
 def publish(cfg: PublishConfig) -> PublishSummary:
     """Validate, stage and (unless ``dry_run``) upload; see the module docstring."""
     root = DataRoot(Path(cfg.home) if cfg.home is not None else default_home())
@@ -283,6 +312,9 @@ def publish(cfg: PublishConfig) -> PublishSummary:
     if cfg.dataset is not None:
         kind, source = "dataset", cfg.dataset
         staged, version, _ = stage_dataset(cfg, root)
+    elif cfg.checkpoint is not None:
+        kind, source = "model", cfg.checkpoint
+        staged, version = stage_policy(cfg, root)
     else:
         kind, source = "results", f"results/{cfg.results[0]}"
         staged, version = stage_results(cfg, root)
@@ -297,7 +329,7 @@ def publish(cfg: PublishConfig) -> PublishSummary:
     with tracked_run(root, run_id, "publish", asdict(cfg), str(staged.relative_to(root.path))) as run:
         up = upload_dataset(staged, cfg.repo_id, cfg.private, large, CODEBASE_VERSION if kind == "dataset" else None,
                             f"ArtiBench: publish {source} ({version})", cfg.retries, cfg.retry_wait,
-                            log=lambda m: tqdm.write(m))
+                            log=lambda m: tqdm.write(m), repo_type="model" if kind == "model" else "dataset")
         with root.catalog() as c:
             c.record_publication({"repo_id": cfg.repo_id, "endpoint": endpoint(), "kind": kind, "source": source,
                                   "source_version": version, "commit_oid": up.commit_oid, "tag": up.tag,

@@ -248,3 +248,54 @@ def test_an_unreachable_endpoint_is_one_line_and_keeps_the_staged_upload(home, t
     (line,) = [ln for ln in out.stderr.splitlines() if ln.startswith("artibench: error:")]
     assert f"cannot reach http://127.0.0.1:{port}" in line and "Nothing was published" in line
     assert list((home / "publish").iterdir())  # what was staged stays for the next try
+
+
+def _eval_cli(env: dict, home: Path, checkpoint: str, run_id: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "artibench.cli", "eval", "policy", "--checkpoint", checkpoint,
+                           "--levels", "L1", "--only", "open_drawer/drawer/middle", "--seeds", "1", "--episodes", "1",
+                           "--max-steps", "8", "--run-id", run_id, "--workers", "1", "--home", str(home),
+                           "--wandb-mode", "disabled", "--no-progress"],
+                          env=env, capture_output=True, text=True, timeout=600)
+
+
+def _actions(home: Path, run_id: str):
+    import numpy as np
+
+    (path,) = (home / "datasets" / "eval" / run_id / "data").rglob("*.parquet")
+    return np.stack(pq.read_table(path).column("action").to_numpy(zero_copy_only=False))
+
+
+def test_a_trained_policy_round_trips_through_the_hub_as_a_model_repo(trained, tmp_path):
+    from huggingface_hub import ModelCard
+
+    home = tmp_path / "home"
+    shutil.copytree(trained.parent.parent, home, symlinks=True)
+    with LoopbackHub(TOKEN) as hub:
+        env = _env(hub, tmp_path)
+        ok = _publish_cli(env, home, "--checkpoint", "r", "--repo-id", "org/policy")
+        assert ok.returncode == 0, ok.stderr
+        assert "published model r → org/policy" in ok.stdout
+        remote = hub.state.files("model:org/policy")
+        assert {"model.safetensors", "config.json", "train_config.json", "README.md"} <= set(remote)
+        assert "org/policy" not in hub.state.repos  # a model repo, not a dataset repo
+        card = ModelCard(remote["README.md"].decode())
+        meta = card.data.to_dict()
+        assert meta["library_name"] == "artibench" and "robotics" in meta["tags"]
+        assert meta["artibench"]["run_id"] == "r" and meta["artibench"]["step"] == 3
+        assert "artibench eval policy --checkpoint hf:org/policy" in card.text
+        for f in ("config.json", "train_config.json"):  # no machine's folders in what is published
+            assert str(home).encode() not in remote[f] and str(trained.parent.parent).encode() not in remote[f]
+        with DataRoot(home).catalog(read_only=True) as c:
+            (pub,) = c.publications("r")
+        assert (pub["kind"], pub["repo_id"], pub["source_version"]) == ("model", "org/policy", "step-00000003")
+        # evaluated from the Hub and from the local run: the same episode, the same actions
+        hub_run = _eval_cli(env, home, "hf:org/policy", "from-hub")
+        assert hub_run.returncode == 0, hub_run.stderr
+        missing = _eval_cli(env, home, "hf:org/nope", "nope")
+        assert missing.returncode != 0 and "hf:org/nope: the model repo 'org/nope' cannot be downloaded" in \
+            missing.stderr
+    local = _eval_cli(env, home, str(home / "runs" / "r"), "from-run")
+    assert local.returncode == 0, local.stderr
+    hub_actions, local_actions = _actions(home, "from-hub"), _actions(home, "from-run")
+    assert hub_actions.shape == local_actions.shape and len(hub_actions) > 0
+    assert (hub_actions == local_actions).all()
