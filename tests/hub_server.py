@@ -28,7 +28,6 @@ from urllib.parse import parse_qs, unquote, urlparse
 
 import yaml
 
-
 #: the key prefix of a model repo in ``HubState.repos`` (a dataset's key is its repo id)
 MODEL = "model:"
 
