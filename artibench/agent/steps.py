@@ -40,7 +40,7 @@ from artibench.agent.geokeyframe import GeoFailure, door_of, receptacle_of
 from artibench.agent.segmenters import SEGMENTERS
 from artibench.agent.step_context import StepContext, StepReport
 from artibench.agent.verifier import PREDICATES, part_state
-from artibench.datasets.sidecar import SidecarEvent, read_json_topic
+from artibench.datasets.sidecar import SidecarEvent, read_json_topic, read_part_cloud
 from artibench.envs.experts.base import GRIPPER_CLOSED, GRIPPER_OPEN, ExpertFailure
 from artibench.envs.experts.chain_expert import open_follow_ups, plan_follow_up
 from artibench.envs.experts.pick_place import PickPlacePlanner
@@ -177,9 +177,8 @@ class ArticulatedStep(_Runner):
         if hit.entry.uid not in self.transfers:
             start = time.perf_counter()
             sidecar = self.ctx.root.path / hit.entry.cloud_ref.split("#", 1)[0]
-            source = read_json_topic(sidecar, "/part/cloud")
             self.transfers[hit.entry.uid] = transfer_affordance(
-                np.asarray(source["points"], dtype=np.float32).reshape(-1, 3), hit.entry.contact_point_world,
+                read_part_cloud(sidecar), hit.entry.contact_point_world,
                 hit.entry.trajectory, self.view["cloud"], self.ctx.cfg.transfer)
             self.report.spend("transfer_ms", (time.perf_counter() - start) * 1000)
         return self.transfers[hit.entry.uid]

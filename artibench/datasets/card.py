@@ -111,7 +111,8 @@ dataset with one MCAP sidecar per episode.
   cloud stored flat, action, instruction as `task`, `variation`, `level`, `next.success`).
 - {sidecars}: one MCAP sidecar per episode attempt{per_folder}: depth, segmentation, camera
   calibration, simulator state, joint states, events, plan and
-  affordance, with Foxglove schemas. `artibench/episodes.jsonl` maps each episode to its sidecar
+  affordance (Foxglove schemas; `/sim/state`, `/plan` and `/affordance` are JSON with their JSON
+  Schemas). `artibench/episodes.jsonl` maps each episode to its sidecar
   (`sidecar_path`, `sidecar_sha256`) and holds its seed, level, task and success.
 {published_files}
 ### Lineage

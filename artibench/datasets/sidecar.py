@@ -15,12 +15,18 @@ topic                                     schema                   content
 /plan                                     JSON (jsonschema)        phases and keyframes (once)
 /affordance                               JSON (jsonschema)        contact point + trajectory, target
                                                                    part id, link and pose (once)
+/affordance/scene                         foxglove.SceneUpdate     the contact point (a sphere) and
+                                                                   the trajectory (a line) in 3D
 /part/crop                                foxglove.RawImage (rgb8) target part's first-frame crop
-/part/cloud                               JSON (jsonschema)        target part's first-frame points
+/part/cloud                               foxglove.PointCloud      target part's first-frame points
 ========================================= ======================== ============================
-MCAP metadata records: ``episode`` (the episode's identity), ``segmentation_legend`` and, for an
-episode recorded without every frame's pictures, ``pictures`` (``mode`` = ``observed`` and
-``frames``, the comma-separated frames whose cameras the controller read; no ``/camera`` topics).
+JSON is kept for what no Foxglove schema holds: ``/sim/state``, ``/plan`` and ``/affordance``, each
+with its JSON Schema in the file (``_JSON_SCHEMAS``). MCAP metadata records: ``layout``
+(``version``: ``LAYOUT_VERSION``; a file without it is layout 1, whose ``/part/cloud`` was JSON and
+which had no ``/affordance/scene``: the readers read both), ``episode`` (the episode's identity),
+``segmentation_legend`` and, for an episode recorded without every frame's pictures, ``pictures``
+(``mode`` = ``observed`` and ``frames``, the comma-separated frames whose cameras the controller
+read; no ``/camera`` topics).
 
 Writes are atomic: the file is written beside its destination, fsynced and renamed into place,
 so a killed writer leaves no half file under the final name.
@@ -41,8 +47,10 @@ from foxglove_schemas_protobuf.FrameTransforms_pb2 import FrameTransforms
 from foxglove_schemas_protobuf.JointState_pb2 import JointState
 from foxglove_schemas_protobuf.JointStates_pb2 import JointStates
 from foxglove_schemas_protobuf.Log_pb2 import Log
+from foxglove_schemas_protobuf.PointCloud_pb2 import PointCloud
 from foxglove_schemas_protobuf.Quaternion_pb2 import Quaternion
 from foxglove_schemas_protobuf.RawImage_pb2 import RawImage
+from foxglove_schemas_protobuf.SceneUpdate_pb2 import SceneUpdate
 from foxglove_schemas_protobuf.Vector3_pb2 import Vector3
 from google.protobuf.timestamp_pb2 import Timestamp
 from mcap.reader import make_reader
@@ -51,8 +59,12 @@ from mcap_protobuf.decoder import DecoderFactory
 from mcap_protobuf.schema import build_file_descriptor_set
 from scipy.spatial.transform import Rotation
 
+from artibench.datasets.sidecar_scene import affordance_scene, point_cloud, points_of
+
 WORLD = "world"
 TCP_FRAME = "tcp"
+#: 2: ``/part/cloud`` as ``foxglove.PointCloud`` and ``/affordance/scene`` (layout 1: the cloud as JSON)
+LAYOUT_VERSION = 2
 _JSON_SCHEMAS = {
     "artibench.SimState": {
         "type": "object",
@@ -62,7 +74,6 @@ _JSON_SCHEMAS = {
         "type": "object",
         "properties": {"phases": {"type": "object"}, "keyframes": {"type": "object"}},
     },
-    "artibench.PartCloud": {"type": "object", "properties": {"points": {"type": "array"}}},
     "artibench.Affordance": {
         "type": "object",
         "properties": {
@@ -192,6 +203,7 @@ def write_sidecar(path: Path, data: SidecarData) -> str:
         writer = Writer(f)
         writer.start(profile="", library="artibench")
         ch = _Channels(writer)
+        writer.add_metadata("layout", {"version": str(LAYOUT_VERSION)})
         writer.add_metadata("episode", {k: str(v) for k, v in data.metadata.items()})
         writer.add_metadata("segmentation_legend", {str(k): v for k, v in data.segmentation_legend.items()})
         if data.pictures:
@@ -234,14 +246,16 @@ def write_sidecar(path: Path, data: SidecarData) -> str:
             put(ch.proto("/events", Log), ev.frame, log.SerializeToString())
         put(ch.json("/plan", "artibench.Plan"), 0, json.dumps(data.plan).encode())
         put(ch.json("/affordance", "artibench.Affordance"), 0, json.dumps(data.affordance).encode())
+        scene = affordance_scene(data.affordance, _stamp(0))
+        if scene is not None:
+            put(ch.proto("/affordance/scene", SceneUpdate), 0, scene.SerializeToString())
         if data.part_crop is not None:
             h, w = data.part_crop.shape[:2]
             put(ch.proto("/part/crop", RawImage), 0, RawImage(
                 timestamp=_stamp(0), frame_id="front_optical", width=w, height=h, encoding="rgb8", step=3 * w,
                 data=np.ascontiguousarray(data.part_crop, dtype=np.uint8).tobytes()).SerializeToString())
         if data.part_cloud is not None:
-            put(ch.json("/part/cloud", "artibench.PartCloud"), 0,
-                json.dumps({"points": np.asarray(data.part_cloud, dtype=np.float32).tolist()}).encode())
+            put(ch.proto("/part/cloud", PointCloud), 0, point_cloud(data.part_cloud, _stamp(0)).SerializeToString())
         writer.finish()
         f.flush()
         os.fsync(f.fileno())
@@ -342,7 +356,7 @@ def read_sidecar(path: Path) -> SidecarData:
         pictures=dict(meta.get("pictures", {})),
         part_crop=(np.frombuffer(crop_msg.data, np.uint8).reshape(crop_msg.height, crop_msg.width, 3)
                    if crop_msg is not None else None),
-        part_cloud=np.array(cloud_msg["points"], dtype=np.float32).reshape(-1, 3) if cloud_msg else None,
+        part_cloud=points_of(cloud_msg) if cloud_msg is not None else None,
     )
 
 
@@ -364,6 +378,28 @@ def read_json_topic(path: Path, topic: str) -> dict:
     except Exception as exc:  # mcap raises several exception types for corrupt files
         raise ValueError(f"{path}: not a readable MCAP sidecar ({exc})") from exc
     return {}
+
+
+def read_part_cloud(path: Path) -> np.ndarray:
+    """Only the ``/part/cloud`` points of a sidecar, (n, 3) float32 world, in either layout (what
+    transfer registers a retrieved entry by).
+
+    Raises:
+        FileNotFoundError: naming the missing path.
+        ValueError: the file is unreadable or holds no part cloud.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"sidecar not found: {path}")
+    try:
+        with open(path, "rb") as f:
+            for schema, channel, message in make_reader(f).iter_messages(topics=["/part/cloud"]):
+                if schema.encoding == "protobuf":
+                    return points_of(DecoderFactory().decoder_for(channel.message_encoding, schema)(message.data))
+                return points_of(json.loads(message.data))
+    except Exception as exc:  # mcap raises several exception types for corrupt files
+        raise ValueError(f"{path}: not a readable MCAP sidecar ({exc})") from exc
+    raise ValueError(f"{path}: the sidecar holds no /part/cloud message")
 
 
 def read_affordance(path: Path) -> dict:

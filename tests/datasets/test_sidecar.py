@@ -2,7 +2,15 @@ import numpy as np
 import pytest
 from mcap.reader import make_reader
 
-from artibench.datasets.sidecar import CameraStream, SidecarData, SidecarEvent, read_sidecar, sha256_file, write_sidecar
+from artibench.datasets.sidecar import (
+    CameraStream,
+    SidecarData,
+    SidecarEvent,
+    read_part_cloud,
+    read_sidecar,
+    sha256_file,
+    write_sidecar,
+)
 
 
 def _data(T=4, H=6, W=5) -> SidecarData:
@@ -79,3 +87,69 @@ def test_missing_and_corrupt_files_are_named(tmp_path):
 def test_write_leaves_no_temporary_file(tmp_path):
     write_sidecar(tmp_path / "e.mcap", _data())
     assert [p.name for p in tmp_path.iterdir()] == ["e.mcap"]
+
+
+JSON_TOPICS = {"/sim/state", "/plan", "/affordance"}  # what no Foxglove schema holds (README, sidecar.py)
+
+
+def test_every_channel_is_a_foxglove_schema_but_the_listed_json_ones_with_their_json_schema(tmp_path):
+    import json
+
+    from mcap_protobuf.decoder import DecoderFactory
+
+    data = _data()
+    data.part_cloud = np.random.default_rng(1).random((50, 3)).astype(np.float32)
+    data.part_crop = np.zeros((4, 3, 3), np.uint8)
+    data.affordance = {"frame": "world", "contact_point": [0.5, 0.1, 0.4],
+                       "trajectory": [[0.5, 0.1, 0.4], [0.45, 0.1, 0.4], [0.4, 0.1, 0.4]], "part": "top"}
+    write_sidecar(tmp_path / "e.mcap", data)
+    with open(tmp_path / "e.mcap", "rb") as f:
+        reader = make_reader(f)
+        summary = reader.get_summary()
+        assert {r.name: dict(r.metadata) for r in reader.iter_metadata()}["layout"] == {"version": "2"}
+    for channel in summary.channels.values():
+        schema = summary.schemas[channel.schema_id]
+        if channel.topic in JSON_TOPICS:
+            assert (channel.message_encoding, schema.encoding) == ("json", "jsonschema"), channel.topic
+            assert json.loads(schema.data)["type"] == "object"
+        else:
+            assert schema.name.startswith("foxglove.") and schema.encoding == "protobuf", channel.topic
+    topics = {c.topic for c in summary.channels.values()}
+    assert {"/part/cloud", "/affordance/scene", "/part/crop"} <= topics
+    messages = {}
+    with open(tmp_path / "e.mcap", "rb") as f:
+        for schema, channel, message in make_reader(f).iter_messages(topics=["/part/cloud", "/affordance/scene"]):
+            messages[channel.topic] = (schema.name,
+                                       DecoderFactory().decoder_for(channel.message_encoding, schema)(message.data))
+    assert messages["/part/cloud"][0] == "foxglove.PointCloud"
+    cloud = messages["/part/cloud"][1]
+    assert cloud.frame_id == "world" and cloud.point_stride == 12 and [x.name for x in cloud.fields] == ["x", "y", "z"]
+    name, scene = messages["/affordance/scene"]
+    (entity,) = scene.entities
+    assert name == "foxglove.SceneUpdate" and entity.id == "affordance"
+    assert [entity.spheres[0].pose.position.x, entity.spheres[0].pose.position.z] == pytest.approx([0.5, 0.4])
+    np.testing.assert_allclose([(p.x, p.y, p.z) for p in entity.lines[0].points], data.affordance["trajectory"])
+    back = read_sidecar(tmp_path / "e.mcap")
+    np.testing.assert_array_equal(back.part_cloud, data.part_cloud)
+    np.testing.assert_array_equal(read_part_cloud(tmp_path / "e.mcap"), data.part_cloud)
+    assert back.affordance == data.affordance  # the full record stays on /affordance
+
+
+def test_a_layout_1_sidecar_with_its_json_part_cloud_still_reads(tmp_path):
+    import json
+
+    from mcap.writer import Writer
+
+    points = [[0.1, 0.2, 0.3], [0.4, 0.5, 0.6]]
+    with open(tmp_path / "old.mcap", "wb") as f:  # as sidecars were written before layout 2: no layout record
+        w = Writer(f)
+        w.start(profile="", library="artibench")
+        sid = w.register_schema("artibench.PartCloud", "jsonschema", b'{"type": "object"}')
+        cid = w.register_channel("/part/cloud", "json", sid)
+        w.add_message(cid, log_time=0, data=json.dumps({"points": points}).encode(), publish_time=0)
+        w.finish()
+    np.testing.assert_allclose(read_part_cloud(tmp_path / "old.mcap"), points)
+    np.testing.assert_allclose(read_sidecar(tmp_path / "old.mcap").part_cloud, points)
+    with pytest.raises(ValueError, match="holds no /part/cloud"):
+        write_sidecar(tmp_path / "none.mcap", _data())
+        read_part_cloud(tmp_path / "none.mcap")
