@@ -95,6 +95,8 @@ VERBS: dict[str, Verb] = {
                  "rollouts stored, results table written.", "EvalConfig"),
     "results": Verb(P + "results", "results", "Merge evaluation runs from the catalog into one level × method "
                     "table (--out docs/RESULTS.md).", "ResultsConfig", _print),
+    "export": Verb(P + "export", "export", "Write one stored episode as a self-contained Foxglove MCAP file "
+                   "(colour, fused cloud, affordance and the sidecar, one timeline).", "ExportConfig"),
     "publish": Verb(P + "publish", "publish", "Validate a dataset (or an evaluation's results), stage it with its "
                     "card, upload it to the Hub.", "PublishConfig"),
     "run": Verb(P + "runner", "run_pipeline", "Run an experiment file's pipeline (splits → demos → memory → policy "

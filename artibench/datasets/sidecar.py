@@ -141,7 +141,7 @@ class SidecarData:
         return int(self.qpos.shape[0])
 
 
-def _stamp(t_ns: int) -> Timestamp:
+def stamp(t_ns: int) -> Timestamp:
     ts = Timestamp()
     ts.FromNanoseconds(int(t_ns))
     return ts
@@ -149,7 +149,7 @@ def _stamp(t_ns: int) -> Timestamp:
 
 def _transform(parent: str, child: str, t_ns: int, p: np.ndarray, q_wxyz: np.ndarray) -> FrameTransform:
     return FrameTransform(
-        timestamp=_stamp(t_ns), parent_frame_id=parent, child_frame_id=child,
+        timestamp=stamp(t_ns), parent_frame_id=parent, child_frame_id=child,
         translation=Vector3(x=float(p[0]), y=float(p[1]), z=float(p[2])),
         rotation=Quaternion(w=float(q_wxyz[0]), x=float(q_wxyz[1]), y=float(q_wxyz[2]), z=float(q_wxyz[3])),
     )
@@ -163,13 +163,15 @@ def _camera_pose_in_world(extrinsic: np.ndarray) -> tuple[np.ndarray, np.ndarray
     return p, np.array([w, x, y, z])
 
 
-class _Channels:
-    """Registers schemas and channels lazily on one writer."""
+class Channels:
+    """Registers schemas and channels lazily on one writer, and writes messages at frame times."""
 
-    def __init__(self, writer: Writer):
-        self.writer = writer
+    def __init__(self, writer: Writer, dt_ns: int):
+        self.writer, self.dt_ns = writer, dt_ns
         self._schemas: dict[str, int] = {}
         self._channels: dict[str, int] = {}
+        self._topics: dict[int, str] = {}
+        self.counts: dict[str, int] = {}  # topic → messages written
 
     def proto(self, topic: str, cls) -> int:
         if topic not in self._channels:
@@ -178,6 +180,7 @@ class _Channels:
                 fds = build_file_descriptor_set(cls)
                 self._schemas[name] = self.writer.register_schema(name, "protobuf", fds.SerializeToString())
             self._channels[topic] = self.writer.register_channel(topic, "protobuf", self._schemas[name])
+            self._topics[self._channels[topic]] = topic
         return self._channels[topic]
 
     def json(self, topic: str, schema_name: str) -> int:
@@ -186,7 +189,15 @@ class _Channels:
                 data = json.dumps(_JSON_SCHEMAS[schema_name]).encode()
                 self._schemas[schema_name] = self.writer.register_schema(schema_name, "jsonschema", data)
             self._channels[topic] = self.writer.register_channel(topic, "json", self._schemas[schema_name])
+            self._topics[self._channels[topic]] = topic
         return self._channels[topic]
+
+    def put(self, channel: int, t: int, payload) -> None:
+        """Write ``payload`` (bytes, or a protobuf message) on ``channel`` at frame ``t``."""
+        data = payload if isinstance(payload, bytes) else payload.SerializeToString()
+        self.writer.add_message(channel, log_time=t * self.dt_ns, data=data, publish_time=t * self.dt_ns, sequence=t)
+        topic = self._topics[channel]
+        self.counts[topic] = self.counts.get(topic, 0) + 1
 
 
 def write_sidecar(path: Path, data: SidecarData) -> str:
@@ -198,69 +209,73 @@ def write_sidecar(path: Path, data: SidecarData) -> str:
     """
     path = Path(path)
     tmp = path.with_name(f".{path.name}.tmp-{os.getpid()}")
-    dt_ns = int(round(1e9 / data.fps))
     with open(tmp, "wb") as f:
         writer = Writer(f)
         writer.start(profile="", library="artibench")
-        ch = _Channels(writer)
-        writer.add_metadata("layout", {"version": str(LAYOUT_VERSION)})
-        writer.add_metadata("episode", {k: str(v) for k, v in data.metadata.items()})
-        writer.add_metadata("segmentation_legend", {str(k): v for k, v in data.segmentation_legend.items()})
-        if data.pictures:
-            writer.add_metadata("pictures", {k: str(v) for k, v in data.pictures.items()})
-
-        def put(channel: int, t: int, payload: bytes) -> None:
-            writer.add_message(channel, log_time=t * dt_ns, data=payload, publish_time=t * dt_ns, sequence=t)
-
-        for t in range(data.num_frames):
-            tns = t * dt_ns
-            transforms = [_transform(WORLD, TCP_FRAME, tns, data.tcp_pose[t, :3], data.tcp_pose[t, 3:])]
-            for cam, s in data.cameras.items():
-                h, w = s.depth.shape[1:]
-                k = s.intrinsic.astype(np.float64)
-                p_mat = np.concatenate([k, np.zeros((3, 1))], axis=1)
-                calib = CameraCalibration(timestamp=_stamp(tns), frame_id=f"{cam}_optical", width=w, height=h,
-                                          distortion_model="plumb_bob", D=[0.0] * 5, K=k.ravel().tolist(),
-                                          R=np.eye(3).ravel().tolist(), P=p_mat.ravel().tolist())
-                put(ch.proto(f"/camera/{cam}/calibration", CameraCalibration), t, calib.SerializeToString())
-                depth = np.ascontiguousarray(s.depth[t], dtype=np.uint16)
-                put(ch.proto(f"/camera/{cam}/depth", RawImage), t, RawImage(
-                    timestamp=_stamp(tns), frame_id=f"{cam}_optical", width=w, height=h, encoding="16UC1",
-                    step=2 * w, data=depth.tobytes()).SerializeToString())
-                seg = np.ascontiguousarray(s.segmentation[t], dtype=np.uint16)
-                put(ch.proto(f"/camera/{cam}/segmentation", RawImage), t, RawImage(
-                    timestamp=_stamp(tns), frame_id=f"{cam}_optical", width=w, height=h, encoding="16UC1",
-                    step=2 * w, data=seg.tobytes()).SerializeToString())
-                cp, cq = _camera_pose_in_world(s.extrinsic[t])
-                transforms.append(_transform(WORLD, f"{cam}_optical", tns, cp, cq))
-            put(ch.proto("/tf", FrameTransforms), t, FrameTransforms(transforms=transforms).SerializeToString())
-            joints = [JointState(name=n, position=float(data.qpos[t, j]), velocity=float(data.qvel[t, j]))
-                      for j, n in enumerate(data.joint_names)]
-            put(ch.proto("/joint_states", JointStates), t,
-                JointStates(timestamp=_stamp(tns), joints=joints).SerializeToString())
-            put(ch.json("/sim/state", "artibench.SimState"), t,
-                json.dumps({"frame": t, "state": data.sim_state[t].tolist()}).encode())
-        for ev in data.events:
-            log = Log(timestamp=_stamp(ev.frame * dt_ns), level=Log.Level.Value(ev.level), name=ev.name,
-                      message=json.dumps({"frame": ev.frame, **ev.data}))
-            put(ch.proto("/events", Log), ev.frame, log.SerializeToString())
-        put(ch.json("/plan", "artibench.Plan"), 0, json.dumps(data.plan).encode())
-        put(ch.json("/affordance", "artibench.Affordance"), 0, json.dumps(data.affordance).encode())
-        scene = affordance_scene(data.affordance, _stamp(0))
-        if scene is not None:
-            put(ch.proto("/affordance/scene", SceneUpdate), 0, scene.SerializeToString())
-        if data.part_crop is not None:
-            h, w = data.part_crop.shape[:2]
-            put(ch.proto("/part/crop", RawImage), 0, RawImage(
-                timestamp=_stamp(0), frame_id="front_optical", width=w, height=h, encoding="rgb8", step=3 * w,
-                data=np.ascontiguousarray(data.part_crop, dtype=np.uint8).tobytes()).SerializeToString())
-        if data.part_cloud is not None:
-            put(ch.proto("/part/cloud", PointCloud), 0, point_cloud(data.part_cloud, _stamp(0)).SerializeToString())
+        write_sidecar_messages(writer, data, int(round(1e9 / data.fps)))
         writer.finish()
         f.flush()
         os.fsync(f.fileno())
     os.replace(tmp, path)
     return sha256_file(path)
+
+
+def write_sidecar_messages(writer: Writer, data: SidecarData, dt_ns: int) -> Channels:
+    """Every metadata record and message of ``data``'s sidecar on a started ``writer`` (frame ``t`` at
+    ``t * dt_ns``); returns its channels, for a file that adds its own (``pipelines/export.py``)."""
+    ch = Channels(writer, dt_ns)
+    writer.add_metadata("layout", {"version": str(LAYOUT_VERSION)})
+    writer.add_metadata("episode", {k: str(v) for k, v in data.metadata.items()})
+    writer.add_metadata("segmentation_legend", {str(k): v for k, v in data.segmentation_legend.items()})
+    if data.pictures:
+        writer.add_metadata("pictures", {k: str(v) for k, v in data.pictures.items()})
+
+    put = ch.put
+    for t in range(data.num_frames):
+        tns = t * dt_ns
+        transforms = [_transform(WORLD, TCP_FRAME, tns, data.tcp_pose[t, :3], data.tcp_pose[t, 3:])]
+        for cam, s in data.cameras.items():
+            h, w = s.depth.shape[1:]
+            k = s.intrinsic.astype(np.float64)
+            p_mat = np.concatenate([k, np.zeros((3, 1))], axis=1)
+            calib = CameraCalibration(timestamp=stamp(tns), frame_id=f"{cam}_optical", width=w, height=h,
+                                      distortion_model="plumb_bob", D=[0.0] * 5, K=k.ravel().tolist(),
+                                      R=np.eye(3).ravel().tolist(), P=p_mat.ravel().tolist())
+            put(ch.proto(f"/camera/{cam}/calibration", CameraCalibration), t, calib.SerializeToString())
+            depth = np.ascontiguousarray(s.depth[t], dtype=np.uint16)
+            put(ch.proto(f"/camera/{cam}/depth", RawImage), t, RawImage(
+                timestamp=stamp(tns), frame_id=f"{cam}_optical", width=w, height=h, encoding="16UC1",
+                step=2 * w, data=depth.tobytes()).SerializeToString())
+            seg = np.ascontiguousarray(s.segmentation[t], dtype=np.uint16)
+            put(ch.proto(f"/camera/{cam}/segmentation", RawImage), t, RawImage(
+                timestamp=stamp(tns), frame_id=f"{cam}_optical", width=w, height=h, encoding="16UC1",
+                step=2 * w, data=seg.tobytes()).SerializeToString())
+            cp, cq = _camera_pose_in_world(s.extrinsic[t])
+            transforms.append(_transform(WORLD, f"{cam}_optical", tns, cp, cq))
+        put(ch.proto("/tf", FrameTransforms), t, FrameTransforms(transforms=transforms).SerializeToString())
+        joints = [JointState(name=n, position=float(data.qpos[t, j]), velocity=float(data.qvel[t, j]))
+                  for j, n in enumerate(data.joint_names)]
+        put(ch.proto("/joint_states", JointStates), t,
+            JointStates(timestamp=stamp(tns), joints=joints).SerializeToString())
+        put(ch.json("/sim/state", "artibench.SimState"), t,
+            json.dumps({"frame": t, "state": data.sim_state[t].tolist()}).encode())
+    for ev in data.events:
+        log = Log(timestamp=stamp(ev.frame * dt_ns), level=Log.Level.Value(ev.level), name=ev.name,
+                  message=json.dumps({"frame": ev.frame, **ev.data}))
+        put(ch.proto("/events", Log), ev.frame, log.SerializeToString())
+    put(ch.json("/plan", "artibench.Plan"), 0, json.dumps(data.plan).encode())
+    put(ch.json("/affordance", "artibench.Affordance"), 0, json.dumps(data.affordance).encode())
+    scene = affordance_scene(data.affordance, stamp(0))
+    if scene is not None:
+        put(ch.proto("/affordance/scene", SceneUpdate), 0, scene.SerializeToString())
+    if data.part_crop is not None:
+        h, w = data.part_crop.shape[:2]
+        put(ch.proto("/part/crop", RawImage), 0, RawImage(
+            timestamp=stamp(0), frame_id="front_optical", width=w, height=h, encoding="rgb8", step=3 * w,
+            data=np.ascontiguousarray(data.part_crop, dtype=np.uint8).tobytes()).SerializeToString())
+    if data.part_cloud is not None:
+        put(ch.proto("/part/cloud", PointCloud), 0, point_cloud(data.part_cloud, stamp(0)).SerializeToString())
+    return ch
 
 
 def sha256_file(path: Path) -> str:

@@ -32,7 +32,7 @@ TRAJECTORY_COLOR = Color(r=0.1, g=0.8, b=0.3, a=1.0)
 TRAJECTORY_WIDTH = 0.005  # m
 
 
-def _identity() -> Pose:
+def identity_pose() -> Pose:
     return Pose(position=Vector3(x=0.0, y=0.0, z=0.0), orientation=Quaternion(x=0.0, y=0.0, z=0.0, w=1.0))
 
 
@@ -41,7 +41,7 @@ def point_cloud(points: np.ndarray, stamp: Timestamp, frame_id: str = WORLD) -> 
     xyz = np.ascontiguousarray(np.asarray(points, dtype=np.float32).reshape(-1, 3))
     fields = [PackedElementField(name=n, offset=4 * i, type=PackedElementField.NumericType.FLOAT32)
               for i, n in enumerate("xyz")]
-    return PointCloud(timestamp=stamp, frame_id=frame_id, pose=_identity(), point_stride=12, fields=fields,
+    return PointCloud(timestamp=stamp, frame_id=frame_id, pose=identity_pose(), point_stride=12, fields=fields,
                       data=xyz.tobytes())
 
 
@@ -76,7 +76,7 @@ def affordance_scene(affordance: dict, stamp: Timestamp) -> SceneUpdate | None:
             size=Vector3(x=CONTACT_DIAMETER, y=CONTACT_DIAMETER, z=CONTACT_DIAMETER), color=CONTACT_COLOR))
     if len(trajectory) >= 2:
         entity.lines.append(LinePrimitive(
-            type=LinePrimitive.Type.LINE_STRIP, pose=_identity(), thickness=TRAJECTORY_WIDTH,
+            type=LinePrimitive.Type.LINE_STRIP, pose=identity_pose(), thickness=TRAJECTORY_WIDTH,
             scale_invariant=False, points=[Point3(x=float(p[0]), y=float(p[1]), z=float(p[2])) for p in trajectory],
             color=TRAJECTORY_COLOR))
     return SceneUpdate(entities=[entity])
