@@ -14,8 +14,9 @@ topic                     schema                     content
 ========================= ========================== =============================================
 
 Colour goes out as JPEG (``CompressedImage``), decoded from the dataset's videos by the stock
-loader: the stored H.264 streams hold many episodes per file, concatenated, so an episode's packets
-are not a stream a ``CompressedVideo`` channel could start from without re-encoding it. An episode
+loader: the stored H.264 files hold many episodes, concatenated, with a keyframe every second frame,
+so an episode that begins on an odd frame begins between keyframes and its packets alone do not
+decode as a ``CompressedVideo`` stream. An episode
 stored without pictures (``--pictures observed``) is rendered again from its seed and actions, as
 ``view`` does. ``artibench/viewer/foxglove_layout.json`` is a Foxglove layout for these files (3D
 scene, both cameras, events, joint states).
