@@ -1,7 +1,9 @@
 """The rooms import one way: cli → pipelines → agent → {models, envs, memory_store, viewer} → datasets,
 and inside each room no module imports, directly or through others, one that imports it."""
 
+import ast
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -35,3 +37,31 @@ def test_the_cycle_contract_fails_on_a_circle(tmp_path):
     proc = subprocess.run([str(lint), "--no-cache"], cwd=tmp_path, capture_output=True, text=True,
                           env={**os.environ, "PYTHONPATH": str(tmp_path)})
     assert proc.returncode != 0 and "No cycles are allowed in artibench.pipelines" in proc.stdout
+
+
+SQL = re.compile(r"^\s*(SELECT|WITH|INSERT (INTO|OR REPLACE)|UPDATE \w+ SET|DELETE FROM|CREATE|ALTER TABLE|DROP)\b")
+#: the modules that own tables and may hold SQL: the catalog's core and the datasets room, the memory
+#: room, and the pipeline and publishing rooms' repositories
+REPOSITORIES = ("datasets/", "memory_store/", "pipelines/pipeline_log.py", "pipelines/publications.py")
+
+
+def sql_literals(path: Path) -> list[str]:
+    """The string literals of ``path`` (f-strings' text included, docstrings left out) that start an SQL
+    statement."""
+    tree = ast.parse(path.read_text())
+    docstrings = {id(node.body[0].value) for node in ast.walk(tree)
+                  if isinstance(node, ast.Module | ast.ClassDef | ast.FunctionDef | ast.AsyncFunctionDef)
+                  and node.body and isinstance(node.body[0], ast.Expr)}
+    return [node.value for node in ast.walk(tree)
+            if isinstance(node, ast.Constant) and isinstance(node.value, str) and id(node) not in docstrings
+            and SQL.match(node.value)]
+
+
+def test_sql_lives_only_in_the_rooms_repositories():
+    package = ROOT / "artibench"
+    stray = {str(p.relative_to(package)): found for p in package.rglob("*.py")
+             if not str(p.relative_to(package)).startswith(REPOSITORIES) and (found := sql_literals(p))}
+    assert not stray, stray
+    # the detector sees the statements where they do live
+    assert any(s.startswith("INSERT INTO pipeline_runs") for s in sql_literals(package / "pipelines/pipeline_log.py"))
+    assert any("FROM publications" in s for s in sql_literals(package / "pipelines/publications.py"))

@@ -10,6 +10,13 @@ memory appends), never while they simulate, and opening waits (``wait_s``, defau
 ``ARTIBENCH_CATALOG_WAIT`` or 60 s) while another process holds the lock: a reader in another
 terminal sees the catalog as of the last commit, never a half-written one.
 Schema changes are numbered migrations (``migrations.py``) recorded in ``schema_version``.
+
+This module is the catalog's core (connection, lock, migrations) and the datasets room's own
+tables (``episodes``, ``datasets``, ``runs``). The other rooms' statements live in their rooms:
+``memory_store.bank``/``resident``/``hnsw``/``revision`` (the memory), ``pipelines.pipeline_log``
+(pipeline runs) and ``pipelines.publications``. All tables' DDL stays here, in one numbered history,
+because views cross rooms (``memory_growth`` joins the memory with its episodes) and one schema
+version is what lets a read-only opener refuse an outdated catalog.
 """
 
 from __future__ import annotations
@@ -26,11 +33,7 @@ import duckdb
 from artibench.datasets.episode import COLUMNS, EpisodeRecord
 from artibench.datasets.migrations import MIGRATIONS, SCHEMA_VERSION
 
-# In-process changes to each catalog's memory (by resolved path), and a number per opened handle.
-# DuckDB lets one process write a file, or several read it, never both: while a handle is open
-# the memory can change only through this process, so (handle, generation) unchanged since a
-# snapshot was verified means the snapshot is current without asking the database.
-_MEMORY_GENERATION: dict[str, int] = {}
+# a number per opened handle (``memory_store.revision`` tells a snapshot's handle by it)
 _HANDLES = itertools.count()
 
 
@@ -132,20 +135,6 @@ class Catalog:
             self.con.execute("ROLLBACK")
             raise CatalogError(f"cannot upgrade catalog {self.path} from version {current}: {exc}") from exc
 
-    # ------------------------------------------------------------------ memory revision
-    def memory_revision(self) -> str:
-        """The token of the memory's current state (changes with every write to ``affordance_memory``)."""
-        return self.con.execute("SELECT token FROM memory_revision").fetchone()[0]
-
-    def touch_memory(self) -> None:
-        """Mark ``affordance_memory`` changed. Call inside the transaction that changes it."""
-        self.con.execute("UPDATE memory_revision SET token = uuid()::VARCHAR, changed_at = now()")
-        _MEMORY_GENERATION[self.key] = _MEMORY_GENERATION.get(self.key, 0) + 1
-
-    def memory_generation(self) -> tuple[int, int]:
-        """(this handle, in-process changes to this file's memory): equal values mean an unchanged memory."""
-        return self.handle, _MEMORY_GENERATION.get(self.key, 0)
-
     # ------------------------------------------------------------------ runs
     def start_run(self, run_id: str, kind: str, config_json: str, path: str = "") -> None:
         """Record a run as started (its config is stored as given; ``path`` is its output folder)."""
@@ -175,22 +164,6 @@ class Catalog:
         rows = self.query(f"SELECT run_id, config FROM runs WHERE run_id IN ({', '.join('?' * len(run_ids))}) "
                           "ORDER BY started_at", list(run_ids))
         return [(r, json.loads(c)) for r, c in rows]
-
-    # ------------------------------------------------------------------ publications
-    def record_publication(self, row: dict) -> None:
-        """Record (or replace) where ``row['source']`` was published: keys are the table's columns
-        except ``published_at``."""
-        cols = ["repo_id", "endpoint", "kind", "source", "source_version", "commit_oid", "tag", "files", "bytes",
-                "card_sha256", "code_version"]
-        self.con.execute(f"INSERT OR REPLACE INTO publications ({', '.join(cols)}, published_at) "
-                         f"VALUES ({', '.join('?' for _ in cols)}, now())", [row[c] for c in cols])
-
-    def publications(self, source: str | None = None) -> list[dict]:
-        """Publications (newest first), optionally of one source (a dataset name or ``results/<run>``)."""
-        sql = "SELECT * FROM publications" + (" WHERE source = ?" if source else "") + " ORDER BY published_at DESC"
-        cur = self.con.execute(sql, [source] if source else [])
-        names = [d[0] for d in cur.description]
-        return [dict(zip(names, row, strict=True)) for row in cur.fetchall()]
 
     # ------------------------------------------------------------------ episodes
     def sync_dataset(self, name: str, path: str, version: str, records: Iterable[EpisodeRecord]) -> int:

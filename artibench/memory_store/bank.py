@@ -27,6 +27,7 @@ from artibench.datasets.catalog import Catalog
 from artibench.datasets.episode import EpisodeRecord
 from artibench.datasets.root import DataRoot
 from artibench.datasets.sidecar import read_sidecar
+from artibench.memory_store import revision
 from artibench.memory_store.embedders import Embedder
 from artibench.memory_store.resident import snapshot
 
@@ -143,7 +144,7 @@ class MemoryBank:
         self.con.execute("BEGIN TRANSACTION")
         try:
             self.con.execute(sql, values)
-            self.catalog.touch_memory()
+            revision.touch(self.catalog)
             self.con.execute("COMMIT")
         except duckdb.ConstraintException:
             self.con.execute("ROLLBACK")
@@ -169,7 +170,7 @@ class MemoryBank:
         try:
             self.con.execute(f"DELETE FROM affordance_memory WHERE source_episode IN ({', '.join('?' for _ in uids)})",
                              uids)
-            self.catalog.touch_memory()
+            revision.touch(self.catalog)
             self.con.execute("COMMIT")
         except BaseException:
             self.con.execute("ROLLBACK")
@@ -250,7 +251,7 @@ class MemoryBank:
         try:
             self.con.executemany("UPDATE affordance_memory SET embedding = ?, embedding_dim = ?, embedder = ?, "
                                  "embedder_version = ? WHERE uid = ?", updates)
-            self.catalog.touch_memory()
+            revision.touch(self.catalog)
             self.con.execute("COMMIT")
         except BaseException:
             self.con.execute("ROLLBACK")

@@ -10,7 +10,7 @@ available as ``index="sql"``). DuckDB remains the only store of the memory:
 2. a query reuses the snapshot while the catalog's memory revision token is the one it was read
    at (the token is replaced in the transaction of every change to ``affordance_memory``). The
    token is read only when this handle has not verified the snapshot since the last in-process
-   change (``Catalog.memory_generation``): DuckDB lets no other process write while a handle is
+   change (``revision.generation``): DuckDB lets no other process write while a handle is
    open, so repeated queries cost no database round trip (≈ 0.3 ms each, as much as the ranking);
 3. a query scores all rows with one matrix-vector product over the unit-scaled rows (cosine),
    applies its filters as masks over integer codes, and keeps the top ``k`` ordered by similarity
@@ -31,6 +31,7 @@ import pyarrow as pa
 import pyarrow.compute as pc
 
 from artibench.datasets.catalog import Catalog
+from artibench.memory_store import revision
 
 MAX_SNAPSHOTS = 4
 FILTER_COLUMNS = ("uid", "task", "variation", "object", "category")
@@ -178,10 +179,10 @@ def snapshot(catalog: Catalog, columns: list[str], embedder: str, version: str, 
     A cached snapshot is returned only while the catalog's revision token equals the one it was read at.
     """
     key = (catalog.key, embedder, version, bucket)
-    generation = catalog.memory_generation()
+    generation = revision.generation(catalog)
     cached = _CACHE.get(key)
     if cached is not None:
-        if generation not in cached.verified and catalog.memory_revision() == cached.token:
+        if generation not in cached.verified and revision.token(catalog) == cached.token:
             cached.verified.add(generation)
         if generation in cached.verified:
             _CACHE.move_to_end(key)

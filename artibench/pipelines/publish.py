@@ -42,6 +42,7 @@ from artibench.datasets.sidecar import sha256_file
 from artibench.datasets.suite import load_suite
 from artibench.datasets.validation import validate_dataset
 from artibench.models.checkpoint import read_checkpoint_config
+from artibench.pipelines import publications
 from artibench.pipelines.dataset_card import card_info, pipeline_lineage, provenance_of, runs_of
 from artibench.pipelines.eval_config import flat_run_config
 from artibench.pipelines.hub import endpoint, folder_limits, require_token, upload_dataset
@@ -163,7 +164,7 @@ def _results_sections(root: DataRoot, runs: tuple[str, ...]) -> tuple[tuple[str,
             if not md.is_file():
                 raise FileNotFoundError(f"--results {run}: {md} not found (is it an evaluation run that finished?)")
             sections.append(f"#### Run `{run}`\n\n{md.read_text().strip()}")
-            for pub in c.publications(f"results/{run}"):
+            for pub in publications.of(c, f"results/{run}"):
                 links[f"results of {run}"] = f"{pub['endpoint']}/datasets/{pub['repo_id']}"
     return tuple(sections), links
 
@@ -258,7 +259,7 @@ def stage_results(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str]:
         links = {}
         for label, source in (("rollouts (LeRobot + sidecars)", eval_cfg.get("dataset")),
                               ("training dataset", _training_dataset_of(root, eval_cfg))):
-            for pub in c.publications(source) if source else []:
+            for pub in publications.of(c, source) if source else []:
                 links[f"{label} `{source}`"] = f"{pub['endpoint']}/datasets/{pub['repo_id']}"
     if not records:
         raise ValueError(f"evaluation {run!r} has no episodes in the catalog")
@@ -291,7 +292,7 @@ def stage_policy(cfg: PublishConfig, root: DataRoot) -> tuple[Path, str]:
     ckpt_meta = read_checkpoint_config(root.runs_dir / cfg.checkpoint if (root.runs_dir / cfg.checkpoint).is_dir()
                                        else Path(cfg.checkpoint)).get("meta", {})
     with root.catalog(read_only=True) as c:  # the training dataset's repo, where it was published
-        pubs = c.publications(ckpt_meta["dataset"]) if ckpt_meta.get("dataset") else []
+        pubs = publications.of(c, ckpt_meta["dataset"]) if ckpt_meta.get("dataset") else []
     tmp, final = _staging_dirs(root, cfg.repo_id)
     version = stage_checkpoint(root, cfg.checkpoint, cfg.repo_id, cfg.license, tmp, tuple(results),
                                pubs[0]["repo_id"] if pubs else None)
@@ -331,7 +332,7 @@ def publish(cfg: PublishConfig) -> PublishSummary:
                             f"ArtiBench: publish {source} ({version})", cfg.retries, cfg.retry_wait,
                             log=lambda m: tqdm.write(m), repo_type="model" if kind == "model" else "dataset")
         with root.catalog() as c:
-            c.record_publication({"repo_id": cfg.repo_id, "endpoint": endpoint(), "kind": kind, "source": source,
+            publications.record(c, {"repo_id": cfg.repo_id, "endpoint": endpoint(), "kind": kind, "source": source,
                                   "source_version": version, "commit_oid": up.commit_oid, "tag": up.tag,
                                   "files": n_files, "bytes": n_bytes,
                                   "card_sha256": sha256_file(staged / "README.md"), "code_version": code_version()})

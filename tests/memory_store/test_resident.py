@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from artibench.datasets.catalog import Catalog
-from artibench.memory_store import resident
+from artibench.memory_store import resident, revision
 from artibench.memory_store.bank import MemoryBank
 from tests.memory_store.test_bank import _entry
 
@@ -51,7 +51,7 @@ def test_every_write_is_seen_by_the_next_query(bank):
     con = bank.con
     con.execute("BEGIN TRANSACTION")
     con.execute("DELETE FROM affordance_memory WHERE uid = 'b'")
-    bank.catalog.touch_memory()
+    revision.touch(bank.catalog)
     con.execute("COMMIT")
     assert _uids(bank.query([1, 0], "e", "1", "prismatic")) == ["a"]
 
@@ -69,12 +69,12 @@ def test_a_write_by_another_connection_is_seen(tmp_path):
 
 def test_a_rolled_back_write_keeps_the_token_and_the_hits(bank):
     bank.insert(_entry("a", [1, 0]))
-    token = bank.catalog.memory_revision()
+    token = revision.token(bank.catalog)
     bank.con.execute("BEGIN TRANSACTION")
     bank.con.execute("DELETE FROM affordance_memory")
-    bank.catalog.touch_memory()
+    revision.touch(bank.catalog)
     bank.con.execute("ROLLBACK")
-    assert bank.catalog.memory_revision() == token
+    assert revision.token(bank.catalog) == token
     assert _uids(bank.query([1, 0], "e", "1", "prismatic")) == ["a"]
 
 

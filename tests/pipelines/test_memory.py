@@ -8,6 +8,7 @@ import pytest
 
 from artibench.datasets.catalog import MIGRATIONS, SCHEMA_VERSION, Catalog
 from artibench.datasets.root import DataRoot
+from artibench.memory_store import revision
 from artibench.memory_store.bank import MemoryBank
 from artibench.pipelines.generate import GenerateConfig, generate
 from artibench.pipelines.memory import (
@@ -151,4 +152,4 @@ def test_a_v1_catalog_is_upgraded_in_place(tmp_path):
         assert c.query("SELECT count(*) FROM publications") == [(0,)] == c.query("SELECT count(*) FROM pipeline_runs")
         assert c.query("SELECT run_id, path, metrics FROM runs") == [("r", "", "{}")]  # v3 columns, defaults
         assert c.query("SELECT count(*) FROM affordance_memory") == [(0,)]
-        assert len(c.memory_revision()) == 36  # v6: the memory's revision token (a uuid)
+        assert len(revision.token(c)) == 36  # v6: the memory's revision token (a uuid)

@@ -18,6 +18,7 @@ from artibench.agent.registry import PolicyAgentConfig
 from artibench.datasets.card import check_card
 from artibench.datasets.provenance import lock_sha256
 from artibench.datasets.root import DataRoot, read_manifest
+from artibench.pipelines import publications
 from artibench.pipelines.hub import HubError
 from artibench.pipelines.publish import PublishConfig, publish
 from tests.hub_server import LoopbackHub
@@ -107,7 +108,7 @@ def test_dry_run_stages_exactly_the_upload_with_a_valid_card(home):
     assert "artibench generate --task open_drawer --episodes 2" in card.text
     assert 'LeRobotDataset("org/drawers")' in card.text
     with DataRoot(home).catalog(read_only=True) as c:
-        assert c.publications() == []  # a dry run publishes nothing
+        assert publications.of(c) == []  # a dry run publishes nothing
 
 
 def test_publish_uploads_retries_tags_and_the_download_loads(home, tmp_path):
@@ -129,7 +130,7 @@ def test_publish_uploads_retries_tags_and_the_download_loads(home, tmp_path):
         assert set(remote) == _files_under(staged)
         assert remote["README.md"] == (staged / "README.md").read_bytes()
         with DataRoot(home).catalog(read_only=True) as c:
-            (pub,) = c.publications(NAME)
+            (pub,) = publications.of(c, NAME)
             (run,) = c.query("SELECT status FROM runs WHERE kind = 'publish' ORDER BY started_at DESC LIMIT 1")
         assert (pub["repo_id"], pub["endpoint"], pub["tag"]) == ("org/drawers", hub.endpoint, "v3.0")
         assert pub["commit_oid"] == repo.branches["main"] and run == ("finished",)
@@ -286,7 +287,7 @@ def test_a_trained_policy_round_trips_through_the_hub_as_a_model_repo(trained, t
         for f in ("config.json", "train_config.json"):  # no machine's folders in what is published
             assert str(home).encode() not in remote[f] and str(trained.parent.parent).encode() not in remote[f]
         with DataRoot(home).catalog(read_only=True) as c:
-            (pub,) = c.publications("r")
+            (pub,) = publications.of(c, "r")
         assert (pub["kind"], pub["repo_id"], pub["source_version"]) == ("model", "org/policy", "step-00000003")
         # evaluated from the Hub and from the local run: the same episode, the same actions
         hub_run = _eval_cli(env, home, "hf:org/policy", "from-hub")
