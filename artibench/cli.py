@@ -85,8 +85,8 @@ VERBS: dict[str, Verb] = {
                    show=_print),
     "stats": Verb(P + "stats", "stats", "Success and memory-growth tables, and PNG plots of both.", "StatsConfig",
                   _print),
-    "train": Verb(P + "train", "train", "Train ArtiDiffusion (or the `dp` baseline) on a stored dataset; "
-                  "checkpoints under runs/<run_id>/.", "TrainConfig"),
+    "train": Verb(P + "train", "train", "Train a policy (the subcommand: artidiffusion, dp, or either's -tiny "
+                  "size) on a stored dataset; checkpoints under runs/<run_id>/.", "TrainConfig"),
     "rollout": Verb(P + "rollout", "rollout", "Roll a trained policy out closed-loop on held-out seeds of a task "
                     "and report its success rate.", "RolloutConfig"),
     "failures": Verb(P + "failures", "failures", "List a run's failed episodes and write one recording each, "

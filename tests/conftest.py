@@ -18,7 +18,10 @@ if "ARTIBENCH_CACHE" not in os.environ:
     os.environ["ARTIBENCH_CACHE"] = tempfile.mkdtemp(prefix="artibench-test-cache-")
     atexit.register(shutil.rmtree, os.environ["ARTIBENCH_CACHE"], True)  # ours: gone with the session
 
+from artibench.models.artidiffusion.configuration import CHOICES
 from artibench.pipelines.generate import GenerateConfig, GenerateSummary, generate  # noqa: E402
+
+TINY = CHOICES["artidiffusion-tiny"]  # the test-sized ArtiDiffusion
 
 N_POINTS = 256  # small clouds keep the fixture fast; the shape contract is the same
 SUITE_FILE = Path(__file__).resolve().parents[1] / "artibench" / "datasets" / "suites" / "artibench-s.yaml"
@@ -59,7 +62,7 @@ def trained(generated, tmp_path_factory) -> Path:
     src, _ = generated
     home = tmp_path_factory.mktemp("trained") / "home"
     shutil.copytree(src, home, symlinks=True)
-    s = train(TrainConfig(preset="tiny", steps=3, batch_size=4, run_id="r", num_workers=0, home=home,
+    s = train(TrainConfig(policy=TINY, steps=3, batch_size=4, run_id="r", num_workers=0, home=home,
                           progress=False, wandb_mode="disabled"))
     return s.run_dir
 

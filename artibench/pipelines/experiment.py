@@ -10,7 +10,7 @@
     episodes_per_variation = 50
     only = ["open_drawer/*"]
 
-    [train]                        # the policy (TrainConfig fields)
+    [train]                        # the policy: policy, preset, the model's and the training's fields
     policy = "artidiffusion"
     steps = 6000
 
@@ -23,7 +23,7 @@
 A study names its methods instead, each with its own settings over ``[evaluate]``'s, and may train
 more policies than ``[train]``'s:
 
-    [policies.dp]                  # another policy (TrainConfig fields), trained on the same demos
+    [policies.dp]                  # another policy (the same fields), trained on the same demos
     policy = "dp"
 
     [methods.artibrain-no-reasoner]   # a results column: an agent and the settings it changes
@@ -58,7 +58,7 @@ from artibench.datasets.suite import Suite, SuiteError, load_suite
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 from artibench.pipelines.eval_config import EvalConfig, cli_fields, eval_config_of, setting_names
 from artibench.pipelines.generate import GenerateConfig
-from artibench.pipelines.train import TrainConfig
+from artibench.pipelines.train_config import check_flat, flat_fields, train_config_of
 
 #: fields of the stage configs that the runner sets itself
 MANAGED = {"generate": {"task", "episodes", "seed_start", "suite", "split", "split_seed", "dataset", "home",
@@ -71,7 +71,8 @@ DEFAULT_RECORDINGS = 1
 #: the policy ``[train]`` trains, which a method runs unless it names one of ``[policies]``
 DEFAULT_POLICY = "default"
 LABEL = re.compile(r"[a-z0-9][a-z0-9_\-]*")
-CONFIGS = {"generate": GenerateConfig, "train": TrainConfig, "evaluate": lambda **kw: eval_config_of(kw)}
+CONFIGS = {"generate": GenerateConfig, "train": lambda **kw: train_config_of(kw),
+           "evaluate": lambda **kw: eval_config_of(kw)}
 
 
 class ExperimentError(ValueError):
@@ -137,8 +138,8 @@ def _section(path: Path, data: dict, name: str) -> dict | None:
         return None
     if not isinstance(sec, dict):
         raise ExperimentError(f"{path}: [{name}] must be a table of fields")
-    allowed = (setting_names() | {"methods"} if name == "evaluate" else {f.name for f in fields(CONFIGS[name])}) \
-        - MANAGED[name]
+    allowed = {"evaluate": lambda: setting_names() | {"methods"}, "train": flat_fields}.get(
+        name, lambda: {f.name for f in fields(CONFIGS[name])})() - MANAGED[name]
     for key in sec:
         if key in MANAGED[name]:
             raise ExperimentError(f"{path}: [{name}].{key} is set by the pipeline, not by the experiment file")
@@ -152,6 +153,9 @@ def _section(path: Path, data: dict, name: str) -> dict | None:
 def _check_types(name: str, values: dict, label: str) -> None:
     """Each value strictly of its field's type; an evaluation's against the evaluation's fields and every
     agent config's (a setting ``[evaluate]`` shares goes to each agent that has it)."""
+    if name == "train":
+        check_flat(values, label, ExperimentError)
+        return
     for config in (EvalConfig, *(a.config for a in AGENTS.values())) if name == "evaluate" else (CONFIGS[name],):
         check_fields(config, values, label, ExperimentError)
 

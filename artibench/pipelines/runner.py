@@ -56,7 +56,8 @@ from artibench.pipelines.failures import FailuresConfig, failures
 from artibench.pipelines.generate import GenerateConfig, check_writable, generate
 from artibench.pipelines.memory import MemorySyncConfig, sync_memory
 from artibench.pipelines.results import ResultsConfig, results
-from artibench.pipelines.train import TrainConfig, train
+from artibench.pipelines.train import train
+from artibench.pipelines.train_config import train_config_of
 
 SCALE_FIELDS = ("workers", "executor", "ray_address")  # how generation and evaluation run, not what they produce
 
@@ -146,8 +147,8 @@ def run_train(ctx: StageContext) -> StageResult:
         resume = False
     if run_dir.exists() and not resume:
         shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to continue from
-    s = train(TrainConfig(**ctx.exp.policies[name], dataset=ctx.done["generate"].ref, run_id=run_id, resume=resume,
-                          home=ctx.root.path, progress=ctx.progress))
+    s = train(train_config_of({**ctx.exp.policies[name], "dataset": ctx.done["generate"].ref, "run_id": run_id,
+                               "resume": resume, "home": ctx.root.path, "progress": ctx.progress}))
     return StageResult(run_id, _sha_tree(s.checkpoint),
                        {"run_dir": ctx.rel(s.run_dir), "checkpoint": ctx.rel(s.checkpoint),
                         "wandb": ctx.rel(s.wandb_dir) if s.wandb_dir else None},

@@ -27,7 +27,6 @@ import time
 from dataclasses import asdict, dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Literal
 
 import torch
 from diffusers.optimization import get_scheduler
@@ -35,127 +34,12 @@ from torch.utils.data import DataLoader
 from tqdm.auto import tqdm
 
 from artibench.datasets.atomic import write_bytes_atomic
-from artibench.datasets.root import DataRoot, default_home, validate_name
-from artibench.models.artidiffusion.configuration import POLICIES, PRESETS, ArtiDiffusionConfig, make_config
+from artibench.datasets.root import DataRoot, default_home
 from artibench.models.checkpoint import load_train_state, resolve_checkpoint, save_checkpoint
 from artibench.models.policy_dataset import PolicyDataset, SampleCache
-from artibench.pipelines.sampling import EpochSampler, parse_oversample, sample_repeats
-from artibench.pipelines.tracked_run import WandbSpec, check_wandb_mode, tracked_run
-
-
-@dataclass
-class TrainConfig:
-    """Train a policy on a stored ArtiBench dataset."""
-
-    policy: Literal["artidiffusion", "dp"] = "artidiffusion"  # dp: the baseline without affordance conditioning
-    dataset: str = "quickstart/open_drawer"  # dataset name in the data root (<suite>/<split>)
-    preset: Literal["default", "tiny"] = "default"  # model size (tiny is for tests)
-    horizon: int | None = None  # model override: predicted chunk length (None keeps the preset's)
-    n_obs_steps: int | None = None  # model override: observation frames in the condition
-    n_action_steps: int | None = None  # model override: actions executed per chunk
-    num_inference_steps: int | None = None  # model override: DDIM steps at inference
-    n_points: int | None = None  # model override: points fed to PointNet
-    contact_frame: bool | None = None  # model override: cloud and hand offsets from the contact point
-    crop_radius: float | None = None  # model override: PointNet reads only points this near the part's path (m; 0: all)
-    # model override: joint (predict joint targets) | tcp (the hand's target pose too; IK at inference)
-    # | delta (joint targets as offsets from the current joints)
-    action_space: Literal["joint", "tcp", "delta"] | None = None
-    down_dims: tuple[int, ...] | None = None  # model override: the denoiser U-Net's widths, e.g. 64 128
-    # optimisation steps in all (a resumed run continues to this number); 22000 × 48 samples is 47 min
-    # and 63 epochs on ArtiBench-S's 180-demo training split here, from the sample cache
-    # (docs/BENCHMARKS.md, "Samples cached in memory")
-    steps: int = 22000
-    batch_size: int = 48  # samples per optimisation step
-    lr: float = 3e-4  # AdamW peak learning rate (cosine schedule after a linear warm-up)
-    weight_decay: float = 1e-6
-    warmup_steps: int = 100
-    # PATTERN=K: each sample of a variation matching PATTERN (fnmatch over variation ids, e.g. 'open_*')
-    # appears K times per epoch; the first matching rule wins (pipelines/sampling.py)
-    oversample: tuple[str, ...] = ()
-    ema: bool | None = None  # average the weights (EMA, as Diffusion Policy); None: on, or the stored run's on resume
-    seed: int = 0  # seeds the weights, the sample order and the diffusion noise
-    save_every: int = 500  # steps between checkpoints (a kill loses at most this many)
-    log_every: int = 25
-    # read every sample once into memory (about 7 kB each at the default model) and draw the batches
-    # in-process: the same batches in the same order as the streamed loader, without a worker
-    # reading beside the model step on the same cores (docs/BENCHMARKS.md, "Samples cached in memory")
-    cache_samples: bool = True
-    num_workers: int = 1  # DataLoader worker processes when cache_samples is False (0: in-process)
-    run_id: str | None = None  # default: train-<policy>-<UTC time>
-    resume: bool = False  # continue run_id from its last checkpoint
-    wandb_mode: Literal["offline", "online", "disabled"] | None = None  # default: $WANDB_MODE, else offline
-    wandb_project: str = "artibench"
-    home: Path | None = None  # data root (default $ARTIBENCH_HOME or ~/.artibench)
-    device: str = "cpu"
-    progress: bool = True
-
-    def __post_init__(self) -> None:
-        validate_name(self.dataset)
-        if self.policy not in POLICIES:
-            raise ValueError(f"TrainConfig.policy={self.policy!r} is not one of {sorted(POLICIES)}")
-        if self.preset not in PRESETS:
-            raise ValueError(f"TrainConfig.preset={self.preset!r} is not one of {sorted(PRESETS)}")
-        for name in ("steps", "batch_size", "save_every", "log_every"):
-            if getattr(self, name) < 1:
-                raise ValueError(f"TrainConfig.{name} must be >= 1, got {getattr(self, name)!r}")
-        if self.warmup_steps < 0 or self.num_workers < 0:
-            raise ValueError("TrainConfig.warmup_steps and num_workers must be >= 0")
-        if not self.lr > 0:
-            raise ValueError(f"TrainConfig.lr must be > 0, got {self.lr!r}")
-        if self.weight_decay < 0:
-            raise ValueError(f"TrainConfig.weight_decay must be >= 0, got {self.weight_decay!r}")
-        check_wandb_mode("TrainConfig", self.wandb_mode)
-        if self.resume and not self.run_id:
-            raise ValueError("--resume needs --run-id (the run to continue)")
-        if self.run_id is not None:
-            validate_name(self.run_id.lower())
-        if self.down_dims is not None:  # a list from Python compares equal to the stored tuple on resume
-            self.down_dims = tuple(self.down_dims)
-        self.model_config()  # a bad override fails here, naming the field
-        parse_oversample(self.oversample)
-
-    def resumed_oversample(self, stored: dict, path: Path) -> tuple[str, ...]:
-        """The stored run's oversampling (the sample order depends on it); a different explicit one
-        is refused."""
-        was = tuple(stored["train"].get("oversample", ()))
-        if self.oversample and tuple(self.oversample) != was:
-            raise ValueError(f"run {self.run_id!r} was trained with oversample={list(was)}, not "
-                             f"{list(self.oversample)}; resume it without --oversample (stored in {path})")
-        return was
-
-    def resumed_ema(self, stored: dict, path: Path) -> bool:
-        """Whether a resumed run averages its weights: as it was trained (runs stored before the
-        option existed did not); an explicit ``ema`` that disagrees is refused."""
-        was = bool(stored["train"].get("ema", False))
-        if self.ema is not None and self.ema != was:
-            raise ValueError(f"run {self.run_id!r} was trained with ema={was}, not {self.ema}; resume it without "
-                             f"--ema (stored in {path})")
-        return was
-
-    def model_overrides(self) -> dict:
-        """The model fields this config sets explicitly (the rest come from the preset)."""
-        return {k: v for k in ("horizon", "n_obs_steps", "n_action_steps", "num_inference_steps", "n_points",
-                               "contact_frame", "crop_radius", "action_space", "down_dims")
-                if (v := getattr(self, k)) is not None}
-
-    def model_config(self) -> ArtiDiffusionConfig:
-        return make_config(self.policy, self.preset, **self.model_overrides())
-
-    def resumed_model_config(self, stored: dict, path: Path) -> ArtiDiffusionConfig:
-        """The model config a resume continues with: the stored run's, read from ``path``.
-
-        The stored config wins over the preset's current values, so a run resumes after the preset's
-        defaults change; explicit overrides, the policy and the preset must agree with the stored run.
-        Fields missing from the stored config (runs stored before they existed) take their defaults.
-        """
-        model = ArtiDiffusionConfig.from_dict(stored["model"])
-        clash = {k: (getattr(model, k), v) for k, v in self.model_overrides().items() if getattr(model, k) != v}
-        train = stored["train"]
-        if clash or train["policy"] != self.policy or train.get("preset", "default") != self.preset:
-            asked = ", ".join(f"{k}={v!r} (stored {old!r})" for k, (old, v) in clash.items())
-            raise ValueError(f"run {self.run_id!r} was trained with another policy/model config"
-                             f"{': ' + asked if asked else ''}; resume it with the same flags (stored in {path})")
-        return model
+from artibench.pipelines.sampling import EpochSampler, sample_repeats
+from artibench.pipelines.tracked_run import WandbSpec, tracked_run
+from artibench.pipelines.train_config import TrainConfig
 
 
 @dataclass
@@ -269,7 +153,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
 
     home = Path(cfg.home) if cfg.home is not None else default_home()
     root = DataRoot(home)
-    run_id = cfg.run_id or f"train-{cfg.policy}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
+    run_id = cfg.run_id or f"train-{cfg.policy.policy_name}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
     run_dir = root.runs_dir / run_id
     ckpt_root = run_dir / "checkpoints"
     if cfg.resume:
@@ -282,7 +166,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
         model_cfg, use_ema = cfg.resumed_model_config(stored, stored_path), cfg.resumed_ema(stored, stored_path)
         oversample = cfg.resumed_oversample(stored, stored_path)
     else:
-        model_cfg, use_ema, oversample = cfg.model_config(), cfg.ema is not False, tuple(cfg.oversample)
+        model_cfg, use_ema, oversample = cfg.policy, cfg.ema is not False, tuple(cfg.oversample)
     dataset_dir = root.dataset_path(cfg.dataset)
     data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
     t_cache = time.time()
@@ -306,7 +190,9 @@ def train(cfg: TrainConfig) -> TrainSummary:
         lr_sched.load_state_dict(state["lr_scheduler"])
         start = int(state["step"])
     ema = _make_ema(policy, state.get("ema") if cfg.resume else None) if use_ema else None
-    train_fields = {**json.loads(json.dumps(asdict(cfg), default=str)), "ema": use_ema, "oversample": list(oversample)}
+    # the model is stored once, as "model"; the training settings name its policy
+    train_fields = {**json.loads(json.dumps(asdict(cfg), default=str)), "policy": model_cfg.policy_name, "ema": use_ema,
+                    "oversample": list(oversample)}
     sampler = EpochSampler(len(data), cfg.seed, start * cfg.batch_size, repeats)
     full_config = {"train": train_fields, "model": json.loads(model_cfg.to_json()),
                    "dataset_dir": str(dataset_dir.resolve()), "episodes": data.num_episodes, "samples": len(data),
@@ -329,7 +215,8 @@ def train(cfg: TrainConfig) -> TrainSummary:
         policy.train()
         started, loss_value, t_log, n_log = time.time(), float("nan"), time.time(), 0
         step = start
-        bar = tqdm(total=cfg.steps, initial=start, desc=f"train {cfg.policy}", unit="step", disable=not cfg.progress)
+        bar = tqdm(total=cfg.steps, initial=start, desc=f"train {model_cfg.policy_name}", unit="step",
+                   disable=not cfg.progress)
         try:
             batches = iter(loader)
             with open(metrics_path, "a") as mf:
@@ -370,12 +257,13 @@ def train(cfg: TrainConfig) -> TrainSummary:
             seconds = time.time() - started
             run.metrics = metrics = {"final_loss": loss_value, "steps": step, "start_step": start,
                                      "samples_per_s": (step - start) * cfg.batch_size / max(seconds, 1e-9)}
-    plot_loss(metrics_path, run_dir / "loss.png", f"{run_id} ({cfg.policy} on {cfg.dataset})")
+    plot_loss(metrics_path, run_dir / "loss.png", f"{run_id} ({model_cfg.policy_name} on {cfg.dataset})")
     wandb_dir = None
     if wb is not None:
         runs = sorted((run_dir / "wandb").glob(f"*-{run_id}"), key=lambda p: p.stat().st_mtime)
         wandb_dir = runs[-1] if runs else run_dir / "wandb"
-    return TrainSummary(run_id=run_id, run_dir=run_dir, checkpoint=resolve_checkpoint(ckpt_root), policy=cfg.policy,
-                        dataset=cfg.dataset, episodes=data.num_episodes, samples=len(data), start_step=start,
+    return TrainSummary(run_id=run_id, run_dir=run_dir, checkpoint=resolve_checkpoint(ckpt_root),
+                        policy=model_cfg.policy_name, dataset=cfg.dataset, episodes=data.num_episodes,
+                        samples=len(data), start_step=start,
                         steps=step, final_loss=loss_value, seconds=seconds, samples_per_s=metrics["samples_per_s"],
                         wandb_dir=wandb_dir, metrics=metrics, loader=loader_text)

@@ -2,6 +2,7 @@
 
 import json
 import shutil
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -14,6 +15,7 @@ from artibench.datasets.root import DataRoot
 from artibench.datasets.store import DatasetExistsError
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
+from artibench.models.artidiffusion.configuration import CHOICES
 from artibench.models.checkpoint import read_checkpoint_config
 from artibench.models.tcp_actions import kinematics
 from artibench.pipelines.rollout import RolloutConfig, rollout
@@ -36,8 +38,8 @@ def test_a_policy_in_another_action_space_stores_it_and_acts_through_joint_targe
     """``--action-space tcp`` / ``delta``: the checkpoint describes its actions (17-wide hand poses,
     8-wide offsets), and a rollout sends the simulator joint targets (inverse kinematics of the
     predicted poses, offsets added to the joints) within the arm's limits."""
-    run = train(TrainConfig(preset="tiny", steps=2, batch_size=4, run_id=space, num_workers=0, home=home,
-                            progress=False, wandb_mode="disabled", action_space=space)).run_dir
+    run = train(TrainConfig(policy=replace(CHOICES["artidiffusion-tiny"], action_space=space), steps=2, batch_size=4,
+                            run_id=space, num_workers=0, home=home, progress=False, wandb_mode="disabled")).run_dir
     doc = read_checkpoint_config(run)
     assert doc["model"]["action_space"] == space and len(doc["normalization"]["action_min"]) == width
     # the targets as converted (lead gain 1): the controller's lead may push a target past a limit

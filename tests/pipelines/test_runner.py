@@ -197,6 +197,12 @@ BAD = {
     "a string for a number": (TINY.replace("steps = 3", 'steps = "3"'),
                               "[train].steps: input should be a valid integer, got '3' (expected int)"),
     "a number for a list": (TINY.replace('levels = ["L1"]', "levels = 1"), "[evaluate].levels: input should be"),
+    "a string for a model field": (TINY.replace("steps = 3", 'horizon = "8"'),
+                                   "[train].horizon: input should be a valid integer, got '8' (expected int)"),
+    "a model field out of range": (TINY.replace("steps = 3", "horizon = 7"), "[train]: ArtiDiffusionConfig.horizon=7"),
+    "unknown policy": (TINY.replace('preset = "tiny"', 'preset = "tiny"\npolicy = "dpp"'), "[train].policy: input"),
+    "a suppressed model field": (TINY.replace("steps = 3", "use_affordance = false"),
+                                 "[train].use_affordance is not a field"),
     "negative recordings": (TINY.replace('suite = "artibench-s"', 'suite = "artibench-s"\nrecordings = -1'),
                             "recordings must be an integer >= 0"),
 }

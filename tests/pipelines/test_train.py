@@ -7,6 +7,7 @@ import signal
 import subprocess
 import sys
 import time
+from dataclasses import replace
 from pathlib import Path
 
 import pytest
@@ -15,9 +16,13 @@ from safetensors.torch import load_file, save_file
 
 from artibench.cli import main
 from artibench.datasets.catalog import Catalog
+from artibench.models.artidiffusion.configuration import CHOICES
 from artibench.models.checkpoint import load_policy, load_train_state, resolve_checkpoint
 from artibench.pipelines.train import TrainConfig, train
+from artibench.pipelines.train_config import train_config_of
 from tests.conftest import tree_digest
+
+TINY = CHOICES["artidiffusion-tiny"]  # the test-sized ArtiDiffusion
 
 #: the overfitting bound: the noise-prediction MSE starts at ~1 (predicting zero noise)
 OVERFIT_LOSS = 0.5
@@ -48,7 +53,7 @@ def _wandb_records(run_dir: Path) -> dict[str, list]:
 
 
 def test_tiny_model_overfits_and_is_tracked(home):
-    s = train(TrainConfig(preset="tiny", steps=300, batch_size=32, lr=1e-3, warmup_steps=20, log_every=25,
+    s = train(TrainConfig(policy=TINY, steps=300, batch_size=32, lr=1e-3, warmup_steps=20, log_every=25,
                           save_every=150, run_id="overfit", num_workers=0, home=home, progress=False,
                           wandb_mode="offline"))
     rows = [json.loads(ln) for ln in (s.run_dir / "metrics.jsonl").read_text().splitlines()]
@@ -71,7 +76,7 @@ def test_tiny_model_overfits_and_is_tracked(home):
 
 
 def _cli(home: Path, *args: str) -> list[str]:
-    return [sys.executable, "-m", "artibench.cli", "train", "--preset", "tiny", "--batch-size", "8",
+    return [sys.executable, "-m", "artibench.cli", "train", "artidiffusion-tiny", "--batch-size", "8",
             "--num-workers", "0", "--no-progress", "--wandb-mode", "disabled", "--home", str(home), *args]
 
 
@@ -143,7 +148,7 @@ def test_a_run_stored_before_a_model_field_existed_resumes(home):
         torch.save(state, step_dir / "train_state.pt")
     longer = ["--steps", "9", *common[2:]]
     refused = subprocess.run(_cli(home, *longer, "--resume", "--contact-frame", "True"), capture_output=True, text=True)
-    assert refused.returncode != 0 and "another policy/model config" in refused.stderr
+    assert refused.returncode != 0 and "another model config: contact_frame=True (stored False)" in refused.stderr
     refused = subprocess.run(_cli(home, *longer, "--resume", "--ema", "True"), capture_output=True, text=True)
     assert refused.returncode != 0 and "trained with ema=False" in refused.stderr
     resumed = subprocess.run(_cli(home, *longer, "--resume"), capture_output=True, text=True)
@@ -155,13 +160,16 @@ def test_a_run_stored_before_a_model_field_existed_resumes(home):
 def test_a_resume_continues_with_the_stored_model_config(home):
     """A resume keeps the run's own model config when the preset's values differ (as after a change
     of the defaults); an explicit override that disagrees with the stored run is refused, naming it."""
-    common = dict(preset="tiny", batch_size=4, num_workers=0, home=home, progress=False, wandb_mode="disabled",
-                  save_every=2, run_id="stored")
-    first = train(TrainConfig(steps=2, n_points=64, **common))
+    common = dict(batch_size=4, num_workers=0, home=home, progress=False, wandb_mode="disabled", save_every=2,
+                  run_id="stored")
+    tiny = TINY
+    first = train(TrainConfig(steps=2, policy=replace(tiny, n_points=64), **common))
     assert json.loads((first.checkpoint / "config.json").read_text())["model"]["n_points"] == 64
-    with pytest.raises(ValueError, match=r"another policy/model config: n_points=32 \(stored 64\)"):
-        train(TrainConfig(steps=4, n_points=32, resume=True, **common))
-    resumed = train(TrainConfig(steps=4, resume=True, **common))  # the preset says 128; the run says 64
+    with pytest.raises(ValueError, match=r"another model config: n_points=32 \(stored 64\); resume it without"):
+        train(TrainConfig(steps=4, policy=replace(tiny, n_points=32), resume=True, **common))
+    with pytest.raises(ValueError, match=r"use_affordance=False \(stored True\)"):  # another policy
+        train(TrainConfig(steps=4, policy=CHOICES["dp-tiny"], resume=True, **common))
+    resumed = train(TrainConfig(steps=4, policy=tiny, resume=True, **common))  # the preset says 128; the run 64
     assert resumed.steps == 4 and resumed.start_step == 2
     assert json.loads((resumed.checkpoint / "config.json").read_text())["model"]["n_points"] == 64
 
@@ -169,15 +177,15 @@ def test_a_resume_continues_with_the_stored_model_config(home):
 def test_the_unet_widths_are_an_override_the_run_stores(home, capsys):
     """``--down-dims`` reaches the model, the checkpoint describes it, and a resume keeps it; a
     resume that asks for other widths is refused, naming them."""
-    common = ["--preset", "tiny", "--batch-size", "4", "--num-workers", "0", "--home", str(home), "--no-progress",
+    common = ["--batch-size", "4", "--num-workers", "0", "--home", str(home), "--no-progress",
               "--wandb-mode", "disabled", "--save-every", "2", "--run-id", "widths"]
-    assert main(["train", "--steps", "2", "--down-dims", "16", "32", *common]) == 0
+    assert main(["train", "artidiffusion-tiny", "--steps", "2", "--down-dims", "16", "32", *common]) == 0
     run = home / "runs" / "widths"
     assert json.loads((resolve_checkpoint(run / "checkpoints") / "config.json").read_text())["model"]["down_dims"] \
         == [16, 32]
-    assert main(["train", "--steps", "4", "--down-dims", "32", "64", "--resume", *common]) == 2
+    assert main(["train", "artidiffusion-tiny", "--steps", "4", "--down-dims", "32", "64", "--resume", *common]) == 2
     assert "down_dims=(32, 64) (stored (16, 32))" in capsys.readouterr().err
-    assert main(["train", "--steps", "4", "--resume", *common]) == 0
+    assert main(["train", "--steps", "4", "--resume", *common]) == 0  # no subcommand: the stored model
     assert load_train_state(run / "checkpoints")["step"] == 4
     assert load_policy(run / "checkpoints").config.down_dims == (16, 32)
 
@@ -185,7 +193,7 @@ def test_the_unet_widths_are_an_override_the_run_stores(home, capsys):
 def test_ema_checkpoints_hold_the_average_and_leave_training_unchanged(home):
     """The average is what the checkpoint holds; the raw weights it was averaged from are the very
     weights a run without averaging reaches (averaging never feeds back into training)."""
-    common = dict(preset="tiny", steps=12, batch_size=4, num_workers=0, home=home, progress=False,
+    common = dict(policy=TINY, steps=12, batch_size=4, num_workers=0, home=home, progress=False,
                   wandb_mode="disabled", save_every=6)
     plain = train(TrainConfig(run_id="no-ema", ema=False, **common))
     averaged = train(TrainConfig(run_id="ema", **common))  # on by default
@@ -202,7 +210,7 @@ def test_ema_checkpoints_hold_the_average_and_leave_training_unchanged(home):
 
 
 def test_dp_baseline_trains(home):
-    s = train(TrainConfig(policy="dp", preset="tiny", steps=5, batch_size=4, run_id="dp", num_workers=0,
+    s = train(TrainConfig(policy=CHOICES["dp-tiny"], steps=5, batch_size=4, run_id="dp", num_workers=0,
                           home=home, progress=False, wandb_mode="disabled"))
     assert s.policy == "dp" and s.steps == 5
     doc = json.loads((s.checkpoint / "config.json").read_text())
@@ -210,7 +218,7 @@ def test_dp_baseline_trains(home):
 
 
 def test_oversampling_repeats_a_variations_samples_and_resumes_with_them(home):
-    kw = dict(preset="tiny", batch_size=4, run_id="over", num_workers=0, home=home, progress=False,
+    kw = dict(policy=TINY, batch_size=4, run_id="over", num_workers=0, home=home, progress=False,
               wandb_mode="disabled")
     s = train(TrainConfig(steps=2, oversample=("open_*=3",), **kw))
     stored = json.loads((s.run_dir / "train_config.json").read_text())
@@ -227,9 +235,13 @@ def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
     with pytest.raises(ValueError, match="TrainConfig.steps must be >= 1"):
         TrainConfig(steps=0)
     with pytest.raises(ValueError, match="ArtiDiffusionConfig.horizon=7"):
-        TrainConfig(preset="tiny", horizon=7)
+        replace(CHOICES["artidiffusion-tiny"], horizon=7)
     with pytest.raises(ValueError, match=r"ArtiDiffusionConfig.down_dims=\(60, 128\) must be multiples of n_groups"):
-        TrainConfig(down_dims=(60, 128))
+        train_config_of({"down_dims": (60, 128)})
+    with pytest.raises(ValueError, match=r"unknown train setting\(s\) \['horizn'\]"):
+        train_config_of({"preset": "tiny", "horizn": 8})
+    with pytest.raises(ValueError, match="TrainConfig.policy must be a model config"):
+        TrainConfig(policy="dp")
     with pytest.raises(ValueError, match="--resume needs --run-id"):
         TrainConfig(resume=True)
     (home / "runs" / "taken").mkdir(parents=True, exist_ok=True)  # a run of that id exists
@@ -238,12 +250,12 @@ def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
     assert "holds no committed ArtiBench dataset" in capsys.readouterr().err
     assert main(["train", "--run-id", "ghost", "--resume", "--home", str(home)]) == 2
     assert "no checkpoint at" in capsys.readouterr().err
-    assert main(["train", "--run-id", "taken", "--home", str(home), "--preset", "tiny"]) == 2
+    assert main(["train", "artidiffusion-tiny", "--run-id", "taken", "--home", str(home)]) == 2
     assert "already exists" in capsys.readouterr().err
-    assert main(["train", "--run-id", "none", "--home", str(home), "--preset", "tiny", "--oversample",
+    assert main(["train", "artidiffusion-tiny", "--run-id", "none", "--home", str(home), "--oversample",
                  "close_*=2"]) == 2
     assert "'close_*' matches no variation of the dataset" in capsys.readouterr().err
-    assert main(["train", "--home", str(home), "--preset", "tiny", "--oversample", "open_*=two"]) == 2
+    assert main(["train", "artidiffusion-tiny", "--home", str(home), "--oversample", "open_*=two"]) == 2
     assert "'open_*=two' is not PATTERN=K" in capsys.readouterr().err
     assert tree_digest(home) == before
 
@@ -251,7 +263,7 @@ def test_bad_input_is_named_and_writes_nothing(home, tmp_path, capsys):
 def test_cached_samples_train_the_same_weights_as_the_streamed_loader(home):
     """``cache_samples`` (the default) changes where the batches come from, not what they are: the same
     seed gives the same weights as the DataLoader path, and the summary says which path ran."""
-    common = dict(preset="tiny", steps=6, batch_size=4, home=home, progress=False, wandb_mode="disabled", ema=False)
+    common = dict(policy=TINY, steps=6, batch_size=4, home=home, progress=False, wandb_mode="disabled", ema=False)
     cached = train(TrainConfig(run_id="cached", **common))
     streamed = train(TrainConfig(run_id="streamed", cache_samples=False, num_workers=0, **common))
     a = load_file(str(cached.checkpoint / "model.safetensors"))

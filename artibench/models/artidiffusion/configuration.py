@@ -15,6 +15,9 @@ from __future__ import annotations
 
 import json
 from dataclasses import asdict, dataclass, field, fields, replace
+from typing import Annotated, Literal
+
+import tyro
 
 from artibench.datasets.features import ACTION_NAMES, STATE_NAMES
 from artibench.models.tcp_actions import TCP_ACTION_DIM
@@ -24,13 +27,15 @@ from artibench.models.tcp_actions import TCP_ACTION_DIM
 class ArtiDiffusionConfig:
     """Model and sampling hyper-parameters (shapes below: B batch, To obs steps, H horizon)."""
 
-    # --- what the policy sees and does
-    use_affordance: bool = True  # False: the `dp` baseline (no contact / trajectory encoders)
+    # What the policy sees and does. The policy (artidiffusion | dp) is chosen by name, not by a flag,
+    # and the two widths by the dataset's features.
+
+    use_affordance: Annotated[bool, tyro.conf.Suppress] = True  # False: the `dp` baseline (no affordance encoders)
     n_obs_steps: int = 1  # To: observation frames in the condition (current frame and To-1 before)
     horizon: int = 16  # H: predicted action-sequence length (a multiple of 2 ** (len(down_dims) - 1))
     n_action_steps: int = 8  # actions executed from each predicted chunk before re-planning
-    state_dim: int = len(STATE_NAMES)  # observation.state width
-    action_dim: int = len(ACTION_NAMES)  # action width
+    state_dim: Annotated[int, tyro.conf.Suppress] = len(STATE_NAMES)  # observation.state width
+    action_dim: Annotated[int, tyro.conf.Suppress] = len(ACTION_NAMES)  # action width
     n_points: int = 256  # points fed to PointNet: the stored cloud's farthest-point-ordered prefix
     traj_len: int = 16  # post-contact trajectory waypoints, resampled by arc length
     # True: PointNet also sees every point's offset from the contact point and the state MLP the hand's
@@ -47,29 +52,32 @@ class ArtiDiffusionConfig:
     # stored joint targets by forward kinematics for training and back by inverse kinematics at inference)
     # or "delta" (the joint targets as offsets from the current joints, models/relative_actions.py).
     # Checkpoints from before the field existed load as "joint"
-    action_space: str = "joint"
+    action_space: Literal["joint", "tcp", "delta"] = "joint"
 
-    # --- encoders
-    # shared per-point MLP widths, max-pooled. PointNet over 512 points at (64, 128, 256) was half of
-    # a training step; this size and n_points=256 train 2.1x more samples per second (docs/BENCHMARKS.md)
+    # Encoders.
+
+    # shared per-point MLP widths, max-pooled; small, because PointNet is the largest part of a training
+    # step on CPU (docs/BENCHMARKS.md, "The policy")
     pointnet_dims: tuple[int, ...] = (64, 128)
-    state_dims: tuple[int, ...] = (64, 64)
-    contact_dims: tuple[int, ...] = (64, 64)
+    state_dims: tuple[int, ...] = (64, 64)  # the state MLP's widths
+    contact_dims: tuple[int, ...] = (64, 64)  # the contact point MLP's widths (artidiffusion only)
     traj_dim: int = 64  # Transformer width
-    traj_layers: int = 2
-    traj_heads: int = 4
+    traj_layers: int = 2  # Transformer layers over the trajectory
+    traj_heads: int = 4  # Transformer attention heads
 
-    # --- denoiser (LeRobot's FiLM conditional U-Net)
-    down_dims: tuple[int, ...] = (128, 256)  # sized for DDIM-10 ≤ 50 ms on one CPU core (bench/policy_latency.py)
+    # The denoiser: LeRobot's FiLM conditional U-Net.
+
+    down_dims: tuple[int, ...] = (128, 256)  # U-Net widths: a chunk within 50 ms on one core (bench/policy_latency.py)
     kernel_size: int = 3
     n_groups: int = 8
     diffusion_step_embed_dim: int = 128
     use_film_scale_modulation: bool = True
 
-    # --- diffusion (diffusers schedulers)
+    # Diffusion, with diffusers' schedulers.
+
     num_train_timesteps: int = 100  # K of DDPM training (k ~ U(1, K))
     num_inference_steps: int = 10  # DDIM steps at inference
-    beta_schedule: str = "squaredcos_cap_v2"
+    beta_schedule: Literal["linear", "scaled_linear", "squaredcos_cap_v2"] = "squaredcos_cap_v2"
     clip_sample: bool = True
     clip_sample_range: float = 1.0
 
@@ -161,6 +169,16 @@ PRESETS: dict[str, ArtiDiffusionConfig] = {
 
 #: policy name → whether it is conditioned on the affordance
 POLICIES: dict[str, bool] = {"artidiffusion": True, "dp": False}
+#: what each policy and preset is, for the command line's help
+DESCRIPTIONS = {"artidiffusion": "ArtiDiffusion: the point cloud, the state and the affordance (contact point and "
+                                 "trajectory) condition the denoiser",
+                "dp": "the diffusion-policy baseline: the same network without the affordance",
+                "default": "", "tiny": "; the test-sized model (seconds per hundred steps)"}
+
+
+def choice_name(policy: str, preset: str = "default") -> str:
+    """The name ``train`` knows a policy at a preset size by: ``artidiffusion``, ``dp-tiny``, …"""
+    return policy if preset == "default" else f"{policy}-{preset}"
 
 
 def make_config(policy: str, preset: str = "default", **overrides) -> ArtiDiffusionConfig:
@@ -192,3 +210,8 @@ class Normalization:
                 raise ValueError(f"Normalization.{a} has {len(lo)} values but {b} has {len(hi)}")
             if any(x > y for x, y in zip(lo, hi, strict=True)):
                 raise ValueError(f"Normalization.{a} exceeds {b} somewhere: {lo} vs {hi}")
+
+
+#: every policy at every preset size, by ``choice_name``: what ``train`` offers as its subcommands
+CHOICES: dict[str, ArtiDiffusionConfig] = {choice_name(p, s): make_config(p, s) for p in POLICIES for s in PRESETS}
+CHOICE_DESCRIPTIONS = {choice_name(p, s): DESCRIPTIONS[p] + DESCRIPTIONS[s] for p in POLICIES for s in PRESETS}
