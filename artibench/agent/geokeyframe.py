@@ -137,7 +137,7 @@ def grasp_candidates(item: np.ndarray, obstacles: np.ndarray, ground_z: float, c
     z = (top + ground_z) / 2
     xy = item[:, :2]
     # the cloud's own axes besides the fixed yaws: a long item's narrow side off the grid by half a
-    # step is wider than the span (the 15 × 6 cm notebook 7.5° off: 7.9 cm; measured failures)
+    # step is wider than the span (the notebook's grasp failed so)
     _, vecs = np.linalg.eigh(np.cov((xy - xy.mean(axis=0)).T))
     angles = [np.pi * k / cfg.yaw_candidates for k in range(cfg.yaw_candidates)]
     angles += [float(np.arctan2(v[1], v[0]) % np.pi) for v in vecs.T]
@@ -182,7 +182,7 @@ def place_goal(receptacle: np.ndarray, others: np.ndarray, cfg: GeoKeyframeConfi
         d2 = ((floor[:, None, :2] - high[None, :, :2]) ** 2).sum(-1) if len(high) else np.full((len(floor), 1), np.inf)
         floor = floor[d2.min(axis=1) > cfg.roof_radius ** 2]
     # one point per 1 cm cell: the views overlap unevenly (the front camera sees a drawer's right
-    # side densely), and a median over raw points drifted 20 cm toward it (measured, grey cabinet)
+    # side densely), and a median over raw points drifts toward the densest view
     floor = floor[np.unique(np.floor(floor[:, :2] / 0.01).astype(int), axis=0, return_index=True)[1]]
     if len(floor) < cfg.min_points:
         raise GeoFailure(f"place.floor_covered: {len(floor)} uncovered floor points at z={floor_z:.3f}")
@@ -194,7 +194,7 @@ def place_goal(receptacle: np.ndarray, others: np.ndarray, cfg: GeoKeyframeConfi
     lo, hi = np.percentile(proj, 2, axis=0), np.percentile(proj, 98, axis=0)
     mid = vecs @ ((lo + hi) / 2)
     # fallbacks nearer the robot, still 3 cm inside that extent: the arm may not reach over the
-    # middle of a deep drawer with the item held (measured, 2 in 48)
+    # middle of a deep drawer with the item held
     radial = mid / np.linalg.norm(mid)
     alternates = tuple(np.array([*(mid - radial * d), floor_z]) for d in (0.03, 0.06)
                        if np.all(((mid - radial * d) @ vecs >= lo + 0.03) & ((mid - radial * d) @ vecs <= hi - 0.03)))
@@ -331,7 +331,7 @@ class GeoKeyframe:
         radial = rough / np.linalg.norm(rough)
         look = np.array([*(rough - radial * cfg.place_look_back), rim + cfg.place_look_height])
         # the hand above the look point must miss the object's other parts (an open lid leaning over
-        # the body: the look pressed a bin's lid from 58 to 46 % of its range, measured): back off
+        # the body, which the look would press down): back off
         # toward the robot until the column it fills holds none of their points
         backs = 0
         while backs < cfg.look_backoffs and _in_hand_column(look, cover, cfg):

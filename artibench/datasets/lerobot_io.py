@@ -72,9 +72,9 @@ def quiet_progress(*modules: types.ModuleType):
 
 
 ROBOT_TYPE = "panda"
-#: H.264, one of LeRobot's valid codecs: on 2 CPU cores it encodes an episode's two 128² videos
-#: ~4× faster than LeRobot's default SVT-AV1 (1.2 s vs 5.2 s for 106 frames) at the same
-#: reconstruction error (bench/generation_cost.py); torchcodec decodes it with the system FFmpeg.
+#: H.264, one of LeRobot's valid codecs: on CPU it encodes an episode's videos several times faster
+#: than LeRobot's default SVT-AV1 at the same reconstruction error (docs/TUNING.md, "The writer";
+#: bench/generation_cost.py); torchcodec decodes it with the system FFmpeg.
 VCODEC = "h264"
 
 

@@ -68,9 +68,8 @@ def _drawer_index(joint: str) -> int:
 
 
 #: a drawer cabinet at least this wide (m) stands with its centre at ``WIDE_CABINET_X`` to be opened:
-#: yawed 8°, the long cabinet's (0.80 m) front corner met the open fingers of the arm's rest pose
-#: and threw its bottom drawer 11 cm out at the first step (the physics gate refused the variation
-#: on an evaluation seed); at 1.0 m the gate passes there and the expert opens it 50/50
+#: yawed, a long cabinet's front corner meets the open fingers of the arm's rest pose and throws
+#: its bottom drawer out at the first step, which the physics gate refuses (docs/TUNING.md, "Scenes")
 WIDE_CABINET, WIDE_CABINET_X = 0.7, 1.0
 
 
@@ -105,26 +104,23 @@ def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
 #: where the object's front face stands (world x, m) by hinge. Side doors keep the body centre at
 #: 1.0 m; an opening oven door swings 0.4 m toward the arm; a lid is grasped (open) or pressed
 #: (close) near its front edge, which must be near enough for the Panda to follow its arc
-#: (bench/suite_experts.py; laptop closing with its front at 0.45 / 0.49 / 0.57 m: 100 / 100 / 41 %)
+#: (docs/TUNING.md, "Scenes")
 FRONT_X = {"bottom": 0.725, "back_top": 0.475}
 #: a side-hinged object in a chain: its body centre (world x, m; the close tasks' default) and its
 #: offset toward its hinge's side (world y, m): the door swung open then stands further from the
-#: line along which the arm reaches into the opening. Measured with the chain expert on 20 seeds
-#: (microwave, cabinet): 0 → 13/20 and 9/10 (the forearm struck the open door's edge putting the
-#: item in); 0.08 → 14/20, 10/10; 0.12 → 14/20, 17/20; 0.15 → 17/20, 17/20; 0.2 → 9/20, 16/20
+#: line along which the arm reaches into the opening, so the forearm misses the open door's edge
+#: putting the item in (docs/TUNING.md, "Scenes")
 SIDE_DOOR_X, SIDE_DOOR_Y = 1.0, 0.15
 #: a lidded body at least this tall (m) stands on the floor, as trash cans, bins and toilets do;
-#: smaller ones (box, laptop, toolbox) stand on a block at the height of a low table. Measured with
-#: the pull expert on 5 seeds: a trash can lid (0.45 m body) on a 0.25 m block 0–5 of 10 seeds, on
-#: the floor 5/5; the bin on the floor 5/5
+#: smaller ones (box, laptop, toolbox) stand on a block at the height of a low table; a tall one
+#: on a block puts its lid beyond the pull expert's arc (docs/TUNING.md, "Scenes")
 LID_FLOOR_HEIGHT = 0.35
 #: lids whose front edge stands higher than this (m) or that are deeper are beyond the pull expert's arc
-#: (measured: a trash can lid at 0.70 m opened 0–5 of 10 seeds, a toilet lid 0.55 m deep 0 of 10)
+#: (docs/TUNING.md, "Scenes")
 LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
 #: a lid (or seat) whose front edge starts higher than this (m) is pressed shut with the hand tilted
-#: (``hinge_push_tilted@1``): a straight-down hand does not reach it. Measured on 10 seeds: the
-#: toilet seat (front rim at 0.66 m) 0/10 straight down, 10/10 tilted; the laptop (0.45 m) 10/10
-#: straight down, 0/10 tilted (its fingertips slide off the thin lid)
+#: (``hinge_push_tilted@1``): a straight-down hand does not reach it, and a tilted hand's fingertips
+#: slide off a thin lid lower down (docs/TUNING.md, "Scenes")
 LID_PRESS_MAX_HEIGHT = 0.55
 
 
@@ -173,7 +169,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     if hinge in FRONT_X:
         kwargs["cabinet_x"] = FRONT_X[hinge] + depth / 2
     if primitive == "close":
-        # a door 0.55 m or wider opened 40 % can start inside the arm's space (measured: the fridge)
+        # a door 0.55 m or wider opened 40 % can start inside the arm's space (the fridge's does)
         kwargs["initial_open_fraction"] = frac = 0.4 if width < 0.55 else 0.25
         # a side door's pre-push move is routed round the door where the direct move strikes it
         # (side doors' closing plans already hold one wrist mode per task; a lid's needs its finger axis fixed)

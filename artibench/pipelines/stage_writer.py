@@ -49,9 +49,8 @@ def _die_with(parent: int) -> None:
     """Writer initializer: idle priority, one native thread, and exit as soon as ``parent`` is gone."""
     for var in ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS"):
         os.environ[var] = "1"
-    # the writer only soaks up what the simulation leaves idle: at normal priority it took CPU
-    # from lavapipe's and torch's threads in the simulation (measured at 2 episodes per variation,
-    # the writer's encoders then still spawned: the recording loop 89 -> 156 ms a frame). Its
+    # the writer only soaks up what the simulation leaves idle: at normal priority it takes CPU
+    # from lavapipe's and torch's threads in the simulation (docs/TUNING.md, "The writer"). Its
     # children (LeRobot's encoders) inherit the policy.
     try:
         os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))
@@ -59,8 +58,8 @@ def _die_with(parent: int) -> None:
         os.nice(19)
     die_with_parent(parent)  # also for a parent that died before this ran, and on other systems
     # a spawned process defaults to spawning its own children too, and LeRobot's save_episode
-    # starts a pool of video encoders per episode: spawned, each imports LeRobot again (measured:
-    # staging an episode 2.0 s forked, 7.6–11 s spawned). Forked, as in the main process.
+    # starts a pool of video encoders per episode: spawned, each imports LeRobot again, several
+    # times slower (docs/TUNING.md, "The writer"). Forked, as in the main process.
     mp.set_start_method("fork", force=True)
     import torch
 

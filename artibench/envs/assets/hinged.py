@@ -41,8 +41,8 @@ class HingedSpec:
     joint_damping: float = 0.5
     # a horizontal hinge (oven door, lids) holds the part at any angle, as a laptop's friction
     # hinge, an oven door's counterbalance spring or a soft-close toilet hinge do: the part is
-    # gravity-compensated. Measured: PhysX joint friction alone lets an open lid fall shut (the
-    # physics gate's rest check fails); with compensation it drifts 0.0 rad over 2 s. Side doors
+    # gravity-compensated: PhysX joint friction alone lets an open lid fall shut (the physics
+    # gate's rest check fails), and a compensated one stays where it was left. Side doors
     # keep their weight: gravity has no torque about a vertical axis, and their joint's load (on
     # which PhysX's joint friction depends) stays as it was measured.
     holds_angle: bool = True
@@ -108,8 +108,8 @@ class HingedSpec:
         if part == "seat":
             return x0, d / 2 - x0, top, self.seat_thickness
         # the lid's hinge a seat's thickness further back: a raised seat's back edge swings behind
-        # its hinge line, where it would meet the lid's (measured: 0.6 mm, which the solver resolved
-        # by throwing both down)
+        # its hinge line, where it would meet the lid's (the solver resolves the overlap by throwing
+        # both down)
         x1 = x0 - self.seat_thickness
         return x1, d / 2 - x1, top + self.seat_thickness, self.thickness
 

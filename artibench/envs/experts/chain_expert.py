@@ -205,7 +205,7 @@ class ChainExpert:
                 return self._follow_up()
         if self.k + 1 == len(self.env.chain_steps):
             # done; a closing step ends holding the shut part's handle, as a close_drawer demo does
-            # (backing off it dragged a just-closed drawer 8 cm open again on 2 of 10 seeds)
+            # (backing off it can drag a just-closed drawer open again)
             return False
         self.k += 1
         try:

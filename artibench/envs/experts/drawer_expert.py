@@ -50,8 +50,8 @@ class DrawerExpertConfig(IKConfig):
     # +1 / -1: fixed finger-axis sign (one wrist mode in every demo); 0: nearest the current hand
     finger_axis: float = 0.0
     # the fingers open while the arm holds still at the end (``settle``), the hand where the push
-    # left it: closing a drawer, fingers still closed on the handle once it met its stop levered
-    # it 4–5 % back open (measured on a bottom drawer: 1.9 % → 6.6 % in the last 6 steps)
+    # left it: closing a drawer, fingers still closed on the handle once it met its stop lever it
+    # a few per cent back open (docs/TUNING.md, "Experts")
     release_at_end: bool = False
 
     def __post_init__(self) -> None:

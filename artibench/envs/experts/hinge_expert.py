@@ -38,19 +38,19 @@ class HingeExpertConfig:
     settle_steps: int = 5
     ik_iterations: int = 800
     # when IK from the previous waypoint and from the rest pose both fail, retry from this many
-    # fixed perturbations of the previous waypoint (0: fail at once, as version 1 does); measured on
-    # close_microwave@L0's 50 seeds: 0 → 44/50, 12 → 49/50
+    # fixed perturbations of the previous waypoint (0: fail at once, as version 1 does;
+    # docs/TUNING.md, "Experts")
     ik_restarts: int = 0
     # a lid is pressed from above; this tilts the hand's approach away from the arm (fingertips
-    # leading, the wrist nearer the base). 0 = straight down, as versions 1 and 2. Measured on a
-    # toilet seat 40 % open (front rim 0.67 m high): straight down is out of reach on 10/10
-    # seeds, the pose 10 cm above the rim tilted 40° is in reach at every angle of the arc
+    # leading, the wrist nearer the base). 0 = straight down, as versions 1 and 2: a raised toilet
+    # seat's front rim is out of a straight-down hand's reach, and in a tilted one's along the whole
+    # arc (docs/TUNING.md, "Experts")
     lid_press_pitch_deg: float = 0.0
     # press the part further *open* instead, to this fraction of its range (an oven door that the
     # pull left standing half open is pressed down flat by its outer face); None: close it
     press_open_to: float | None = None
     # the joint-space move to the pre-push pose can sweep the hand through the door it is about to
-    # push (measured: close_cabinet2@L0, 4 of 50 seeds swung 0.77 → 1.72 rad open before the push).
+    # push, swinging it further open first (docs/TUNING.md, "Experts").
     # With a margin (m), that move is checked by forward kinematics (link origins against the door
     # panel grown by the margin) and, where it strikes, goes through the first via point of
     # ``via_offsets`` whose two legs are clear. None: no check (versions 1 and 2)

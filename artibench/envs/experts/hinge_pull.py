@@ -98,11 +98,9 @@ MIN_FINGER_TILT = 0.2
 #: a bar whose direction has at least this vertical component (cos 30°) is a side door's: the
 #: finger axis is level, and a fixed sign is read toward the door's free edge instead of up; the
 #: approach's tilt (``approach_pitch_deg``, about the bar) turns it toward the free edge, since
-#: "down" does not choose a sense about a vertical bar (it fell either way by rounding). Measured
-#: with the posture search on close_cabinet2's and close_microwave's scenes, shut, 20 seeds each:
-#: the finger axis toward the free edge 20/20 and 16/20 (away from it, the microwave 4/12: the
-#: wrist flex, joint 6, reached its limit along the arc); in the microwave chain, the object 0.15
-#: m aside, turned toward the free edge no pull failed in 20 (turned away, 7 of 20)
+#: "down" does not choose a sense about a vertical bar (it fell either way by rounding). Turned
+#: away from the free edge, the wrist flex (joint 6) reaches its limit along the arc
+#: (docs/TUNING.md, "Experts")
 VERTICAL_BAR = 0.866
 
 

@@ -16,13 +16,13 @@ VERSIONS = {
     "drawer_ik@2": (DrawerExpert, DrawerExpertConfig(finger_axis=-1.0)),
     # the suite's drawer opening: @2's finger axis, approached 35° downward, the pre-grasp in the
     # posture nearest the rest pose. @2 held its fixed sign but its IK, seeded at the random pose,
-    # clamped bottom handles at joint 5's limit (bottom@L0 66 %) and split them across it (±2.9 rad);
-    # 35° keeps joint 5 off its limit (bench/suite_experts.py: 100 % on all 12 drawer openings)
+    # clamped bottom handles at joint 5's limit and split them across it (±2.9 rad); 35° keeps
+    # joint 5 off its limit (docs/TUNING.md, "Experts")
     "drawer_ik@3": (DrawerExpert, DrawerExpertConfig(finger_axis=-1.0, approach_pitch_deg=35.0,
                                                             posture_restarts=16)),
     # pushes 2 % past home so the drawer seats against its limit; approaches 30° downward, which keeps
-    # joint 6 inside its range for handles near the base (bench/suite_experts.py: 0° 74–86 %,
-    # 15° 76–98 %, 30° 86–100 %, 45° the fingers slip)
+    # joint 6 inside its range for handles near the base (steeper, the fingers slip; docs/TUNING.md,
+    # "Experts")
     "drawer_close_ik@1": (DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=30.0)),
     # the suite's drawer closing: @1 with drawer_ik@3's hand (finger axis down, 35°, the pre-grasp
     # posture nearest rest): one wrist mode per task (@1 split its demos in two; bench/suite_experts.py)

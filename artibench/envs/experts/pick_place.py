@@ -44,9 +44,9 @@ class PickPlaceConfig:
     front_clearance: float = 0.25
     inside_lift: float = 0.06
     # ... through a side door, the hand goes down in front of the opening and in level with it,
-    # leaning this far from vertical toward the opening, ``side_inside_lift`` above the release.
-    # Measured on 10–20 microwave chains: 30° ``ik_unreachable:place.enter`` (the cavity is 0.9 m
-    # out) on 6 of 10; 55–75° the forearm swung onto the open door (8–12 of 20 ``step_failed:place``)
+    # leaning this far from vertical toward the opening, ``side_inside_lift`` above the release:
+    # nearer vertical the cavity (0.9 m out) is out of reach, further the forearm swings onto the
+    # open door (docs/TUNING.md, "Experts")
     side_door_pitch_deg: float = 45.0
     side_inside_lift: float = 0.03
     # after opening a side door, the hand goes round its free edge this far beyond it, then this far
@@ -256,7 +256,7 @@ class PickPlacePlanner(IKExpert):
             # from an arm folded near its elbow and wrist limits (a bottom drawer's handle: joints 4
             # and 5 within 0.3 rad of their ranges' ends) the turning sweep has no IK on its first
             # centimetres; straight up to the transit height instead, the hand as it is, then in
-            # joint space to the pick's posture over the item (measured: 2 of 50 bottom-drawer chains)
+            # joint space to the pick's posture over the item (seen on bottom-drawer chains)
             up = np.array([tcp_p[0], tcp_p[1], max(tcp_p[2], cfg.transit_max_z)])
             to_item = lead + self._sweep(tcp_p, up, tcp_rot, tcp_rot, q, name, cfg.transit_tolerance)
         to_item += self._joint_move(to_item[-1], q_can)

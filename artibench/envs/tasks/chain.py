@@ -222,23 +222,22 @@ class ArtiChainHingedEnv(ChainMixin, ArtiOpenHingedEnv):
     #: the hinges a chain can put an item in through: a lid's top opening, a door's front one
     OPENINGS = {"back_top": "top", "bottom": "front", "left": "front", "right": "front"}
     #: an item put in through a door comes to rest this far behind the door's plane (m): the middle
-    #: of an oven's front half (0.14 m in) was beyond the arm's reach on 3 of 6 seeds
+    #: of an oven's front half is beyond the arm's reach on some seeds (docs/TUNING.md, "Chains")
     INSIDE_DOOR = 0.08
     #: ... behind a side door's plane: the microwave's cavity is 0.27 m high at 0.81–1.19 m from the
-    #: base, where a hand holding the item 8 cm in was out of reach on 2 of 20 chains (0.05 m and
-    #: 0.035 m: 0 of 20; the item's centre must be 1.5 cm in, behind the front wall)
+    #: base, where a hand holding the item deeper in leaves the arm's reach; the item's centre must be
+    #: 1.5 cm in, behind the front wall (docs/TUNING.md, "Chains")
     INSIDE_SIDE_DOOR = 0.035
     #: beside an oven, further aside and nearer the base: the open door reaches 0.5 m toward the
-    #: arm. Measured (chain expert): at (0.34, -0.42) the arm reaching down for the item pressed the
-    #: door to its stop (3 of 6 picks failed); at (0.26, -0.56), with the door pressed flat, the
-    #: forearm (panda_link5) still met its edge on 5 of 100 picks; at (0.20, -0.58) on 2 of 100
+    #: arm, and the arm reaching down for an item nearer it presses the door or meets its edge with
+    #: the forearm (docs/TUNING.md, "Chains")
     FRONT_ITEM_XY = (0.20, -0.58)
     #: beside a side door, on its free edge's side (y mirrored for a right hinge): the open door
     #: stands between its hinge side and the opening, so an item on the hinge side is carried round it
     SIDE_ITEM_XY = (0.34, 0.42)
     #: through a side door, the item goes in this far (m) off the opening's middle toward the free
     #: edge: the door, open 60 %, stands 7 cm beside the middle 25 cm in front of a microwave
-    #: (20 microwave chains, before ``SIDE_DOOR_Y`` moved the object aside: 0.12 m 13/20, 0.15 m 11/20)
+    #: (docs/TUNING.md, "Chains")
     SIDE_SHIFT = 0.12
 
     def __init__(self, *args, hinged: dict | None = None, cabinet_x: float = 0.65, **kwargs):
