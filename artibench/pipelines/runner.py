@@ -34,7 +34,7 @@ import shutil
 import sys
 import time
 from collections.abc import Callable
-from dataclasses import dataclass, field, fields
+from dataclasses import dataclass, field, fields, replace
 from datetime import UTC, datetime
 from pathlib import Path
 
@@ -147,8 +147,11 @@ def run_train(ctx: StageContext) -> StageResult:
         resume = False
     if run_dir.exists() and not resume:
         shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to continue from
-    s = train(train_config_of({**ctx.exp.policies[name], "dataset": ctx.done["generate"].ref, "run_id": run_id,
-                               "resume": resume, "home": ctx.root.path, "progress": ctx.progress}))
+    cfg = train_config_of({**ctx.exp.policies[name], "dataset": ctx.done["generate"].ref, "run_id": run_id,
+                           "resume": resume, "home": ctx.root.path, "progress": ctx.progress})
+    # the run id carries the stage's key, so a resumed run was started from these very settings: it
+    # continues with its stored model, which a preset changed since cannot disturb
+    s = train(replace(cfg, policy=None) if resume else cfg)
     return StageResult(run_id, _sha_tree(s.checkpoint),
                        {"run_dir": ctx.rel(s.run_dir), "checkpoint": ctx.rel(s.checkpoint),
                         "wandb": ctx.rel(s.wandb_dir) if s.wandb_dir else None},

@@ -153,7 +153,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
 
     home = Path(cfg.home) if cfg.home is not None else default_home()
     root = DataRoot(home)
-    run_id = cfg.run_id or f"train-{cfg.policy.policy_name}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
+    run_id = cfg.run_id or f"train-{cfg.new_model_config().policy_name}-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}"
     run_dir = root.runs_dir / run_id
     ckpt_root = run_dir / "checkpoints"
     if cfg.resume:
@@ -166,7 +166,7 @@ def train(cfg: TrainConfig) -> TrainSummary:
         model_cfg, use_ema = cfg.resumed_model_config(stored, stored_path), cfg.resumed_ema(stored, stored_path)
         oversample = cfg.resumed_oversample(stored, stored_path)
     else:
-        model_cfg, use_ema, oversample = cfg.policy, cfg.ema is not False, tuple(cfg.oversample)
+        model_cfg, use_ema, oversample = cfg.new_model_config(), cfg.ema is not False, tuple(cfg.oversample)
     dataset_dir = root.dataset_path(cfg.dataset)
     data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
     t_cache = time.time()

@@ -9,6 +9,7 @@ override it (``train_config_of``).
 
 from __future__ import annotations
 
+import typing
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Annotated, Literal, get_type_hints
@@ -28,18 +29,24 @@ from artibench.models.artidiffusion.configuration import (
 from artibench.pipelines.sampling import parse_oversample
 from artibench.pipelines.tracked_run import check_wandb_mode
 
+#: the policy of a new run when none is named
+DEFAULT_CHOICE = "artidiffusion"
 #: one subcommand per policy and preset size (``configuration.CHOICES``): ``artidiffusion``, ``dp``,
-#: ``artidiffusion-tiny``, ``dp-tiny``; the model's flags follow it
-PolicyChoice = tyro.extras.subcommand_type_from_defaults(CHOICES, CHOICE_DESCRIPTIONS, prefix_names=False)
+#: ``artidiffusion-tiny``, ``dp-tiny``, the model's flags after it; or none (``auto``, None): the
+#: default policy for a new run, the run's own model on resume
+PolicyChoice = typing.Union[tuple(  # noqa: UP007 -- built at run time
+    Annotated[ArtiDiffusionConfig, tyro.conf.subcommand(name, default=cfg, description=CHOICE_DESCRIPTIONS[name])]
+    for name, cfg in CHOICES.items()) + (Annotated[None, tyro.conf.subcommand(
+        "auto", description=f"{DEFAULT_CHOICE} for a new run; the run's own model with --resume")],)]
 
 
 @dataclass
 class TrainConfig:
-    """Train a policy on a stored ArtiBench dataset. The policy is the subcommand (artidiffusion, the
-    default; dp, the baseline without affordance conditioning; -tiny for the test-sized model), and its
-    model settings are its flags."""
+    """Train a policy on a stored ArtiBench dataset. The policy is the subcommand (artidiffusion; dp,
+    the baseline without affordance conditioning; -tiny for the test-sized model), and its model
+    settings are its flags. Without one: artidiffusion, or with --resume the run's own model."""
 
-    policy: Annotated[PolicyChoice, tyro.conf.arg(name="")] = CHOICES["artidiffusion"]
+    policy: Annotated[PolicyChoice, tyro.conf.arg(name="")] = None
     dataset: str = "quickstart/open_drawer"  # dataset name in the data root (<suite>/<split>)
     # optimisation steps in all (a resumed run continues to this number); the default trains ArtiBench-S's
     # training split in well under an hour here from the sample cache (docs/BENCHMARKS.md, "The policy")
@@ -70,8 +77,8 @@ class TrainConfig:
 
     def __post_init__(self) -> None:
         validate_name(self.dataset)
-        if not isinstance(self.policy, ArtiDiffusionConfig):
-            raise ValueError(f"TrainConfig.policy must be a model config (configuration.CHOICES), got "
+        if self.policy is not None and not isinstance(self.policy, ArtiDiffusionConfig):
+            raise ValueError(f"TrainConfig.policy must be a model config (configuration.CHOICES) or None, got "
                              f"{self.policy!r}")
         for name in ("steps", "batch_size", "save_every", "log_every"):
             if getattr(self, name) < 1:
@@ -107,23 +114,25 @@ class TrainConfig:
                              f"--ema (stored in {path})")
         return was
 
+    def new_model_config(self) -> ArtiDiffusionConfig:
+        """The model a new run trains: the policy given, else the default one."""
+        return self.policy if self.policy is not None else CHOICES[DEFAULT_CHOICE]
+
     def resumed_model_config(self, stored: dict, path: Path) -> ArtiDiffusionConfig:
         """The model config a resume continues with: the stored run's, read from ``path``.
 
-        The stored config wins, so a run resumes after a preset's defaults change. The policy given must
-        be the stored one, either exactly or as one of the unchanged subcommands of the same policy (no
-        model flag given); any other difference is refused, naming the fields. Fields missing from the
-        stored config (runs stored before they existed) take their defaults.
+        Without a policy (None) the stored config is taken whole, so a run resumes after a preset's
+        defaults change; a policy given must be the stored config exactly, and any difference is refused,
+        naming each field. Fields missing from the stored config (runs stored before they existed) take
+        their defaults.
         """
         model = ArtiDiffusionConfig.from_dict(stored["model"])
-        if self.policy == model:
-            return model
-        if self.policy.policy_name == model.policy_name and self.policy in CHOICES.values():
+        if self.policy is None or self.policy == model:
             return model
         asked = ", ".join(f"{f.name}={getattr(self.policy, f.name)!r} (stored {getattr(model, f.name)!r})"
                           for f in fields(model) if getattr(self.policy, f.name) != getattr(model, f.name))
         raise ValueError(f"run {self.run_id!r} was trained with another model config: {asked}; resume it "
-                         f"without model flags (stored in {path})")
+                         f"without a policy subcommand to continue with the stored one (stored in {path})")
 
 
 @dataclass(frozen=True)

@@ -147,7 +147,7 @@ def test_a_run_stored_before_a_model_field_existed_resumes(home):
         state.pop("ema")
         torch.save(state, step_dir / "train_state.pt")
     longer = ["--steps", "9", *common[2:]]
-    refused = subprocess.run(_cli(home, *longer, "--resume", "--contact-frame", "True"), capture_output=True, text=True)
+    refused = subprocess.run(_cli(home, *longer, "--resume", "--contact-frame"), capture_output=True, text=True)
     assert refused.returncode != 0 and "another model config: contact_frame=True (stored False)" in refused.stderr
     refused = subprocess.run(_cli(home, *longer, "--resume", "--ema", "True"), capture_output=True, text=True)
     assert refused.returncode != 0 and "trained with ema=False" in refused.stderr
@@ -169,7 +169,9 @@ def test_a_resume_continues_with_the_stored_model_config(home):
         train(TrainConfig(steps=4, policy=replace(tiny, n_points=32), resume=True, **common))
     with pytest.raises(ValueError, match=r"use_affordance=False \(stored True\)"):  # another policy
         train(TrainConfig(steps=4, policy=CHOICES["dp-tiny"], resume=True, **common))
-    resumed = train(TrainConfig(steps=4, policy=tiny, resume=True, **common))  # the preset says 128; the run 64
+    with pytest.raises(ValueError, match=r"n_points=128 \(stored 64\)"):  # the preset's values, named
+        train(TrainConfig(steps=4, policy=tiny, resume=True, **common))
+    resumed = train(TrainConfig(steps=4, resume=True, **common))  # no policy: the run's own, 64 points
     assert resumed.steps == 4 and resumed.start_step == 2
     assert json.loads((resumed.checkpoint / "config.json").read_text())["model"]["n_points"] == 64
 
