@@ -18,6 +18,7 @@ if "ARTIBENCH_CACHE" not in os.environ:
     os.environ["ARTIBENCH_CACHE"] = tempfile.mkdtemp(prefix="artibench-test-cache-")
     atexit.register(shutil.rmtree, os.environ["ARTIBENCH_CACHE"], True)  # ours: gone with the session
 
+from artibench.agent.registry import PolicyAgentConfig
 from artibench.models.artidiffusion.configuration import CHOICES
 from artibench.pipelines.generate import GenerateConfig, GenerateSummary, generate  # noqa: E402
 
@@ -73,7 +74,7 @@ def rolled_out(trained):
     a known failure (``predicate_false_at_end`` at frame 7). Returns (home, summary)."""
     from artibench.pipelines.rollout import RolloutConfig, rollout
 
-    s = rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=0, max_steps=8, run_id="ro",
+    s = rollout(RolloutConfig(PolicyAgentConfig(trained), episodes=1, seed_start=0, max_steps=8, run_id="ro",
                               progress=False))
     return trained.parent.parent, s
 

@@ -42,7 +42,7 @@ class PolicyAgentConfig:
     """A trained checkpoint alone: an affordance-conditioned one (artidiffusion) is given the expert's
     affordance, a dp checkpoint none; it plans no chain."""
 
-    checkpoint: Path  # a run or checkpoint directory
+    checkpoint: Path  # a run or checkpoint directory, or hf:<org>/<name>[@revision] (a model repo on the Hub)
     affordance: str = "oracle"  # where its affordance comes from (agent.controllers.AFFORDANCE_SOURCES)
     # the executed arm targets are q + lead_gain · (target − q) from the frame's joints q (1: as predicted)
     lead_gain: float = DEFAULT_LEAD_GAIN

@@ -26,11 +26,14 @@ import json
 from dataclasses import asdict, dataclass, field, fields, replace
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import Annotated
 
 import numpy as np
+import tyro
 from tqdm.auto import tqdm
 
-from artibench.agent.controllers import AFFORDANCE_SOURCES, DEFAULT_LEAD_GAIN, PolicyController, check_lead_gain
+from artibench.agent.controllers import AFFORDANCE_SOURCES, PolicyController
+from artibench.agent.registry import PolicyAgentConfig
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.episode import episode_uid
 from artibench.datasets.root import DataRoot, default_home, validate_name
@@ -63,16 +66,14 @@ EPISODE_FIELDS = ("task", "checkpoint", "affordance", "sampler", "num_steps", "m
 class RolloutConfig:
     """Roll a trained policy out closed-loop on held-out seeds of a task."""
 
-    checkpoint: Path  # a checkpoint directory, or a run directory (its last checkpoint)
+    # the policy and how it acts: the settings of ``eval policy`` (checkpoint, affordance, lead gain)
+    policy: Annotated[PolicyAgentConfig, tyro.conf.arg(name="")]
     task: str = "open_drawer"  # task id (see `artibench.datasets.tasks`)
     episodes: int = 5
     seed_start: int = HELD_OUT_SEED  # held out: generation uses seeds from 0
     max_steps: int = 200  # frames before an episode counts as failed (demos take ~110)
-    affordance: str = "oracle"  # where an artidiffusion policy's affordance comes from
-    sampler: str = "ddim"
+    sampler: str = "ddim"  # ddim (the checkpoint's inference steps) | ddpm (every training step)
     num_steps: int | None = None  # denoising steps (default: the checkpoint's num_inference_steps)
-    # executed arm targets are q + lead_gain · (target − q) from the frame's joints (1: as predicted)
-    lead_gain: float = DEFAULT_LEAD_GAIN
     run_id: str | None = None  # default: rollout-<train run>-<UTC time>; the dataset is rollouts/<run_id>
     resume: bool = False  # add the missing seeds to an existing rollout run (its settings; others are refused)
     home: Path | None = None  # data root; default: the one holding the checkpoint, else $ARTIBENCH_HOME
@@ -91,13 +92,15 @@ class RolloutConfig:
             raise ValueError("RolloutConfig.resume needs the run_id of the rollout run to continue")
         if self.run_id is not None:
             validate_name(f"rollouts/{self.run_id.lower()}")
-        self.lead_gain = check_lead_gain(self.lead_gain, "RolloutConfig.lead_gain")
         check_render_backend(self.render_backend, "RolloutConfig.render_backend")
         if self.pictures not in PICTURE_MODES:
             raise ValueError(f"RolloutConfig.pictures={self.pictures!r} is not one of {' | '.join(PICTURE_MODES)}")
-        if self.affordance not in AFFORDANCE_SOURCES:
-            raise ValueError(f"RolloutConfig.affordance={self.affordance!r} is not one of {sorted(AFFORDANCE_SOURCES)}")
         get_task(self.task)  # KeyError naming the task
+
+    def flat(self) -> dict:
+        """The settings as one flat JSON-able dict, the policy's among them: how a run stores them."""
+        doc = json.loads(json.dumps(asdict(self), default=str))
+        return {**{k: v for k, v in doc.items() if k != "policy"}, **doc["policy"]}
 
 
 @dataclass
@@ -159,8 +162,8 @@ def require_same_settings(cfg: RolloutConfig, root: DataRoot, run_id: str, ckpt:
         return
     if stored.get("num_steps") is None:  # it ran with its checkpoint's steps; a changed checkpoint is named anyway
         stored["num_steps"] = num_steps
-    now = {**json.loads(json.dumps(asdict(cfg), default=str)), "checkpoint": str(ckpt), "num_steps": num_steps}
-    defaults = {f.name: f.default for f in fields(RolloutConfig)}
+    now = {**cfg.flat(), "checkpoint": str(ckpt), "num_steps": num_steps}
+    defaults = {f.name: f.default for f in (*fields(RolloutConfig), *fields(PolicyAgentConfig))}
     diff = settings_diff(stored, now, EPISODE_FIELDS, defaults)
     if diff:
         raise ValueError(f"--resume {run_id}: the rollout run was made with other settings, its episodes would not "
@@ -169,7 +172,7 @@ def require_same_settings(cfg: RolloutConfig, root: DataRoot, run_id: str, ckpt:
 
 def rollout(cfg: RolloutConfig) -> RolloutSummary:
     """Run ``cfg.episodes`` closed-loop episodes, store each one, and write one result line per episode."""
-    ckpt = resolve_checkpoint(cfg.checkpoint)
+    ckpt = resolve_checkpoint(cfg.policy.checkpoint)
     doc = read_checkpoint_config(ckpt)
     home = _home_of(ckpt, cfg)
     root = DataRoot(home)
@@ -186,14 +189,15 @@ def rollout(cfg: RolloutConfig) -> RolloutSummary:
     policy = load_policy(ckpt)
     if cfg.resume:
         require_same_settings(cfg, root, run_id, ckpt, policy.denoising_steps(cfg.sampler, cfg.num_steps))
-    source = AFFORDANCE_SOURCES[cfg.affordance](spec) if policy.config.use_affordance else None
+    source = AFFORDANCE_SOURCES[cfg.policy.affordance](spec) if policy.config.use_affordance else None
     name = policy.config.policy_name
     controller = PolicyController(policy, source, recorder, cfg.max_steps, cfg.sampler, cfg.num_steps, name,
-                                  lead_gain=cfg.lead_gain)
+                                  lead_gain=cfg.policy.lead_gain)
     seeds = range(cfg.seed_start, cfg.seed_start + cfg.episodes)
-    meta = {"checkpoint": str(ckpt), "affordance": cfg.affordance, "sampler": cfg.sampler, "lead_gain": cfg.lead_gain}
+    meta = {"checkpoint": str(ckpt), "affordance": cfg.policy.affordance, "sampler": cfg.sampler,
+            "lead_gain": cfg.policy.lead_gain}
     rows = []
-    config = {**asdict(cfg), **meta, "train_run": train_run}
+    config = {**cfg.flat(), **meta, "train_run": train_run}
     with store, tracked_run(root, run_id, "rollout", config, str(store.link.relative_to(home))) as run:
         known = store.known_uids()
         env = make_env(spec, render_backend=cfg.render_backend)

@@ -1,10 +1,13 @@
 """The policy controller gives a multi-frame policy the consecutive frames its training windows held."""
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import torch
 
 from artibench.agent.controllers import PolicyController, check_lead_gain, default_lead_gain
+from artibench.agent.registry import PolicyAgentConfig
 from artibench.datasets import features as F
 from artibench.datasets.tasks import get_task
 from artibench.envs.factory import make_env
@@ -87,7 +90,7 @@ def test_every_config_refuses_a_gain_outside_the_range_and_names_its_field():
             check_lead_gain(bad, "Some.gain")
     with pytest.raises(ValueError, match=r"ArtiBrainConfig.lead_gain must be in"):
         ArtiBrainConfig(lead_gain=0.0)
-    with pytest.raises(ValueError, match=r"RolloutConfig.lead_gain must be in"):
-        RolloutConfig(checkpoint="c", lead_gain=5.0)
+    with pytest.raises(ValueError, match=r"PolicyAgentConfig.lead_gain must be in"):  # rollout's as eval's
+        RolloutConfig(PolicyAgentConfig(Path("c"), lead_gain=5.0))
     assert default_lead_gain("policy") == 1.2 and default_lead_gain("artibrain") == 1.0
     assert ArtiBrainConfig().lead_gain == 1.0

@@ -3,12 +3,14 @@
 import json
 import shutil
 from dataclasses import replace
+from pathlib import Path
 
 import numpy as np
 import pytest
 from lerobot.datasets.lerobot_dataset import LeRobotDataset
 
 from artibench.agent.controllers import oracle_affordance
+from artibench.agent.registry import PolicyAgentConfig
 from artibench.datasets import features as F
 from artibench.datasets.lerobot_io import load_dataset
 from artibench.datasets.root import DataRoot
@@ -24,7 +26,7 @@ from tests.conftest import tree_digest
 
 
 def test_rollout_runs_the_policy_closed_loop(trained):
-    s = rollout(RolloutConfig(checkpoint=trained, episodes=1, max_steps=8, progress=False))
+    s = rollout(RolloutConfig(PolicyAgentConfig(trained), episodes=1, max_steps=8, progress=False))
     (row,) = s.episodes
     assert row["seed"] == 100_000 and row["frames"] == 8  # 8 actions: two chunks of n_action_steps = 4
     assert row["success"] is False and row["failure_reason"] == "predicate_false_at_end"
@@ -43,7 +45,7 @@ def test_a_policy_in_another_action_space_stores_it_and_acts_through_joint_targe
     doc = read_checkpoint_config(run)
     assert doc["model"]["action_space"] == space and len(doc["normalization"]["action_min"]) == width
     # the targets as converted (lead gain 1): the controller's lead may push a target past a limit
-    s = rollout(RolloutConfig(checkpoint=run, episodes=1, max_steps=8, progress=False, lead_gain=1.0))
+    s = rollout(RolloutConfig(PolicyAgentConfig(run, lead_gain=1.0), episodes=1, max_steps=8, progress=False))
     (row,) = s.episodes
     assert row["frames"] == 8
     actions = np.stack([f[F.ACTION].numpy() for f in load_dataset(s.dataset_path, "artibench/x")])
@@ -70,10 +72,11 @@ def test_an_existing_rollout_run_is_refused_and_resume_repeats_nothing(rolled_ou
     home, _ = rolled_out
     before = tree_digest(home / "datasets")
     with pytest.raises(DatasetExistsError, match="rollout run 'ro' already exists"):
-        rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=0, max_steps=8, run_id="ro", progress=False))
-    assert tree_digest(home / "datasets") == before
-    s = rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=0, max_steps=8, run_id="ro", resume=True,
+        rollout(RolloutConfig(PolicyAgentConfig(trained), episodes=1, seed_start=0, max_steps=8, run_id="ro",
                               progress=False))
+    assert tree_digest(home / "datasets") == before
+    s = rollout(RolloutConfig(PolicyAgentConfig(trained), episodes=1, seed_start=0, max_steps=8, run_id="ro",
+                              resume=True, progress=False))
     assert [e["seed"] for e in s.episodes] == [0]
     assert tree_digest(home / "datasets") == before  # nothing re-run, nothing rewritten
 
@@ -84,8 +87,8 @@ def test_a_resume_with_other_settings_is_refused_by_name_before_anything_is_writ
     home, _ = rolled_out
     before = tree_digest(home)
     with pytest.raises(ValueError, match="other settings") as err:
-        rollout(RolloutConfig(checkpoint=trained, episodes=1, seed_start=1, max_steps=9, run_id="ro", resume=True,
-                              sampler="ddpm", lead_gain=1.0, progress=False))
+        rollout(RolloutConfig(PolicyAgentConfig(trained, lead_gain=1.0), episodes=1, seed_start=1, max_steps=9,
+                              run_id="ro", resume=True, sampler="ddpm", progress=False))
     for named in ("sampler (stored 'ddim', now 'ddpm')", "max_steps (stored 8, now 9)", "lead_gain", "new --run-id"):
         assert named in str(err.value)
     assert "affordance" not in str(err.value)  # the same value is not named
@@ -98,8 +101,8 @@ def test_a_resume_that_adds_seeds_counts_the_whole_run(trained, tmp_path):
     home = tmp_path / "home"
     shutil.copytree(trained.parent.parent, home, symlinks=True)
     run = home / "runs" / trained.name
-    rollout(RolloutConfig(checkpoint=run, episodes=1, seed_start=0, max_steps=4, run_id="grow", progress=False))
-    s = rollout(RolloutConfig(checkpoint=run, episodes=1, seed_start=1, max_steps=4, run_id="grow", resume=True,
+    rollout(RolloutConfig(PolicyAgentConfig(run), episodes=1, seed_start=0, max_steps=4, run_id="grow", progress=False))
+    s = rollout(RolloutConfig(PolicyAgentConfig(run), episodes=1, seed_start=1, max_steps=4, run_id="grow", resume=True,
                               progress=False))
     assert [e["seed"] for e in s.episodes] == [1]
     with DataRoot(home).catalog(read_only=True) as c:
@@ -124,12 +127,12 @@ def test_oracle_affordance_is_the_experts_plan_for_the_scene():
 
 def test_bad_rollout_config_is_named():
     with pytest.raises(ValueError, match="affordance='memory' is not one of"):
-        RolloutConfig(checkpoint=".", affordance="memory")
+        RolloutConfig(PolicyAgentConfig(Path("."), affordance="memory"))
     with pytest.raises(ValueError, match="unknown task .nope."):
-        RolloutConfig(checkpoint=".", task="nope")
+        RolloutConfig(PolicyAgentConfig(Path(".")), task="nope")
     with pytest.raises(ValueError, match="resume needs the run_id"):
-        RolloutConfig(checkpoint=".", resume=True)
+        RolloutConfig(PolicyAgentConfig(Path(".")), resume=True)
     with pytest.raises(ValueError, match="RolloutConfig.render_backend 'opengl' is not one of"):
-        RolloutConfig(checkpoint=".", render_backend="opengl")
+        RolloutConfig(PolicyAgentConfig(Path(".")), render_backend="opengl")
     with pytest.raises(ValueError, match="invalid dataset name"):
-        RolloutConfig(checkpoint=".", run_id="has space")
+        RolloutConfig(PolicyAgentConfig(Path(".")), run_id="has space")
