@@ -19,11 +19,12 @@ from dataclasses import dataclass, field
 from artibench.agent.lexicon import Lexicon
 
 #: words after "to" that make it a preposition ("to the drawer"), not the start of a purpose
-_NOT_A_VERB = frozenset("the a an it its this that them my your their our his her one where".split())
+_NOT_A_VERB = frozenset("the a an it its this that them my your their our his her one where last".split())
 _PRONOUN = re.compile(r" (?:it|them|that one|this one|the same one|the same|that part|this part) ")
 _OTHER = re.compile(r" (?:the )?other(?: one)? ")
 _ONE = re.compile(r" (?:the )?(?P<mod>[a-z]+) one ")
 _STILL = r"(?:still |currently |now |already |right now |at the moment )?"
+_RELATIVE = re.compile(r"^ (?:which|that|who) (?:be|is|are) ")
 _LEAVE = re.compile(r"^ (?:just )?leave .* (?:alone|be|as it be|as be|where it be|as it stand|untouched) $")
 
 
@@ -89,8 +90,14 @@ class ClauseReader:
             pieces.append((kind, text[pos:m.start()]))
             kind, pos = self._kind[m.group(1)], m.end()
         pieces.append((kind, text[pos:]))
+        merged: list[tuple[str, str]] = []
+        for kind, piece in pieces:  # ", which is closed" describes the clause before; it is not one of its own
+            if merged and kind == "seq" and _RELATIVE.match(piece):
+                merged[-1] = (merged[-1][0], f"{merged[-1][1]} {piece}")
+            else:
+                merged.append((kind, piece))
         ordered: list[Clause] = []
-        for kind, piece in pieces:
+        for kind, piece in merged:
             body = " ".join(piece.split())
             if body.startswith("first "):  # "first open the drawer, then …" (ordinals say "the first")
                 body = body[len("first "):]

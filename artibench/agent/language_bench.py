@@ -143,9 +143,11 @@ def score(reasoner, suite: Suite, rows: list[Row]) -> Scores:
     times = []
     for row in rows:
         scene = scene_from_variation(suite, suite.variations[row.variation])
+        state = None if row.state is None else {  # the parts a row does not name are shut, as the agent reports
+            o.id: {p: row.state.get(o.id, {}).get(p, 0.0) for p in o.parts} for o in scene if not o.is_item}
         t0 = time.perf_counter()
         try:
-            got, shown = plan_key(reasoner.plan(row.instruction, scene, row.state)), None
+            got, shown = plan_key(reasoner.plan(row.instruction, scene, state)), None
         except Ungroundable as exc:
             got, shown = None, f"refused: {exc.reason}"
         times.append((time.perf_counter() - t0) * 1000)

@@ -18,6 +18,7 @@ from pathlib import Path
 import simplemma
 import yaml
 from rapidfuzz import fuzz, process
+from rapidfuzz.distance import OSA as Transpositions
 
 LEXICON = Path(__file__).with_name("lexicon.yaml")
 
@@ -120,8 +121,14 @@ def correct_spelling(words: list[str], known: frozenset[str]) -> list[str]:
     choices = sorted(known)
     out = []
     for w in words:
-        if w in known or w in _FUNCTION or len(w) < SPELLING_MIN_LEN or not w.isalpha():
+        if w in known or w in _FUNCTION or not w.isalpha():
             out.append(w)
+            continue
+        if len(w) < SPELLING_MIN_LEN:  # too short to score: only two neighbouring letters swapped, if one fits
+            letters = sorted(w)
+            swaps = {k for k in known if len(k) == len(w) and sorted(k) == letters
+                     and Transpositions.distance(w, k) == 1}
+            out.append(swaps.pop() if len(swaps) == 1 else w)
             continue
         best = process.extract(w, choices, scorer=fuzz.ratio, limit=2)
         clear = best and best[0][1] >= SPELLING_SCORE and (len(best) < 2 or best[0][1] - best[1][1] >= SPELLING_MARGIN)

@@ -53,7 +53,7 @@ verbs:
   pull: [pull, out, 'off', draw, flip, yank, tug]
   push: [push, in, fold, press, nudge]
   up: [up, lift, raise, flip up, tip up, lift up, raise up, prop up, put up, pop up, pull up, push up]
-  down: [down, lower, put down, flip down, fold down, tip down, bring down, drop down, let down, pull down, push down]
+  down: [down, lower, drop, put down, flip down, fold down, tip down, bring down, drop down, let down, pull down, push down]
   # carrying an item into a receptacle (the part it goes through is opened first)
   put: [put, place, store, throw, dispose, drop, stow, pop, stick, toss, chuck, keep, move, transfer, insert,
         load, deposit, tuck, slip, set, hide, pack, file, discard, get rid, throw away, put away]
@@ -76,10 +76,11 @@ purposes: [to, so that, so, in order to, so as to]
 # words that join clauses in order, and those that put the clause after them first
 sequence: [then, and then, after that, afterwards, afterward, later, finally, and, also, before, but,
            once done, and also, then also, followed by, and after that, once that is done, when done]
-reversed: [after]
+reversed: [after, once]
 
 # words that carry nothing for the plan
-fillers: [please, kindly, could you, can you, would you, will you, i want you to, i need you to,
+fillers: [please, kindly, be so kind as to, be kind enough to, be so good as to, could you, can you, would you,
+          will you, i want you to, i need you to,
           i would like you to, i d like you to, go ahead and, try to, just, now, carefully, gently, quickly,
           slowly, for me, again, all the way, fully, completely, robot, hey, ok, okay, thanks, thank you]
 

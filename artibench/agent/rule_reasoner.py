@@ -39,7 +39,7 @@ _NOT_EXPRESSIBLE = (
     (re.compile(r" (?:if|unless|whether|in case|otherwise|until|while) "), "conditions are not understood"),
     (re.compile(r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar) "),
      "left and right are not understood for parts"),
-    (re.compile(r" (?:below|above|under|beneath|underneath|over|beside|next to|near) "),
+    (re.compile(r" (?:below|above|under|beneath|underneath|over|beside|next to(?! last)|near) "),
      "a part's place relative to another is not understood"),
 )
 
@@ -156,7 +156,10 @@ class RuleReasoner:
         return found
 
     def _purpose(self, instruction: str, c: Clause) -> None:
-        if c.purpose and self._kinds(f" {c.purpose} ") & {"open", "close", "put"}:
+        asked = self._kinds(f" {c.purpose} ") if c.purpose else set()
+        if asked and asked <= {"put", "put_for", "dispose"} and self._kinds(c.text) & {"put", "put_for", "dispose"}:
+            return  # it restates the carrying the clause asks for ("throw the can in the bin to get rid of it")
+        if asked & {"open", "close", "put"}:
             raise Ungroundable(instruction, f"a purpose that asks for another motion is not understood "
                                             f"({c.purpose!r}); say each motion, in order")
 
@@ -206,6 +209,9 @@ class RuleReasoner:
             bins = [o for o in containers if o.category in _DISPOSAL]
             if len(bins) == 1:
                 return bins[0], self._only_part(instruction, bins[0])
+        if not named and not c.pronoun and last is not None:  # "open the microwave, then put the bread inside"
+            named, c = [last[0]], Clause(c.text, state=c.state, ordinal=c.ordinal, unanchored=c.unanchored,
+                                         pronoun=True, other=c.other)
         if not named and not c.pronoun:
             where = ", ".join(o.id for o in containers) or "nothing"
             raise Ungroundable(instruction, f"where to put the {item.id}? (the scene has {where})")

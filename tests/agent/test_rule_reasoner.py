@@ -149,5 +149,28 @@ def test_synonyms_come_from_the_lexicon_and_misspellings_only_when_clear():
     assert steps(REASONER.plan("close the frige", fridge)) == [("close", "door")]
     assert [s.target for s in REASONER.plan("Put the spanner in the toolbox", toolbox).steps] == [
         "toolbox", "wrench", "toolbox"]
+    # four letters are too short to score: two neighbouring letters swapped are put back, nothing else
+    assert steps(REASONER.plan("opne the fridge", fridge)) == [("open", "door")]
     with pytest.raises(Ungroundable, match="no known verb"):
-        REASONER.plan("opne the fridge", fridge)  # four letters: too short to correct safely
+        REASONER.plan("opan the fridge", fridge)
+
+
+@pytest.mark.parametrize("variation, instruction, state, want", [
+    ("close_toilet/toilet/seat", "drop the toilet seat", None, [("close", "seat")]),  # a verb of carrying, no item
+    ("open_drawer/drawer/top", "open the next-to-last drawer", None, [("open", "middle")]),
+    ("open_drawer/drawer/top", "shut the top drawer once you have opened the bottom one", None,
+     [("open", "bottom"), ("close", "top")]),
+    ("microwave_heat_food/microwave/bread", "open the microwave door, then put the bread inside and shut the door",
+     None, [("open", "door"), ("pick", None), ("place", "door"), ("close", "door")]),
+    ("bin_dispose_trash/bin/can", "throw the can in the bin to get rid of it", None,
+     [("open", "lid"), ("pick", None), ("place", "lid")]),
+    ("open_drawer/drawer/bottom", "open the bottom drawer, which is closed",
+     {"drawer": {"top": 0.6, "middle": 0.0, "bottom": 0.0}}, [("open", "bottom")]),
+    ("close_fridge/fridge/door", "could you be so kind as to shut the fridge", None, [("close", "door")]),
+])
+def test_what_the_dev_part_taught(variation, instruction, state, want):
+    """A relative clause after a comma, "once", a receptacle named in the clause before, a purpose that
+    restates the carrying, a politeness phrase, "next-to-last" and "drop" for a part."""
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    assert [(s.primitive, s.part if s.primitive != "pick" else None)
+            for s in REASONER.plan(instruction, scene, state).steps] == want
