@@ -65,9 +65,13 @@ class RuleReasoner:
 
     name = "rules"
 
-    def __init__(self, modifiers: frozenset[str] = frozenset(), lexicon: Lexicon | None = None):
+    def __init__(self, modifiers: frozenset[str] = frozenset(), lexicon: Lexicon | None = None,
+                 nouns: frozenset[str] = frozenset()):
         self.lex = lexicon or load_lexicon()
         self.modifiers = frozenset(self.lex.phrase(m) for m in modifiers)
+        # what the suite calls its objects and items: one the scene does not hold is never grounded to another
+        self.nouns = frozenset(self.lex.phrase(n) for n in nouns) | frozenset(
+            p for group in (*self.lex.categories.values(), *self.lex.items.values()) for p in group)
         self.reader = ClauseReader(self.lex)
         by_phrase: dict[str, set[str]] = {}
         for kind, phrases in self.lex.verbs.items():
@@ -82,7 +86,9 @@ class RuleReasoner:
 
     @classmethod
     def for_suite(cls, suite: Suite) -> RuleReasoner:
-        return cls(frozenset(w for inst in suite.instances.values() for w in inst.words))
+        nouns = {n for cat in suite.categories.values() for n in cat.nouns} | {
+            iid.replace("_", " ") for iid, inst in suite.instances.items() if not inst.parts}
+        return cls(frozenset(w for inst in suite.instances.values() for w in inst.words), nouns=frozenset(nouns))
 
     # ------------------------------------------------------------------ the plan
     def plan(self, instruction: str, scene: list[SceneObject],
@@ -120,6 +126,7 @@ class RuleReasoner:
             item = self._item(c.text, items, containers)
             if item is not None and kinds & {"put", "put_for", "dispose"}:
                 obj, part = self._receptacle(instruction, c, item, containers, last, excluded, state, kinds)
+                self._not_in_scene(instruction, c.text, scene)
                 if not steps or steps[-1] != ("open", obj.id, part, None):
                     steps.append(("open", obj.id, part, None))
                 steps += [("pick", item.id, None, None), ("place", obj.id, part, item.id)]
@@ -132,6 +139,7 @@ class RuleReasoner:
                 raise Ungroundable(instruction, f"it asks to move an item that is not in the scene (items: {names})")
             borrow = positive[i + 1] if i + 1 < len(positive) and self._bare(c) else None
             obj, part = self._ground(instruction, borrow or c, containers, last, excluded, state)
+            self._not_in_scene(instruction, c.text, scene)
             primitive = self._primitive(instruction, kinds, obj) or (verb if verb in ("open", "close") else None)
             if primitive is None:
                 raise Ungroundable(instruction, "no known verb (open, close, shut, pull … out, push … in, lift, "
@@ -154,6 +162,17 @@ class RuleReasoner:
                 found |= kinds
                 text = text.replace(f" {phrase} ", " | ")
         return found
+
+    def _not_in_scene(self, instruction: str, text: str, scene: list[SceneObject]) -> None:
+        """Refuse a clause that grounded but also names an object or item the scene does not hold ("the
+        freezer drawer" beside a fridge with no drawer), once the scene's own nouns and words are taken out."""
+        own = sorted({p for o in scene for g in (o.nouns, o.words, *o.parts.values()) for p in g}, key=len,
+                     reverse=True)
+        for phrase in own:
+            text = text.replace(f" {phrase} ", " | ")
+        if (noun := _mentions(text, tuple(self.nouns))) is not None:
+            have = ", ".join(o.id for o in scene)
+            raise Ungroundable(instruction, f"it names a {noun}, which the scene does not have (it has {have})")
 
     def _purpose(self, instruction: str, c: Clause) -> None:
         asked = self._kinds(f" {c.purpose} ") if c.purpose else set()

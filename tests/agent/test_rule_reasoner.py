@@ -174,3 +174,15 @@ def test_what_the_dev_part_taught(variation, instruction, state, want):
     scene = scene_from_variation(SUITE, SUITE.variations[variation])
     assert [(s.primitive, s.part if s.primitive != "pick" else None)
             for s in REASONER.plan(instruction, scene, state).steps] == want
+
+
+def test_a_thing_the_scene_does_not_hold_is_never_grounded_to_what_it_does():
+    """Beside a fridge (one door) "the fridge drawer" names a drawer the scene does not have: refused,
+    not read as the door."""
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    oven = scene_from_variation(SUITE, SUITE.variations["open_oven/oven3/door"])
+    with pytest.raises(Ungroundable, match="it names a drawer, which the scene does not have"):
+        REASONER.plan("pull out the fridge drawer", fridge)
+    with pytest.raises(Ungroundable, match="it names a microwave"):
+        REASONER.plan("open the microwave door", oven)
+    assert steps(REASONER.plan("close the door of the refrigerator", fridge)) == [("close", "door")]
