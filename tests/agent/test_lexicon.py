@@ -15,8 +15,10 @@ def test_words_are_lemmatised_except_those_kept_and_ordinals_read_as_words():
 
 def test_a_misspelling_is_put_right_only_when_one_known_word_is_clearly_meant():
     known = frozenset({"drawer", "microwave", "close", "open"})
-    assert correct_spelling(["drawr", "mircowave", "kitchen", "opne"], known) == ["drawer", "microwave", "kitchen",
-                                                                                   "opne"]  # opne: too short
+    assert correct_spelling(["drawr", "mircowave", "kitchen"], known) == ["drawer", "microwave", "kitchen"]
+    # under five letters only two neighbouring letters swapped are put back, and only where one word fits
+    assert correct_spelling(["opne", "opan", "clsoe"], known) == ["open", "opan", "close"]
+    assert correct_spelling(["bca"], frozenset({"cba", "bac"})) == ["bca"]
 
 
 @pytest.mark.parametrize("edit, error", [

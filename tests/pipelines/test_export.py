@@ -44,11 +44,11 @@ def test_an_exported_episode_holds_colour_cloud_and_affordance_frame_for_frame(h
     for topic, (schema, _) in topics.items():  # a Foxglove schema everywhere but the three JSON channels
         assert schema.startswith("foxglove.") or topic in JSON_TOPICS, (topic, schema)
     for cam in ("front", "wrist"):
-        schema, images = topics[f"/camera/{cam}/image"]
-        assert schema == "foxglove.CompressedImage" and len(images) == n and images[0].format == "jpeg"
-        first = np.asarray(Image.open(io.BytesIO(images[0].data)))
-        stored = frames[F.OBS_IMAGE_PREFIX + cam][0]
-        assert first.shape == stored.shape and np.abs(first.astype(int) - stored).mean() < 8  # JPEG of that frame
+        schema, video = topics[f"/camera/{cam}/image"]
+        assert schema == "foxglove.CompressedVideo" and len(video) == n and {v.format for v in video} == {"h264"}
+        decoded = _h264(video)
+        stored = np.asarray(frames[F.OBS_IMAGE_PREFIX + cam])
+        assert decoded.shape == stored.shape and np.abs(decoded.astype(int) - stored).mean() < 3  # those frames
         assert len(topics[f"/camera/{cam}/depth"][1]) == n
     schema, clouds = topics["/pointcloud"]
     assert schema == "foxglove.PointCloud" and len(clouds) == n
@@ -69,6 +69,39 @@ def test_an_exported_episode_holds_colour_cloud_and_affordance_frame_for_frame(h
     named |= {t for cfg in layout["configById"].values() for t in cfg.get("topics", {})}
     named |= {cfg["topicToRender"] for cfg in layout["configById"].values() if "topicToRender" in cfg}
     assert named and named <= set(topics), named - set(topics)
+
+
+def _nal_types(data: bytes) -> list[int]:
+    return [data[i + 3] & 0x1F for i in range(len(data) - 3) if data[i:i + 3] == b"\x00\x00\x01"]
+
+
+def _h264(messages) -> np.ndarray:
+    """Foxglove's rules for h264 checked message by message: Annex B, each message exactly one frame
+    (decoded as it arrives, so no B-frames), a keyframe with its SPS first; the frames as RGB."""
+    import av
+
+    assert {5, 7} <= set(_nal_types(messages[0].data))  # IDR slice and SPS
+    codec = av.CodecContext.create("h264", "r")
+    out = []
+    for m in messages:
+        got = codec.decode(av.Packet(m.data))
+        assert len(got) == 1
+        out.append(got[0].to_ndarray(format="rgb24"))
+    keyframes = [i for i, m in enumerate(messages) if 5 in _nal_types(m.data)]
+    assert all(7 in _nal_types(messages[i].data) for i in keyframes) and len(keyframes) > 1
+    return np.stack(out)
+
+
+def test_colour_as_jpeg_images(home, tmp_path):
+    root = DataRoot(home)
+    with root.catalog(read_only=True) as c:
+        record = next(r for r in c.episodes() if r.episode_index is not None)
+    s = export(ExportConfig("mcap", record.uid, out=tmp_path / "j.mcap", colour="jpeg", home=home, progress=False))
+    schema, images = _decode(s.path)["/camera/front/image"]
+    assert schema == "foxglove.CompressedImage" and len(images) == s.frames and images[0].format == "jpeg"
+    first = np.asarray(Image.open(io.BytesIO(images[0].data)))
+    stored = episode_frames(root, record)[F.OBS_IMAGE_PREFIX + "front"][0]
+    assert first.shape == stored.shape and np.abs(first.astype(int) - stored).mean() < 8  # JPEG of that frame
 
 
 def test_bad_exports_are_named_and_write_nothing(home, tmp_path):
