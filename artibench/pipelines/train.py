@@ -35,7 +35,14 @@ from tqdm.auto import tqdm
 
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.root import DataRoot, default_home
-from artibench.models.checkpoint import load_train_state, resolve_checkpoint, save_checkpoint
+from artibench.models.artidiffusion.configuration import ArtiDiffusionConfig
+from artibench.models.checkpoint import (
+    load_policy,
+    load_train_state,
+    read_checkpoint_config,
+    resolve_checkpoint,
+    save_checkpoint,
+)
 from artibench.models.policy_dataset import PolicyDataset, SampleCache
 from artibench.pipelines.sampling import EpochSampler, sample_repeats
 from artibench.pipelines.tracked_run import WandbSpec, tracked_run
@@ -167,6 +174,10 @@ def train(cfg: TrainConfig) -> TrainSummary:
         oversample = cfg.resumed_oversample(stored, stored_path)
     else:
         model_cfg, use_ema, oversample = cfg.new_model_config(), cfg.ema is not False, tuple(cfg.oversample)
+    init = resolve_checkpoint(cfg.init_from) if cfg.init_from else None  # a published policy is downloaded here
+    if init is not None:
+        model_cfg = cfg.initial_model_config(ArtiDiffusionConfig.from_dict(read_checkpoint_config(init)["model"]),
+                                             cfg.init_from)
     dataset_dir = root.dataset_path(cfg.dataset)
     data = PolicyDataset(dataset_dir, home, model_cfg)  # raises before anything is written
     t_cache = time.time()
@@ -175,14 +186,14 @@ def train(cfg: TrainConfig) -> TrainSummary:
                    if cache is not None else f"streamed by {cfg.num_workers or 'no'} DataLoader worker(s)")
     repeats = sample_repeats(data.sample_variations(), oversample) if oversample else None
     torch.manual_seed(cfg.seed)
-    policy = ArtiDiffusionPolicy(model_cfg, data.normalization()).to(cfg.device)
+    # from a checkpoint: its weights and its normalisation, so that the weights keep their meaning
+    policy = (load_policy(init, cfg.device).train() if init is not None
+              else ArtiDiffusionPolicy(model_cfg, data.normalization()).to(cfg.device))
     optimizer = make_optimizer(policy, cfg.lr, cfg.weight_decay)
     lr_sched = get_scheduler("cosine", optimizer, num_warmup_steps=cfg.warmup_steps, num_training_steps=cfg.steps)
     start = 0
     if cfg.resume:
         state = load_train_state(ckpt_root)
-        from artibench.models.checkpoint import load_policy
-
         # with EMA the checkpoint's weights are the average; the raw ones are in the train state
         raw = state["model"] if "model" in state else load_policy(ckpt_root, cfg.device).state_dict()
         policy.load_state_dict(raw)
@@ -193,6 +204,8 @@ def train(cfg: TrainConfig) -> TrainSummary:
     # the model is stored once, as "model"; the training settings name its policy
     train_fields = {**json.loads(json.dumps(asdict(cfg), default=str)), "policy": model_cfg.policy_name, "ema": use_ema,
                     "oversample": list(oversample)}
+    if cfg.resume:  # where its first weights came from stays as the run was started
+        train_fields["init_from"] = stored["train"].get("init_from")
     sampler = EpochSampler(len(data), cfg.seed, start * cfg.batch_size, repeats)
     full_config = {"train": train_fields, "model": json.loads(model_cfg.to_json()),
                    "dataset_dir": str(dataset_dir.resolve()), "episodes": data.num_episodes, "samples": len(data),

@@ -69,6 +69,9 @@ class TrainConfig:
     num_workers: int = 1  # DataLoader worker processes when cache_samples is False (0: in-process)
     run_id: str | None = None  # default: train-<policy>-<UTC time>
     resume: bool = False  # continue run_id from its last checkpoint
+    # start a new run from these weights: a run or checkpoint directory, or hf:<org>/<name>[@revision]; its
+    # model config and normalisation are taken (a policy subcommand must equal them), the optimiser starts anew
+    init_from: str | None = None
     wandb_mode: Literal["offline", "online", "disabled"] | None = None  # default: $WANDB_MODE, else offline
     wandb_project: str = "artibench"
     home: Path | None = None  # data root (default $ARTIBENCH_HOME or ~/.artibench)
@@ -90,6 +93,9 @@ class TrainConfig:
         if self.weight_decay < 0:
             raise ValueError(f"TrainConfig.weight_decay must be >= 0, got {self.weight_decay!r}")
         check_wandb_mode("TrainConfig", self.wandb_mode)
+        if self.resume and self.init_from:
+            raise ValueError("--init-from starts a new run from a checkpoint's weights; --resume continues a run "
+                             "from its own: give one of them")
         if self.resume and not self.run_id:
             raise ValueError("--resume needs --run-id (the run to continue)")
         if self.run_id is not None:
@@ -129,10 +135,19 @@ class TrainConfig:
         model = ArtiDiffusionConfig.from_dict(stored["model"])
         if self.policy is None or self.policy == model:
             return model
-        asked = ", ".join(f"{f.name}={getattr(self.policy, f.name)!r} (stored {getattr(model, f.name)!r})"
-                          for f in fields(model) if getattr(self.policy, f.name) != getattr(model, f.name))
-        raise ValueError(f"run {self.run_id!r} was trained with another model config: {asked}; resume it "
-                         f"without a policy subcommand to continue with the stored one (stored in {path})")
+        raise ValueError(f"run {self.run_id!r} was trained with another model config: {self._differences(model)}; "
+                         f"resume it without a policy subcommand to continue with the stored one (stored in {path})")
+
+    def initial_model_config(self, model: ArtiDiffusionConfig, where: str) -> ArtiDiffusionConfig:
+        """The model an ``init_from`` run trains: the checkpoint's (``where``), which a policy given must equal."""
+        if self.policy is None or self.policy == model:
+            return model
+        raise ValueError(f"--init-from {where} holds another model config: {self._differences(model)}; give no "
+                         f"policy subcommand to train the checkpoint's")
+
+    def _differences(self, model: ArtiDiffusionConfig) -> str:
+        return ", ".join(f"{f.name}={getattr(self.policy, f.name)!r} (stored {getattr(model, f.name)!r})"
+                         for f in fields(model) if getattr(self.policy, f.name) != getattr(model, f.name))
 
 
 @dataclass(frozen=True)

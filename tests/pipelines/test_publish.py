@@ -18,6 +18,7 @@ from artibench.agent.registry import PolicyAgentConfig
 from artibench.datasets.card import check_card
 from artibench.datasets.provenance import lock_sha256
 from artibench.datasets.root import DataRoot, read_manifest
+from artibench.models.checkpoint import resolve_checkpoint
 from artibench.pipelines import publications
 from artibench.pipelines.hub import HubError
 from artibench.pipelines.publish import PublishConfig, publish
@@ -295,6 +296,16 @@ def test_a_trained_policy_round_trips_through_the_hub_as_a_model_repo(trained, t
         missing = _eval_cli(env, home, "hf:org/nope", "nope")
         assert missing.returncode != 0 and "hf:org/nope: the model repo 'org/nope' cannot be downloaded" in \
             missing.stderr
+        # and trained on from the Hub: a new run starts from the published weights
+        tuned = subprocess.run([sys.executable, "-m", "artibench.cli", "train", "--init-from", "hf:org/policy",
+                                "--steps", "1", "--batch-size", "4", "--num-workers", "0", "--run-id", "tuned",
+                                "--home", str(home), "--wandb-mode", "disabled", "--no-progress"],
+                               env=env, capture_output=True, text=True, timeout=600)
+        assert tuned.returncode == 0, tuned.stderr
+        stored = json.loads((home / "runs" / "tuned" / "train_config.json").read_text())
+        assert stored["train"]["init_from"] == "hf:org/policy"
+        assert stored["model"] == json.loads((resolve_checkpoint(home / "runs" / "r") / "config.json").read_text())[
+            "model"]
     local = _eval_cli(env, home, str(home / "runs" / "r"), "from-run")
     assert local.returncode == 0, local.stderr
     hub_actions, local_actions = _actions(home, "from-hub"), _actions(home, "from-run")

@@ -275,3 +275,24 @@ def test_cached_samples_train_the_same_weights_as_the_streamed_loader(home):
     assert stored["cache_samples"] is True
     assert "samples     cached in memory (" in cached.render()
     assert "samples     streamed by no DataLoader worker(s)" in streamed.render()
+
+
+def test_a_new_run_starts_from_another_runs_weights(home):
+    """``--init-from``: the checkpoint's model, normalisation and weights, a fresh optimiser, and where
+    they came from stored with the run; a policy that disagrees, or with --resume, is refused."""
+    common = dict(batch_size=4, num_workers=0, home=home, progress=False, wandb_mode="disabled", ema=False)
+    base = train(TrainConfig(policy=replace(TINY, n_points=64), steps=3, run_id="base", **common))
+    child = train(TrainConfig(init_from=str(base.run_dir), steps=1, lr=1e-12, warmup_steps=0, run_id="child",
+                              **common))
+    assert child.start_step == 0 and child.steps == 1
+    before, after = load_policy(base.checkpoint), load_policy(child.checkpoint)
+    assert after.config == before.config and after.config.n_points == 64  # the checkpoint's, not the preset's
+    for (name, a), b in zip(before.state_dict().items(), after.state_dict().values(), strict=True):
+        assert torch.allclose(a, b, atol=1e-6), name  # one step at lr 1e-12 from the same weights
+    stored = json.loads((child.run_dir / "train_config.json").read_text())
+    assert stored["train"]["init_from"] == str(base.run_dir)
+    with pytest.raises(ValueError, match=r"--init-from .* holds another model config: n_points=128 \(stored 64\)"):
+        train(TrainConfig(policy=TINY, init_from=str(base.run_dir), steps=1, run_id="clash", **common))
+    assert not (home / "runs" / "clash").exists()
+    with pytest.raises(ValueError, match="--init-from starts a new run"):
+        TrainConfig(init_from=str(base.run_dir), resume=True, run_id="child")
