@@ -17,6 +17,7 @@ from collections.abc import Callable, Iterable
 from pathlib import Path
 from typing import Any
 
+import tyro
 from pydantic import BaseModel, TypeAdapter, ValidationError
 
 
@@ -86,6 +87,13 @@ def _strict_type(tp):
     if origin in (typing.Union, getattr(__import__("types"), "UnionType", None)):
         return typing.Union[mapped]  # noqa: UP007 - built from a tuple of types
     return origin[mapped] if origin is not tuple else tuple[mapped]
+
+
+def cli_fields(config: type) -> tuple[str, ...]:
+    """The fields of dataclass ``config`` that are command-line settings (not ``tyro.conf.Suppress``ed)."""
+    hints = typing.get_type_hints(config, include_extras=True)
+    return tuple(f.name for f in dataclasses.fields(config)
+                 if tyro.conf.Suppress not in getattr(hints[f.name], "__metadata__", ()))
 
 
 def check_fields(config: type, values: dict, label: str, fail: Callable[[str], Exception]) -> None:

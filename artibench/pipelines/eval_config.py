@@ -26,6 +26,7 @@ from artibench.agent.artibrain import ArtiBrainConfig
 from artibench.agent.registry import AGENTS, ExpertAgentConfig, agent_name
 from artibench.datasets.features import LEVELS
 from artibench.datasets.root import validate_name
+from artibench.datasets.schema import cli_fields
 from artibench.datasets.suite import load_suite
 from artibench.envs.factory import DEFAULT_RENDER_BACKEND, check_render_backend
 from artibench.envs.recorder import PICTURE_MODES
@@ -121,13 +122,6 @@ class EvalConfig:
     @property
     def agent_name(self) -> str:
         return agent_name(self.agent)
-
-
-def cli_fields(config: type) -> tuple[str, ...]:
-    """The fields of an agent config that are command-line settings (not ``tyro.conf.Suppress``ed)."""
-    hints = typing.get_type_hints(config, include_extras=True)
-    return tuple(f.name for f in fields(config)
-                 if tyro.conf.Suppress not in getattr(hints[f.name], "__metadata__", ()))
 
 
 def _json(value: Any) -> Any:

@@ -53,10 +53,10 @@ import yaml
 
 from artibench.agent.registry import AGENTS
 from artibench.datasets.features import LEVELS
-from artibench.datasets.schema import check_fields, did_you_mean
+from artibench.datasets.schema import check_fields, cli_fields, did_you_mean
 from artibench.datasets.suite import Suite, SuiteError, load_suite
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
-from artibench.pipelines.eval_config import EvalConfig, cli_fields, eval_config_of, setting_names
+from artibench.pipelines.eval_config import EvalConfig, eval_config_of, setting_names
 from artibench.pipelines.generate import GenerateConfig
 from artibench.pipelines.train_config import check_flat, flat_fields, train_config_of
 

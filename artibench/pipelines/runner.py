@@ -44,12 +44,13 @@ from artibench.agent.registry import AGENTS
 from artibench.datasets.atomic import write_bytes_atomic
 from artibench.datasets.provenance import code_version, environment, source_hash
 from artibench.datasets.root import DataRoot, default_home
+from artibench.datasets.schema import cli_fields
 from artibench.datasets.splits import build_manifest, write_manifest
 from artibench.memory_store.bank import MemoryBank
 from artibench.memory_store.embedders import DEFAULT_EMBEDDER
 from artibench.models.checkpoint import resolve_checkpoint
 from artibench.pipelines import pipeline_log
-from artibench.pipelines.eval_config import EvalConfig, cli_fields, eval_config_of
+from artibench.pipelines.eval_config import EvalConfig, eval_config_of
 from artibench.pipelines.evaluate import evaluate
 from artibench.pipelines.experiment import DEFAULT_POLICY, Experiment, load_experiment
 from artibench.pipelines.failures import FailuresConfig, failures

@@ -12,12 +12,12 @@ from __future__ import annotations
 import typing
 from dataclasses import dataclass, fields, replace
 from pathlib import Path
-from typing import Annotated, Literal, get_type_hints
+from typing import Annotated, Literal
 
 import tyro
 
 from artibench.datasets.root import validate_name
-from artibench.datasets.schema import check_fields
+from artibench.datasets.schema import check_fields, cli_fields
 from artibench.models.artidiffusion.configuration import (
     CHOICE_DESCRIPTIONS,
     CHOICES,
@@ -161,9 +161,7 @@ class PolicyPick:
 
 def model_fields() -> set[str]:
     """The model settings a flat table may set: ``ArtiDiffusionConfig``'s command-line fields."""
-    hints = get_type_hints(ArtiDiffusionConfig, include_extras=True)
-    return {f.name for f in fields(ArtiDiffusionConfig) if tyro.conf.Suppress not in getattr(hints[f.name],
-                                                                                               "__metadata__", ())}
+    return set(cli_fields(ArtiDiffusionConfig))
 
 
 def flat_fields() -> set[str]:
