@@ -21,6 +21,12 @@ from artibench.agent.lexicon import Lexicon
 #: words after "to" that make it a preposition ("to the drawer"), not the start of a purpose
 _NOT_A_VERB = frozenset("the a an it its this that them my your their our his her one where last".split())
 _PRONOUN = re.compile(r" (?:it|them|that one|this one|the same one|the same|that part|this part) ")
+#: "the drawer below the top one", "the one above it": (which way, the part it is placed against)
+_RELATIVE_PLACE = re.compile(r" (?:just |directly |right |immediately )?"
+                             r"(?P<rel>below|under|beneath|underneath|above|over) "
+                             r"(?P<ref>it|that one|this one|the (?:[a-z]+ ){1,3}?(?:one|drawer|part)) ")
+#: "that drawer", "this door": the one named before, by its noun
+_DEMONSTRATIVE = re.compile(r" (?:that|this) (?!be |one |part )[a-z]+ ")
 _OTHER = re.compile(r" (?:the )?other(?: one)? ")
 _ONE = re.compile(r" (?:the )?(?P<mod>[a-z]+) one ")
 _STILL = r"(?:still |currently |now |already |right now |at the moment )?"
@@ -41,6 +47,9 @@ class Clause:
     pronoun: bool = False  # "it", "that one": what the clause before named
     other: bool = False  # "the other one": the part of the same object not named before
     purpose: str | None = None  # the purpose cut off the clause ("to warm it up")
+    described: bool = False  # it only says what state something is in ("it's open"): no motion of its own
+    #: (+1 below | -1 above, the words of the part it is placed against, "" for "it")
+    relative: tuple[int, str] | None = None
     notes: list[str] = field(default_factory=list)
 
 
@@ -54,12 +63,13 @@ class ClauseReader:
     def __init__(self, lex: Lexicon):
         self.lex = lex
         states = {s: _alternation(v) for s, v in lex.states.items()}
+        # (state, pattern, whether the clause only states it: "the fridge is open")
         self._state = [
-            (s, re.compile(rf" (?:that|which|who) (?:be )?{_STILL}(?:{alt}) ")) for s, alt in states.items()] + [
-            (s, re.compile(rf" whichever (?P<noun>(?:[a-z]+ ){{1,3}}?)(?:be )?{_STILL}(?:{alt}) "))
+            (s, re.compile(rf" (?:that|which|who) (?:be )?{_STILL}(?:{alt}) "), False) for s, alt in states.items()] + [
+            (s, re.compile(rf" (?:whichever|whatever) (?P<noun>(?:[a-z]+ ){{0,3}}?)(?:be )?{_STILL}(?:{alt}) "), False)
             for s, alt in states.items()] + [
-            (s, re.compile(rf" the (?:{_STILL})?(?:{alt}) (?=[a-z])")) for s, alt in states.items()] + [
-            (s, re.compile(rf" (?:be|be left) {_STILL}(?:{alt}) $")) for s, alt in states.items()]
+            (s, re.compile(rf" the (?:{_STILL})?(?:{alt}) (?=[a-z])"), False) for s, alt in states.items()] + [
+            (s, re.compile(rf" (?:be|be left) {_STILL}(?:{alt}) $"), True) for s, alt in states.items()]
         ords = _alternation(lex.ordinals)
         self._ordinals = [
             (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<noun>(?:[a-z]+ ){{0,2}}?)(?:from|count from|counting from) "
@@ -82,9 +92,7 @@ class ClauseReader:
 
     def read(self, words: list[str]) -> list[Clause]:
         """The clauses of an instruction's words, in the order they are to be done (empty ones dropped)."""
-        text = " " + " ".join(words) + " "
-        while (m := self._fillers.search(text)) is not None:
-            text = text[:m.start()] + " " + text[m.end():]
+        text = self.strip_fillers(" " + " ".join(words) + " ")
         pieces, kind, pos = [], "seq", 0
         for m in self._sep.finditer(text):
             pieces.append((kind, text[pos:m.start()]))
@@ -96,6 +104,8 @@ class ClauseReader:
                 merged[-1] = (merged[-1][0], f"{merged[-1][1]} {piece}")
             else:
                 merged.append((kind, piece))
+        # "before you open the box, close the drawer": the clause after the comma comes first
+        leading_before = text.split()[:1] == ["before"]
         ordered: list[Clause] = []
         for kind, piece in merged:
             body = " ".join(piece.split())
@@ -108,14 +118,20 @@ class ClauseReader:
                 ordered.insert(len(ordered) - 1, clause)
             else:
                 ordered.append(clause)
+        # "the one above the middle one and the one below it": below which of the two?
+        for before, c in zip(ordered, ordered[1:], strict=False):
+            if c.relative and not c.relative[1] and before.relative:
+                c.relative = (c.relative[0], "?")
+        if leading_before and len(ordered) >= 2:
+            ordered[0], ordered[1] = ordered[1], ordered[0]
         return ordered
 
     def _clause(self, text: str, negated: bool) -> Clause:
         c = Clause(text)
         c.negated = negated or bool(_LEAVE.match(text))
-        for state, pattern in self._state:  # before the negation: "not closed" is a state
+        for state, pattern, stated in self._state:  # before the negation: "not closed" is a state
             if m := pattern.search(c.text):
-                c.state = state
+                c.state, c.described = state, stated
                 keep = f" {m.group('noun')}" if "noun" in pattern.groupindex else " the "
                 c.text = c.text[:m.start()] + keep + " " + c.text[m.end():]
                 break
@@ -124,6 +140,11 @@ class ClauseReader:
                 c.purpose, c.text = c.text[m.start():].strip(), c.text[:m.start()] + " "
         if self._negation.search(c.text):
             c.negated = True
+        if m := _RELATIVE_PLACE.search(c.text):
+            ref = m.group("ref")
+            c.relative = (1 if m.group("rel") in ("below", "under", "beneath", "underneath") else -1,
+                          "" if ref in ("it", "that one", "this one") else ref)
+            c.text = c.text[:m.start()] + " " + c.text[m.end():]
         for pattern, fixed in self._ordinals:
             if m := pattern.search(c.text):
                 if fixed is not None:
@@ -144,9 +165,15 @@ class ClauseReader:
                 c.unanchored = m.group("n")
                 c.text = c.text[:m.start()] + " the " + c.text[m.end():]
         c.other = bool(_OTHER.search(c.text))
-        c.pronoun = not c.other and bool(_PRONOUN.search(c.text))
+        c.pronoun = not c.other and bool(_PRONOUN.search(c.text) or _DEMONSTRATIVE.search(c.text))
         c.text = " " + " ".join(c.text.split()) + " "
         return c
+
+    def strip_fillers(self, text: str) -> str:
+        """``text`` (padded with spaces) without the words that carry nothing ("please", "all the way")."""
+        while (m := self._fillers.search(text)) is not None:
+            text = text[:m.start()] + " " + text[m.end():]
+        return text
 
     def one_modifier(self, text: str) -> str | None:
         """The word before "one" ("the top one" → "top"), if any."""

@@ -25,13 +25,18 @@ LEXICON = Path(__file__).with_name("lexicon.yaml")
 #: how close a misspelt word must be to one known word to be read as it (rapidfuzz's ratio, 0–100),
 #: and how much nearer than the second-best: below either, the word stays as written
 SPELLING_SCORE, SPELLING_MARGIN, SPELLING_MIN_LEN = 80.0, 5.0, 5
+#: a shorter word is read as a known one only when two neighbouring letters are swapped, or (from this
+#: length) when it is the known word with one inner letter left out; a substituted letter is too often
+#: another word ("cake" is one letter from "bake")
+SHORT_DROP_MIN_LEN = 4
 
-#: English words that are neither vocabulary nor worth correcting
-_FUNCTION = frozenset(
+#: English words that are neither vocabulary nor worth correcting; nor can one be what a clause acts on
+FUNCTION_WORDS = frozenset(
     "i you me my your it its this that these those the a an of in into inside on onto to from with by at for and or "
     "but then be is are was were been do does did have has had can could would will should may might must shall "
     "which who whom whose what where when while there here one other same both all every each any some no not "
-    "so as than up down out off over under back away again also very really please kindly thanks just now".split())
+    "so as than up down out off over under back away again also very really please kindly thanks just now toward "
+    "towards through across along around behind beside between near next outside upon within without we us".split())
 
 
 def _contractions(text: str) -> str:
@@ -39,6 +44,7 @@ def _contractions(text: str) -> str:
     text = re.sub(r"\bcan't\b", "can not", text)
     text = re.sub(r"\bwon't\b", "will not", text)
     text = re.sub(r"n't\b", " not", text)
+    text = re.sub(r"\b(it|that|this|there|here|what|which|who|he|she)'s\b", r"\1 is", text)  # "it's open" states
     text = re.sub(r"'(s|re|ve|ll|d|m)\b", " ", text)  # possessives and the rest: "the cabinet's drawer"
     text = re.sub(r"(\d+)(?:st|nd|rd|th)\b", r"#\1", text)  # "2nd" → "#2", made a word below
     return re.sub(r"[^a-z0-9#,; ]+", " ", text).replace(",", " , ").replace(";", " , ")
@@ -115,20 +121,30 @@ def load_lexicon(path: Path = LEXICON) -> Lexicon:
         keep=raw.keep, ordinals=ordinals)
 
 
+def near_a_known_word(word: str, known: frozenset[str]) -> bool:
+    """Whether ``word`` is close enough to some known word to be a misspelling of it (``SPELLING_SCORE``),
+    even where no one word is a clear best match ("drawr": "drawer" or "draw")."""
+    best = process.extractOne(word, sorted(known), scorer=fuzz.ratio)
+    return best is not None and best[1] >= SPELLING_SCORE
+
+
 def correct_spelling(words: list[str], known: frozenset[str]) -> list[str]:
     """Each word that is not ``known`` (nor a common English word) replaced by the one known word it
     is clearly a misspelling of (``SPELLING_*``); any other word is left as written."""
     choices = sorted(known)
     out = []
     for w in words:
-        if w in known or w in _FUNCTION or not w.isalpha():
+        if w in known or w in FUNCTION_WORDS or not w.isalpha():
             out.append(w)
             continue
-        if len(w) < SPELLING_MIN_LEN:  # too short to score: only two neighbouring letters swapped, if one fits
+        if len(w) < SPELLING_MIN_LEN:  # too short to score: two neighbouring letters swapped, or one left out
             letters = sorted(w)
-            swaps = {k for k in known if len(k) == len(w) and sorted(k) == letters
-                     and Transpositions.distance(w, k) == 1}
-            out.append(swaps.pop() if len(swaps) == 1 else w)
+            fits = {k for k in known
+                    if len(k) == len(w) and sorted(k) == letters and Transpositions.distance(w, k) == 1}
+            if not fits and len(w) >= SHORT_DROP_MIN_LEN:  # "aple": an inner letter left out ("lose" is no "close")
+                fits = {k for k in known if len(k) == len(w) + 1 and k[0] == w[0]
+                        and any(k[:i] + k[i + 1:] == w for i in range(1, len(k)))}
+            out.append(fits.pop() if len(fits) == 1 else w)
             continue
         best = process.extract(w, choices, scorer=fuzz.ratio, limit=2)
         clear = best and best[0][1] >= SPELLING_SCORE and (len(best) < 2 or best[0][1] - best[1][1] >= SPELLING_MARGIN)

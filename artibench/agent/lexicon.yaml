@@ -13,11 +13,11 @@ categories:
   microwave: [microwave oven]
   fridge: [refrigerator, icebox, freezer]
   door_cabinet: [cupboard, wardrobe, closet, locker]
-  trashcan: [garbage can, garbage bin, rubbish bin, waste bin, wastebasket, waste basket, dustbin, trash bin,
+  trashcan: [garbage, garbage can, garbage bin, rubbish bin, waste bin, wastebasket, waste basket, dustbin, trash bin,
              trashcan, pedal bin]
   toilet: [loo, lavatory, wc, commode]
   toolbox: [tool box, tool chest, tool case, tool kit, toolkit]
-  bin: [garbage can, garbage bin, rubbish bin, waste bin, wastebasket, dustbin, trash bin, trash can, trashcan]
+  bin: [garbage, garbage can, garbage bin, rubbish bin, waste bin, wastebasket, dustbin, trash bin, trash can, trashcan]
 
 # what instructions call each part, besides its id and the suite's words
 parts:
@@ -52,11 +52,15 @@ verbs:
           snap shut, seal, latch]
   pull: [pull, out, 'off', draw, flip, yank, tug]
   push: [push, in, fold, press, nudge]
-  up: [up, lift, raise, flip up, tip up, lift up, raise up, prop up, put up, pop up, pull up, push up]
-  down: [down, lower, drop, put down, flip down, fold down, tip down, bring down, drop down, let down, pull down, push down]
+  up: [lift, raise, flip up, tip up, lift up, raise up, prop up, put up, pop up, pull up, push up]
+  down: [lower, drop, put down, flip down, fold down, tip down, bring down, drop down, let down, pull down, push down]
+  # a bare "up" or "down" decides only where no other verb does: "close it up" closes, "pull the oven
+  # door down" opens it
+  up_particle: [up]
+  down_particle: [down]
   # carrying an item into a receptacle (the part it goes through is opened first)
   put: [put, place, store, throw, dispose, drop, stow, pop, stick, toss, chuck, keep, move, transfer, insert,
-        load, deposit, tuck, slip, set, hide, pack, file, discard, get rid, throw away, put away]
+        load, deposit, tuck, slip, set, hide, pack, file, stash, discard, get rid, throw away, put away]
   # a purpose that carrying the item into the receptacle serves ("heat the bread in the microwave")
   put_for: [heat, warm, warm up, heat up, reheat, cook, bake, chill, cool, refrigerate]
   # verbs that need no receptacle named: the scene's bin or trash can is the one meant
@@ -81,7 +85,7 @@ reversed: [after, once]
 # words that carry nothing for the plan
 fillers: [please, kindly, be so kind as to, be kind enough to, be so good as to, could you, can you, would you,
           will you, i want you to, i need you to,
-          i would like you to, i d like you to, go ahead and, try to, just, now, carefully, gently, quickly,
+          i would like you to, i'd like you to, go ahead and, try to, just, now, carefully, gently, quickly,
           slowly, for me, again, all the way, fully, completely, robot, hey, ok, okay, thanks, thank you]
 
 # how an open or a closed part is referred to ("the drawer that is open", "whichever door is shut")
@@ -93,4 +97,4 @@ states:
 ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh: 7, eighth: 8, ninth: 9, tenth: 10}
 
 # words simplemma would turn into another word that matters here ("lower" into "low")
-keep: [lower, lowest, lowermost, upper, uppermost, closed, left, right, shut, bottommost, topmost, toast]
+keep: [i, lower, lowest, lowermost, upper, uppermost, closed, left, right, shut, bottommost, topmost, toast]

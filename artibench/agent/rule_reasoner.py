@@ -19,7 +19,7 @@ from __future__ import annotations
 import re
 
 from artibench.agent.language import Clause, ClauseReader
-from artibench.agent.lexicon import Lexicon, correct_spelling, load_lexicon
+from artibench.agent.lexicon import FUNCTION_WORDS, Lexicon, correct_spelling, load_lexicon, near_a_known_word
 from artibench.agent.reasoner import SUCCESS, Plan, SceneObject, Ungroundable, validate_plan
 from artibench.datasets.suite import Suite
 
@@ -28,6 +28,11 @@ from artibench.datasets.suite import Suite
 OPEN_FROM, CLOSED_TO = 0.1, 0.02
 #: the categories whose part is what "throw it away" opens, when no receptacle is named
 _DISPOSAL = ("bin", "trashcan")
+#: the motions a clause's verb can ask for, beside carrying ("put", …)
+_MOTIONS = frozenset({"open", "close", "up", "down", "up_particle", "down_particle"})
+_DETERMINERS = frozenset("the a an my your our this that its".split())
+#: a purpose whose doer is the person ("… so I can put my socks in") asks the robot for nothing
+_PERSONS_PURPOSE = re.compile(r"^(?:so that|so|in order that) (?:i|we) ")
 #: what a plan cannot express, refused on sight: (pattern over the normalised words, why)
 _NOT_EXPRESSIBLE = (
     (re.compile(r" (?:all|both|every|each|any|some|several|many|whole) "),
@@ -39,9 +44,11 @@ _NOT_EXPRESSIBLE = (
     (re.compile(r" (?:if|unless|whether|in case|otherwise|until|while) "), "conditions are not understood"),
     (re.compile(r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar) "),
      "left and right are not understood for parts"),
-    (re.compile(r" (?:below|above|under|beneath|underneath|over|beside|next to(?! last)|near) "),
-     "a part's place relative to another is not understood"),
+    (re.compile(r" (?:beside|next to(?! last)|near|up from|down from) "),
+     "a part's place beside another is not understood (only above or below it in a stack)"),
 )
+#: a place above or below that names no part it is against ("flip the lid over") is refused
+_UNPLACED = re.compile(r" (?:below|above|under|beneath|underneath|over) ")
 
 
 def _has(text: str, phrase: str) -> bool:
@@ -102,11 +109,15 @@ class RuleReasoner:
         known = self._vocab | {w for o in scene for g in (o.nouns, o.words, *o.parts.values()) for p in g
                                for w in p.split()}
         words = correct_spelling(self.lex.words(instruction), frozenset(known))
-        text = " " + " ".join(words) + " "
+        text = self.reader.strip_fillers(" " + " ".join(words) + " ")  # "all the way" counts no parts
         for pattern, why in _NOT_EXPRESSIBLE:
             if m := pattern.search(text):
                 raise Ungroundable(instruction, f"{why} ({m.group(0).strip()!r}){self._question(scene)}")
         clauses = self.reader.read(words)
+        for c in clauses:
+            if m := _UNPLACED.search(c.text):
+                raise Ungroundable(instruction, f"a part's place relative to another is not understood "
+                                                f"({m.group(0).strip()!r}){self._question(scene)}")
         items = [o for o in scene if o.is_item]
         containers = [o for o in scene if not o.is_item]
         excluded: set[tuple[str, str]] = set()
@@ -123,10 +134,16 @@ class RuleReasoner:
         for i, c in enumerate(positive):
             self._purpose(instruction, c)
             kinds = self._kinds(c.text)
+            if c.described and not kinds:  # "the fridge is open": what "it" means next, no step
+                if (got := self._ground(instruction, c if state else Clause(c.text), containers, last, excluded,
+                                        state, strict=False)) is not None:
+                    last = got
+                continue
             item = self._item(c.text, items, containers)
             if item is not None and kinds & {"put", "put_for", "dispose"}:
                 obj, part = self._receptacle(instruction, c, item, containers, last, excluded, state, kinds)
                 self._not_in_scene(instruction, c.text, scene)
+                self._unknown_head(instruction, c.text, known)
                 if not steps or steps[-1] != ("open", obj.id, part, None):
                     steps.append(("open", obj.id, part, None))
                 steps += [("pick", item.id, None, None), ("place", obj.id, part, item.id)]
@@ -134,12 +151,13 @@ class RuleReasoner:
                 continue
             if item is not None:
                 raise Ungroundable(instruction, f"what to do with the {item.id} (put it in something?)")
-            if kinds & {"put", "put_for", "dispose"} and not kinds & {"open", "close", "up", "down"}:
+            if kinds & {"put", "put_for", "dispose"} and not kinds & _MOTIONS:
                 names = ", ".join(o.id for o in items) or "none"
                 raise Ungroundable(instruction, f"it asks to move an item that is not in the scene (items: {names})")
             borrow = positive[i + 1] if i + 1 < len(positive) and self._bare(c) else None
             obj, part = self._ground(instruction, borrow or c, containers, last, excluded, state)
             self._not_in_scene(instruction, c.text, scene)
+            self._unknown_head(instruction, c.text, known)
             primitive = self._primitive(instruction, kinds, obj) or (verb if verb in ("open", "close") else None)
             if primitive is None:
                 raise Ungroundable(instruction, "no known verb (open, close, shut, pull … out, push … in, lift, "
@@ -170,11 +188,30 @@ class RuleReasoner:
                      reverse=True)
         for phrase in own:
             text = text.replace(f" {phrase} ", " | ")
-        if (noun := _mentions(text, tuple(self.nouns))) is not None:
+        verbs = {p for phrases in self.lex.verbs.values() for p in phrases}  # "trash" the verb is no trash
+        if (noun := _mentions(text, tuple(self.nouns - verbs))) is not None:
             have = ", ".join(o.id for o in scene)
             raise Ungroundable(instruction, f"it names a {noun}, which the scene does not have (it has {have})")
 
+    def _unknown_head(self, instruction: str, text: str, known: set[str]) -> None:
+        """Refuse a clause whose noun phrase ends in a word it does not know ("take the hammer out of the
+        toolbox"): what it acts on is then not what it grounded to."""
+        words = text.split()
+        for i, w in enumerate(words):
+            if w not in _DETERMINERS:
+                continue
+            run = []
+            for nxt in words[i + 1:]:
+                if nxt in FUNCTION_WORDS or nxt in _DETERMINERS or nxt == "|" or not nxt.isalpha():
+                    break
+                run.append(nxt)
+            if run and run[-1] not in known and not near_a_known_word(run[-1], frozenset(known)):
+                raise Ungroundable(instruction, f"it names a {' '.join(run)!r}, which is nothing in the scene"
+                                                f"{self._question([])}")
+
     def _purpose(self, instruction: str, c: Clause) -> None:
+        if c.purpose and _PERSONS_PURPOSE.match(c.purpose):
+            return
         asked = self._kinds(f" {c.purpose} ") if c.purpose else set()
         if asked and asked <= {"put", "put_for", "dispose"} and self._kinds(c.text) & {"put", "put_for", "dispose"}:
             return  # it restates the carrying the clause asks for ("throw the can in the bin to get rid of it")
@@ -193,6 +230,8 @@ class RuleReasoner:
                                             f"{'door swings' if obj.hinge else 'drawer slides'}: open or close?")
 
         strong = {k for k in kinds if k in ("open", "close")} | {direction(k) for k in kinds if k in ("up", "down")}
+        if not strong:  # a bare "up" or "down" only where no other verb decides
+            strong = {direction(k.removesuffix("_particle")) for k in kinds if k in ("up_particle", "down_particle")}
         if not strong:
             strong = {"open" if k == "pull" else "close" for k in kinds if k in ("pull", "push")}
         if len(strong) > 1:
@@ -262,7 +301,7 @@ class RuleReasoner:
             if c.pronoun or c.other:
                 raise Ungroundable(instruction, "what 'it' or 'the other one' refers to: nothing was named before")
             by_part = [o for o in containers if any(_mentions(text, w) for w in o.parts.values())]
-            if len(by_part) == 1 or (len(containers) == 1 and (c.ordinal or c.state or c.unanchored)):
+            if len(by_part) == 1 or (len(containers) == 1 and (c.ordinal or c.state or c.unanchored or c.relative)):
                 return (by_part or containers)[0]
             seen = ", ".join(f"{o.id} ({'/'.join(o.nouns[:3])})" for o in containers) or "nothing articulated"
             raise Ungroundable(instruction, f"it names no object of the scene; the scene has {seen}")
@@ -302,6 +341,8 @@ class RuleReasoner:
             if named and counted not in named:
                 raise Ungroundable(instruction, f"'{next(iter(named))}' and the count ({counted}) disagree; {which}")
             candidates = [counted]
+        elif c.relative is not None:
+            candidates = [self._placed(instruction, c, obj, last, named, which)]
         elif c.unanchored is not None and not named:
             raise Ungroundable(instruction, f"'{c.unanchored}' counted from the top or from the bottom? {which}")
         if c.other:
@@ -323,6 +364,28 @@ class RuleReasoner:
             left = ", ".join(candidates) or "none"
             raise Ungroundable(instruction, f"which part of the {obj.id}: {left}?")
         return candidates[0]
+
+    def _placed(self, instruction: str, c: Clause, obj: SceneObject, last, named, which: str) -> str:
+        """The part just below (or above) the one ``c.relative`` places it against."""
+        step, ref = c.relative
+        if not obj.order:
+            raise Ungroundable(instruction, f"the {obj.id}'s parts are not stacked; {which}")
+        if ref == "?":  # "it" after a clause that was itself placed against a part
+            refs = set()
+        elif ref:
+            refs = {pid for pid, words in obj.parts.items() if _mentions(f" {ref} ", words)}
+        else:
+            refs = {last[1]} if last is not None and last[0].id == obj.id else set()
+        if len(refs) != 1 or (against := refs.pop()) not in obj.order:
+            raise Ungroundable(instruction, f"above or below which part? {which}")
+        at = obj.order.index(against) + step
+        if not 0 <= at < len(obj.order):
+            raise Ungroundable(instruction, f"nothing is {'below' if step > 0 else 'above'} the {against} "
+                                            f"part; {which}")
+        if named and obj.order[at] not in named:
+            raise Ungroundable(instruction, f"'{next(iter(named.values()))}' is not {'below' if step > 0 else 'above'}"
+                                            f" the {against} part; {which}")
+        return obj.order[at]
 
     @staticmethod
     def _question(scene: list[SceneObject]) -> str:

@@ -34,3 +34,12 @@ def test_negations_states_ordinals_and_purposes_are_read_out_of_the_clause():
 def test_two_separators_in_a_row_both_split():
     first, second = clauses("open the bottom drawer; after that, close it again")
     assert first.text == " open the bottom drawer " and second.text == " close it " and second.pronoun
+
+
+def test_a_leading_before_puts_the_clause_after_it_first_and_a_statement_is_marked():
+    first, second = clauses("before you open the box, close the drawer")
+    assert "close" in first.text and "open" in second.text
+    stated, act = clauses("the fridge is open, close it")
+    assert stated.described and stated.state == "open" and not act.described
+    (c,) = clauses("open the drawer below the top one")
+    assert c.relative == (1, "the top one") and "below" not in c.text

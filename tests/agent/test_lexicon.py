@@ -11,6 +11,7 @@ def test_words_are_lemmatised_except_those_kept_and_ordinals_read_as_words():
                                                                    "second", "one"]
     assert lex.words("lower the lowest lid") == ["lower", "the", "lowest", "lid"]  # not "low"
     assert lex.words("don't touch the cabinet's door") == ["do", "not", "touch", "the", "cabinet", "door"]
+    assert lex.words("it's open, I said") == ["it", "be", "open", ",", "i", "say"]  # a state, not "open it"
 
 
 def test_a_misspelling_is_put_right_only_when_one_known_word_is_clearly_meant():
@@ -19,6 +20,9 @@ def test_a_misspelling_is_put_right_only_when_one_known_word_is_clearly_meant():
     # under five letters only two neighbouring letters swapped are put back, and only where one word fits
     assert correct_spelling(["opne", "opan", "clsoe"], known) == ["open", "opan", "close"]
     assert correct_spelling(["bca"], frozenset({"cba", "bac"})) == ["bca"]
+    # from four letters an inner letter left out is put back too, but never the first, nor a changed one
+    known = frozenset({"apple", "close", "bake"})
+    assert correct_spelling(["aple", "lose", "cake"], known) == ["apple", "lose", "cake"]
 
 
 @pytest.mark.parametrize("edit, error", [

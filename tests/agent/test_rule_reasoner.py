@@ -104,7 +104,9 @@ REFUSED = {
     "open all the drawers": "more than one part at a time",
     "open the drawer halfway": "how far to move a part",
     "open the top drawer if it is closed": "conditions are not understood",
-    "open the drawer under the top one": "a part's place relative to another",
+    "open the drawer under the bottom one": "nothing is below the bottom part",
+    "open the drawer beside the top one": "a part's place beside another is not understood",
+    "open the drawer above the middle one and the one below it": "above or below which part?",
     "open the top drawer to put the pen in": "a purpose that asks for another motion",
     "never open the top drawer": "it says only what not to do",
     "open it": "what 'it' or 'the other one' refers to",
@@ -186,3 +188,41 @@ def test_a_thing_the_scene_does_not_hold_is_never_grounded_to_what_it_does():
     with pytest.raises(Ungroundable, match="it names a microwave"):
         REASONER.plan("open the microwave door", oven)
     assert steps(REASONER.plan("close the door of the refrigerator", fridge)) == [("close", "door")]
+
+
+@pytest.mark.parametrize("instruction, want", [
+    ("open the drawer under the top one", [("open", "middle")]),
+    ("open the top drawer, and after that the one below it", [("open", "top"), ("open", "middle")]),
+    ("close the drawer just above the bottom drawer", [("close", "middle")]),
+    ("before you open the middle drawer, close the bottom one", [("close", "bottom"), ("open", "middle")]),
+    ("open up the top drawer", [("open", "top")]),  # a bare "up" decides nothing where "open" does
+    ("close the bottom drawer all the way", [("close", "bottom")]),  # a filler, not "all" the parts
+    ("I'd like you to open the top drawer, thanks", [("open", "top")]),
+    ("open the bottom drawer so I can put my socks in", [("open", "bottom")]),  # the person's purpose
+    ("open the top drawr", [("open", "top")]),  # a near miss of a known word is no unknown thing
+])
+def test_what_the_third_held_out_part_taught(instruction, want):
+    """Places above and below in a stack, a leading "before", "up" as a particle, fillers before the
+    checks, a purpose whose doer is the person, and what a near miss of a known word is."""
+    drawer = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    assert steps(REASONER.plan(instruction, drawer)) == want
+
+
+def test_a_clause_that_only_states_a_part_is_open_is_no_motion_but_what_it_names():
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    laptop = scene_from_variation(SUITE, SUITE.variations["close_laptop/laptop/lid"])
+    assert steps(REASONER.plan("the fridge is open, please close it", fridge)) == [("close", "door")]
+    assert steps(REASONER.plan("close the laptop, it's open", laptop)) == [("close", "lid")]
+    drawer = scene_from_variation(SUITE, SUITE.variations["close_drawer/drawer/top"])
+    one_open = {"drawer": {"top": 0.0, "middle": 0.6, "bottom": 0.0}}
+    assert steps(REASONER.plan("a drawer is open, close it", drawer, one_open)) == [("close", "middle")]
+    with pytest.raises(Ungroundable, match="what 'it' or 'the other one' refers to"):
+        REASONER.plan("a drawer is open, close it", drawer)  # no state given: which drawer is not known
+
+
+def test_an_item_the_scene_does_not_hold_is_refused_even_when_unknown_to_the_suite():
+    toolbox = scene_from_variation(SUITE, SUITE.variations["toolbox_store_tools/toolbox/wrench"])
+    with pytest.raises(Ungroundable, match="it names a 'hammer'"):
+        REASONER.plan("take the hammer out of the toolbox", toolbox)
+    oven = scene_from_variation(SUITE, SUITE.variations["oven_place_food/oven3/apple"])
+    assert [s.target for s in REASONER.plan("put the aple in the oven", oven).steps] == ["oven3", "apple", "oven3"]
