@@ -31,7 +31,9 @@ _OTHER = re.compile(r" (?:the )?other(?: one)? ")
 _ONE = re.compile(r" (?:the )?(?P<mod>[a-z]+) one ")
 _STILL = r"(?:still |currently |now |already |right now |at the moment )?"
 _RELATIVE = re.compile(r"^ (?:which|that|who) (?:be|is|are) ")
-_LEAVE = re.compile(r"^ (?:just )?leave .* (?:alone|be|as it be|as be|where it be|as it stand|untouched) $")
+#: "leave the middle drawer alone", "leave the top drawer shut", "keep the lid closed": what not to touch
+_LEAVE = re.compile(r"^ (?:just )?(?:leave .* (?:alone|be|as it be|as be|where it be|as it stand|untouched)"
+                    r"|(?:leave|keep) .* (?:open|opened|closed|shut|ajar)) $")
 
 
 @dataclass
@@ -76,6 +78,8 @@ class ClauseReader:
                         r"(?:the )?(?P<a>top|bottom|above|below|up|down|left|right) "), None),
             (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<a>highest|lowest|topmost|bottommost|lowermost|uppermost|"
                         r"top|bottom) "), None),
+            # "the third drawer down" counts down from the top, "the second drawer up" up from the bottom
+            (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<noun>(?:[a-z]+ ){{1,2}}?)(?P<counted>down|up) "), None),
             (re.compile(r" (?:the )?(?:second to last|second last|last but one|penultimate|next to last) "),
              (2, "bottom")),
             (re.compile(r" (?:the )?(?:very )?last "), (1, "bottom")),
@@ -150,7 +154,9 @@ class ClauseReader:
                 if fixed is not None:
                     c.ordinal = fixed
                 else:
-                    n, anchor = self.lex.ordinals[m.group("n")], m.group("a")
+                    n = self.lex.ordinals[m.group("n")]
+                    counted = m.groupdict().get("counted")
+                    anchor = m.group("a") if counted is None else ("top" if counted == "down" else "bottom")
                     if anchor in ("left", "right"):
                         c.notes.append(f"counting from the {anchor}")
                     anchor = "top" if anchor in ("top", "above", "up", "highest", "topmost", "uppermost") else (

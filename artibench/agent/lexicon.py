@@ -139,11 +139,14 @@ def correct_spelling(words: list[str], known: frozenset[str]) -> list[str]:
             continue
         if len(w) < SPELLING_MIN_LEN:  # too short to score: two neighbouring letters swapped, or one left out
             letters = sorted(w)
+            words = known - FUNCTION_WORDS  # a letter left out or doubled is of what a clause names, never "could"
             fits = {k for k in known
                     if len(k) == len(w) and sorted(k) == letters and Transpositions.distance(w, k) == 1}
             if not fits and len(w) >= SHORT_DROP_MIN_LEN:  # "aple": an inner letter left out ("lose" is no "close")
-                fits = {k for k in known if len(k) == len(w) + 1 and k[0] == w[0]
+                fits = {k for k in words if len(k) == len(w) + 1 and k[0] == w[0]
                         and any(k[:i] + k[i + 1:] == w for i in range(1, len(k)))}
+            if not fits:  # "lidd": a letter typed twice
+                fits = {w[:i] + w[i + 1:] for i in range(1, len(w)) if w[i] == w[i - 1]} & words
             out.append(fits.pop() if len(fits) == 1 else w)
             continue
         best = process.extract(w, choices, scorer=fuzz.ratio, limit=2)

@@ -60,7 +60,7 @@ verbs:
   down_particle: [down]
   # carrying an item into a receptacle (the part it goes through is opened first)
   put: [put, place, store, throw, dispose, drop, stow, pop, stick, toss, chuck, keep, move, transfer, insert,
-        load, deposit, tuck, slip, set, hide, pack, file, stash, discard, get rid, throw away, put away]
+        load, deposit, tuck, slip, set, hide, pack, file, stash, tidy, tidy away, discard, get rid, throw away, put away]
   # a purpose that carrying the item into the receptacle serves ("heat the bread in the microwave")
   put_for: [heat, warm, warm up, heat up, reheat, cook, bake, chill, cool, refrigerate]
   # verbs that need no receptacle named: the scene's bin or trash can is the one meant

@@ -10,6 +10,7 @@ them: the suite's nouns and words, and the lexicon's synonyms (``lexicon.yaml``)
 from __future__ import annotations
 
 from dataclasses import asdict, dataclass, field
+from functools import cache
 
 import jsonschema
 
@@ -114,17 +115,24 @@ def scene_of(suite: Suite, instance: str, items: tuple[str, ...] = ()) -> list[S
     return out
 
 
+@cache
+def _plan_validator():
+    """``PLAN_SCHEMA``'s validator, built once: ``jsonschema.validate`` checks the schema itself on every
+    call, which was nine tenths of a plan's time."""
+    cls = jsonschema.validators.validator_for(PLAN_SCHEMA)
+    cls.check_schema(PLAN_SCHEMA)
+    return cls(PLAN_SCHEMA)
+
+
 def validate_plan(doc: dict, scene: list[SceneObject]) -> Plan:
     """Check a plan document (any reasoner's JSON) against ``PLAN_SCHEMA`` and the scene.
 
     Raises:
         ValueError: naming the step and field that is malformed or names something not in the scene.
     """
-    try:
-        jsonschema.validate(doc, PLAN_SCHEMA)
-    except jsonschema.ValidationError as exc:
+    if (exc := jsonschema.exceptions.best_match(_plan_validator().iter_errors(doc))) is not None:
         where = "/".join(str(p) for p in exc.absolute_path) or "plan"
-        raise ValueError(f"plan {where}: {exc.message}") from None
+        raise ValueError(f"plan {where}: {exc.message}")
     objects = {o.id: o for o in scene}
     steps = []
     for i, s in enumerate(doc["steps"]):

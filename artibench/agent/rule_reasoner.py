@@ -33,6 +33,7 @@ _MOTIONS = frozenset({"open", "close", "up", "down", "up_particle", "down_partic
 _DETERMINERS = frozenset("the a an my your our this that its".split())
 #: a purpose whose doer is the person ("… so I can put my socks in") asks the robot for nothing
 _PERSONS_PURPOSE = re.compile(r"^(?:so that|so|in order that) (?:i|we) ")
+_PRONOUN_IN = re.compile(r" (?:it|them|its|their) ")
 #: what a plan cannot express, refused on sight: (pattern over the normalised words, why)
 _NOT_EXPRESSIBLE = (
     (re.compile(r" (?:all|both|every|each|any|some|several|many|whole) "),
@@ -44,7 +45,7 @@ _NOT_EXPRESSIBLE = (
     (re.compile(r" (?:if|unless|whether|in case|otherwise|until|while) "), "conditions are not understood"),
     (re.compile(r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar) "),
      "left and right are not understood for parts"),
-    (re.compile(r" (?:beside|next to(?! last)|near|up from|down from) "),
+    (re.compile(r" (?:beside|next to(?! last)|near|one up from|one down from) "),
      "a part's place beside another is not understood (only above or below it in a stack)"),
 )
 #: a place above or below that names no part it is against ("flip the lid over") is refused
@@ -130,16 +131,20 @@ class RuleReasoner:
         if not positive:
             raise Ungroundable(instruction, "it says only what not to do; what should be done?")
         steps: list[tuple[str, str, str | None, str | None]] = []
-        verb = None
+        verb, last_item = None, None
         for i, c in enumerate(positive):
-            self._purpose(instruction, c)
+            self._purpose(instruction, c, scene)
             kinds = self._kinds(c.text)
-            if c.described and not kinds:  # "the fridge is open": what "it" means next, no step
-                if (got := self._ground(instruction, c if state else Clause(c.text), containers, last, excluded,
-                                        state, strict=False)) is not None:
+            if (c.described or _has(c.text, "be")) and not kinds:  # "the fridge is open": what "it" means next
+                if (said := self._item(c.text, items, containers)) is not None:
+                    last_item = said
+                elif (got := self._ground(instruction, c if state else Clause(c.text), containers, last, excluded,
+                                          state, strict=False)) is not None:
                     last = got
                 continue
             item = self._item(c.text, items, containers)
+            if item is None and c.pronoun and last_item is not None and kinds & {"put", "put_for", "dispose"}:
+                item = last_item  # "the can is rubbish, put it in the bin"
             if item is not None and kinds & {"put", "put_for", "dispose"}:
                 obj, part = self._receptacle(instruction, c, item, containers, last, excluded, state, kinds)
                 self._not_in_scene(instruction, c.text, scene)
@@ -209,9 +214,12 @@ class RuleReasoner:
                 raise Ungroundable(instruction, f"it names a {' '.join(run)!r}, which is nothing in the scene"
                                                 f"{self._question([])}")
 
-    def _purpose(self, instruction: str, c: Clause) -> None:
+    def _purpose(self, instruction: str, c: Clause, scene: list[SceneObject]) -> None:
         if c.purpose and _PERSONS_PURPOSE.match(c.purpose):
             return
+        if c.purpose and not _PRONOUN_IN.search(f" {c.purpose} ") and not _mentions(f" {c.purpose} ", tuple(
+                p for o in scene for g in (o.nouns, *o.parts.values()) for p in g)):
+            return  # it names nothing of the scene ("… to keep the food cold"): no motion asked of it
         asked = self._kinds(f" {c.purpose} ") if c.purpose else set()
         if asked and asked <= {"put", "put_for", "dispose"} and self._kinds(c.text) & {"put", "put_for", "dispose"}:
             return  # it restates the carrying the clause asks for ("throw the can in the bin to get rid of it")

@@ -23,6 +23,8 @@ def test_a_misspelling_is_put_right_only_when_one_known_word_is_clearly_meant():
     # from four letters an inner letter left out is put back too, but never the first, nor a changed one
     known = frozenset({"apple", "close", "bake"})
     assert correct_spelling(["aple", "lose", "cake"], known) == ["apple", "lose", "cake"]
+    # a letter typed twice is taken out; neither edit ever makes a function word ("cold" is not "could")
+    assert correct_spelling(["lidd", "cold"], frozenset({"lid", "could"})) == ["lid", "cold"]
 
 
 @pytest.mark.parametrize("edit, error", [

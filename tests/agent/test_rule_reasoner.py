@@ -107,7 +107,6 @@ REFUSED = {
     "open the drawer under the bottom one": "nothing is below the bottom part",
     "open the drawer beside the top one": "a part's place beside another is not understood",
     "open the drawer above the middle one and the one below it": "above or below which part?",
-    "open the top drawer to put the pen in": "a purpose that asks for another motion",
     "never open the top drawer": "it says only what not to do",
     "open it": "what 'it' or 'the other one' refers to",
 }
@@ -226,3 +225,28 @@ def test_an_item_the_scene_does_not_hold_is_refused_even_when_unknown_to_the_sui
         REASONER.plan("take the hammer out of the toolbox", toolbox)
     oven = scene_from_variation(SUITE, SUITE.variations["oven_place_food/oven3/apple"])
     assert [s.target for s in REASONER.plan("put the aple in the oven", oven).steps] == ["oven3", "apple", "oven3"]
+
+
+def test_a_purpose_that_asks_for_a_motion_in_the_scene_is_refused_and_one_that_names_nothing_there_is_not():
+    with_pen = scene_from_variation(SUITE, SUITE.variations["drawer_store_stationery/drawer/top/pen"])
+    with pytest.raises(Ungroundable, match="a purpose that asks for another motion"):
+        REASONER.plan("open the top drawer to put the pen in", with_pen)
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    assert steps(REASONER.plan("close the fridge to keep the food cold", fridge)) == [("close", "door")]
+
+
+@pytest.mark.parametrize("variation, instruction, want", [
+    ("open_drawer/drawer/top", "leave the top drawer shut and open the bottom one", [("open", "bottom")]),
+    ("open_drawer/drawer/top", "shut the third drawer down", [("close", "bottom")]),  # counted down from the top
+    ("open_drawer/drawer/top", "open the second drawer up", [("open", "middle")]),  # and up from the bottom
+    ("bin_dispose_trash/bin/can", "the can is rubbish, put it in the bin", [("open", "lid"), ("pick", "can"),
+                                                                          ("place", "lid")]),
+    ("drawer_tidy_and_close/drawer/bottom/eraser", "tidy the rubber into the lowest drawer and push it shut",
+     [("open", "bottom"), ("pick", "eraser"), ("place", "bottom"), ("close", "bottom")]),
+    ("open_toilet/toilet/lid", "lift the toilet lidd", [("open", "lid")]),  # a letter typed twice
+])
+def test_what_the_fourth_held_out_part_taught(variation, instruction, want):
+    """"Leave … shut" says what not to touch, an ordinal counted down or up, a statement naming the
+    item "it" then means, "tidy" as carrying, and a doubled letter."""
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    assert steps(REASONER.plan(instruction, scene)) == want
