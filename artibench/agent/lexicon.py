@@ -36,7 +36,8 @@ FUNCTION_WORDS = frozenset(
     "but then be is are was were been do does did have has had can could would will should may might must shall "
     "which who whom whose what where when while there here one other same both all every each any some no not "
     "so as than up down out off over under back away again also very really please kindly thanks just now toward "
-    "towards through across along around behind beside between near next outside upon within without we us".split())
+    "towards through across along around behind beside between near next outside upon within without we us right"
+    .split())
 
 
 def _contractions(text: str) -> str:
@@ -45,6 +46,11 @@ def _contractions(text: str) -> str:
     text = re.sub(r"\bwon't\b", "will not", text)
     text = re.sub(r"n't\b", " not", text)
     text = re.sub(r"\b(it|that|this|there|here|what|which|who|he|she)'s\b", r"\1 is", text)  # "it's open" states
+    # "the door's open, …" states too, where the state ends the clause ("the cabinet's open drawer" does not)
+    text = re.sub(r"'s (open|closed|shut|ajar)\b(?=\s*(?:[,;.!?:]|\s[-\u2013\u2014]|$))", r" is \1", text)
+    # a sentence's end and a dash part clauses as a comma does: "The laptop is open - shut it."
+    text = re.sub(r"[.!?:\s]+$", "", text)
+    text = re.sub(r"(?:[.!?:]+|\s[-\u2013\u2014]+)(?=\s|$)", " , ", text)
     text = re.sub(r"'(s|re|ve|ll|d|m)\b", " ", text)  # possessives and the rest: "the cabinet's drawer"
     text = re.sub(r"(\d+)(?:st|nd|rd|th)\b", r"#\1", text)  # "2nd" → "#2", made a word below
     return re.sub(r"[^a-z0-9#,; ]+", " ", text).replace(",", " , ").replace(";", " , ")

@@ -51,7 +51,7 @@ verbs:
   close: [close, closed, closing, shut, push in, slide in, push shut, push closed, swing shut, swing closed, slam,
           snap shut, seal, latch]
   pull: [pull, out, 'off', draw, flip, yank, tug]
-  push: [push, in, fold, press, nudge]
+  push: [push, in, back, fold, press, nudge]
   up: [lift, raise, flip up, tip up, lift up, raise up, prop up, put up, pop up, pull up, push up]
   down: [lower, drop, put down, flip down, fold down, tip down, bring down, drop down, let down, pull down, push down]
   # a bare "up" or "down" decides only where no other verb does: "close it up" closes, "pull the oven
@@ -59,10 +59,13 @@ verbs:
   up_particle: [up]
   down_particle: [down]
   # carrying an item into a receptacle (the part it goes through is opened first)
-  put: [put, place, store, throw, dispose, drop, stow, pop, stick, toss, chuck, keep, move, transfer, insert,
+  put: [put, place, store, throw, dispose, drop, stow, pop, stick, toss, chuck, keep, transfer, insert,
         load, deposit, tuck, slip, set, hide, pack, file, stash, tidy, tidy away, discard, get rid, throw away, put away]
   # a purpose that carrying the item into the receptacle serves ("heat the bread in the microwave")
   put_for: [heat, warm, warm up, heat up, reheat, cook, bake, chill, cool, refrigerate]
+  # carrying where an item is named, else a part's motion told by the other words ("slide the bread
+  # into the oven", "slide the drawer back")
+  move: [move, slide]
   # verbs that need no receptacle named: the scene's bin or trash can is the one meant
   dispose: [throw away, dispose, discard, get rid, chuck away, toss away, trash, away]
 
@@ -71,7 +74,8 @@ verbs:
 negations: [not, never, leave alone, leave as it is, leave be, no need to, avoid]
 
 # words that join two clauses and make the second what not to do ("open a drawer but not the top one")
-exclusions: [but not, and not, except, except for, instead of, other than, rather than, apart from, but leave]
+exclusions: [but not, and not, except, except for, instead of, other than, rather than, apart from, but leave,
+             without]
 
 # a clause that says why, and asks for no motion of its own ("… to warm it up", "… so it stays fresh");
 # "to" starts one only before a verb-like word, not before "the", "it", …
@@ -83,7 +87,7 @@ sequence: [then, and then, after that, afterwards, afterward, later, finally, an
 reversed: [after, once]
 
 # words that carry nothing for the plan
-fillers: [please, kindly, be so kind as to, be kind enough to, be so good as to, could you, can you, would you,
+fillers: [please, kindly, if you don't mind, if you would, if you could, if you please, if possible, be so kind as to, be kind enough to, be so good as to, could you, can you, would you,
           will you, i want you to, i need you to,
           i would like you to, i'd like you to, go ahead and, try to, just, now, carefully, gently, quickly,
           slowly, for me, again, all the way, fully, completely, robot, hey, ok, okay, thanks, thank you]

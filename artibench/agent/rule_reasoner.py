@@ -30,6 +30,8 @@ OPEN_FROM, CLOSED_TO = 0.1, 0.02
 _DISPOSAL = ("bin", "trashcan")
 #: the motions a clause's verb can ask for, beside carrying ("put", …)
 _MOTIONS = frozenset({"open", "close", "up", "down", "up_particle", "down_particle"})
+#: the verb kinds that carry a named item into a receptacle
+_CARRY = frozenset({"put", "put_for", "dispose", "move"})
 _DETERMINERS = frozenset("the a an my your our this that its".split())
 #: a purpose whose doer is the person ("… so I can put my socks in") asks the robot for nothing
 _PERSONS_PURPOSE = re.compile(r"^(?:so that|so|in order that) (?:i|we) ")
@@ -43,7 +45,7 @@ _NOT_EXPRESSIBLE = (
                 r"quarter|more|less|wider|further) "),
      "how far to move a part is not understood (open and close move it all the way)"),
     (re.compile(r" (?:if|unless|whether|in case|otherwise|until|while) "), "conditions are not understood"),
-    (re.compile(r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar) "),
+    (re.compile(r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar| out| in| up| down| at| back| away) "),
      "left and right are not understood for parts"),
     (re.compile(r" (?:beside|next to(?! last)|near|one up from|one down from) "),
      "a part's place beside another is not understood (only above or below it in a stack)"),
@@ -135,6 +137,8 @@ class RuleReasoner:
         for i, c in enumerate(positive):
             self._purpose(instruction, c, scene)
             kinds = self._kinds(c.text)
+            if not kinds and c.text.startswith((" i ", " we ")):  # "I've finished my drink, …": context, no task
+                continue
             if (c.described or _has(c.text, "be")) and not kinds:  # "the fridge is open": what "it" means next
                 if (said := self._item(c.text, items, containers)) is not None:
                     last_item = said
@@ -143,9 +147,9 @@ class RuleReasoner:
                     last = got
                 continue
             item = self._item(c.text, items, containers)
-            if item is None and c.pronoun and last_item is not None and kinds & {"put", "put_for", "dispose"}:
+            if item is None and c.pronoun and last_item is not None and kinds & _CARRY:
                 item = last_item  # "the can is rubbish, put it in the bin"
-            if item is not None and kinds & {"put", "put_for", "dispose"}:
+            if item is not None and kinds & _CARRY:
                 obj, part = self._receptacle(instruction, c, item, containers, last, excluded, state, kinds)
                 self._not_in_scene(instruction, c.text, scene)
                 self._unknown_head(instruction, c.text, known)
@@ -330,9 +334,8 @@ class RuleReasoner:
         if (mod := self.reader.one_modifier(text)) is not None:
             text += f"{mod} "
         named = {pid: m for pid, words in obj.parts.items() if (m := _mentions(text, words))}
-        if len(named) > 1:  # "upper middle" also contains "middle": keep the longest mention
-            longest = max(len(m) for m in named.values())
-            named = {p: m for p, m in named.items() if len(m) == longest}
+        if len(named) > 1:  # "upper middle" also contains "middle": a mention inside a longer one is not one
+            named = {p: m for p, m in named.items() if not any(m != n and _has(f" {n} ", m) for n in named.values())}
         which = f"which part of the {obj.id}: {', '.join(obj.parts)}?"
         if len(named) > 1:
             raise Ungroundable(instruction, f"it names more than one part ({', '.join(named)}); {which}")
@@ -357,8 +360,8 @@ class RuleReasoner:
             if last is None or last[0].id != obj.id:
                 raise Ungroundable(instruction, f"'the other one' of what? {which}")
             candidates = [p for p in candidates if p != last[1]]
-        elif c.pronoun and not named and last is not None and last[0].id == obj.id:
-            candidates = [last[1]]
+        elif (c.pronoun or self._bare_noun(c)) and not named and last is not None and last[0].id == obj.id:
+            candidates = [last[1]]  # "it", or "the drawer" right after "the bottom drawer"
         candidates = [p for p in candidates if (obj.id, p) not in excluded]
         if c.state is not None:
             if state is None or obj.id not in state:
@@ -372,6 +375,12 @@ class RuleReasoner:
             left = ", ".join(candidates) or "none"
             raise Ungroundable(instruction, f"which part of the {obj.id}: {left}?")
         return candidates[0]
+
+    @staticmethod
+    def _bare_noun(c: Clause) -> bool:
+        """The clause names its part by nothing but the object's noun ("shut the drawer")."""
+        return not (c.ordinal or c.state or c.unanchored or c.relative or c.other) and not any(
+            _has(c.text, w) for w in ("a", "an", "any", "another", "one of"))  # "a drawer" is not the one just named
 
     def _placed(self, instruction: str, c: Clause, obj: SceneObject, last, named, which: str) -> str:
         """The part just below (or above) the one ``c.relative`` places it against."""

@@ -250,3 +250,31 @@ def test_what_the_fourth_held_out_part_taught(variation, instruction, want):
     item "it" then means, "tidy" as carrying, and a doubled letter."""
     scene = scene_from_variation(SUITE, SUITE.variations[variation])
     assert steps(REASONER.plan(instruction, scene)) == want
+
+
+@pytest.mark.parametrize("variation, instruction, want", [
+    ("open_toilet/toilet/lid", "open the lid without touching the seat", [("open", "lid")]),
+    ("close_fridge/fridge/door", "the fridge door's open, close it please", [("close", "door")]),
+    ("close_laptop/laptop/lid", "The laptop is open - shut it.", [("close", "lid")]),
+    ("bin_dispose_trash/bin/can", "I've finished my drink, throw the can in the bin",
+     [("open", "lid"), ("pick", "can"), ("place", "lid")]),
+    ("open_drawer/drawer/top", "slide the bottom drawer back", [("close", "bottom")]),
+    ("oven_place_food/oven3/bread", "slide the bread into the oven", [("open", "door"), ("pick", "bread"),
+                                                                      ("place", "door")]),
+    ("drawer_tidy_and_close/drawer/bottom/eraser", "put the eraser into the bottom drawer and shut the drawer",
+     [("open", "bottom"), ("pick", "eraser"), ("place", "bottom"), ("close", "bottom")]),
+    ("open_drawer/drawer/top", "pull the lowest drawer right out", [("open", "bottom")]),
+    ("open_drawer/drawer/top", "open the bottom drawer, if you don't mind", [("open", "bottom")]),
+])
+def test_what_the_fifth_held_out_part_taught(variation, instruction, want):
+    """"Without" excludes, a statement ends at a dash or a full stop ("door's open" is one too), a
+    clause about the speaker is context, "back" pushes, "slide" carries, "the drawer" is the drawer
+    just named, "right out" is no side, and "if you don't mind" is politeness, not a condition."""
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    assert steps(REASONER.plan(instruction, scene)) == want
+
+
+def test_two_different_parts_in_one_clause_are_refused_not_resolved_by_the_longer_word():
+    toilet = scene_from_variation(SUITE, SUITE.variations["open_toilet/toilet/lid"])
+    with pytest.raises(Ungroundable, match="it names more than one part"):
+        REASONER.plan("open the lid with the seat", toilet)
