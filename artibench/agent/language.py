@@ -25,6 +25,10 @@ _PRONOUN = re.compile(r" (?:it|them|that one|this one|the same one|the same|that
 _RELATIVE_PLACE = re.compile(r" (?:just |directly |right |immediately )?"
                              r"(?P<rel>below|under|beneath|underneath|above|over) "
                              r"(?P<ref>it|that one|this one|the (?:[a-z]+ ){1,3}?(?:one|drawer|part)) ")
+#: "the drawer between the top and the bottom one": read before "and" splits the clause
+_BETWEEN = re.compile(r" (?:in )?between (?P<a>(?:the )?[a-z]+(?: one| drawer| part)?) and "
+                      r"(?P<b>(?:the )?[a-z]+(?: one| drawer| part)?) ")
+_BETWEEN_MARK = re.compile(r" between#(?P<k>\d+) ")
 #: "that drawer", "this door": the one named before, by its noun
 _DEMONSTRATIVE = re.compile(r" (?:that|this) (?!be |one |part )[a-z]+ ")
 _OTHER = re.compile(r" (?:the )?other(?: one)? ")
@@ -52,6 +56,7 @@ class Clause:
     described: bool = False  # it only says what state something is in ("it's open"): no motion of its own
     #: (+1 below | -1 above, the words of the part it is placed against, "" for "it")
     relative: tuple[int, str] | None = None
+    between: tuple[str, str] | None = None  # the words of the two parts it lies between
     notes: list[str] = field(default_factory=list)
 
 
@@ -97,6 +102,10 @@ class ClauseReader:
     def read(self, words: list[str]) -> list[Clause]:
         """The clauses of an instruction's words, in the order they are to be done (empty ones dropped)."""
         text = self.strip_fillers(" " + " ".join(words) + " ")
+        betweens: list[tuple[str, str]] = []
+        while (m := _BETWEEN.search(text)) is not None:
+            betweens.append((m.group("a"), m.group("b")))
+            text = f"{text[:m.start()]} between#{len(betweens) - 1} {text[m.end():]}"
         pieces, kind, pos = [], "seq", 0
         for m in self._sep.finditer(text):
             pieces.append((kind, text[pos:m.start()]))
@@ -122,6 +131,9 @@ class ClauseReader:
                 ordered.insert(len(ordered) - 1, clause)
             else:
                 ordered.append(clause)
+        for c in ordered:
+            if m := _BETWEEN_MARK.search(c.text):
+                c.between, c.text = betweens[int(m.group("k"))], c.text[:m.start()] + " " + c.text[m.end():]
         # "the one above the middle one and the one below it": below which of the two?
         for before, c in zip(ordered, ordered[1:], strict=False):
             if c.relative and not c.relative[1] and before.relative:

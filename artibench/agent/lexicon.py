@@ -28,7 +28,7 @@ SPELLING_SCORE, SPELLING_MARGIN, SPELLING_MIN_LEN = 80.0, 5.0, 5
 #: a shorter word is read as a known one only when two neighbouring letters are swapped, or (from this
 #: length) when it is the known word with one inner letter left out; a substituted letter is too often
 #: another word ("cake" is one letter from "bake")
-SHORT_DROP_MIN_LEN = 4
+SHORT_DROP_MIN_LEN = 3
 
 #: English words that are neither vocabulary nor worth correcting; nor can one be what a clause acts on
 FUNCTION_WORDS = frozenset(
@@ -36,7 +36,8 @@ FUNCTION_WORDS = frozenset(
     "but then be is are was were been do does did have has had can could would will should may might must shall "
     "which who whom whose what where when while there here one other same both all every each any some no not "
     "so as than up down out off over under back away again also very really please kindly thanks just now toward "
-    "towards through across along around behind beside between near next outside upon within without we us right"
+    "towards through across along around behind beside between near next outside upon within without we us right "
+    "too well either"
     .split())
 
 
@@ -150,7 +151,7 @@ def correct_spelling(words: list[str], known: frozenset[str]) -> list[str]:
                     if len(k) == len(w) and sorted(k) == letters and Transpositions.distance(w, k) == 1}
             if not fits and len(w) >= SHORT_DROP_MIN_LEN:  # "aple": an inner letter left out ("lose" is no "close")
                 fits = {k for k in words if len(k) == len(w) + 1 and k[0] == w[0]
-                        and any(k[:i] + k[i + 1:] == w for i in range(1, len(k)))}
+                        and any(k[:i] + k[i + 1:] == w for i in range(1, len(k) - 1))}
             if not fits:  # "lidd": a letter typed twice
                 fits = {w[:i] + w[i + 1:] for i in range(1, len(w)) if w[i] == w[i - 1]} & words
             out.append(fits.pop() if len(fits) == 1 else w)

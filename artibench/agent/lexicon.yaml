@@ -59,7 +59,7 @@ verbs:
   up_particle: [up]
   down_particle: [down]
   # carrying an item into a receptacle (the part it goes through is opened first)
-  put: [put, place, store, throw, dispose, drop, stow, pop, stick, toss, chuck, keep, transfer, insert,
+  put: [put, go, place, store, throw, dispose, drop, stow, pop, stick, toss, chuck, keep, transfer, insert,
         load, deposit, tuck, slip, set, hide, pack, file, stash, tidy, tidy away, discard, get rid, throw away, put away]
   # a purpose that carrying the item into the receptacle serves ("heat the bread in the microwave")
   put_for: [heat, warm, warm up, heat up, reheat, cook, bake, chill, cool, refrigerate]
@@ -87,7 +87,7 @@ sequence: [then, and then, after that, afterwards, afterward, later, finally, an
 reversed: [after, once]
 
 # words that carry nothing for the plan
-fillers: [please, kindly, if you don't mind, if you would, if you could, if you please, if possible, be so kind as to, be kind enough to, be so good as to, could you, can you, would you,
+fillers: [please, kindly, in place, into place, out of the way, if you don't mind, if you would, if you could, if you please, if possible, be so kind as to, be kind enough to, be so good as to, could you, can you, would you,
           will you, i want you to, i need you to,
           i would like you to, i'd like you to, go ahead and, try to, just, now, carefully, gently, quickly,
           slowly, for me, again, all the way, fully, completely, robot, hey, ok, okay, thanks, thank you]

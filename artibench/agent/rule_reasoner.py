@@ -45,13 +45,19 @@ _NOT_EXPRESSIBLE = (
                 r"quarter|more|less|wider|further) "),
      "how far to move a part is not understood (open and close move it all the way)"),
     (re.compile(r" (?:if|unless|whether|in case|otherwise|until|while) "), "conditions are not understood"),
-    (re.compile(r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar| out| in| up| down| at| back| away) "),
+    # "left" after its subject is "leave" ("someone left the fridge open"), "right out" is how far
+    (re.compile(r"(?<! someone)(?<! somebody)(?<! you)(?<! i)(?<! we)(?<! they)(?<! have)(?<! be)"
+                r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar| out| in| up| down| at| back| away) "),
      "left and right are not understood for parts"),
     (re.compile(r" (?:beside|next to(?! last)|near|one up from|one down from) "),
      "a part's place beside another is not understood (only above or below it in a stack)"),
 )
 #: a place above or below that names no part it is against ("flip the lid over") is refused
-_UNPLACED = re.compile(r" (?:below|above|under|beneath|underneath|over) ")
+_UNPLACED = re.compile(r" (?:below|above|under|beneath|underneath|over|between) ")
+#: a clause whose subject is a person ("someone left the fridge open") says what is, not what to do
+#: ("you" is the robot: "once you have opened the box" is a step)
+_STATEMENT = re.compile(r"^ (?:i|we|they|he|she|someone|somebody) "
+                        r"(?!be |have to |need |want |like |would |wish |must |should )")
 
 
 def _has(text: str, phrase: str) -> bool:
@@ -137,9 +143,8 @@ class RuleReasoner:
         for i, c in enumerate(positive):
             self._purpose(instruction, c, scene)
             kinds = self._kinds(c.text)
-            if not kinds and c.text.startswith((" i ", " we ")):  # "I've finished my drink, …": context, no task
-                continue
-            if (c.described or _has(c.text, "be")) and not kinds:  # "the fridge is open": what "it" means next
+            statement = bool(_STATEMENT.match(c.text))  # "I've finished my drink", "someone left it open"
+            if statement or ((c.described or _has(c.text, "be")) and not kinds):  # what "it" means next, no step
                 if (said := self._item(c.text, items, containers)) is not None:
                     last_item = said
                 elif (got := self._ground(instruction, c if state else Clause(c.text), containers, last, excluded,
@@ -173,6 +178,8 @@ class RuleReasoner:
                                                 "lower, put … in …)")
             steps.append((primitive, obj.id, part, None))
             verb, last = primitive, (obj, part)
+        if not steps:
+            raise Ungroundable(instruction, "it says how things are, not what to do; what should be done?")
         doc = {"instruction": instruction, "steps": [
             {"primitive": p, "target": t, "part": pt, "item": it,
              "success": {"predicate": SUCCESS[p], **({"part": pt} if pt and p != "pick" else {}),
@@ -313,7 +320,8 @@ class RuleReasoner:
             if c.pronoun or c.other:
                 raise Ungroundable(instruction, "what 'it' or 'the other one' refers to: nothing was named before")
             by_part = [o for o in containers if any(_mentions(text, w) for w in o.parts.values())]
-            if len(by_part) == 1 or (len(containers) == 1 and (c.ordinal or c.state or c.unanchored or c.relative)):
+            if len(by_part) == 1 or (len(containers) == 1 and (c.ordinal or c.state or c.unanchored or c.relative
+                                                                or c.between)):
                 return (by_part or containers)[0]
             seen = ", ".join(f"{o.id} ({'/'.join(o.nouns[:3])})" for o in containers) or "nothing articulated"
             raise Ungroundable(instruction, f"it names no object of the scene; the scene has {seen}")
@@ -354,6 +362,8 @@ class RuleReasoner:
             candidates = [counted]
         elif c.relative is not None:
             candidates = [self._placed(instruction, c, obj, last, named, which)]
+        elif c.between is not None:
+            candidates = [self._between(instruction, c.between, obj, named, which)]
         elif c.unanchored is not None and not named:
             raise Ungroundable(instruction, f"'{c.unanchored}' counted from the top or from the bottom? {which}")
         if c.other:
@@ -375,6 +385,19 @@ class RuleReasoner:
             left = ", ".join(candidates) or "none"
             raise Ungroundable(instruction, f"which part of the {obj.id}: {left}?")
         return candidates[0]
+
+    @staticmethod
+    def _between(instruction: str, ends: tuple[str, str], obj: SceneObject, named, which: str) -> str:
+        """The one part of a stack between the two ``ends`` name."""
+        at = []
+        for end in ends:
+            hits = [pid for pid, words in obj.parts.items() if _mentions(f" {end} ", words)]
+            if len(hits) != 1 or hits[0] not in obj.order:
+                raise Ungroundable(instruction, f"between which parts? {which}")
+            at.append(obj.order.index(hits[0]))
+        if abs(at[0] - at[1]) != 2 or (named and obj.order[sum(at) // 2] not in named):
+            raise Ungroundable(instruction, f"no one part lies between those two; {which}")
+        return obj.order[sum(at) // 2]
 
     @staticmethod
     def _bare_noun(c: Clause) -> bool:

@@ -20,9 +20,9 @@ def test_a_misspelling_is_put_right_only_when_one_known_word_is_clearly_meant():
     # under five letters only two neighbouring letters swapped are put back, and only where one word fits
     assert correct_spelling(["opne", "opan", "clsoe"], known) == ["open", "opan", "close"]
     assert correct_spelling(["bca"], frozenset({"cba", "bac"})) == ["bca"]
-    # from four letters an inner letter left out is put back too, but never the first, nor a changed one
-    known = frozenset({"apple", "close", "bake"})
-    assert correct_spelling(["aple", "lose", "cake"], known) == ["apple", "lose", "cake"]
+    # from three letters an inner letter left out is put back too, never the first or last, nor a changed one
+    known = frozenset({"apple", "close", "bake", "open", "tool"})
+    assert correct_spelling(["aple", "lose", "cake", "opn", "too"], known) == ["apple", "lose", "cake", "open", "too"]
     # a letter typed twice is taken out; neither edit ever makes a function word ("cold" is not "could")
     assert correct_spelling(["lidd", "cold"], frozenset({"lid", "could"})) == ["lid", "cold"]
 

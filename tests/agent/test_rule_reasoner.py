@@ -278,3 +278,31 @@ def test_two_different_parts_in_one_clause_are_refused_not_resolved_by_the_longe
     toilet = scene_from_variation(SUITE, SUITE.variations["open_toilet/toilet/lid"])
     with pytest.raises(Ungroundable, match="it names more than one part"):
         REASONER.plan("open the lid with the seat", toilet)
+
+
+@pytest.mark.parametrize("variation, instruction, want", [
+    ("open_drawer/drawer/top", "open the drawer in between the top and the bottom one", [("open", "middle")]),
+    ("open_drawer/drawer/top", "slide the top drawer back in place", [("close", "top")]),
+    ("cabinet_store_can/cabinet2/can", "put the can in the cupboard to keep it out of the way",
+     [("open", "door"), ("pick", "can"), ("place", "door")]),
+    ("close_fridge/fridge/door", "someone left the fridge open, shut it", [("close", "door")]),
+    ("open_drawer/drawer/top", "opn the top drawer", [("open", "top")]),
+    ("bin_dispose_trash/bin/paper_ball", "the paper ball goes in the bin", [("open", "lid"), ("pick", "paper_ball"),
+                                                                           ("place", "lid")]),
+    ("open_drawer/drawer/top", "close the top drawer once you have opened the bottom drawer",
+     [("open", "bottom"), ("close", "top")]),  # "you" is the robot: a step, not a statement
+])
+def test_what_the_sixth_held_out_part_taught(variation, instruction, want):
+    """"Between" two parts of a stack, "in place" and "out of the way" carry nothing, a clause whose
+    subject is a person says how things are, a three-letter word with an inner letter left out, "go"."""
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    assert steps(REASONER.plan(instruction, scene)) == want
+
+
+def test_between_names_one_part_or_is_refused_and_a_statement_alone_is_no_task():
+    drawer = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
+    with pytest.raises(Ungroundable, match="no one part lies between those two"):
+        REASONER.plan("open the drawer between the top and the middle one", drawer)
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    with pytest.raises(Ungroundable, match="it says how things are, not what to do"):
+        REASONER.plan("someone left the fridge open", fridge)
