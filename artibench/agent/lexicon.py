@@ -37,7 +37,7 @@ FUNCTION_WORDS = frozenset(
     "which who whom whose what where when while there here one other same both all every each any some no not "
     "so as than up down out off over under back away again also very really please kindly thanks just now toward "
     "towards through across along around behind beside between near next outside upon within without we us right "
-    "too well either"
+    "too well either whatever whichever part"
     .split())
 
 
@@ -72,6 +72,7 @@ class Lexicon:
     states: dict[str, tuple[str, ...]]
     keep: frozenset[str]
     ordinals: dict[str, int]  # "second" → 2
+    variants: dict[str, str]  # a spelling or a form read as the suite's word: "gray" → "grey", "bigger" → "big"
 
     @property
     def numbered(self) -> dict[int, str]:
@@ -81,6 +82,7 @@ class Lexicon:
         """``text`` as lemmatised words (the misspelling pass is ``RuleReasoner``'s, which knows the scene)."""
         out = []
         for w in _contractions(text).split():
+            w = self.variants.get(w, w)
             if w.startswith("#") and w[1:].isdigit():
                 w = self.numbered.get(int(w[1:]), w)
             elif w not in self.keep and w not in self.ordinals and w != ",":
@@ -109,12 +111,13 @@ def load_lexicon(path: Path = LEXICON) -> Lexicon:
     doc = yaml.safe_load(Path(path).read_text())
     need = {"categories": dict, "parts": dict, "items": dict, "verbs": dict, "states": dict, "negations": list,
             "exclusions": list, "purposes": list, "sequence": list, "reversed": list, "fillers": list, "keep": list,
-            "ordinals": dict}
+            "ordinals": dict, "variants": dict}
     for key, kind in need.items():
         if not isinstance(doc.get(key), kind):
             raise ValueError(f"{path}: {key!r} must be a {kind.__name__}")
     ordinals = {str(w): int(i) for w, i in doc["ordinals"].items()}
-    raw = Lexicon({}, {}, {}, {}, (), (), (), (), (), (), {}, frozenset(doc["keep"]), ordinals)
+    variants = {str(w): str(v) for w, v in doc["variants"].items()}
+    raw = Lexicon({}, {}, {}, {}, (), (), (), (), (), (), {}, frozenset(doc["keep"]), ordinals, variants)
     ph = raw.phrase
     return Lexicon(
         categories={k: _phrases(ph, v) for k, v in doc["categories"].items()},
@@ -125,7 +128,7 @@ def load_lexicon(path: Path = LEXICON) -> Lexicon:
         purposes=_phrases(ph, doc["purposes"]), sequence=_phrases(ph, doc["sequence"]),
         reversed=_phrases(ph, doc["reversed"]), fillers=_phrases(ph, doc["fillers"]),
         states={k: _phrases(ph, v) for k, v in doc["states"].items()},
-        keep=raw.keep, ordinals=ordinals)
+        keep=raw.keep, ordinals=ordinals, variants=variants)
 
 
 def near_a_known_word(word: str, known: frozenset[str]) -> bool:

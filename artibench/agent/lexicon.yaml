@@ -102,3 +102,6 @@ ordinals: {first: 1, second: 2, third: 3, fourth: 4, fifth: 5, sixth: 6, seventh
 
 # words simplemma would turn into another word that matters here ("lower" into "low")
 keep: [i, lower, lowest, lowermost, upper, uppermost, closed, left, right, shut, bottommost, topmost, toast]
+
+# a spelling or a form read as the suite's own word, before lemmatising ("gray" is the suite's "grey")
+variants: {gray: grey, bigger: big, larger: large, smaller: small, taller: tall, longer: long}

@@ -157,7 +157,7 @@ class RuleReasoner:
             if item is not None and kinds & _CARRY:
                 obj, part = self._receptacle(instruction, c, item, containers, last, excluded, state, kinds)
                 self._not_in_scene(instruction, c.text, scene)
-                self._unknown_head(instruction, c.text, known)
+                self._unknown_word(instruction, c.text, known)
                 if not steps or steps[-1] != ("open", obj.id, part, None):
                     steps.append(("open", obj.id, part, None))
                 steps += [("pick", item.id, None, None), ("place", obj.id, part, item.id)]
@@ -171,7 +171,7 @@ class RuleReasoner:
             borrow = positive[i + 1] if i + 1 < len(positive) and self._bare(c) else None
             obj, part = self._ground(instruction, borrow or c, containers, last, excluded, state)
             self._not_in_scene(instruction, c.text, scene)
-            self._unknown_head(instruction, c.text, known)
+            self._unknown_word(instruction, c.text, known)
             primitive = self._primitive(instruction, kinds, obj) or (verb if verb in ("open", "close") else None)
             if primitive is None:
                 raise Ungroundable(instruction, "no known verb (open, close, shut, pull … out, push … in, lift, "
@@ -209,21 +209,14 @@ class RuleReasoner:
             have = ", ".join(o.id for o in scene)
             raise Ungroundable(instruction, f"it names a {noun}, which the scene does not have (it has {have})")
 
-    def _unknown_head(self, instruction: str, text: str, known: set[str]) -> None:
-        """Refuse a clause whose noun phrase ends in a word it does not know ("take the hammer out of the
-        toolbox"): what it acts on is then not what it grounded to."""
-        words = text.split()
-        for i, w in enumerate(words):
-            if w not in _DETERMINERS:
-                continue
-            run = []
-            for nxt in words[i + 1:]:
-                if nxt in FUNCTION_WORDS or nxt in _DETERMINERS or nxt == "|" or not nxt.isalpha():
-                    break
-                run.append(nxt)
-            if run and run[-1] not in known and not near_a_known_word(run[-1], frozenset(known)):
-                raise Ungroundable(instruction, f"it names a {' '.join(run)!r}, which is nothing in the scene"
-                                                f"{self._question([])}")
+    def _unknown_word(self, instruction: str, text: str, known: set[str]) -> None:
+        """Refuse a clause with a word it does not know, nor a near miss of one ("take the hammer out of
+        the toolbox"): a plan would then guess at what that word adds."""
+        for w in text.split():
+            if (w.isalpha() and w not in known and w not in FUNCTION_WORDS and w not in _DETERMINERS
+                    and not near_a_known_word(w, frozenset(known))):
+                raise Ungroundable(instruction, f"it does not know what {w!r} means here; say it with the "
+                                                f"scene's words{self._question([])}")
 
     def _purpose(self, instruction: str, c: Clause, scene: list[SceneObject]) -> None:
         if c.purpose and _PERSONS_PURPOSE.match(c.purpose):

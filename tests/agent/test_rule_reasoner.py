@@ -59,7 +59,8 @@ def test_direction_words_follow_the_hinge():
     ("open the fridge", "names no object of the scene; the scene has drawer"),
     ("open the top drawer of the grey cabinet", "no object of the scene is grey"),
     ("open the cabinet", "which part of the drawer: top, middle, bottom"),
-    ("dance with the top drawer", "no known verb"),
+    ("dance with the top drawer", "it does not know what 'dance' means here"),
+    ("the top drawer", "no known verb"),
     ("put the apple in the top drawer", "an item that is not in the scene"),
 ])
 def test_nonsense_is_rejected_with_a_reason(text, reason):
@@ -152,7 +153,7 @@ def test_synonyms_come_from_the_lexicon_and_misspellings_only_when_clear():
         "toolbox", "wrench", "toolbox"]
     # four letters are too short to score: two neighbouring letters swapped are put back, nothing else
     assert steps(REASONER.plan("opne the fridge", fridge)) == [("open", "door")]
-    with pytest.raises(Ungroundable, match="no known verb"):
+    with pytest.raises(Ungroundable, match="it does not know what 'opan' means"):
         REASONER.plan("opan the fridge", fridge)
 
 
@@ -219,9 +220,9 @@ def test_a_clause_that_only_states_a_part_is_open_is_no_motion_but_what_it_names
         REASONER.plan("a drawer is open, close it", drawer)  # no state given: which drawer is not known
 
 
-def test_an_item_the_scene_does_not_hold_is_refused_even_when_unknown_to_the_suite():
+def test_a_word_it_does_not_know_is_refused_and_a_near_miss_of_one_it_does_is_read():
     toolbox = scene_from_variation(SUITE, SUITE.variations["toolbox_store_tools/toolbox/wrench"])
-    with pytest.raises(Ungroundable, match="it names a 'hammer'"):
+    with pytest.raises(Ungroundable, match="it does not know what 'hammer' means"):
         REASONER.plan("take the hammer out of the toolbox", toolbox)
     oven = scene_from_variation(SUITE, SUITE.variations["oven_place_food/oven3/apple"])
     assert [s.target for s in REASONER.plan("put the aple in the oven", oven).steps] == ["oven3", "apple", "oven3"]
