@@ -47,7 +47,7 @@ _NOT_EXPRESSIBLE = (
     (re.compile(r" (?:if|unless|whether|in case|otherwise|until|while) "), "conditions are not understood"),
     # "left" after its subject is "leave" ("someone left the fridge open"), "right out" is how far
     (re.compile(r"(?<! someone)(?<! somebody)(?<! you)(?<! i)(?<! we)(?<! they)(?<! have)(?<! be)"
-                r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar| out| in| up| down| at| back| away) "),
+                r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar| out| in| up| down| at| back| away| after| before| now| there) "),
      "left and right are not understood for parts"),
     (re.compile(r" (?:beside|next to(?! last)|near|one up from|one down from) "),
      "a part's place beside another is not understood (only above or below it in a stack)"),
@@ -152,6 +152,13 @@ class RuleReasoner:
                     last = got
                 continue
             item = self._item(c.text, items, containers)
+            if item is not None and kinds <= {"push"} and any(_has(c.text, w) for w in ("in", "into", "inside")):
+                kinds = {"put"}  # "apple in the box": an item put somewhere, said without the verb
+            if (item is None and not kinds and verb is None and i + 1 < len(positive)
+                    and (positive[i + 1].pronoun or self._bare(positive[i + 1]))):
+                if (got := self._ground(instruction, c, containers, last, excluded, state, strict=False)) is not None:
+                    last = got  # "bottom drawer, close it": what the next clause acts on
+                    continue
             if item is None and c.pronoun and last_item is not None and kinds & _CARRY:
                 item = last_item  # "the can is rubbish, put it in the bin"
             if item is not None and kinds & _CARRY:
@@ -180,6 +187,10 @@ class RuleReasoner:
             verb, last = primitive, (obj, part)
         if not steps:
             raise Ungroundable(instruction, "it says how things are, not what to do; what should be done?")
+        for a, b in zip(steps, steps[1:], strict=False):  # "open the fridge and the freezer": two things meant
+            if a == b:
+                raise Ungroundable(instruction, f"it asks to {a[0]} the {a[1]}'s {a[2]} twice in a row: are two "
+                                                f"different things meant?{self._question(scene)}")
         doc = {"instruction": instruction, "steps": [
             {"primitive": p, "target": t, "part": pt, "item": it,
              "success": {"predicate": SUCCESS[p], **({"part": pt} if pt and p != "pick" else {}),
@@ -308,7 +319,7 @@ class RuleReasoner:
         text = c.text
         named = [o for o in containers if _mentions(text, o.nouns)]
         if not named:
-            if (c.pronoun or c.other or self.reader.one_modifier(text)) and last is not None:
+            if (c.pronoun or c.other or self.reader.one_modifier(text) or self._bare(c)) and last is not None:
                 return last[0]
             if c.pronoun or c.other:
                 raise Ungroundable(instruction, "what 'it' or 'the other one' refers to: nothing was named before")

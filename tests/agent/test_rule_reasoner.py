@@ -307,3 +307,23 @@ def test_between_names_one_part_or_is_refused_and_a_statement_alone_is_no_task()
     fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
     with pytest.raises(Ungroundable, match="it says how things are, not what to do"):
         REASONER.plan("someone left the fridge open", fridge)
+
+
+@pytest.mark.parametrize("variation, instruction, want", [
+    ("oven_place_food/oven3/apple", "apple in the oven", [("open", "door"), ("pick", "apple"), ("place", "door")]),
+    ("open_drawer/drawer/top", "bottom drawer, close it", [("close", "bottom")]),
+    ("close_fridge/fridge/door", "fridge, close", [("close", "door")]),
+    ("open_drawer/drawer/top", "open the middle drawer and close it right after", [("open", "middle"),
+                                                                                  ("close", "middle")]),
+])
+def test_what_the_seventh_held_out_part_taught(variation, instruction, want):
+    """Telegraphic requests ("apple in the oven", "fridge, close"): an item put somewhere without the
+    verb, and a first clause that only names what the next acts on; "right after" is no side."""
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    assert steps(REASONER.plan(instruction, scene)) == want
+
+
+def test_the_same_motion_twice_in_a_row_is_refused_as_two_names_for_one_thing():
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    with pytest.raises(Ungroundable, match="it asks to open the fridge's door twice in a row"):
+        REASONER.plan("open the fridge and the freezer", fridge)
