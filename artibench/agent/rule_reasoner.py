@@ -47,7 +47,8 @@ _NOT_EXPRESSIBLE = (
     (re.compile(r" (?:if|unless|whether|in case|otherwise|until|while) "), "conditions are not understood"),
     # "left" after its subject is "leave" ("someone left the fridge open"), "right out" is how far
     (re.compile(r"(?<! someone)(?<! somebody)(?<! you)(?<! i)(?<! we)(?<! they)(?<! have)(?<! be)"
-                r" (?:leftmost|rightmost|left|right)(?! open| closed| shut| ajar| out| in| up| down| at| back| away| after| before| now| there) "),
+                r" (?:leftmost|rightmost|left|right)"
+                r"(?! open| closed| shut| ajar| out| in| up| down| at| back| away| after| before| now| there) "),
      "left and right are not understood for parts"),
     (re.compile(r" (?:beside|next to(?! last)|near|one up from|one down from) "),
      "a part's place beside another is not understood (only above or below it in a stack)"),
