@@ -16,7 +16,7 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass, field
 
-from artibench.agent.lexicon import Lexicon
+from artibench.agent.lexicon import FUNCTION_WORDS, Lexicon
 
 #: words after "to" that make it a preposition ("to the drawer"), not the start of a purpose
 _NOT_A_VERB = frozenset("the a an it its this that them my your their our his her one where last".split())
@@ -30,7 +30,7 @@ _BETWEEN = re.compile(r" (?:in )?between (?P<a>(?:the )?[a-z]+(?: one| drawer| p
                       r"(?P<b>(?:the )?[a-z]+(?: one| drawer| part)?) ")
 _BETWEEN_MARK = re.compile(r" between#(?P<k>\d+) ")
 #: "that drawer", "this door": the one named before, by its noun
-_DEMONSTRATIVE = re.compile(r" (?:that|this) (?!be |one |part )[a-z]+ ")
+_DEMONSTRATIVE = re.compile(r" (?:that|this) (?P<w>[a-z]+) ")
 _OTHER = re.compile(r" (?:the )?other(?: one)? ")
 _ONE = re.compile(r" (?:the )?(?P<mod>[a-z]+) one ")
 _STILL = r"(?:still |currently |now |already |right now |at the moment )?"
@@ -79,7 +79,7 @@ class ClauseReader:
             (s, re.compile(rf" (?:be|be left) {_STILL}(?:{alt}) $"), True) for s, alt in states.items()]
         ords = _alternation(lex.ordinals)
         self._ordinals = [
-            (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<noun>(?:[a-z]+ ){{0,2}}?)(?:from|count from|counting from) "
+            (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<noun>(?:[a-z]+ ){{0,5}}?)(?:from|count from|counting from) "
                         r"(?:the )?(?P<a>top|bottom|above|below|up|down|left|right) "), None),
             (re.compile(rf" (?:the )?(?P<n>{ords}) (?P<a>highest|lowest|topmost|bottommost|lowermost|uppermost|"
                         r"top|bottom) "), None),
@@ -183,9 +183,16 @@ class ClauseReader:
                 c.unanchored = m.group("n")
                 c.text = c.text[:m.start()] + " the " + c.text[m.end():]
         c.other = bool(_OTHER.search(c.text))
-        c.pronoun = not c.other and bool(_PRONOUN.search(c.text) or _DEMONSTRATIVE.search(c.text))
+        c.pronoun = not c.other and self.refers_back(c.text)
         c.text = " " + " ".join(c.text.split()) + " "
         return c
+
+    @staticmethod
+    def refers_back(text: str) -> bool:
+        """Whether ``text`` (padded) refers to what was named before: "it", "that one", "that drawer"
+        (a demonstrative before a word that is not a function word: "this away" is none)."""
+        m = _DEMONSTRATIVE.search(text)
+        return bool(_PRONOUN.search(text)) or (m is not None and m.group("w") not in FUNCTION_WORDS | {"be"})
 
     def strip_fillers(self, text: str) -> str:
         """``text`` (padded with spaces) without the words that carry nothing ("please", "all the way")."""

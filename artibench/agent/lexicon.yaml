@@ -11,7 +11,7 @@ categories:
   box: [storage box, chest, crate, trunk]
   laptop: [laptop computer, computer, notebook computer]
   microwave: [microwave oven]
-  fridge: [refrigerator, icebox, freezer]
+  fridge: [refrigerator, icebox]
   door_cabinet: [cupboard, wardrobe, closet, locker]
   trashcan: [garbage, garbage can, garbage bin, rubbish bin, waste bin, wastebasket, waste basket, dustbin, trash bin,
              trashcan, pedal bin]
@@ -67,7 +67,7 @@ verbs:
   # into the oven", "slide the drawer back")
   move: [move, slide]
   # verbs that need no receptacle named: the scene's bin or trash can is the one meant
-  dispose: [throw away, dispose, discard, get rid, chuck away, toss away, trash, away]
+  dispose: [throw away, throw out, dispose, discard, get rid, chuck away, toss away, trash, away]
 
 # words inside a clause that make it what not to do: its part is left as it is, and excluded from the
 # rest of the instruction ("leave the middle drawer alone and open the top one")

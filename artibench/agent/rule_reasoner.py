@@ -155,10 +155,14 @@ class RuleReasoner:
             item = self._item(c.text, items, containers)
             if item is not None and kinds <= {"push"} and any(_has(c.text, w) for w in ("in", "into", "inside")):
                 kinds = {"put"}  # "apple in the box": an item put somewhere, said without the verb
-            if (item is None and not kinds and verb is None and i + 1 < len(positive)
-                    and (positive[i + 1].pronoun or self._bare(positive[i + 1]))):
-                if (got := self._ground(instruction, c, containers, last, excluded, state, strict=False)) is not None:
-                    last = got  # "bottom drawer, close it": what the next clause acts on
+            if item is None and not kinds and verb is None and any(self._kinds(d.text) for d in positive[i + 1:]):
+                try:  # "bottom drawer, close it", "microwave, close the door": what the next clause acts on
+                    obj = self._object(instruction, c, containers, last)
+                except Ungroundable:
+                    obj = None
+                if obj is not None:
+                    got = self._ground(instruction, c, containers, last, excluded, state, strict=False)
+                    last = got or (obj, None)
                     continue
             if item is None and c.pronoun and last_item is not None and kinds & _CARRY:
                 item = last_item  # "the can is rubbish, put it in the bin"
@@ -286,18 +290,18 @@ class RuleReasoner:
 
     def _receptacle(self, instruction, c, item, containers, last, excluded, state, kinds):
         text = c.text.replace(f" {_mentions(c.text, item.nouns)} ", " ", 1)
+        pronoun = self.reader.refers_back(text)  # "throw this can away": "this" went with the item
         named = [o for o in containers if _mentions(text, o.nouns) or any(_mentions(text, w) for w in o.parts.values())]
-        if not named and not c.pronoun and "dispose" in kinds:
+        if not named and not pronoun and "dispose" in kinds:
             bins = [o for o in containers if o.category in _DISPOSAL]
             if len(bins) == 1:
                 return bins[0], self._only_part(instruction, bins[0])
-        if not named and not c.pronoun and last is not None:  # "open the microwave, then put the bread inside"
-            named, c = [last[0]], Clause(c.text, state=c.state, ordinal=c.ordinal, unanchored=c.unanchored,
-                                         pronoun=True, other=c.other)
-        if not named and not c.pronoun:
+        if not named and not pronoun and last is not None:  # "open the microwave, then put the bread inside"
+            named, pronoun = [last[0]], True
+        if not named and not pronoun:
             where = ", ".join(o.id for o in containers) or "nothing"
             raise Ungroundable(instruction, f"where to put the {item.id}? (the scene has {where})")
-        sub = Clause(text, state=c.state, ordinal=c.ordinal, unanchored=c.unanchored, pronoun=c.pronoun, other=c.other)
+        sub = Clause(text, state=c.state, ordinal=c.ordinal, unanchored=c.unanchored, pronoun=pronoun, other=c.other)
         return self._ground(instruction, sub, containers, last, excluded, state)
 
     @staticmethod
@@ -375,7 +379,8 @@ class RuleReasoner:
             if last is None or last[0].id != obj.id:
                 raise Ungroundable(instruction, f"'the other one' of what? {which}")
             candidates = [p for p in candidates if p != last[1]]
-        elif (c.pronoun or self._bare_noun(c)) and not named and last is not None and last[0].id == obj.id:
+        elif (c.pronoun or self._bare_noun(c)) and not named and last is not None and last[0].id == obj.id \
+                and last[1] is not None:
             candidates = [last[1]]  # "it", or "the drawer" right after "the bottom drawer"
         candidates = [p for p in candidates if (obj.id, p) not in excluded]
         if c.state is not None:

@@ -326,4 +326,26 @@ def test_what_the_seventh_held_out_part_taught(variation, instruction, want):
 def test_the_same_motion_twice_in_a_row_is_refused_as_two_names_for_one_thing():
     fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
     with pytest.raises(Ungroundable, match="it asks to open the fridge's door twice in a row"):
-        REASONER.plan("open the fridge and the freezer", fridge)
+        REASONER.plan("open the fridge and the refrigerator", fridge)
+
+
+@pytest.mark.parametrize("variation, instruction, want", [
+    ("bin_dispose_trash/bin/can", "throw this can away", [("open", "lid"), ("pick", "can"), ("place", "lid")]),
+    ("bin_dispose_trash/bin/paper_ball", "throw out the paper ball", [("open", "lid"), ("pick", "paper_ball"),
+                                                                    ("place", "lid")]),
+    ("close_microwave/microwave/door", "microwave, close the door", [("close", "door")]),
+    ("open_drawer_long/drawer_long/top", "long cabinet, top drawer, open it", [("open", "top")]),
+    ("open_drawer2/drawer2/top", "close the second drawer of the grey cabinet counting from the top",
+     [("close", "middle")]),
+])
+def test_what_the_eighth_held_out_part_taught(variation, instruction, want):
+    """"This can" names the can (it refers back to nothing), "throw out", a first clause naming only
+    the object, and an ordinal a few words from where it is counted from."""
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    assert steps(REASONER.plan(instruction, scene)) == want
+
+
+def test_a_freezer_is_not_the_fridge():
+    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
+    with pytest.raises(Ungroundable, match="'freezer'"):
+        REASONER.plan("open the fridge's freezer door", fridge)
