@@ -190,22 +190,71 @@ def test_a_thing_the_scene_does_not_hold_is_never_grounded_to_what_it_does():
     assert steps(REASONER.plan("close the door of the refrigerator", fridge)) == [("close", "door")]
 
 
-@pytest.mark.parametrize("instruction, want", [
-    ("open the drawer under the top one", [("open", "middle")]),
-    ("open the top drawer, and after that the one below it", [("open", "top"), ("open", "middle")]),
-    ("close the drawer just above the bottom drawer", [("close", "middle")]),
-    ("before you open the middle drawer, close the bottom one", [("close", "bottom"), ("open", "middle")]),
-    ("open up the top drawer", [("open", "top")]),  # a bare "up" decides nothing where "open" does
-    ("close the bottom drawer all the way", [("close", "bottom")]),  # a filler, not "all" the parts
-    ("I'd like you to open the top drawer, thanks", [("open", "top")]),
-    ("open the bottom drawer so I can put my socks in", [("open", "bottom")]),  # the person's purpose
-    ("open the top drawr", [("open", "top")]),  # a near miss of a known word is no unknown thing
-])
-def test_what_the_third_held_out_part_taught(instruction, want):
-    """Places above and below in a stack, a leading "before", "up" as a particle, fillers before the
-    checks, a purpose whose doer is the person, and what a near miss of a known word is."""
-    drawer = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
-    assert steps(REASONER.plan(instruction, drawer)) == want
+#: readings the held-out parts' failures taught, each a construction now planned as it is meant
+DRAWER = "open_drawer/drawer/top"
+READINGS = [
+    (DRAWER, "open the drawer under the top one", [("open", "middle")]),
+    (DRAWER, "open the top drawer, and after that the one below it", [("open", "top"), ("open", "middle")]),
+    (DRAWER, "close the drawer just above the bottom drawer", [("close", "middle")]),
+    (DRAWER, "before you open the middle drawer, close the bottom one", [("close", "bottom"), ("open", "middle")]),
+    (DRAWER, "open up the top drawer", [("open", "top")]),  # a bare "up" decides nothing here
+    (DRAWER, "close the bottom drawer all the way", [("close", "bottom")]),  # a filler, not "all" parts
+    (DRAWER, "I'd like you to open the top drawer, thanks", [("open", "top")]),
+    (DRAWER, "open the bottom drawer so I can put my socks in", [("open", "bottom")]),  # the person's
+    (DRAWER, "open the top drawr", [("open", "top")]),  # a near miss of a known word is no unknown word
+    (DRAWER, "leave the top drawer shut and open the bottom one", [("open", "bottom")]),
+    (DRAWER, "shut the third drawer down", [("close", "bottom")]),  # counted down from the top
+    (DRAWER, "open the second drawer up", [("open", "middle")]),  # and up from the bottom
+    ("bin_dispose_trash/bin/can", "the can is rubbish, put it in the bin", [("open", "lid"), ("pick", "can"),
+                                                                          ("place", "lid")]),
+    ("drawer_tidy_and_close/drawer/bottom/eraser", "tidy the rubber into the lowest drawer and push it shut",
+     [("open", "bottom"), ("pick", "eraser"), ("place", "bottom"), ("close", "bottom")]),
+    ("open_toilet/toilet/lid", "lift the toilet lidd", [("open", "lid")]),  # a letter typed twice
+    ("open_toilet/toilet/lid", "open the lid without touching the seat", [("open", "lid")]),
+    ("close_fridge/fridge/door", "the fridge door's open, close it please", [("close", "door")]),
+    ("close_laptop/laptop/lid", "The laptop is open - shut it.", [("close", "lid")]),
+    ("bin_dispose_trash/bin/can", "I've finished my drink, throw the can in the bin",
+     [("open", "lid"), ("pick", "can"), ("place", "lid")]),
+    (DRAWER, "slide the bottom drawer back", [("close", "bottom")]),
+    ("oven_place_food/oven3/bread", "slide the bread into the oven", [("open", "door"), ("pick", "bread"),
+                                                                      ("place", "door")]),
+    ("drawer_tidy_and_close/drawer/bottom/eraser", "put the eraser into the bottom drawer and shut the drawer",
+     [("open", "bottom"), ("pick", "eraser"), ("place", "bottom"), ("close", "bottom")]),
+    (DRAWER, "pull the lowest drawer right out", [("open", "bottom")]),
+    (DRAWER, "open the bottom drawer, if you don't mind", [("open", "bottom")]),
+    (DRAWER, "open the drawer in between the top and the bottom one", [("open", "middle")]),
+    (DRAWER, "slide the top drawer back in place", [("close", "top")]),
+    ("cabinet_store_can/cabinet2/can", "put the can in the cupboard to keep it out of the way",
+     [("open", "door"), ("pick", "can"), ("place", "door")]),
+    ("close_fridge/fridge/door", "someone left the fridge open, shut it", [("close", "door")]),
+    (DRAWER, "opn the top drawer", [("open", "top")]),
+    ("bin_dispose_trash/bin/paper_ball", "the paper ball goes in the bin", [("open", "lid"), ("pick", "paper_ball"),
+                                                                           ("place", "lid")]),
+    (DRAWER, "close the top drawer once you have opened the bottom drawer",
+     [("open", "bottom"), ("close", "top")]),  # "you" is the robot: a step, not a statement
+    ("oven_place_food/oven3/apple", "apple in the oven", [("open", "door"), ("pick", "apple"), ("place", "door")]),
+    (DRAWER, "bottom drawer, close it", [("close", "bottom")]),
+    ("close_fridge/fridge/door", "fridge, close", [("close", "door")]),
+    (DRAWER, "open the middle drawer and close it right after", [("open", "middle"),
+                                                                                  ("close", "middle")]),
+    ("bin_dispose_trash/bin/can", "throw this can away", [("open", "lid"), ("pick", "can"), ("place", "lid")]),
+    ("bin_dispose_trash/bin/paper_ball", "throw out the paper ball", [("open", "lid"), ("pick", "paper_ball"),
+                                                                    ("place", "lid")]),
+    ("close_microwave/microwave/door", "microwave, close the door", [("close", "door")]),
+    ("open_drawer_long/drawer_long/top", "long cabinet, top drawer, open it", [("open", "top")]),
+    ("open_drawer2/drawer2/top", "close the second drawer of the grey cabinet counting from the top",
+     [("close", "middle")]),
+]
+
+
+@pytest.mark.parametrize("variation, instruction, want", READINGS)
+def test_each_reading_plans_what_it_says(variation, instruction, want):
+    """Places above, below and between parts of a stack, a leading "before", "up" as a particle,
+    statements of state and of what a person did, a person's purpose, "leave … shut", ordinals
+    counted down or up, telegraphic requests, back-references ("this can", "the drawer"), and
+    misspellings of short words."""
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    assert steps(REASONER.plan(instruction, scene)) == want
 
 
 def test_a_clause_that_only_states_a_part_is_open_is_no_motion_but_what_it_names():
@@ -236,68 +285,10 @@ def test_a_purpose_that_asks_for_a_motion_in_the_scene_is_refused_and_one_that_n
     assert steps(REASONER.plan("close the fridge to keep the food cold", fridge)) == [("close", "door")]
 
 
-@pytest.mark.parametrize("variation, instruction, want", [
-    ("open_drawer/drawer/top", "leave the top drawer shut and open the bottom one", [("open", "bottom")]),
-    ("open_drawer/drawer/top", "shut the third drawer down", [("close", "bottom")]),  # counted down from the top
-    ("open_drawer/drawer/top", "open the second drawer up", [("open", "middle")]),  # and up from the bottom
-    ("bin_dispose_trash/bin/can", "the can is rubbish, put it in the bin", [("open", "lid"), ("pick", "can"),
-                                                                          ("place", "lid")]),
-    ("drawer_tidy_and_close/drawer/bottom/eraser", "tidy the rubber into the lowest drawer and push it shut",
-     [("open", "bottom"), ("pick", "eraser"), ("place", "bottom"), ("close", "bottom")]),
-    ("open_toilet/toilet/lid", "lift the toilet lidd", [("open", "lid")]),  # a letter typed twice
-])
-def test_what_the_fourth_held_out_part_taught(variation, instruction, want):
-    """"Leave … shut" says what not to touch, an ordinal counted down or up, a statement naming the
-    item "it" then means, "tidy" as carrying, and a doubled letter."""
-    scene = scene_from_variation(SUITE, SUITE.variations[variation])
-    assert steps(REASONER.plan(instruction, scene)) == want
-
-
-@pytest.mark.parametrize("variation, instruction, want", [
-    ("open_toilet/toilet/lid", "open the lid without touching the seat", [("open", "lid")]),
-    ("close_fridge/fridge/door", "the fridge door's open, close it please", [("close", "door")]),
-    ("close_laptop/laptop/lid", "The laptop is open - shut it.", [("close", "lid")]),
-    ("bin_dispose_trash/bin/can", "I've finished my drink, throw the can in the bin",
-     [("open", "lid"), ("pick", "can"), ("place", "lid")]),
-    ("open_drawer/drawer/top", "slide the bottom drawer back", [("close", "bottom")]),
-    ("oven_place_food/oven3/bread", "slide the bread into the oven", [("open", "door"), ("pick", "bread"),
-                                                                      ("place", "door")]),
-    ("drawer_tidy_and_close/drawer/bottom/eraser", "put the eraser into the bottom drawer and shut the drawer",
-     [("open", "bottom"), ("pick", "eraser"), ("place", "bottom"), ("close", "bottom")]),
-    ("open_drawer/drawer/top", "pull the lowest drawer right out", [("open", "bottom")]),
-    ("open_drawer/drawer/top", "open the bottom drawer, if you don't mind", [("open", "bottom")]),
-])
-def test_what_the_fifth_held_out_part_taught(variation, instruction, want):
-    """"Without" excludes, a statement ends at a dash or a full stop ("door's open" is one too), a
-    clause about the speaker is context, "back" pushes, "slide" carries, "the drawer" is the drawer
-    just named, "right out" is no side, and "if you don't mind" is politeness, not a condition."""
-    scene = scene_from_variation(SUITE, SUITE.variations[variation])
-    assert steps(REASONER.plan(instruction, scene)) == want
-
-
 def test_two_different_parts_in_one_clause_are_refused_not_resolved_by_the_longer_word():
     toilet = scene_from_variation(SUITE, SUITE.variations["open_toilet/toilet/lid"])
     with pytest.raises(Ungroundable, match="it names more than one part"):
         REASONER.plan("open the lid with the seat", toilet)
-
-
-@pytest.mark.parametrize("variation, instruction, want", [
-    ("open_drawer/drawer/top", "open the drawer in between the top and the bottom one", [("open", "middle")]),
-    ("open_drawer/drawer/top", "slide the top drawer back in place", [("close", "top")]),
-    ("cabinet_store_can/cabinet2/can", "put the can in the cupboard to keep it out of the way",
-     [("open", "door"), ("pick", "can"), ("place", "door")]),
-    ("close_fridge/fridge/door", "someone left the fridge open, shut it", [("close", "door")]),
-    ("open_drawer/drawer/top", "opn the top drawer", [("open", "top")]),
-    ("bin_dispose_trash/bin/paper_ball", "the paper ball goes in the bin", [("open", "lid"), ("pick", "paper_ball"),
-                                                                           ("place", "lid")]),
-    ("open_drawer/drawer/top", "close the top drawer once you have opened the bottom drawer",
-     [("open", "bottom"), ("close", "top")]),  # "you" is the robot: a step, not a statement
-])
-def test_what_the_sixth_held_out_part_taught(variation, instruction, want):
-    """"Between" two parts of a stack, "in place" and "out of the way" carry nothing, a clause whose
-    subject is a person says how things are, a three-letter word with an inner letter left out, "go"."""
-    scene = scene_from_variation(SUITE, SUITE.variations[variation])
-    assert steps(REASONER.plan(instruction, scene)) == want
 
 
 def test_between_names_one_part_or_is_refused_and_a_statement_alone_is_no_task():
@@ -309,40 +300,10 @@ def test_between_names_one_part_or_is_refused_and_a_statement_alone_is_no_task()
         REASONER.plan("someone left the fridge open", fridge)
 
 
-@pytest.mark.parametrize("variation, instruction, want", [
-    ("oven_place_food/oven3/apple", "apple in the oven", [("open", "door"), ("pick", "apple"), ("place", "door")]),
-    ("open_drawer/drawer/top", "bottom drawer, close it", [("close", "bottom")]),
-    ("close_fridge/fridge/door", "fridge, close", [("close", "door")]),
-    ("open_drawer/drawer/top", "open the middle drawer and close it right after", [("open", "middle"),
-                                                                                  ("close", "middle")]),
-])
-def test_what_the_seventh_held_out_part_taught(variation, instruction, want):
-    """Telegraphic requests ("apple in the oven", "fridge, close"): an item put somewhere without the
-    verb, and a first clause that only names what the next acts on; "right after" is no side."""
-    scene = scene_from_variation(SUITE, SUITE.variations[variation])
-    assert steps(REASONER.plan(instruction, scene)) == want
-
-
 def test_the_same_motion_twice_in_a_row_is_refused_as_two_names_for_one_thing():
     fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
     with pytest.raises(Ungroundable, match="it asks to open the fridge's door twice in a row"):
         REASONER.plan("open the fridge and the refrigerator", fridge)
-
-
-@pytest.mark.parametrize("variation, instruction, want", [
-    ("bin_dispose_trash/bin/can", "throw this can away", [("open", "lid"), ("pick", "can"), ("place", "lid")]),
-    ("bin_dispose_trash/bin/paper_ball", "throw out the paper ball", [("open", "lid"), ("pick", "paper_ball"),
-                                                                    ("place", "lid")]),
-    ("close_microwave/microwave/door", "microwave, close the door", [("close", "door")]),
-    ("open_drawer_long/drawer_long/top", "long cabinet, top drawer, open it", [("open", "top")]),
-    ("open_drawer2/drawer2/top", "close the second drawer of the grey cabinet counting from the top",
-     [("close", "middle")]),
-])
-def test_what_the_eighth_held_out_part_taught(variation, instruction, want):
-    """"This can" names the can (it refers back to nothing), "throw out", a first clause naming only
-    the object, and an ordinal a few words from where it is counted from."""
-    scene = scene_from_variation(SUITE, SUITE.variations[variation])
-    assert steps(REASONER.plan(instruction, scene)) == want
 
 
 def test_a_freezer_is_not_the_fridge():
