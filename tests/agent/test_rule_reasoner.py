@@ -285,28 +285,15 @@ def test_a_purpose_that_asks_for_a_motion_in_the_scene_is_refused_and_one_that_n
     assert steps(REASONER.plan("close the fridge to keep the food cold", fridge)) == [("close", "door")]
 
 
-def test_two_different_parts_in_one_clause_are_refused_not_resolved_by_the_longer_word():
-    toilet = scene_from_variation(SUITE, SUITE.variations["open_toilet/toilet/lid"])
-    with pytest.raises(Ungroundable, match="it names more than one part"):
-        REASONER.plan("open the lid with the seat", toilet)
-
-
-def test_between_names_one_part_or_is_refused_and_a_statement_alone_is_no_task():
-    drawer = scene_from_variation(SUITE, SUITE.variations["open_drawer/drawer/top"])
-    with pytest.raises(Ungroundable, match="no one part lies between those two"):
-        REASONER.plan("open the drawer between the top and the middle one", drawer)
-    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
-    with pytest.raises(Ungroundable, match="it says how things are, not what to do"):
-        REASONER.plan("someone left the fridge open", fridge)
-
-
-def test_the_same_motion_twice_in_a_row_is_refused_as_two_names_for_one_thing():
-    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
-    with pytest.raises(Ungroundable, match="it asks to open the fridge's door twice in a row"):
-        REASONER.plan("open the fridge and the refrigerator", fridge)
-
-
-def test_a_freezer_is_not_the_fridge():
-    fridge = scene_from_variation(SUITE, SUITE.variations["close_fridge/fridge/door"])
-    with pytest.raises(Ungroundable, match="'freezer'"):
-        REASONER.plan("open the fridge's freezer door", fridge)
+@pytest.mark.parametrize("variation, instruction, reason", [
+    ("open_toilet/toilet/lid", "open the lid with the seat", "it names more than one part"),  # not the longer word
+    (DRAWER, "open the drawer between the top and the middle one", "no one part lies between those two"),
+    ("close_fridge/fridge/door", "someone left the fridge open", "it says how things are, not what to do"),
+    ("close_fridge/fridge/door", "open the fridge and the refrigerator",  # two names for one thing
+     "it asks to open the fridge's door twice in a row"),
+    ("close_fridge/fridge/door", "open the fridge's freezer door", "'freezer'"),  # a freezer is not the fridge
+])
+def test_what_reads_two_ways_or_asks_for_nothing_is_refused_in_its_scene(variation, instruction, reason):
+    scene = scene_from_variation(SUITE, SUITE.variations[variation])
+    with pytest.raises(Ungroundable, match=re.escape(reason)):
+        REASONER.plan(instruction, scene)
