@@ -1,6 +1,7 @@
 """An instruction's words → clauses in the order they are to be done, each with what it says beyond
-its nouns: whether it is what not to do, the state or the place in a stack it names a part by, a
-pronoun for something named before, and a purpose it gives.
+its nouns: whether it is what not to do, the state or the place in a stack it names a part by
+(counted, above or below a part, between two), a pronoun for something named before, a purpose it
+gives, and whether it only states how something is.
 
 This is the part of the rule reasoner that knows English word order; which object and part a clause
 means is grounded in the scene by ``reasoner.RuleReasoner``. Patterns run over the normalised words

@@ -2,16 +2,19 @@
 scene's objects, parts and items, or refused with a question.
 
 An instruction is read into clauses (``language.ClauseReader``: sequences, negations, purposes,
-ordinals, states, pronouns) over lemmatised, spell-checked words (``lexicon``). Each clause is then
-grounded here: which object (its nouns, the suite's modifiers, a pronoun for the last one named),
-which part (named, counted in a stack, "the other one", named by its state in the ``state`` the
-agent passes), and which motion (the verb, a direction resolved by the part's hinge, or the verb of
-the clause before: "open the bottom drawer, then the top one").
+ordinals, places in a stack, states, statements, pronouns) over lemmatised, spell-checked words
+(``lexicon``). Each clause is then grounded here: which object (its nouns, the suite's modifiers, a
+pronoun or a first verbless clause for the one meant), which part (named, counted in a stack, above,
+below or between named parts, "the other one", "the drawer" just named, named by its state in the
+``state`` the agent passes), and which motion (the verb, a direction resolved by the part's hinge,
+or the verb of the clause before: "open the bottom drawer, then the top one"). A clause that only
+says how things are ("the fridge is open", "someone left it open") names what "it" means next.
 
 **It never guesses.** Whatever it cannot ground to exactly one reading (two parts fit, a state it is
-not given, a count with nothing to count from, "left", "all", "halfway", a condition) is refused with
-``Ungroundable``, whose reason names what it found and the candidates. A refusal is a good answer;
-a wrong plan is a bug (``bench/reasoner_language.py`` counts both on a held-out corpus).
+not given, a count with nothing to count from, "left", "all", "halfway", a condition, a word it does
+not know, the same motion twice in a row) is refused with ``Ungroundable``, whose reason names what
+it found and the candidates. A refusal is a good answer; a wrong plan is a bug
+(``bench/reasoner_language.py`` counts both on a held-out corpus).
 """
 
 from __future__ import annotations
