@@ -131,6 +131,17 @@ def load_lexicon(path: Path = LEXICON) -> Lexicon:
         keep=raw.keep, ordinals=ordinals, variants=variants)
 
 
+def has_phrase(text: str, phrase: str) -> bool:
+    """Whether normalised ``text`` (padded with spaces) holds ``phrase`` as whole words."""
+    return f" {phrase} " in text
+
+
+def mentions(text: str, phrases: tuple[str, ...]) -> str | None:
+    """The longest of ``phrases`` found in ``text`` (word-bounded), or None."""
+    hits = [p for p in phrases if has_phrase(text, p)]
+    return max(hits, key=len) if hits else None
+
+
 def near_a_known_word(word: str, known: frozenset[str]) -> bool:
     """Whether ``word`` is close enough to some known word to be a misspelling of it (``SPELLING_SCORE``),
     even where no one word is a clear best match ("drawr": "drawer" or "draw")."""

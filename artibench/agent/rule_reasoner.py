@@ -22,8 +22,17 @@ from __future__ import annotations
 import re
 
 from artibench.agent.language import Clause, ClauseReader
-from artibench.agent.lexicon import FUNCTION_WORDS, Lexicon, correct_spelling, load_lexicon, near_a_known_word
+from artibench.agent.lexicon import (
+    FUNCTION_WORDS,
+    Lexicon,
+    correct_spelling,
+    has_phrase,
+    load_lexicon,
+    mentions,
+    near_a_known_word,
+)
 from artibench.agent.reasoner import SUCCESS, Plan, SceneObject, Ungroundable, validate_plan
+from artibench.agent.stack_places import part_between, part_placed
 from artibench.datasets.suite import Suite
 
 #: a part counts as open from this fraction of its range and as closed up to this one; a part in
@@ -62,16 +71,6 @@ _UNPLACED = re.compile(r" (?:below|above|under|beneath|underneath|over|between) 
 #: ("you" is the robot: "once you have opened the box" is a step)
 _STATEMENT = re.compile(r"^ (?:i|we|they|he|she|someone|somebody) "
                         r"(?!be |have to |need |want |like |would |wish |must |should )")
-
-
-def _has(text: str, phrase: str) -> bool:
-    return f" {phrase} " in text
-
-
-def _mentions(text: str, phrases: tuple[str, ...]) -> str | None:
-    """The longest of ``phrases`` found in ``text`` (word-bounded), or None."""
-    hits = [p for p in phrases if _has(text, p)]
-    return max(hits, key=len) if hits else None
 
 
 class RuleReasoner:
@@ -148,7 +147,7 @@ class RuleReasoner:
             self._purpose(instruction, c, scene)
             kinds = self._kinds(c.text)
             statement = bool(_STATEMENT.match(c.text))  # "I've finished my drink", "someone left it open"
-            if statement or ((c.described or _has(c.text, "be")) and not kinds):  # what "it" means next, no step
+            if statement or ((c.described or has_phrase(c.text, "be")) and not kinds):  # what "it" means next, no step
                 if (said := self._item(c.text, items, containers)) is not None:
                     last_item = said
                 elif (got := self._ground(instruction, c if state else Clause(c.text), containers, last, excluded,
@@ -156,7 +155,7 @@ class RuleReasoner:
                     last = got
                 continue
             item = self._item(c.text, items, containers)
-            if item is not None and kinds <= {"push"} and any(_has(c.text, w) for w in ("in", "into", "inside")):
+            if item is not None and kinds <= {"push"} and any(has_phrase(c.text, w) for w in ("in", "into", "inside")):
                 kinds = {"put"}  # "apple in the box": an item put somewhere, said without the verb
             if item is None and not kinds and verb is None and any(self._kinds(d.text) for d in positive[i + 1:]):
                 try:  # "bottom drawer, close it", "microwave, close the door": what the next clause acts on
@@ -211,7 +210,7 @@ class RuleReasoner:
         """The verb kinds ``text`` uses, longest phrase first ("put down" is not "put")."""
         found = set()
         for phrase, kinds in self._verbs:
-            if _has(text, phrase):
+            if has_phrase(text, phrase):
                 found |= kinds
                 text = text.replace(f" {phrase} ", " | ")
         return found
@@ -224,7 +223,7 @@ class RuleReasoner:
         for phrase in own:
             text = text.replace(f" {phrase} ", " | ")
         verbs = {p for phrases in self.lex.verbs.values() for p in phrases}  # "trash" the verb is no trash
-        if (noun := _mentions(text, tuple(self.nouns - verbs))) is not None:
+        if (noun := mentions(text, tuple(self.nouns - verbs))) is not None:
             have = ", ".join(o.id for o in scene)
             raise Ungroundable(instruction, f"it names a {noun}, which the scene does not have (it has {have})")
 
@@ -240,7 +239,7 @@ class RuleReasoner:
     def _purpose(self, instruction: str, c: Clause, scene: list[SceneObject]) -> None:
         if c.purpose and _PERSONS_PURPOSE.match(c.purpose):
             return
-        if c.purpose and not _PRONOUN_IN.search(f" {c.purpose} ") and not _mentions(f" {c.purpose} ", tuple(
+        if c.purpose and not _PRONOUN_IN.search(f" {c.purpose} ") and not mentions(f" {c.purpose} ", tuple(
                 p for o in scene for g in (o.nouns, *o.parts.values()) for p in g)):
             return  # it names nothing of the scene ("… to keep the food cold"): no motion asked of it
         asked = self._kinds(f" {c.purpose} ") if c.purpose else set()
@@ -282,19 +281,19 @@ class RuleReasoner:
     # ------------------------------------------------------------------ grounding
     @staticmethod
     def _item(text: str, items: list[SceneObject], containers: list[SceneObject]) -> SceneObject | None:
-        object_nouns = [n for o in containers for n in o.nouns if _has(text, n)]
+        object_nouns = [n for o in containers for n in o.nouns if has_phrase(text, n)]
         hits = []
         for o in items:
-            m = _mentions(text, o.nouns)
+            m = mentions(text, o.nouns)
             # an item noun inside a mentioned object noun ("can" in "trash can") is not the item
-            if m and not any(n != m and _has(f" {n} ", m) for n in object_nouns):
+            if m and not any(n != m and has_phrase(f" {n} ", m) for n in object_nouns):
                 hits.append((len(m), o))
         return max(hits, key=lambda x: x[0])[1] if hits else None
 
     def _receptacle(self, instruction, c, item, containers, last, excluded, state, kinds):
-        text = c.text.replace(f" {_mentions(c.text, item.nouns)} ", " ", 1)
+        text = c.text.replace(f" {mentions(c.text, item.nouns)} ", " ", 1)
         pronoun = self.reader.refers_back(text)  # "throw this can away": "this" went with the item
-        named = [o for o in containers if _mentions(text, o.nouns) or any(_mentions(text, w) for w in o.parts.values())]
+        named = [o for o in containers if mentions(text, o.nouns) or any(mentions(text, w) for w in o.parts.values())]
         if not named and not pronoun and "dispose" in kinds:
             bins = [o for o in containers if o.category in _DISPOSAL]
             if len(bins) == 1:
@@ -325,19 +324,19 @@ class RuleReasoner:
 
     def _object(self, instruction: str, c: Clause, containers: list[SceneObject], last) -> SceneObject:
         text = c.text
-        named = [o for o in containers if _mentions(text, o.nouns)]
+        named = [o for o in containers if mentions(text, o.nouns)]
         if not named:
             if (c.pronoun or c.other or self.reader.one_modifier(text) or self._bare(c)) and last is not None:
                 return last[0]
             if c.pronoun or c.other:
                 raise Ungroundable(instruction, "what 'it' or 'the other one' refers to: nothing was named before")
-            by_part = [o for o in containers if any(_mentions(text, w) for w in o.parts.values())]
+            by_part = [o for o in containers if any(mentions(text, w) for w in o.parts.values())]
             if len(by_part) == 1 or (len(containers) == 1 and (c.ordinal or c.state or c.unanchored or c.relative
                                                                 or c.between)):
                 return (by_part or containers)[0]
             seen = ", ".join(f"{o.id} ({'/'.join(o.nouns[:3])})" for o in containers) or "nothing articulated"
             raise Ungroundable(instruction, f"it names no object of the scene; the scene has {seen}")
-        used = {w for w in self.modifiers | {w for o in named for w in o.words} if _has(text, w)}
+        used = {w for w in self.modifiers | {w for o in named for w in o.words} if has_phrase(text, w)}
         fitting = [o for o in named if used <= set(o.words)]
         if not fitting:
             raise Ungroundable(instruction, f"no object of the scene is {' '.join(sorted(used))}: " + ", ".join(
@@ -353,9 +352,10 @@ class RuleReasoner:
         text = c.text
         if (mod := self.reader.one_modifier(text)) is not None:
             text += f"{mod} "
-        named = {pid: m for pid, words in obj.parts.items() if (m := _mentions(text, words))}
+        named = {pid: m for pid, words in obj.parts.items() if (m := mentions(text, words))}
         if len(named) > 1:  # "upper middle" also contains "middle": a mention inside a longer one is not one
-            named = {p: m for p, m in named.items() if not any(m != n and _has(f" {n} ", m) for n in named.values())}
+            named = {p: m for p, m in named.items()
+                     if not any(m != n and has_phrase(f" {n} ", m) for n in named.values())}
         which = f"which part of the {obj.id}: {', '.join(obj.parts)}?"
         if len(named) > 1:
             raise Ungroundable(instruction, f"it names more than one part ({', '.join(named)}); {which}")
@@ -373,9 +373,9 @@ class RuleReasoner:
                 raise Ungroundable(instruction, f"'{next(iter(named))}' and the count ({counted}) disagree; {which}")
             candidates = [counted]
         elif c.relative is not None:
-            candidates = [self._placed(instruction, c, obj, last, named, which)]
+            candidates = [part_placed(instruction, c.relative, obj, last, named, which)]
         elif c.between is not None:
-            candidates = [self._between(instruction, c.between, obj, named, which)]
+            candidates = [part_between(instruction, c.between, obj, named, which)]
         elif c.unanchored is not None and not named:
             raise Ungroundable(instruction, f"'{c.unanchored}' counted from the top or from the bottom? {which}")
         if c.other:
@@ -400,45 +400,11 @@ class RuleReasoner:
         return candidates[0]
 
     @staticmethod
-    def _between(instruction: str, ends: tuple[str, str], obj: SceneObject, named, which: str) -> str:
-        """The one part of a stack between the two ``ends`` name."""
-        at = []
-        for end in ends:
-            hits = [pid for pid, words in obj.parts.items() if _mentions(f" {end} ", words)]
-            if len(hits) != 1 or hits[0] not in obj.order:
-                raise Ungroundable(instruction, f"between which parts? {which}")
-            at.append(obj.order.index(hits[0]))
-        if abs(at[0] - at[1]) != 2 or (named and obj.order[sum(at) // 2] not in named):
-            raise Ungroundable(instruction, f"no one part lies between those two; {which}")
-        return obj.order[sum(at) // 2]
-
-    @staticmethod
     def _bare_noun(c: Clause) -> bool:
-        """The clause names its part by nothing but the object's noun ("shut the drawer")."""
+        """The clause names its part by nothing but the object's noun ("shut the drawer"); "a drawer"
+        is not the one just named."""
         return not (c.ordinal or c.state or c.unanchored or c.relative or c.other) and not any(
-            _has(c.text, w) for w in ("a", "an", "any", "another", "one of"))  # "a drawer" is not the one just named
-
-    def _placed(self, instruction: str, c: Clause, obj: SceneObject, last, named, which: str) -> str:
-        """The part just below (or above) the one ``c.relative`` places it against."""
-        step, ref = c.relative
-        if not obj.order:
-            raise Ungroundable(instruction, f"the {obj.id}'s parts are not stacked; {which}")
-        if ref == "?":  # "it" after a clause that was itself placed against a part
-            refs = set()
-        elif ref:
-            refs = {pid for pid, words in obj.parts.items() if _mentions(f" {ref} ", words)}
-        else:
-            refs = {last[1]} if last is not None and last[0].id == obj.id else set()
-        if len(refs) != 1 or (against := refs.pop()) not in obj.order:
-            raise Ungroundable(instruction, f"above or below which part? {which}")
-        at = obj.order.index(against) + step
-        if not 0 <= at < len(obj.order):
-            raise Ungroundable(instruction, f"nothing is {'below' if step > 0 else 'above'} the {against} "
-                                            f"part; {which}")
-        if named and obj.order[at] not in named:
-            raise Ungroundable(instruction, f"'{next(iter(named.values()))}' is not {'below' if step > 0 else 'above'}"
-                                            f" the {against} part; {which}")
-        return obj.order[at]
+            has_phrase(c.text, w) for w in ("a", "an", "any", "another", "one of"))
 
     @staticmethod
     def _question(scene: list[SceneObject]) -> str:
