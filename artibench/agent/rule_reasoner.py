@@ -92,6 +92,8 @@ class RuleReasoner:
         self.nouns = frozenset(self.lex.phrase(n) for n in nouns) | frozenset(
             p for group in (*self.lex.categories.values(), *self.lex.items.values()) for p in group)
         self.reader = ClauseReader(self.lex)
+        # the nouns a clause may name of something the scene lacks; "trash" the verb is no trash
+        self._object_nouns = tuple(self.nouns - {p for phrases in self.lex.verbs.values() for p in phrases})
         by_phrase: dict[str, set[str]] = {}
         for kind, phrases in self.lex.verbs.items():
             for p in phrases:
@@ -120,7 +122,7 @@ class RuleReasoner:
         """
         known = self._vocab | {w for o in scene for g in (o.nouns, o.words, *o.parts.values()) for p in g
                                for w in p.split()}
-        words = correct_spelling(self.lex.words(instruction), frozenset(known))
+        words = correct_spelling(self.lex.words(instruction), known)
         text = self.reader.strip_fillers(" " + " ".join(words) + " ")  # "all the way" counts no parts
         for pattern, why in _NOT_EXPRESSIBLE:
             if m := pattern.search(text):
@@ -222,17 +224,16 @@ class RuleReasoner:
                      reverse=True)
         for phrase in own:
             text = text.replace(f" {phrase} ", " | ")
-        verbs = {p for phrases in self.lex.verbs.values() for p in phrases}  # "trash" the verb is no trash
-        if (noun := mentions(text, tuple(self.nouns - verbs))) is not None:
+        if (noun := mentions(text, self._object_nouns)) is not None:
             have = ", ".join(o.id for o in scene)
             raise Ungroundable(instruction, f"it names a {noun}, which the scene does not have (it has {have})")
 
-    def _unknown_word(self, instruction: str, text: str, known: set[str]) -> None:
+    def _unknown_word(self, instruction: str, text: str, known: frozenset[str]) -> None:
         """Refuse a clause with a word it does not know, nor a near miss of one ("take the hammer out of
         the toolbox"): a plan would then guess at what that word adds."""
         for w in text.split():
             if (w.isalpha() and w not in known and w not in FUNCTION_WORDS and w not in _DETERMINERS
-                    and not near_a_known_word(w, frozenset(known))):
+                    and not near_a_known_word(w, known)):
                 raise Ungroundable(instruction, f"it does not know what {w!r} means here; say it with the "
                                                 f"scene's words{self._question([])}")
 
