@@ -1,18 +1,27 @@
 """Scripted-expert success on every simulated variation of a suite, over its manifest seeds.
 
     python bench/suite_experts.py [--suite artibench-s] [--episodes 50] [--split-seed 0] [--only GLOB] [--expert ID]
+                                  [--out results.csv] [--gate]
 
 State-only simulation (the expert needs no pictures), so it runs in minutes. Prints one row per
 variation (split, level, success, failure reasons) and lists the variations with no simulator yet.
+With ``--out``, each variation's row is appended to the CSV as it ends, and a rerun skips the
+variations the file already holds for the same suite file, split seed, episode count and expert:
+the full suite's sweep (hours) runs in parts that resume. ``--gate`` also runs the physics gate
+(rest stability, no interpenetration, reachable keyframes) on each variation, at its first seed, and
+reports what it finds.
 """
 
 from __future__ import annotations
 
 import argparse
 import collections
+import csv
 import dataclasses
 import fnmatch
+import json
 import time
+from pathlib import Path
 
 import numpy as np
 from tqdm import tqdm
@@ -21,6 +30,7 @@ from artibench.datasets.splits import build_manifest
 from artibench.datasets.suite import load_suite
 from artibench.envs.experts.runner import run_expert
 from artibench.envs.factory import make_env
+from artibench.envs.physics_gate import physics_gate
 from artibench.envs.registry import EXPERTS
 from artibench.envs.suite_envs import UnsupportedVariation, task_spec_for
 
@@ -56,13 +66,22 @@ def main() -> None:
     ap.add_argument("--only", default="*", help="fnmatch pattern on variation ids")
     ap.add_argument("--expert", default=None,
                     help="run this expert id on every chosen variation instead of the suite's (to compare versions)")
+    ap.add_argument("--levels", nargs="+", default=None, help="only the variations of these levels (train is L0)")
+    ap.add_argument("--reverse", action="store_true",
+                    help="from the last variation back: a second process on the same --out meets the first midway")
+    ap.add_argument("--gate", action="store_true", help="run the physics gate on each variation first")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="append each variation's row to this CSV; a rerun skips the rows it holds")
     args = ap.parse_args()
     suite = load_suite(args.suite)
     manifest = build_manifest(suite, args.split_seed, args.episodes, args.episodes)
+    key = {"suite_sha256": suite.sha256, "split_seed": str(args.split_seed), "episodes": str(args.episodes)}
+    done = _done_rows(args.out, key)
     rows, missing = [], []
     start = time.time()
-    chosen = [v for v in suite.variations.values() if fnmatch.fnmatchcase(v.id, args.only)]
-    for v in tqdm(chosen, desc="variations"):
+    chosen = [v for v in suite.variations.values() if fnmatch.fnmatchcase(v.id, args.only)
+              and (args.levels is None or v.level in args.levels)]
+    for v in tqdm(chosen[::-1] if args.reverse else chosen, desc="variations"):
         try:
             spec = task_spec_for(suite, v)
             if args.expert:
@@ -70,10 +89,21 @@ def main() -> None:
         except UnsupportedVariation as exc:
             missing.append(str(exc))
             continue
+        if args.out and (v.id, spec.expert) not in done:  # another process on the same file may have run it
+            done = _done_rows(args.out, key)
+        if (v.id, spec.expert) in done:
+            rows.append(done[(v.id, spec.expert)])
+            continue
         seeds = [r.episode_seed for r in manifest.rows if r.variation == v.id]
         wins, reasons, mode = run_variation(spec, seeds)
+        if args.gate:
+            gate = physics_gate(spec, seed=seeds[0])
+            mode += "; gate " + ("passed" if gate.passed else "FAILED: " + "; ".join(gate.problems))
         rows.append((v.split, v.level, v.id, spec.expert, wins, len(seeds), dict(reasons), mode))
-    print("\n| split | level | variation | expert | success | failures | joints 5, 7 at the grasp (rad) |\n"
+        if args.out:
+            _append_row(args.out, key, rows[-1])
+    print("\n| split | level | variation | expert | success | failures | joints 5, 7 at the grasp (rad)"
+          f"{'; physics gate' if args.gate else ''} |\n"
           "|---|---|---|---|---|---|---|")
     for split, level, vid, expert, wins, n, reasons, mode in rows:
         rate = f"{wins}/{n} = {100 * wins / n:.0f} %"
@@ -81,6 +111,40 @@ def main() -> None:
     print(f"\n{len(rows)} variations simulated in {time.time() - start:.0f} s; {len(missing)} not yet:")
     for m in missing:
         print(f"  - {m}")
+
+
+FIELDS = ("suite_sha256", "split_seed", "episodes", "split", "level", "variation", "expert", "successes",
+          "seeds", "failures", "grasp_joints")
+
+
+def _done_rows(path: Path | None, key: dict) -> dict:
+    """(variation, expert) → row, for the rows of ``path`` made with the same suite file, split seed
+    and episode count."""
+    if path is None or not path.is_file():
+        return {}
+    out = {}
+    with path.open(newline="") as f:
+        for r in csv.DictReader(f):
+            if not all(r.get(k) == x for k, x in key.items()):
+                continue
+            try:  # a line cut short by a stopped run is run again
+                out[(r["variation"], r["expert"])] = (r["split"], r["level"], r["variation"], r["expert"],
+                                                      int(r["successes"]), int(r["seeds"]),
+                                                      json.loads(r["failures"]), r["grasp_joints"] or "—")
+            except (TypeError, ValueError):
+                continue
+    return out
+
+
+def _append_row(path: Path, key: dict, row: tuple) -> None:
+    """One finished variation, appended and flushed (a stopped sweep loses at most the variation it was on)."""
+    new = not path.is_file()
+    with path.open("a", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        if new:
+            w.writerow(FIELDS)
+        split, level, vid, expert, wins, n, reasons, mode = row
+        w.writerow([*key.values(), split, level, vid, expert, wins, n, json.dumps(reasons, sort_keys=True), mode])
 
 
 if __name__ == "__main__":

@@ -16,6 +16,7 @@ import jsonschema
 
 from artibench.agent.lexicon import load_lexicon
 from artibench.datasets.suite import Suite, Variation
+from artibench.envs.assets.generators import expand
 
 #: a step's success condition, by primitive (checked by the verifier from observations)
 SUCCESS = {"open": "part_open", "close": "part_closed", "pick": "item_grasped", "place": "item_inside"}
@@ -110,9 +111,14 @@ def scene_of(suite: Suite, instance: str, items: tuple[str, ...] = ()) -> list[S
         nouns = (words(cat.nouns, lex.categories.get(cat.id, ())) if parts
                  else words((iid.replace("_", " "),), lex.items.get(iid, ())))
         stacked = cat.articulation == "prismatic" and len(parts) > 1  # drawers are numbered from the top
-        out.append(SceneObject(iid, cat.id, nouns, words(inst.words), parts, str(inst.params.get("hinge", "")),
+        out.append(SceneObject(iid, cat.id, nouns, words(inst.words), parts, _hinge(cat.asset, inst.params),
                                tuple(parts) if stacked else ()))
     return out
+
+
+def _hinge(asset: str, params: dict) -> str:
+    """Where a hinged part's axis lies, as the category's generator builds it ("" for drawers and items)."""
+    return str(expand(asset, params)[1].get("hinge", ""))
 
 
 @cache

@@ -14,6 +14,7 @@ import numpy as np
 
 from artibench.datasets.suite import Suite, Variation
 from artibench.datasets.tasks import TaskSpec
+from artibench.envs.assets.generators import expand
 from artibench.envs.assets.hinged import HingedSpec
 
 
@@ -42,14 +43,28 @@ def task_spec_for(suite: Suite, variation: Variation) -> TaskSpec:
         UnsupportedVariation: no simulator for its asset/primitive, or a multi-step task.
     """
     task = suite.tasks[variation.task]
-    asset = suite.category_of(variation).asset
-    key = (asset, task.steps[0].primitive if len(task.steps) == 1 else CHAIN)
+    builder, _ = builder_params(suite, variation.instance)
+    key = (builder, task.steps[0].primitive if len(task.steps) == 1 else CHAIN)
     if key not in SIMULATORS:
         raise UnsupportedVariation(
-            f"variation {variation.id!r}: no simulator yet for asset {asset!r} with primitive {key[1]!r} "
+            f"variation {variation.id!r}: no simulator yet for asset {builder!r} with primitive {key[1]!r} "
             f"(supported: {sorted(SIMULATORS)})"
         )
     return SIMULATORS[key](suite, variation)
+
+
+def builder_params(suite: Suite, instance: str) -> tuple[str, dict]:
+    """The procedural builder of ``instance`` and its full parameters: its category's generator
+    applied to the instance's parameters (``envs/assets/generators.py``).
+
+    Raises:
+        UnsupportedVariation: the generator refuses the parameters (the message names the instance).
+    """
+    inst = suite.instances[instance]
+    try:
+        return expand(suite.categories[inst.category].asset, inst.params)
+    except ValueError as exc:
+        raise UnsupportedVariation(f"instance {instance!r}: {exc}") from None
 
 
 def supported(suite: Suite, variation: Variation) -> bool:
@@ -75,15 +90,16 @@ WIDE_CABINET, WIDE_CABINET_X = 0.7, 1.0
 
 def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive: str) -> TaskSpec:
     inst = suite.instances[v.instance]
+    _, params = builder_params(suite, v.instance)
     placement = suite.placements[v.placement]
     kwargs = {
-        "cabinet": dict(inst.params),  # CabinetSpec fields, validated when the env is built
+        "cabinet": params,  # CabinetSpec fields, validated when the env is built
         "drawer_index": _drawer_index(inst.part(v.part).joint),
         "placement_xy": list(placement.xy),
         "placement_yaw": float(np.deg2rad(placement.yaw_deg)),
         "distractors": placement.distractors,
     }
-    if primitive == "open" and env_id == "ArtiOpenDrawer-v1" and float(inst.params.get("width", 0)) >= WIDE_CABINET:
+    if primitive == "open" and env_id == "ArtiOpenDrawer-v1" and float(params.get("width", 0)) >= WIDE_CABINET:
         kwargs["cabinet_x"] = WIDE_CABINET_X
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="prismatic",
@@ -148,9 +164,22 @@ def _check_lid_reach(v: Variation, spec: HingedSpec, part: str) -> None:
             f"yet (the pull expert reaches lids up to {LID_OPEN_MAX_DEPTH} m deep at {LID_OPEN_MAX_HEIGHT} m)")
 
 
+#: a lid to be closed starts open at least this fraction of its range (its closing must be a motion)
+LID_MIN_OPEN_FRACTION = 0.2
+
+
+def _lid_fraction(bottom: float, depth: float, limit: float, frac: float) -> float:
+    """How far a lid to be pressed shut starts open: ``frac``, or less where ``frac`` would raise its
+    front edge above the straight press's reach (``LID_PRESS_MAX_HEIGHT``), down to
+    ``LID_MIN_OPEN_FRACTION``. The tilted press was tuned on the toilet's seat, a ring, and
+    fails on lids (``bench/suite_experts.py``: 0 of 4 on each lid of the generated categories)."""
+    reach = np.arcsin(np.clip((LID_PRESS_MAX_HEIGHT - bottom) / depth, 0.0, 1.0)) / limit
+    return float(round(max(LID_MIN_OPEN_FRACTION, min(frac, reach)), 3))
+
+
 def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     inst = suite.instances[v.instance]
-    params, spec = _hinged_params(v, inst.params)
+    params, spec = _hinged_params(v, builder_params(suite, v.instance)[1])
     hinge, joint = spec.hinge, inst.part(v.part).joint
     joints = {f"{p}_joint": p for p in spec.parts}
     if joint not in joints:
@@ -176,6 +205,8 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
         env_id, expert = "ArtiCloseHinged-v1", "hinge_push@3" if hinge in ("left", "right") else "hinge_push@4"
         if hinge == "back_top":
             _, lid_depth, bottom, _ = spec.panel(joints[joint])
+            if joints[joint] == "lid" and bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
+                kwargs["initial_open_fraction"] = frac = _lid_fraction(bottom, lid_depth, spec.limit, frac)
             if bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
                 expert = "hinge_push_tilted@1"
     else:

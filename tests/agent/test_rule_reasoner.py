@@ -32,6 +32,20 @@ def test_every_instruction_of_the_suite_grounds_to_its_variation(vid):
                 assert (s.target, s.part) == (v.instance, v.part), text
 
 
+def test_every_instruction_of_the_paper_scale_suite_grounds_to_its_variation():
+    full = load_suite("artibench")
+    reasoner, wrong, n = make_reasoner("rules", full), [], 0
+    for v in full.variations.values():
+        want = [(s.primitive, v.items[0] if s.primitive == "pick" else v.instance) for s in full.tasks[v.task].steps]
+        for text in v.instructions or full.variations[v.base].instructions:
+            n += 1
+            plan = reasoner.plan(text, scene_from_variation(full, v))
+            got = [(s.primitive, s.target) for s in plan.steps]
+            if got != want or any(s.part != v.part for s in plan.steps if s.primitive != "pick"):
+                wrong.append(text)
+    assert n > 900 and wrong == []
+
+
 def test_the_l4_chains_are_exact():
     plans = {vid: REASONER.plan(instructions_of(v)[0], scene_from_variation(SUITE, v))
              for vid, v in SUITE.variations.items() if v.level == "L4"}

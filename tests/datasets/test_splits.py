@@ -68,3 +68,11 @@ def test_a_different_manifest_is_not_overwritten_silently(tmp_path):
     assert (tmp_path / "manifest.csv").read_bytes() == before
     write_manifest(build_manifest(SUITE, 1), tmp_path, overwrite=True)
     assert (tmp_path / "manifest.csv").read_bytes() != before
+
+
+def test_the_paper_scale_suite_is_byte_stable_and_leak_free():
+    full = load_suite("artibench")
+    a, b = build_manifest(full, 0), build_manifest(full, 0)  # build_manifest runs check_leakage
+    assert a.to_csv() == b.to_csv()
+    assert {r.variation for r in a.rows} == set(full.variations)
+    assert len(a.rows_of("train")) == 31 * 50

@@ -18,6 +18,31 @@ def test_counts_match_the_paper():
     assert (c["long_test_tasks"], c["long_test_variations"]) == (8, 14)
 
 
+def test_artibench_has_the_papers_counts_and_holds_artibench_s():
+    full, small = load_suite("artibench"), load_suite("artibench-s")
+    c = full.counts()
+    assert (c["train_tasks"], c["train_variations"]) == (28, 31)
+    assert (c["short_test_tasks"], c["short_test_variations"]) == (98, 300)
+    assert c["short_test_tasks"] + c["long_test_tasks"] >= 132 and len(full.variations) >= 449
+    articulated = [k for k in full.categories.values() if k.articulation != "none"]
+    assert len(articulated) >= 25
+    assert {k.domain for k in articulated} == {"kitchen", "storage", "office", "tool"}
+    # ArtiBench-S is a subset: its variations, by id, with the same task, object, part and level
+    for vid, v in small.variations.items():
+        w = full.variations[vid]
+        assert (w.task, w.instance, w.part, w.split, w.level, w.items) == (v.task, v.instance, v.part, v.split,
+                                                                          v.level, v.items)
+        assert full.instances[v.instance].params == small.instances[v.instance].params
+
+
+def test_artibench_s_is_byte_for_byte_the_suite_its_study_ran_on():
+    from artibench.datasets.splits import build_manifest
+
+    small = load_suite("artibench-s")
+    assert small.sha256 == "c122e188a304257b9104cdcf0de2f25ed226d534527c9fbcb84ad1877b90d849"
+    assert build_manifest(small, 0).sha256 == "c69ed5bfc32652996d3ee4f2a939ec2ba65cea3da6484ecff8700eae437c6d15"
+
+
 def test_l0_variations_inherit_their_training_base():
     s = load_suite("artibench-s")
     v = s.variations["open_drawer/drawer/top@L0"]

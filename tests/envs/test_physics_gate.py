@@ -32,6 +32,24 @@ def test_gate_passes(vid):
     assert report.rest_drift_m < 1e-3 and report.max_penetration_m < 2e-3 and report.reachable
 
 
+FULL = load_suite("artibench")
+#: one variation of each category the paper-scale suite adds (the whole suite's gate:
+#: ``python bench/suite_experts.py --suite artibench --gate``)
+GENERATED = sorted({FULL.instances[v.instance].category: v.id for v in FULL.variations.values()
+                    if FULL.categories[FULL.instances[v.instance].category].asset not in ("drawer_cabinet",
+                                                                                           "hinged_box")}.values())
+
+
+def test_the_sample_covers_every_generated_category():
+    assert len(GENERATED) == 22
+
+
+@pytest.mark.parametrize("vid", GENERATED)
+def test_gate_passes_on_a_generated_category(vid):
+    report = physics_gate(task_spec_for(FULL, FULL.variations[vid]), seed=2**30 + 11)
+    assert report.passed, report.problems
+
+
 def test_gate_fails_a_scene_that_intersects_the_robot():
     spec = task_spec_for(SUITE, SUITE.variations["open_drawer/drawer/top"])
     broken = dataclasses.replace(spec, env_kwargs={**spec.env_kwargs, "cabinet_x": 0.45})
