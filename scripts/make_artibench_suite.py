@@ -215,6 +215,8 @@ def build() -> dict:
     used = {(v["instance"], v["part"]) for v in train}
     l1 = [v for v in l1 if (v["instance"], v["part"]) not in used]
     doc["variations"] = train + l0 + l1 + l2 + l3 + long_
+    # every scene in its domain's room (ArtiBench-S's stand on the bare floor)
+    doc["scenery"] = {"kitchen": "kitchen", "storage": "storage", "office": "office", "tool": "tool"}
     return doc
 
 

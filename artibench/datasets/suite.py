@@ -113,6 +113,7 @@ class Suite:
     instances: dict[str, Instance]
     tasks: dict[str, Task]
     variations: dict[str, Variation] = field(default_factory=dict)
+    scenery: dict[str, str] = field(default_factory=dict)  # domain → scenery name; none: the bare floor
 
     def variations_of(self, split: str, level: str | None = None) -> list[Variation]:
         return [v for v in self.variations.values() if v.split == split and (level is None or v.level == level)]
@@ -291,8 +292,13 @@ def load_suite(name_or_path: str | Path) -> Suite:
             raise ctx.fail("variation", vid, "instructions", "needs one or more non-empty strings")
         variations[vid] = Variation(vid, task, inst, part, split, level, tuple(instr), items, None, "train")
 
+    scenery = ctx.get(doc, "scenery", "suite", None, dict, default={})
+    domains = {c.domain for c in categories.values()}
+    for domain in scenery:
+        if domain not in domains:
+            raise ctx.fail("scenery", None, domain, f"no category has domain {domain!r} (domains: {sorted(domains)})")
     suite = Suite(name, version, path, hashlib.sha256(raw_bytes).hexdigest(), placements, categories,
-                  instances, tasks, variations)
+                  instances, tasks, variations, dict(scenery))
     _check_levels(ctx, suite)
     return suite
 
@@ -344,6 +350,11 @@ def render_suite(suite: Suite) -> str:
         f"  short-horizon test: {c['short_test_tasks']} tasks / {c['short_test_variations']} variations "
         f"(L0 {c['test_L0']}, L1 {c['test_L1']}, L2 {c['test_L2']}, L3 {c['test_L3']})",
         f"  long-horizon test (L4): {c['long_test_tasks']} tasks / {c['long_test_variations']} variations",
+        f"  test in all: {c['short_test_tasks'] + c['long_test_tasks']} scenes (tasks) / "
+        f"{c['short_test_variations'] + c['long_test_variations']} variations",
+        "  articulated categories by domain: " + ", ".join(f"{d} {n}" for d, n in sorted(Counter(
+            k.domain for k in suite.categories.values() if k.articulation != "none").items()))
+        + (f"; scenery: {', '.join(f'{d} → {r}' for d, r in suite.scenery.items())}" if suite.scenery else ""),
     ]
     for split, level in [("train", None), *(("test", lv) for lv in LEVELS)]:
         vs = suite.variations_of(split, level)

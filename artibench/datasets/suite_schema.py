@@ -77,6 +77,7 @@ class SuiteFile(_Entry):
     instances: list[InstanceSpec]
     tasks: list[TaskSpecEntry]
     variations: list[VariationSpec]
+    scenery: dict[str, str] = {}  # domain → the room its scenes are built in (``envs/scenery.py``)
 
 
 KINDS = {"categories": "category", "instances": "instance", "tasks": "task", "variations": "variation",

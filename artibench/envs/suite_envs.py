@@ -7,6 +7,7 @@ A registry keyed by (category asset, primitive) turns each supported variation i
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Callable
 
@@ -16,6 +17,7 @@ from artibench.datasets.suite import Suite, Variation
 from artibench.datasets.tasks import TaskSpec
 from artibench.envs.assets.generators import expand
 from artibench.envs.assets.hinged import HingedSpec
+from artibench.envs.scenery import check_scenery
 
 
 class UnsupportedVariation(ValueError):
@@ -50,7 +52,15 @@ def task_spec_for(suite: Suite, variation: Variation) -> TaskSpec:
             f"variation {variation.id!r}: no simulator yet for asset {builder!r} with primitive {key[1]!r} "
             f"(supported: {sorted(SIMULATORS)})"
         )
-    return SIMULATORS[key](suite, variation)
+    spec = SIMULATORS[key](suite, variation)
+    domain = suite.category_of(variation).domain
+    if domain in suite.scenery:  # the room of the object's domain, where the suite gives one
+        try:
+            check_scenery(suite.scenery[domain], f"suite scenery for domain {domain!r}:")
+        except ValueError as exc:
+            raise UnsupportedVariation(f"variation {variation.id!r}: {exc}") from None
+        spec = dataclasses.replace(spec, env_kwargs={**spec.env_kwargs, "scenery": suite.scenery[domain]})
+    return spec
 
 
 def builder_params(suite: Suite, instance: str) -> tuple[str, dict]:

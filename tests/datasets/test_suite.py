@@ -96,10 +96,13 @@ def _variation(doc, vid):
          "placement 'train': field 'yaw_deg': input should be a valid number, got 'ten'"),
         (lambda d: d["tasks"][0]["steps"][0].update(targt="item"),
          "task 'open_drawer' step 0: field 'targt': unknown field; did you mean 'target'?"),
+        (lambda d: d.update(scenery={"garden": "kitchen"}),
+         "scenery: field 'garden': no category has domain 'garden'"),
     ],
     ids=["missing-field", "unknown-category", "duplicate-id", "L2-with-train-instance",
          "L3-with-train-category", "L1-with-train-part", "unknown-part", "bad-base", "unknown-top-key",
-         "misspelt-level", "misspelt-part-key", "string-version", "string-number", "misspelt-step-key"],
+         "misspelt-level", "misspelt-part-key", "string-version", "string-number", "misspelt-step-key",
+         "scenery-of-no-domain"],
 )
 def test_malformed_suites_name_the_culprit(tmp_path, mutate, culprit):
     doc = copy.deepcopy(SPEC)

@@ -7397,3 +7397,8 @@ variations:
   level: L4
   instructions:
   - put the bottle in the bin and close it
+scenery:
+  kitchen: kitchen
+  storage: storage
+  office: office
+  tool: tool

@@ -25,6 +25,7 @@ from mani_skill.utils.structs.types import SimConfig
 
 from artibench.envs.lean_visuals import MOUNT_TRIANGLES, lighten_link
 from artibench.envs.predicates import get_predicate
+from artibench.envs.scenery import build_scenery, check_scenery
 
 #: Sensor uid in ManiSkill → camera key in ArtiBench datasets (``observation.images.<key>``).
 CAMERAS = {"front": "front_camera", "wrist": "hand_camera"}
@@ -52,6 +53,7 @@ class ArticulatedTaskEnv(BaseEnv):
       ``robot_init_qpos_noise`` rad on each arm joint;
     - ``distractors`` procedural boxes (size and colour fixed per index) on the floor beside
       the object, each at a random spot 0.35–0.60 m to its left or right.
+    ``scenery`` names the domain's static room (``artibench.envs.scenery``); ``None``: the bare floor.
     All randomness is drawn from the episode seed given to ``reset(seed=...)``.
 
     **Success Conditions:**
@@ -74,6 +76,7 @@ class ArticulatedTaskEnv(BaseEnv):
         initial_open_fraction: float = 0.0,
         robot_init: str = "rest",
         distractors: int = 0,
+        scenery: str | None = None,
         robot_uids: str = "panda_wristcam",
         lean_visuals: bool = True,
         **kwargs,
@@ -93,6 +96,7 @@ class ArticulatedTaskEnv(BaseEnv):
         if not 0 <= int(distractors) <= 6:
             raise ValueError(f"distractors must be in 0..6, got {distractors}")
         self.n_distractors = int(distractors)
+        self.scenery_name = check_scenery(scenery)
         super().__init__(*args, robot_uids=robot_uids, **kwargs)
 
     # ------------------------------------------------------------------ configuration
@@ -146,6 +150,7 @@ class ArticulatedTaskEnv(BaseEnv):
 
     def _load_scene(self, options: dict):
         self.ground = build_ground(self.scene)
+        self.scenery = build_scenery(self.scene, self.scenery_name)
         # ``cabinet`` is the articulated object of the task, whatever its kind
         self.cabinet, link, joint = self._build_object(sapien.Pose(p=[self.cabinet_x, 0, 0], q=[0, 0, 0, 1]))
         self.target_link = self.cabinet.links_map[link]
