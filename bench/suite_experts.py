@@ -1,7 +1,7 @@
 """Scripted-expert success on every simulated variation of a suite, over its manifest seeds.
 
     python bench/suite_experts.py [--suite artibench-s] [--episodes 50] [--split-seed 0] [--only GLOB] [--expert ID]
-                                  [--out results.csv] [--gate]
+                                  [--out results.csv] [--gate] [--plot experts.png]
 
 State-only simulation (the expert needs no pictures), so it runs in minutes. Prints one row per
 variation (split, level, success, failure reasons) and lists the variations with no simulator yet.
@@ -9,7 +9,7 @@ With ``--out``, each variation's row is appended to the CSV as it ends, and a re
 variations the file already holds for the same suite file, split seed, episode count and expert:
 the full suite's sweep (hours) runs in parts that resume. ``--gate`` also runs the physics gate
 (rest stability, no interpenetration, reachable keyframes) on each variation, at its first seed, and
-reports what it finds.
+reports what it finds. ``--plot`` draws every row's success rate by category, the 95 % bar marked.
 """
 
 from __future__ import annotations
@@ -70,6 +70,7 @@ def main() -> None:
     ap.add_argument("--reverse", action="store_true",
                     help="from the last variation back: a second process on the same --out meets the first midway")
     ap.add_argument("--gate", action="store_true", help="run the physics gate on each variation first")
+    ap.add_argument("--plot", type=Path, default=None, help="write a PNG of the success rates by category")
     ap.add_argument("--out", type=Path, default=None,
                     help="append each variation's row to this CSV; a rerun skips the rows it holds")
     args = ap.parse_args()
@@ -108,9 +109,38 @@ def main() -> None:
     for split, level, vid, expert, wins, n, reasons, mode in rows:
         rate = f"{wins}/{n} = {100 * wins / n:.0f} %"
         print(f"| {split} | {level} | {vid} | {expert} | {rate} | {reasons or '—'} | {mode} |")
+    if args.plot:
+        plot(suite, rows, args.plot)
     print(f"\n{len(rows)} variations simulated in {time.time() - start:.0f} s; {len(missing)} not yet:")
     for m in missing:
         print(f"  - {m}")
+
+
+def plot(suite, rows: list[tuple], path: Path) -> None:
+    """One line per articulated category (grouped by domain), a dot per variation at its success rate."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    by_cat: dict[str, list[float]] = collections.defaultdict(list)
+    for _, _, vid, _, wins, n, _, _ in rows:
+        by_cat[suite.category_of(suite.variations[vid]).id].append(100 * wins / n)
+    cats = sorted(by_cat, key=lambda c: (suite.categories[c].domain, c))
+    fig, ax = plt.subplots(figsize=(8, 0.28 * len(cats) + 1.2))
+    for y, c in enumerate(cats):
+        xs = np.array(by_cat[c])
+        ax.scatter(xs, np.full(len(xs), y), s=14, c=np.where(xs >= 95, "tab:blue", "tab:red"), alpha=0.7)
+    ax.axvline(95, color="grey", ls="--", lw=1)
+    ax.set_xlim(-2, 102)
+    ax.set_yticks(range(len(cats)), [f"{c} ({suite.categories[c].domain})" for c in cats], fontsize=7)
+    ax.invert_yaxis()
+    ax.set_xlabel("expert success over the variation's seeds (%); red: under the 95 % bar")
+    below = sum(100 * r[4] / r[5] < 95 for r in rows)
+    ax.set_title(f"{suite.name}: {len(rows)} variations, {below} under 95 %", fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 FIELDS = ("suite_sha256", "split_seed", "episodes", "split", "level", "variation", "expert", "successes",
