@@ -1,7 +1,7 @@
 """Scripted-expert success on every simulated variation of a suite, over its manifest seeds.
 
     python bench/suite_experts.py [--suite artibench-s] [--episodes 50] [--split-seed 0] [--only GLOB] [--expert ID]
-                                  [--out results.csv] [--gate] [--plot experts.png]
+                                  [--out results.csv [--table-only]] [--gate] [--plot experts.png]
 
 State-only simulation (the expert needs no pictures), so it runs in minutes. Prints one row per
 variation (split, level, success, failure reasons) and lists the variations with no simulator yet.
@@ -70,6 +70,8 @@ def main() -> None:
     ap.add_argument("--reverse", action="store_true",
                     help="from the last variation back: a second process on the same --out meets the first midway")
     ap.add_argument("--gate", action="store_true", help="run the physics gate on each variation first")
+    ap.add_argument("--table-only", action="store_true",
+                    help="simulate nothing: print the rows --out holds and name the variations it lacks")
     ap.add_argument("--plot", type=Path, default=None, help="write a PNG of the success rates by category")
     ap.add_argument("--out", type=Path, default=None,
                     help="append each variation's row to this CSV; a rerun skips the rows it holds")
@@ -78,7 +80,7 @@ def main() -> None:
     manifest = build_manifest(suite, args.split_seed, args.episodes, args.episodes)
     key = {"suite_sha256": suite.sha256, "split_seed": str(args.split_seed), "episodes": str(args.episodes)}
     done = _done_rows(args.out, key)
-    rows, missing = [], []
+    rows, missing, not_run = [], [], []
     start = time.time()
     chosen = [v for v in suite.variations.values() if fnmatch.fnmatchcase(v.id, args.only)
               and (args.levels is None or v.level in args.levels)]
@@ -94,6 +96,9 @@ def main() -> None:
             done = _done_rows(args.out, key)
         if (v.id, spec.expert) in done:
             rows.append(done[(v.id, spec.expert)])
+            continue
+        if args.table_only:
+            not_run.append(v.id)
             continue
         seeds = [r.episode_seed for r in manifest.rows if r.variation == v.id]
         wins, reasons, mode = run_variation(spec, seeds)
@@ -111,9 +116,11 @@ def main() -> None:
         print(f"| {split} | {level} | {vid} | {expert} | {rate} | {reasons or '—'} | {mode} |")
     if args.plot:
         plot(suite, rows, args.plot)
-    print(f"\n{len(rows)} variations simulated in {time.time() - start:.0f} s; {len(missing)} not yet:")
+    print(f"\n{len(rows)} variations in the table ({time.time() - start:.0f} s); {len(missing)} with no simulator yet:")
     for m in missing:
         print(f"  - {m}")
+    if not_run:
+        print(f"{len(not_run)} variations not run yet at these settings: {', '.join(not_run)}")
 
 
 def plot(suite, rows: list[tuple], path: Path) -> None:
