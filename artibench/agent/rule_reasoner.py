@@ -285,9 +285,14 @@ class RuleReasoner:
         object_nouns = [n for o in containers for n in o.nouns if has_phrase(text, n)]
         hits = []
         for o in items:
-            m = mentions(text, o.nouns)
-            # an item noun inside a mentioned object noun ("can" in "trash can") is not the item
-            if m and not any(n != m and has_phrase(f" {n} ", m) for n in object_nouns):
+            if not (m := mentions(text, o.nouns)):
+                continue
+            # an item noun inside a mentioned object noun ("can" in "trash can") is the item only where it
+            # is said apart from that noun ("put the can in the trash can", "the bread in the bread box")
+            rest = text
+            for n in sorted((n for n in object_nouns if n != m and has_phrase(f" {n} ", m)), key=len, reverse=True):
+                rest = rest.replace(f" {n} ", " | ")
+            if has_phrase(rest, m):
                 hits.append((len(m), o))
         return max(hits, key=lambda x: x[0])[1] if hits else None
 

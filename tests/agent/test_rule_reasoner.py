@@ -311,3 +311,21 @@ def test_what_reads_two_ways_or_asks_for_nothing_is_refused_in_its_scene(variati
     scene = scene_from_variation(SUITE, SUITE.variations[variation])
     with pytest.raises(Ungroundable, match=re.escape(reason)):
         REASONER.plan(instruction, scene)
+
+
+@pytest.mark.parametrize("vid, item, text", [
+    ("open_bread_box/bread_box/lid", "bread", "put the bread in the bread box"),
+    ("open_trashcan/trashcan/lid", "can", "put the can in the trash can"),
+])
+def test_an_item_named_inside_its_container_s_name_is_still_the_item(vid, item, text):
+    from artibench.agent.reasoner import SceneObject
+
+    suite = load_suite("artibench")
+    v = suite.variations[vid]
+    scene = [*scene_from_variation(suite, v), SceneObject(item, item, (item,))]
+    plan = make_reasoner("rules", suite).plan(text, scene)
+    assert [(s.primitive, s.target) for s in plan.steps] == [("open", v.instance), ("pick", item),
+                                                              ("place", v.instance)]
+    container = text.split(" in the ")[1]  # said alone, the container's name names no item
+    opened = make_reasoner("rules", suite).plan(f"open the {container}", scene)
+    assert [(s.primitive, s.target) for s in opened.steps] == [("open", v.instance)]
