@@ -150,6 +150,13 @@ LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
 LID_PRESS_MAX_HEIGHT = 0.55
 
 
+#: the pull that opens a side door, by its hinge: the Panda's wrist flex (joint 6) has a one-sided
+#: range, so mirror-image doors need hands that are not mirror images. On 50 seeds each, @2 (fingers
+#: toward the free edge) opened the left-hinged doors 42–50 and the right-hinged 19–50; @3 (fingers
+#: away, approached 45°) opened the right-hinged 43–50 and the left-hinged 24–50 (docs/TUNING.md, "Experts")
+SIDE_DOOR_PULL = {"left": "hinge_pull_side@2", "right": "hinge_pull_side@3"}
+
+
 def _hinged_params(v: Variation, params: dict) -> tuple[dict, HingedSpec]:
     """The instance's parameters as the builder takes them, and the spec they make (errors name
     the variation)."""
@@ -221,7 +228,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
                 expert = "hinge_push_tilted@1"
     else:
         # one wrist mode per task, as drawer_ik@3; a side door's hand turns with it (the grasp holds)
-        env_id, expert = "ArtiOpenHinged-v1", "hinge_pull_side@2" if hinge in ("left", "right") else "hinge_pull@2"
+        env_id, expert = "ArtiOpenHinged-v1", SIDE_DOOR_PULL.get(hinge, "hinge_pull@2")
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="revolute",
                     instance=v.instance, part=v.part, category=inst.category)

@@ -94,14 +94,14 @@ def test_a_side_doors_fixed_finger_axis_is_read_toward_its_free_edge():
 
 
 def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
-    """The side-door pull on the door cabinet of close_cabinet2, shut: opened past half its range on
-    two seeds without losing its grasp, the hand's finger axis (TCP y) at the grasp pointing from
-    the hinge toward the handle."""
+    """The side-door pull of a left hinge and of the chains (``hinge_pull_side@2``) on the door
+    cabinet of close_cabinet2, shut: opened past half its range on two seeds without losing its
+    grasp, the hand's finger axis (TCP y) at the grasp pointing from the hinge toward the handle."""
     suite = dataclasses.replace(SUITE, tasks={**SUITE.tasks, "close_cabinet2": dataclasses.replace(
         SUITE.tasks["close_cabinet2"], steps=(dataclasses.replace(SUITE.tasks["close_cabinet2"].steps[0],
                                                                   primitive="open"),))})
     spec = task_spec_for(suite, suite.variations["close_cabinet2/cabinet2/door"])
-    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull_side@2"
+    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull_side@2"  # a left hinge
     env = make_env(spec, obs_mode="state_dict")
     for seed in (11, 12):
         expert = EXPERTS[spec.expert]()
@@ -113,6 +113,31 @@ def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
         grasp = expert.current_plan.keyframes["grasp"]
         finger_axis = Rotation.from_quat([*grasp[4:], grasp[3]]).as_matrix()[:, 1]
         assert finger_axis @ free_edge > 0.2 * np.linalg.norm(free_edge)
+    env.close()
+
+
+def test_the_suite_s_side_door_pull_opens_a_right_hinged_door_with_the_fingers_away_from_its_free_edge():
+    """``hinge_pull_side@3`` on the right-hinged washing machine, on two seeds where @2's first arc
+    step was out of reach (its grasp put joint 6 at its limit): opened past half its range, the finger
+    axis at the grasp pointing from the handle back toward the hinge, and joint 6 off its limit."""
+    full = load_suite("artibench")
+    spec = task_spec_for(full, full.variations["open_washing_machine_right/washing_machine_right/door"])
+    assert spec.expert == "hinge_pull_side@3"
+    env = make_env(spec, obs_mode="state_dict")
+    for seed in (1086474953, 1107489411):  # two of its test seeds
+        before = runner.run_expert(env, EXPERTS["hinge_pull_side@2"](), seed)
+        assert before.failure_reason == "ik_unreachable:pull"
+        expert = EXPERTS[spec.expert]()
+        run = runner.run_expert(env, expert, seed)
+        assert run.success and run.open_fraction > 0.5, run.failure_reason
+        u = env.unwrapped
+        env.reset(seed=seed)
+        free_edge = u.handle_pose().p - u.hinge_frame().p
+        grasp = expert.current_plan.keyframes["grasp"]
+        finger_axis = Rotation.from_quat([*grasp[4:], grasp[3]]).as_matrix()[:, 1]
+        assert finger_axis @ free_edge < -0.2 * np.linalg.norm(free_edge)
+        pull = expert.current_plan.actions[expert.current_plan.phases["pull"]]
+        assert pull[5] < 3.7
     env.close()
 
 

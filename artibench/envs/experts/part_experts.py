@@ -77,6 +77,15 @@ VERSIONS = {
                                                                   target_fraction=0.65, min_fraction=0.55,
                                                                   hand_turn=0.5, arc_step_deg=1.0,
                                                                   retreat_home=(0.5, 1.0, 2.0))),
+    # the suite's right-hinged side doors: @2 approached 45° toward the free edge (not 30°) with the
+    # finger axis turned away from it. On them @2's grasp put the wrist flex (joint 6) at its limit,
+    # 3.75 rad, so the arc's first step was out of reach: washing machine 19/50, wardrobe 27/50
+    # (suite_envs.SIDE_DOOR_PULL; docs/TUNING.md, "Experts")
+    "hinge_pull_side@3": (HingePullExpert, HingePullConfig(finger_axis=-1.0, posture_restarts=16, ik_restarts=24,
+                                                                  target_fraction=0.65, min_fraction=0.55,
+                                                                  hand_turn=0.5, arc_step_deg=1.0,
+                                                                  retreat_home=(0.5, 1.0, 2.0),
+                                                                  approach_pitch_deg=45.0)),
     # a chain's side door, shut after the item went in: the hand starts inside the opening, so its
     # move to the door's outer face goes round the free edge, 20 cm beyond it; pressed at 75 % of
     # the width from the hinge and from 6 cm off it, where the pre-push pose beside a door 65° open
