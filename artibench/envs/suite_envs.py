@@ -15,6 +15,7 @@ import numpy as np
 
 from artibench.datasets.suite import Suite, Variation
 from artibench.datasets.tasks import TaskSpec
+from artibench.envs.assets.cabinet import CabinetSpec
 from artibench.envs.assets.generators import expand
 from artibench.envs.assets.hinged import HingedSpec
 from artibench.envs.scenery import check_scenery
@@ -122,9 +123,21 @@ def _open_drawer(suite: Suite, v: Variation) -> TaskSpec:
     return _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@3", "open")
 
 
+#: a drawer whose centre stands this high (m) or higher is pushed shut by ``drawer_close_ik@4``, its
+#: hand approaching 20° downward instead of 35°: from a 4-drawer unit's top drawer (0.68 m), the
+#: steeper hand's push left the arm's reach (docs/TUNING.md, "Experts"). ArtiBench-S's drawers are
+#: all lower (0.55 m at most)
+HIGH_DRAWER = 0.6
+
+
 @register_simulator("drawer_cabinet", "close")
 def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
-    return _drawer_spec(suite, v, "ArtiCloseDrawer-v1", "drawer_close_ik@3", "close")
+    spec = _drawer_spec(suite, v, "ArtiCloseDrawer-v1", "drawer_close_ik@3", "close")
+    try:
+        z = CabinetSpec(**spec.env_kwargs["cabinet"]).drawer_center_z(spec.env_kwargs["drawer_index"])
+    except (TypeError, ValueError) as exc:
+        raise UnsupportedVariation(f"variation {v.id!r}: instance {v.instance!r} params: {exc}") from None
+    return dataclasses.replace(spec, expert="drawer_close_ik@4") if z >= HIGH_DRAWER else spec
 
 
 #: where the object's front face stands (world x, m) by hinge. Side doors keep the body centre at

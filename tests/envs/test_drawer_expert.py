@@ -308,3 +308,24 @@ def test_follow_retraces_the_experts_own_pull_and_opens_the_part(vid):
     env.close()
     assert opened >= 0.5, opened
     assert len(far) < 200  # 2 m up in 1 cm steps: the arm stops well short
+
+
+def test_a_high_drawer_is_pushed_shut_by_the_shallower_hand():
+    """A deep unit's top drawer (0.68 m high) gets ``drawer_close_ik@4`` (20° approach), its lower drawers
+    and every ArtiBench-S drawer @3; on a test seed where @3's push left the arm's reach, @4 shuts it."""
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.factory import make_env
+    from artibench.envs.suite_envs import HIGH_DRAWER, supported, task_spec_for
+
+    full = load_suite("artibench")
+    top = task_spec_for(full, full.variations["close_organizer/organizer_tall/top"])
+    lower = task_spec_for(full, full.variations["close_organizer/organizer_tall/lower_middle"])
+    assert (top.expert, lower.expert) == ("drawer_close_ik@4", "drawer_close_ik@3") and HIGH_DRAWER == 0.6
+    small = load_suite("artibench-s")
+    assert "drawer_close_ik@4" not in {task_spec_for(small, v).expert for v in small.variations.values()
+                                       if supported(small, v)}
+    env = make_env(top, obs_mode="state_dict")
+    assert runner.run_expert(env, EXPERTS["drawer_close_ik@3"](), 1180844148).failure_reason == "ik_unreachable:push"
+    run = runner.run_expert(env, EXPERTS[top.expert](), 1180844148)
+    env.close()
+    assert run.success, run.failure_reason

@@ -33,6 +33,12 @@ VERSIONS = {
     "drawer_close_ik@3": (DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=35.0,
                                                                   finger_axis=-1.0, posture_restarts=16,
                                                                   release_at_end=True)),
+    # @3 approached 20° downward, not 35°, for handles 0.6 m high or more (suite_envs.HIGH_DRAWER): the
+    # push of a deep unit's top drawer (0.68 m high, 0.67 m out) left the arm's reach at 35°
+    # (organizer 27/50 and 32/50, parts cabinet 37/50 and 42/50; docs/TUNING.md, "Experts")
+    "drawer_close_ik@4": (DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=20.0,
+                                                                  finger_axis=-1.0, posture_restarts=16,
+                                                                  release_at_end=True)),
     # @1 plus perturbed IK seeds where both plain seeds fail (the suite's door and lid closing)
     "hinge_push@2": (HingePushExpert, HingeExpertConfig(ik_restarts=12)),
     # the suite's lid closing (the laptop): @2 with the finger axis fixed (along world x, the hand
