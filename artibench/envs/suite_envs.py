@@ -170,6 +170,13 @@ LID_PRESS_MAX_HEIGHT = 0.55
 SIDE_DOOR_PULL = {"left": "hinge_pull_side@2", "right": "hinge_pull_side@3"}
 
 
+#: categories whose opening pull is not their hinge's: the dishwasher's door slipped out of
+#: ``hinge_pull@2``'s fingers as it fell open (26–47/50); ``hinge_pull@3`` approaches 45° down, not
+#: 30°, and holds it. It was neutral on the oven's door (16/16 either way), which keeps @2 as
+#: ArtiBench-S has it (docs/TUNING.md, "Experts")
+PULL_BY_CATEGORY = {"dishwasher": "hinge_pull@3"}
+
+
 def _hinged_params(v: Variation, params: dict) -> tuple[dict, HingedSpec]:
     """The instance's parameters as the builder takes them, and the spec they make (errors name
     the variation)."""
@@ -241,7 +248,8 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
                 expert = "hinge_push_tilted@1"
     else:
         # one wrist mode per task, as drawer_ik@3; a side door's hand turns with it (the grasp holds)
-        env_id, expert = "ArtiOpenHinged-v1", SIDE_DOOR_PULL.get(hinge, "hinge_pull@2")
+        env_id = "ArtiOpenHinged-v1"
+        expert = PULL_BY_CATEGORY.get(inst.category) or SIDE_DOOR_PULL.get(hinge, "hinge_pull@2")
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="revolute",
                     instance=v.instance, part=v.part, category=inst.category)

@@ -141,6 +141,21 @@ def test_the_suite_s_side_door_pull_opens_a_right_hinged_door_with_the_fingers_a
     env.close()
 
 
+def test_the_dishwasher_s_door_is_pulled_with_the_steeper_hand():
+    """The dishwasher gets ``hinge_pull@3`` (45° approach); on two test seeds where @2's grasp was
+    lost as the door fell open, @3 holds it and opens it; the oven keeps @2."""
+    full = load_suite("artibench")
+    spec = task_spec_for(full, full.variations["open_dishwasher/dishwasher/door@L0"])
+    assert spec.expert == "hinge_pull@3"
+    assert task_spec_for(full, full.variations["open_oven/oven3/door"]).expert == "hinge_pull@2"
+    env = make_env(spec, obs_mode="state_dict")
+    for seed in (1147357950, 1155733236):
+        assert runner.run_expert(env, EXPERTS["hinge_pull@2"](), seed).failure_reason == "grasp_lost"
+        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
+        assert run.success and run.open_fraction > 0.5, run.failure_reason
+    env.close()
+
+
 @pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])
 def test_suite_pull_plans_hold_one_wrist_mode(vid):
     """hinge_pull@1 alternates the finger-axis sign seed by seed (joint 7 ≈ π apart: two wrist modes);

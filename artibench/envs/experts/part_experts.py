@@ -58,6 +58,11 @@ VERSIONS = {
     # nearest the rest pose, so every demo of a task holds one wrist mode (@1: two, by the random
     # initial pose; bench/suite_experts.py, docs/BENCHMARKS.md "One wrist mode per task")
     "hinge_pull@2": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
+    # @2 approached 45° downward about the bar, not 30°: the dishwasher's door slipped out of @2's
+    # fingers as it fell open (26–47/50, grasp_lost); neutral on the oven, toaster oven and mailbox
+    # (16/16 each either way; suite_envs.PULL_BY_CATEGORY, docs/TUNING.md "Experts")
+    "hinge_pull@3": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16,
+                                                             approach_pitch_deg=45.0)),
     # a chain's lid opening: to 60 % of the range (a lid opened further stands so high that taking
     # its tab again to close it is out of reach), and the arc may end from 52 % where the arm runs
     # out of reach (revolute_open@1 asks for 50 %; a long lid such as the toolbox's needs it)
