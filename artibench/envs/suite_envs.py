@@ -175,6 +175,10 @@ SIDE_DOOR_PULL = {"left": "hinge_pull_side@2", "right": "hinge_pull_side@3"}
 #: 30°, and holds it. It was neutral on the oven's door (16/16 either way), which keeps @2 as
 #: ArtiBench-S has it (docs/TUNING.md, "Experts")
 PULL_BY_CATEGORY = {"dishwasher": "hinge_pull@3"}
+#: categories whose closing push is not their hinge's: a wall cabinet's door hangs from 0.45 m up,
+#: and ``hinge_push@3``'s press at 0.65 m left the arm's reach near the end of its arc (40–46/50);
+#: ``hinge_push@5`` presses at 0.55 m (docs/TUNING.md, "Experts")
+PUSH_BY_CATEGORY = {"wall_cabinet": "hinge_push@5"}
 
 
 def _hinged_params(v: Variation, params: dict) -> tuple[dict, HingedSpec]:
@@ -240,6 +244,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
         # a side door's pre-push move is routed round the door where the direct move strikes it
         # (side doors' closing plans already hold one wrist mode per task; a lid's needs its finger axis fixed)
         env_id, expert = "ArtiCloseHinged-v1", "hinge_push@3" if hinge in ("left", "right") else "hinge_push@4"
+        expert = PUSH_BY_CATEGORY.get(inst.category, expert)
         if hinge == "back_top":
             _, lid_depth, bottom, _ = spec.panel(joints[joint])
             if joints[joint] == "lid" and bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:

@@ -329,3 +329,22 @@ def test_a_high_drawer_is_pushed_shut_by_the_shallower_hand():
     run = runner.run_expert(env, EXPERTS[top.expert](), 1180844148)
     env.close()
     assert run.success, run.failure_reason
+
+
+def test_a_wall_cabinet_s_door_is_pressed_lower():
+    """A wall cabinet's door (hung from 0.45 m) gets ``hinge_push@5``, pressed at 0.55 m; on two test
+    seeds where @3's press at 0.65 m left the arm's reach, @5 shuts it. ArtiBench-S's doors keep @3."""
+    from artibench.datasets.suite import load_suite
+    from artibench.envs.factory import make_env
+    from artibench.envs.suite_envs import task_spec_for
+
+    full = load_suite("artibench")
+    spec = task_spec_for(full, full.variations["close_wall_cabinet_wide/wall_cabinet_wide/door"])
+    assert spec.expert == "hinge_push@5"
+    assert task_spec_for(full, full.variations["close_cabinet2/cabinet2/door"]).expert == "hinge_push@3"
+    env = make_env(spec, obs_mode="state_dict")
+    for seed in (1106662833, 1217432798):
+        assert runner.run_expert(env, EXPERTS["hinge_push@3"](), seed).failure_reason == "ik_unreachable:push"
+        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
+        assert run.success, run.failure_reason
+    env.close()

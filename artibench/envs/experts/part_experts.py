@@ -48,6 +48,11 @@ VERSIONS = {
     # version 2, its move to the pre-push pose routed round the door where the direct move would
     # strike it and swing the door open (docs/BENCHMARKS.md, "Other expert choices")
     "hinge_push@3": (HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
+    # @3 pressing a side door no higher than 0.55 m (not 0.65 m): a wall cabinet's door hangs from
+    # 0.45 m up, and @3's press at 0.65 m left the arm's reach near the end of the arc (40–46/50,
+    # ik_unreachable:push; suite_envs.PUSH_BY_CATEGORY, docs/TUNING.md "Experts")
+    "hinge_push@5": (HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02,
+                                                               push_height=(0.35, 0.55))),
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
     # rim stands beyond a straight-down hand's reach)
     "hinge_push_tilted@1": (HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),
