@@ -163,11 +163,11 @@ LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
 LID_PRESS_MAX_HEIGHT = 0.55
 
 
-#: the pull that opens a side door, by its hinge: the Panda's wrist flex (joint 6) has a one-sided
-#: range, so mirror-image doors need hands that are not mirror images. On 50 seeds each, @2 (fingers
-#: toward the free edge) opened the left-hinged doors 42–50 and the right-hinged 19–50; @3 (fingers
-#: away, approached 45°) opened the right-hinged 43–50 and the left-hinged 24–50 (docs/TUNING.md, "Experts")
-SIDE_DOOR_PULL = {"left": "hinge_pull_side@2", "right": "hinge_pull_side@3"}
+#: the pull that opens a side door, by its hinge, both approached 45° about the bar: the Panda's
+#: wrist flex (joint 6) has a one-sided range, so mirror-image doors need hands that are not mirror
+#: images. The fingers toward the free edge (@4) suit a left hinge; turned away from it (@3), a right
+#: one (each the other way round: 24–50/50 and 6–11/12; docs/TUNING.md, "Experts")
+SIDE_DOOR_PULL = {"left": "hinge_pull_side@4", "right": "hinge_pull_side@3"}
 
 
 #: categories whose opening pull is not their hinge's: the dishwasher's door slipped out of

@@ -94,17 +94,17 @@ def test_a_side_doors_fixed_finger_axis_is_read_toward_its_free_edge():
 
 
 def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
-    """The side-door pull of a left hinge and of the chains (``hinge_pull_side@2``) on the door
+    """The side-door pull of a left hinge (``hinge_pull_side@4``) and of the chains (@2) on the door
     cabinet of close_cabinet2, shut: opened past half its range on two seeds without losing its
     grasp, the hand's finger axis (TCP y) at the grasp pointing from the hinge toward the handle."""
     suite = dataclasses.replace(SUITE, tasks={**SUITE.tasks, "close_cabinet2": dataclasses.replace(
         SUITE.tasks["close_cabinet2"], steps=(dataclasses.replace(SUITE.tasks["close_cabinet2"].steps[0],
                                                                   primitive="open"),))})
     spec = task_spec_for(suite, suite.variations["close_cabinet2/cabinet2/door"])
-    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull_side@2"  # a left hinge
+    assert spec.env_id == "ArtiOpenHinged-v1" and spec.expert == "hinge_pull_side@4"  # a left hinge
     env = make_env(spec, obs_mode="state_dict")
-    for seed in (11, 12):
-        expert = EXPERTS[spec.expert]()
+    for seed, name in ((11, spec.expert), (12, spec.expert), (11, "hinge_pull_side@2"), (12, "hinge_pull_side@2")):
+        expert = EXPERTS[name]()
         run = runner.run_expert(env, expert, seed)
         assert run.success and run.open_fraction > 0.5, run.failure_reason
         u = env.unwrapped

@@ -102,6 +102,14 @@ VERSIONS = {
                                                                   hand_turn=0.5, arc_step_deg=1.0,
                                                                   retreat_home=(0.5, 1.0, 2.0),
                                                                   approach_pitch_deg=45.0)),
+    # the suite's left-hinged side doors: @2 approached 45° toward the free edge, not 30° (the finger
+    # axis still toward it): @2's arc left the arm's reach on 4–16 % of seeds (washing machine 42/50,
+    # tool cabinet 43/50; suite_envs.SIDE_DOOR_PULL, docs/TUNING.md "Experts")
+    "hinge_pull_side@4": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16, ik_restarts=24,
+                                                                  target_fraction=0.65, min_fraction=0.55,
+                                                                  hand_turn=0.5, arc_step_deg=1.0,
+                                                                  retreat_home=(0.5, 1.0, 2.0),
+                                                                  approach_pitch_deg=45.0)),
     # a chain's side door, shut after the item went in: the hand starts inside the opening, so its
     # move to the door's outer face goes round the free edge, 20 cm beyond it; pressed at 75 % of
     # the width from the hinge and from 6 cm off it, where the pre-push pose beside a door 65° open
