@@ -161,6 +161,11 @@ LID_OPEN_MAX_HEIGHT, LID_OPEN_MAX_DEPTH = 0.5, 0.4
 #: (``hinge_push_tilted@1``): a straight-down hand does not reach it, and a tilted hand's fingertips
 #: slide off a thin lid lower down (docs/TUNING.md, "Scenes")
 LID_PRESS_MAX_HEIGHT = 0.55
+#: a lid (not a seat) whose front edge starts higher than this (m) is pressed shut with the hand
+#: tilted, near its front edge (``hinge_push_tilted@2``): the bread box's small lid, its edge at
+#: 0.55 m, pressed straight down: 33/50 (the pre-push pose out of reach); tilted, 16/16. The laptop's
+#: lid (0.44 m) is pressed straight down (docs/TUNING.md, "Experts")
+LID_TILT_HEIGHT = 0.5
 
 
 #: the pull that opens a side door, by its hinge, both approached 45° about the bar: the Panda's
@@ -249,7 +254,10 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
             _, lid_depth, bottom, _ = spec.panel(joints[joint])
             if joints[joint] == "lid" and bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
                 kwargs["initial_open_fraction"] = frac = _lid_fraction(bottom, lid_depth, spec.limit, frac)
-            if bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
+            edge = bottom + lid_depth * np.sin(frac * spec.limit)
+            if joints[joint] == "lid" and edge > LID_TILT_HEIGHT:
+                expert = "hinge_push_tilted@2"
+            elif edge > LID_PRESS_MAX_HEIGHT:
                 expert = "hinge_push_tilted@1"
     else:
         # one wrist mode per task, as drawer_ik@3; a side door's hand turns with it (the grasp holds)

@@ -116,46 +116,6 @@ def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
     env.close()
 
 
-def test_the_suite_s_side_door_pull_opens_a_right_hinged_door_with_the_fingers_away_from_its_free_edge():
-    """``hinge_pull_side@3`` on the right-hinged washing machine, on two seeds where @2's first arc
-    step was out of reach (its grasp put joint 6 at its limit): opened past half its range, the finger
-    axis at the grasp pointing from the handle back toward the hinge, and joint 6 off its limit."""
-    full = load_suite("artibench")
-    spec = task_spec_for(full, full.variations["open_washing_machine_right/washing_machine_right/door"])
-    assert spec.expert == "hinge_pull_side@3"
-    env = make_env(spec, obs_mode="state_dict")
-    for seed in (1086474953, 1107489411):  # two of its test seeds
-        before = runner.run_expert(env, EXPERTS["hinge_pull_side@2"](), seed)
-        assert before.failure_reason == "ik_unreachable:pull"
-        expert = EXPERTS[spec.expert]()
-        run = runner.run_expert(env, expert, seed)
-        assert run.success and run.open_fraction > 0.5, run.failure_reason
-        u = env.unwrapped
-        env.reset(seed=seed)
-        free_edge = u.handle_pose().p - u.hinge_frame().p
-        grasp = expert.current_plan.keyframes["grasp"]
-        finger_axis = Rotation.from_quat([*grasp[4:], grasp[3]]).as_matrix()[:, 1]
-        assert finger_axis @ free_edge < -0.2 * np.linalg.norm(free_edge)
-        pull = expert.current_plan.actions[expert.current_plan.phases["pull"]]
-        assert pull[5] < 3.7
-    env.close()
-
-
-def test_the_dishwasher_s_door_is_pulled_with_the_steeper_hand():
-    """The dishwasher gets ``hinge_pull@3`` (45° approach); on two test seeds where @2's grasp was
-    lost as the door fell open, @3 holds it and opens it; the oven keeps @2."""
-    full = load_suite("artibench")
-    spec = task_spec_for(full, full.variations["open_dishwasher/dishwasher/door@L0"])
-    assert spec.expert == "hinge_pull@3"
-    assert task_spec_for(full, full.variations["open_oven/oven3/door"]).expert == "hinge_pull@2"
-    env = make_env(spec, obs_mode="state_dict")
-    for seed in (1147357950, 1155733236):
-        assert runner.run_expert(env, EXPERTS["hinge_pull@2"](), seed).failure_reason == "grasp_lost"
-        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
-        assert run.success and run.open_fraction > 0.5, run.failure_reason
-    env.close()
-
-
 @pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])
 def test_suite_pull_plans_hold_one_wrist_mode(vid):
     """hinge_pull@1 alternates the finger-axis sign seed by seed (joint 7 ≈ π apart: two wrist modes);

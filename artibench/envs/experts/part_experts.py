@@ -56,6 +56,11 @@ VERSIONS = {
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
     # rim stands beyond a straight-down hand's reach)
     "hinge_push_tilted@1": (HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0)),
+    # @1 pressing a lid at 80 % of its depth from the hinge, not 60 %: nearer its front edge the press
+    # has the leverage to seat a lid on a block (small printer 7/50 with @1, its lid stopping short of
+    # shut; suite_envs.LID_TILT_HEIGHT, docs/TUNING.md "Experts")
+    "hinge_push_tilted@2": (HingePushExpert, HingeExpertConfig(ik_restarts=12, lid_press_pitch_deg=40.0,
+                                                                      width_fraction=0.8)),
     # a chain's oven door, which the pull leaves 55–60 % open (where the arm passing to the item
     # and back over the door struck its top edge), pressed down by its outer face to 95 %
     "hinge_press_open@1": (HingePushExpert, HingeExpertConfig(ik_restarts=12, press_open_to=0.95)),
