@@ -123,6 +123,17 @@ def _open_drawer(suite: Suite, v: Variation) -> TaskSpec:
     return _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@3", "open")
 
 
+#: (category, primitive) → the expert version that replaces the one its joint and geometry choose,
+#: each measured on 50 seeds of the category's variations (docs/TUNING.md, "Experts"):
+#: - the dishwasher's door slipped out of ``hinge_pull@2``'s fingers as it fell open (26–47/50);
+#:   ``hinge_pull@3`` approaches 45° down, not 30°, and holds it (49–50/50). Neutral on the oven's
+#:   door (16/16 either way), which keeps @2 as ArtiBench-S has it;
+#: - a wall cabinet's door hangs from 0.45 m up: ``hinge_push@3``'s press at 0.65 m left the arm's
+#:   reach near the end of its arc (40–46/50); ``hinge_push@5`` presses at 0.55 m (49–50/50);
+#: - a filing cabinet's bottom drawer slipped out of ``drawer_close_ik@3``'s fingers (46–48/50);
+#:   ``drawer_close_ik@4``, approached 20°, held all its drawers (49–50/50)
+CATEGORY_EXPERT = {("dishwasher", "open"): "hinge_pull@3", ("wall_cabinet", "close"): "hinge_push@5",
+                   ("filing_cabinet", "close"): "drawer_close_ik@4"}
 #: a drawer whose centre stands this high (m) or higher is pushed shut by ``drawer_close_ik@4``, its
 #: hand approaching 20° downward instead of 35°: from a 4-drawer unit's top drawer (0.68 m), the
 #: steeper hand's push left the arm's reach (docs/TUNING.md, "Experts"). ArtiBench-S's drawers are
@@ -137,7 +148,9 @@ def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
         z = CabinetSpec(**spec.env_kwargs["cabinet"]).drawer_center_z(spec.env_kwargs["drawer_index"])
     except (TypeError, ValueError) as exc:
         raise UnsupportedVariation(f"variation {v.id!r}: instance {v.instance!r} params: {exc}") from None
-    return dataclasses.replace(spec, expert="drawer_close_ik@4") if z >= HIGH_DRAWER else spec
+    expert = CATEGORY_EXPERT.get((suite.instances[v.instance].category, "close")) or (
+        "drawer_close_ik@4" if z >= HIGH_DRAWER else spec.expert)
+    return dataclasses.replace(spec, expert=expert)
 
 
 #: where the object's front face stands (world x, m) by hinge. Side doors keep the body centre at
@@ -173,17 +186,6 @@ LID_TILT_HEIGHT = 0.5
 #: images. The fingers toward the free edge (@4) suit a left hinge; turned away from it (@3), a right
 #: one (each the other way round: 24–50/50 and 6–11/12; docs/TUNING.md, "Experts")
 SIDE_DOOR_PULL = {"left": "hinge_pull_side@4", "right": "hinge_pull_side@3"}
-
-
-#: categories whose opening pull is not their hinge's: the dishwasher's door slipped out of
-#: ``hinge_pull@2``'s fingers as it fell open (26–47/50); ``hinge_pull@3`` approaches 45° down, not
-#: 30°, and holds it. It was neutral on the oven's door (16/16 either way), which keeps @2 as
-#: ArtiBench-S has it (docs/TUNING.md, "Experts")
-PULL_BY_CATEGORY = {"dishwasher": "hinge_pull@3"}
-#: categories whose closing push is not their hinge's: a wall cabinet's door hangs from 0.45 m up,
-#: and ``hinge_push@3``'s press at 0.65 m left the arm's reach near the end of its arc (40–46/50);
-#: ``hinge_push@5`` presses at 0.55 m (docs/TUNING.md, "Experts")
-PUSH_BY_CATEGORY = {"wall_cabinet": "hinge_push@5"}
 
 
 def _hinged_params(v: Variation, params: dict) -> tuple[dict, HingedSpec]:
@@ -249,7 +251,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
         # a side door's pre-push move is routed round the door where the direct move strikes it
         # (side doors' closing plans already hold one wrist mode per task; a lid's needs its finger axis fixed)
         env_id, expert = "ArtiCloseHinged-v1", "hinge_push@3" if hinge in ("left", "right") else "hinge_push@4"
-        expert = PUSH_BY_CATEGORY.get(inst.category, expert)
+        expert = CATEGORY_EXPERT.get((inst.category, primitive), expert)
         if hinge == "back_top":
             _, lid_depth, bottom, _ = spec.panel(joints[joint])
             if joints[joint] == "lid" and bottom + lid_depth * np.sin(frac * spec.limit) > LID_PRESS_MAX_HEIGHT:
@@ -262,7 +264,7 @@ def _hinged_spec(suite: Suite, v: Variation, primitive: str) -> TaskSpec:
     else:
         # one wrist mode per task, as drawer_ik@3; a side door's hand turns with it (the grasp holds)
         env_id = "ArtiOpenHinged-v1"
-        expert = PULL_BY_CATEGORY.get(inst.category) or SIDE_DOOR_PULL.get(hinge, "hinge_pull@2")
+        expert = CATEGORY_EXPERT.get((inst.category, primitive)) or SIDE_DOOR_PULL.get(hinge, "hinge_pull@2")
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="revolute",
                     instance=v.instance, part=v.part, category=inst.category)

@@ -35,7 +35,8 @@ VERSIONS = {
                                                                   release_at_end=True)),
     # @3 approached 20° downward, not 35°, for handles 0.6 m high or more (suite_envs.HIGH_DRAWER): the
     # push of a deep unit's top drawer (0.68 m high, 0.67 m out) left the arm's reach at 35°
-    # (organizer 27/50 and 32/50, parts cabinet 37/50 and 42/50; docs/TUNING.md, "Experts")
+    # (organizer 27/50 and 32/50, parts cabinet 37/50 and 42/50); also every filing cabinet drawer,
+    # whose bottom one slipped out of @3's fingers (suite_envs.CATEGORY_EXPERT; docs/TUNING.md, "Experts")
     "drawer_close_ik@4": (DrawerExpert, DrawerExpertConfig(target_fraction=-0.02, approach_pitch_deg=20.0,
                                                                   finger_axis=-1.0, posture_restarts=16,
                                                                   release_at_end=True)),
@@ -50,7 +51,7 @@ VERSIONS = {
     "hinge_push@3": (HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02)),
     # @3 pressing a side door no higher than 0.55 m (not 0.65 m): a wall cabinet's door hangs from
     # 0.45 m up, and @3's press at 0.65 m left the arm's reach near the end of the arc (40–46/50,
-    # ik_unreachable:push; suite_envs.PUSH_BY_CATEGORY, docs/TUNING.md "Experts")
+    # ik_unreachable:push; suite_envs.CATEGORY_EXPERT, docs/TUNING.md "Experts")
     "hinge_push@5": (HingePushExpert, HingeExpertConfig(ik_restarts=12, clear_door_margin=0.02,
                                                                push_height=(0.35, 0.55))),
     # @2 with the hand tilted 40° off vertical when pressing a lid (a raised toilet seat's front
@@ -70,7 +71,7 @@ VERSIONS = {
     "hinge_pull@2": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16)),
     # @2 approached 45° downward about the bar, not 30°: the dishwasher's door slipped out of @2's
     # fingers as it fell open (26–47/50, grasp_lost); neutral on the oven, toaster oven and mailbox
-    # (16/16 each either way; suite_envs.PULL_BY_CATEGORY, docs/TUNING.md "Experts")
+    # (16/16 each either way; suite_envs.CATEGORY_EXPERT, docs/TUNING.md "Experts")
     "hinge_pull@3": (HingePullExpert, HingePullConfig(finger_axis=1.0, posture_restarts=16,
                                                              approach_pitch_deg=45.0)),
     # a chain's lid opening: to 60 % of the range (a lid opened further stands so high that taking
