@@ -1,13 +1,15 @@
 """Scripted-expert success on every simulated variation of a suite, over its manifest seeds.
 
-    python bench/suite_experts.py [--suite artibench-s] [--episodes 50] [--split-seed 0] [--only GLOB] [--expert ID]
-                                  [--out results.csv [--table-only]] [--gate] [--plot experts.png]
+    python bench/suite_experts.py [--suite artibench-s] [--episodes 50] [--split-seed 0] [--only GLOB ...]
+                                  [--expert ID] [--out results.csv [--table-only] [--redo GLOB ...]] [--gate]
+                                  [--plot experts.png]
 
 State-only simulation (the expert needs no pictures), so it runs in minutes. Prints one row per
 variation (split, level, success, failure reasons) and lists the variations with no simulator yet.
 With ``--out``, each variation's row is appended to the CSV as it ends, and a rerun skips the
 variations the file already holds for the same suite file, split seed, episode count and expert:
-the full suite's sweep (hours) runs in parts that resume. ``--gate`` also runs the physics gate
+the full suite's sweep (hours) runs in parts that resume; ``--redo`` runs the variations it names again
+(their scene changed, not their id or expert). ``--gate`` also runs the physics gate
 (rest stability, no interpenetration, reachable keyframes) on each variation, at its first seed, and
 reports what it finds. ``--plot`` draws every row's success rate by category, the 95 % bar marked.
 """
@@ -63,7 +65,10 @@ def main() -> None:
     ap.add_argument("--suite", default="artibench-s")
     ap.add_argument("--episodes", type=int, default=50)
     ap.add_argument("--split-seed", type=int, default=0)
-    ap.add_argument("--only", default="*", help="fnmatch pattern on variation ids")
+    ap.add_argument("--only", nargs="+", default=["*"], help="fnmatch patterns on variation ids")
+    ap.add_argument("--redo", nargs="+", default=[],
+                    help="fnmatch patterns: run these variations again though --out holds them (after a change "
+                         "to their scene or expert that their id does not show); the newer row is the one kept")
     ap.add_argument("--expert", default=None,
                     help="run this expert id on every chosen variation instead of the suite's (to compare versions)")
     ap.add_argument("--levels", nargs="+", default=None, help="only the variations of these levels (train is L0)")
@@ -82,7 +87,7 @@ def main() -> None:
     done = _done_rows(args.out, key)
     rows, missing, not_run = [], [], []
     start = time.time()
-    chosen = [v for v in suite.variations.values() if fnmatch.fnmatchcase(v.id, args.only)
+    chosen = [v for v in suite.variations.values() if any(fnmatch.fnmatchcase(v.id, p) for p in args.only)
               and (args.levels is None or v.level in args.levels)]
     for v in tqdm(chosen[::-1] if args.reverse else chosen, desc="variations"):
         try:
@@ -92,9 +97,10 @@ def main() -> None:
         except UnsupportedVariation as exc:
             missing.append(str(exc))
             continue
+        redo = any(fnmatch.fnmatchcase(v.id, p) for p in args.redo)
         if args.out and (v.id, spec.expert) not in done:  # another process on the same file may have run it
             done = _done_rows(args.out, key)
-        if (v.id, spec.expert) in done:
+        if (v.id, spec.expert) in done and not redo:
             rows.append(done[(v.id, spec.expert)])
             continue
         if args.table_only:
@@ -156,7 +162,7 @@ FIELDS = ("suite_sha256", "split_seed", "episodes", "split", "level", "variation
 
 def _done_rows(path: Path | None, key: dict) -> dict:
     """(variation, expert) → row, for the rows of ``path`` made with the same suite file, split seed
-    and episode count."""
+    and episode count; of two rows with one key (a ``--redo``), the later."""
     if path is None or not path.is_file():
         return {}
     out = {}

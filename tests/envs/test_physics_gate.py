@@ -128,3 +128,12 @@ def test_gate_fails_an_item_that_does_not_rest():
                                                    "item_xy": [0.475 - 0.03, 0.0], "item_xy_noise": [0, 0]})
     report = physics_gate(buried)
     assert any("the item 'item_apple' moves" in p for p in report.problems), report.problems
+
+
+def test_a_lying_cylinder_rests_on_a_face_of_its_prism():
+    """Spawned on an edge of its 32-face collision prism, a lying screwdriver (and pen) tipped onto a
+    face at reset and rolled 1.0–1.6 mm, failing the gate on these test seeds; a face down, it rests."""
+    for vid, seed in (("tool_chest_store_tools_and_close/tool_chest_black/bottom/screwdriver", 1151167146),
+                      ("drawer_store_stationery/drawer/top/pen", 1246500085)):
+        report = physics_gate(task_spec_for(FULL, FULL.variations[vid]), seed=seed)
+        assert report.passed, (vid, report.problems)

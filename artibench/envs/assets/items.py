@@ -16,6 +16,9 @@ import numpy as np
 import sapien
 
 SHAPES = {"sphere": 1, "cylinder": 2, "box": 3}  # shape → number of size values
+#: SAPIEN's cylinder collision is a prism of this many faces about its axis (the rest motion of a
+#: lying one, spun about its axis, is least every 360/32 degrees, offset by half a face; measured)
+CYLINDER_FACETS = 32
 #: the Panda's fingers open to 8 cm: an item must offer a narrower side to grasp
 MAX_GRASP_WIDTH = 0.075
 
@@ -75,7 +78,11 @@ def build_item(scene, spec: ItemSpec, name: str, initial_pose: sapien.Pose | Non
         b.add_sphere_visual(radius=spec.size[0], material=mat)
     elif spec.shape == "cylinder":
         r, length = spec.size
-        b.add_cylinder_collision(radius=r, half_length=length / 2, density=spec.density)
+        # a flat face of the collision prism down: lying on an edge, it tipped onto a face at reset
+        # and rolled 1–1.6 mm, which the physics gate counts as not at rest
+        half = np.pi / CYLINDER_FACETS / 2  # the quaternion's half angle: a turn by half a face
+        b.add_cylinder_collision(pose=sapien.Pose(q=[np.cos(half), np.sin(half), 0.0, 0.0]),
+                                 radius=r, half_length=length / 2, density=spec.density)
         b.add_cylinder_visual(radius=r, half_length=length / 2, material=mat)
     else:
         half = list(np.asarray(spec.size) / 2)
