@@ -78,6 +78,8 @@ def main() -> None:
     ap.add_argument("--table-only", action="store_true",
                     help="simulate nothing: print the rows --out holds and name the variations it lacks")
     ap.add_argument("--plot", type=Path, default=None, help="write a PNG of the success rates by category")
+    ap.add_argument("--by-category", action="store_true",
+                    help="also print a table by category: how many at the bar, the lowest, each one under it")
     ap.add_argument("--out", type=Path, default=None,
                     help="append each variation's row to this CSV; a rerun skips the rows it holds")
     args = ap.parse_args()
@@ -120,6 +122,8 @@ def main() -> None:
     for split, level, vid, expert, wins, n, reasons, mode in rows:
         rate = f"{wins}/{n} = {100 * wins / n:.0f} %"
         print(f"| {split} | {level} | {vid} | {expert} | {rate} | {reasons or '—'} | {mode} |")
+    if args.by_category:
+        print_by_category(suite, rows)
     if args.plot:
         plot(suite, rows, args.plot)
     print(f"\n{len(rows)} variations in the table ({time.time() - start:.0f} s); {len(missing)} with no simulator yet:")
@@ -127,6 +131,31 @@ def main() -> None:
         print(f"  - {m}")
     if not_run:
         print(f"{len(not_run)} variations not run yet at these settings: {', '.join(not_run)}")
+
+
+BAR = 0.95  # the expert's success rate every variation should reach
+
+
+def print_by_category(suite, rows: list[tuple]) -> None:
+    """One markdown row per articulated category (grouped by domain): variations run of those in the
+    suite, how many reach ``BAR`` and pass the gate, the lowest success, and each one that does not."""
+    by_cat: dict[str, list[tuple]] = collections.defaultdict(list)
+    for r in rows:
+        by_cat[suite.category_of(suite.variations[r[2]]).id].append(r)
+    in_suite = collections.Counter(suite.category_of(v).id for v in suite.variations.values())
+    print(f"\n| domain | category | variations run / in the suite | at ≥ {BAR:.0%} and through the gate | lowest "
+          "| under the bar or failing the gate: variation, success, failure reasons |\n|---|---|---|---|---|---|")
+    for c in sorted(by_cat, key=lambda c: (suite.categories[c].domain, c)):
+        cat_rows = by_cat[c]
+        bad = []
+        for _, _, vid, _, wins, n, reasons, mode in cat_rows:
+            gate = mode.split("gate FAILED: ", 1)[1] if "gate FAILED: " in mode else None
+            if wins / n < BAR or gate:
+                why = ", ".join(f"{k} {x}" for k, x in sorted(reasons.items()))
+                bad.append(f"`{vid}` {wins}/{n}" + (f" {why}" if why else "") + (f"; gate: {gate}" if gate else ""))
+        low = min(cat_rows, key=lambda r: r[4] / r[5])
+        print(f"| {suite.categories[c].domain} | {c} | {len(cat_rows)} / {in_suite[c]} | {len(cat_rows) - len(bad)} "
+              f"| {low[4]}/{low[5]} | {'; '.join(bad) or '—'} |")
 
 
 def plot(suite, rows: list[tuple], path: Path) -> None:
@@ -143,14 +172,14 @@ def plot(suite, rows: list[tuple], path: Path) -> None:
     fig, ax = plt.subplots(figsize=(8, 0.28 * len(cats) + 1.2))
     for y, c in enumerate(cats):
         xs = np.array(by_cat[c])
-        ax.scatter(xs, np.full(len(xs), y), s=14, c=np.where(xs >= 95, "tab:blue", "tab:red"), alpha=0.7)
-    ax.axvline(95, color="grey", ls="--", lw=1)
+        ax.scatter(xs, np.full(len(xs), y), s=14, c=np.where(xs >= 100 * BAR, "tab:blue", "tab:red"), alpha=0.7)
+    ax.axvline(100 * BAR, color="grey", ls="--", lw=1)
     ax.set_xlim(-2, 102)
     ax.set_yticks(range(len(cats)), [f"{c} ({suite.categories[c].domain})" for c in cats], fontsize=7)
     ax.invert_yaxis()
     ax.set_xlabel("expert success over the variation's seeds (%); red: under the 95 % bar")
-    below = sum(100 * r[4] / r[5] < 95 for r in rows)
-    ax.set_title(f"{suite.name}: {len(rows)} variations, {below} under 95 %", fontsize=9)
+    below = sum(r[4] / r[5] < BAR for r in rows)
+    ax.set_title(f"{suite.name}: {len(rows)} variations, {below} under {BAR:.0%}", fontsize=9)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
