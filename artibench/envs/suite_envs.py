@@ -144,13 +144,17 @@ HIGH_DRAWER = 0.6
 @register_simulator("drawer_cabinet", "close")
 def _close_drawer(suite: Suite, v: Variation) -> TaskSpec:
     spec = _drawer_spec(suite, v, "ArtiCloseDrawer-v1", "drawer_close_ik@3", "close")
+    expert = CATEGORY_EXPERT.get((suite.instances[v.instance].category, "close")) or (
+        "drawer_close_ik@4" if _drawer_z(v, spec) >= HIGH_DRAWER else spec.expert)
+    return dataclasses.replace(spec, expert=expert)
+
+
+def _drawer_z(v: Variation, spec: TaskSpec) -> float:
+    """The height of the centre of the variation's drawer (m)."""
     try:
-        z = CabinetSpec(**spec.env_kwargs["cabinet"]).drawer_center_z(spec.env_kwargs["drawer_index"])
+        return CabinetSpec(**spec.env_kwargs["cabinet"]).drawer_center_z(spec.env_kwargs["drawer_index"])
     except (TypeError, ValueError) as exc:
         raise UnsupportedVariation(f"variation {v.id!r}: instance {v.instance!r} params: {exc}") from None
-    expert = CATEGORY_EXPERT.get((suite.instances[v.instance].category, "close")) or (
-        "drawer_close_ik@4" if z >= HIGH_DRAWER else spec.expert)
-    return dataclasses.replace(spec, expert=expert)
 
 
 #: where the object's front face stands (world x, m) by hinge. Side doors keep the body centre at
@@ -299,7 +303,9 @@ def _chain_spec(suite: Suite, v: Variation, base: TaskSpec) -> TaskSpec:
 
 @register_simulator("drawer_cabinet", CHAIN)
 def _drawer_chain(suite: Suite, v: Variation) -> TaskSpec:
-    return _chain_spec(suite, v, _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@1", "open"))
+    spec = _chain_spec(suite, v, _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@1", "open"))
+    high = _drawer_z(v, spec) >= HIGH_DRAWER  # the placing hand leans further to reach above it
+    return dataclasses.replace(spec, expert="chain@2") if high else spec
 
 
 @register_simulator("hinged_box", CHAIN)

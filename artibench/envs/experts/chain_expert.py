@@ -214,3 +214,10 @@ class ChainExpert:
             self.failure_reason = exc.reason
             return False
         return True
+
+
+#: a chain into a drawer 0.6 m high or more (``suite_envs.HIGH_DRAWER``): the placing hand leans 45°
+#: away from the base, not 30°; at 30° the carry up to above a 4-drawer unit's open top drawer left
+#: the arm's reach on every seed (desk pedestals 0/50). Screened on 18 seeds of two of them: 15 placed
+#: (docs/TUNING.md, "Experts")
+register_expert("chain@2", PickPlaceConfig(place_pitch_deg=45.0))(ChainExpert)
