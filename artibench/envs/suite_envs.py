@@ -223,8 +223,9 @@ LID_MIN_OPEN_FRACTION = 0.2
 def _lid_fraction(bottom: float, depth: float, limit: float, frac: float) -> float:
     """How far a lid to be pressed shut starts open: ``frac``, or less where ``frac`` would raise its
     front edge above the straight press's reach (``LID_PRESS_MAX_HEIGHT``), down to
-    ``LID_MIN_OPEN_FRACTION``. The tilted press was tuned on the toilet's seat, a ring, and
-    fails on lids (``bench/suite_experts.py``: 0 of 4 on each lid of the generated categories)."""
+    ``LID_MIN_OPEN_FRACTION``. The tilted press was tuned on the toilet's seat, a ring; at the
+    seat's 60 % of the depth it failed on lids opened 40 % (0 of 4 on each lid of the generated
+    categories), and the lids are pressed at 80 % (``hinge_push_tilted@2``) from this lower start."""
     reach = np.arcsin(np.clip((LID_PRESS_MAX_HEIGHT - bottom) / depth, 0.0, 1.0)) / limit
     return float(round(max(LID_MIN_OPEN_FRACTION, min(frac, reach)), 3))
 

@@ -108,3 +108,19 @@ def test_artibench_s_keeps_its_experts():
     chosen = {task_spec_for(small, v).expert for v in small.variations.values() if supported(small, v)}
     assert chosen == {"chain@1", "drawer_close_ik@3", "drawer_ik@3", "hinge_pull@2", "hinge_push@3",
                       "hinge_push@4", "hinge_push_tilted@1"}
+
+
+def test_a_chain_into_a_high_drawer_leans_the_placing_hand_further():
+    """A chain into a 4-drawer desk pedestal's top drawer (0.68 m) gets ``chain@2`` (placing hand leaning
+    45°), one into a 3-drawer one's @1; on two test seeds where @1's carry left the arm's reach, @2 places."""
+    full = load_suite("artibench")
+    spec = task_spec_for(full, full.variations["desk_pedestal_store_stationery/desk_pedestal_four/top/eraser"])
+    assert spec.expert == "chain@2"
+    low = full.variations["desk_pedestal_store_stationery/desk_pedestal_oak/top/eraser"]
+    assert task_spec_for(full, low).expert == "chain@1"
+    env = make_env(spec, obs_mode="state_dict")
+    for seed in (1084798487, 1111952229):
+        assert runner.run_expert(env, EXPERTS["chain@1"](), seed).failure_reason == "ik_unreachable:place.carry"
+        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
+        assert run.success, run.failure_reason
+    env.close()
