@@ -107,13 +107,19 @@ def test_a_side_door_is_pulled_open_with_the_fingers_toward_its_free_edge():
         expert = EXPERTS[name]()
         run = runner.run_expert(env, expert, seed)
         assert run.success and run.open_fraction > 0.5, run.failure_reason
-        u = env.unwrapped
-        env.reset(seed=seed)
-        free_edge = u.handle_pose().p - u.hinge_frame().p
-        grasp = expert.current_plan.keyframes["grasp"]
-        finger_axis = Rotation.from_quat([*grasp[4:], grasp[3]]).as_matrix()[:, 1]
-        assert finger_axis @ free_edge > 0.2 * np.linalg.norm(free_edge)
+        assert finger_axis_along_free_edge(env, expert, seed) > 0.2
     env.close()
+
+
+def finger_axis_along_free_edge(env, expert, seed: int) -> float:
+    """The finger axis (TCP y) of ``expert``'s last plan at its grasp, projected on the unit vector from
+    the hinge to the handle of the part as ``seed`` resets it (+1: toward the free edge)."""
+    u = env.unwrapped
+    env.reset(seed=seed)
+    free_edge = u.handle_pose().p - u.hinge_frame().p
+    grasp = expert.current_plan.keyframes["grasp"]
+    finger_axis = Rotation.from_quat([*grasp[4:], grasp[3]]).as_matrix()[:, 1]
+    return float(finger_axis @ free_edge / np.linalg.norm(free_edge))
 
 
 @pytest.mark.parametrize("vid", ["open_oven/oven3/door", "open_box/box/lid"])

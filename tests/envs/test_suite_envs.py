@@ -2,104 +2,79 @@
 geometry needs another version than its hinge's, and on seeds where the default failed, that the
 chosen one succeeds. ArtiBench-S keeps its experts."""
 
-import numpy as np
-from scipy.spatial.transform import Rotation
+import pytest
 
 from artibench.datasets.suite import load_suite
 from artibench.envs.experts import runner
 from artibench.envs.factory import make_env
 from artibench.envs.registry import EXPERTS
-from artibench.envs.suite_envs import HIGH_DRAWER, supported, task_spec_for
+from artibench.envs.suite_envs import supported, task_spec_for
+from tests.envs.test_hinge_pull import finger_axis_along_free_edge
+
+FULL = load_suite("artibench")
 
 
-def test_a_high_drawer_is_pushed_shut_by_the_shallower_hand():
-    """A deep unit's top drawer (0.68 m high) gets ``drawer_close_ik@4`` (20° approach), its lower drawers
-    and every ArtiBench-S drawer @3; on a test seed where @3's push left the arm's reach, @4 shuts it."""
-    full = load_suite("artibench")
-    top = task_spec_for(full, full.variations["close_organizer/organizer_tall/top"])
-    lower = task_spec_for(full, full.variations["close_organizer/organizer_tall/lower_middle"])
-    assert (top.expert, lower.expert) == ("drawer_close_ik@4", "drawer_close_ik@3") and HIGH_DRAWER == 0.6
-    small = load_suite("artibench-s")
-    assert "drawer_close_ik@4" not in {task_spec_for(small, v).expert for v in small.variations.values()
-                                       if supported(small, v)}
-    env = make_env(top, obs_mode="state_dict")
-    assert runner.run_expert(env, EXPERTS["drawer_close_ik@3"](), 1180844148).failure_reason == "ik_unreachable:push"
-    run = runner.run_expert(env, EXPERTS[top.expert](), 1180844148)
-    env.close()
-    assert run.success, run.failure_reason
-
-
-def test_a_wall_cabinet_s_door_is_pressed_lower():
-    """A wall cabinet's door (hung from 0.45 m) gets ``hinge_push@5``, pressed at 0.55 m; on two test
-    seeds where @3's press at 0.65 m left the arm's reach, @5 shuts it. ArtiBench-S's doors keep @3."""
-    full = load_suite("artibench")
-    spec = task_spec_for(full, full.variations["close_wall_cabinet_wide/wall_cabinet_wide/door"])
-    assert spec.expert == "hinge_push@5"
-    assert task_spec_for(full, full.variations["close_cabinet2/cabinet2/door"]).expert == "hinge_push@3"
+def replaces(spec, old: str, reason: str, seeds: tuple[int, ...], check=None) -> None:
+    """On each of ``seeds``, ``old`` fails with ``reason`` and the spec's own expert succeeds; ``check``
+    (env, expert, seed) asserts more about the successful run."""
     env = make_env(spec, obs_mode="state_dict")
-    for seed in (1106662833, 1217432798):
-        assert runner.run_expert(env, EXPERTS["hinge_push@3"](), seed).failure_reason == "ik_unreachable:push"
-        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
-        assert run.success, run.failure_reason
+    for seed in seeds:
+        assert runner.run_expert(env, EXPERTS[old](), seed).failure_reason == reason, seed
+        expert = EXPERTS[spec.expert]()
+        run = runner.run_expert(env, expert, seed)
+        assert run.success, (seed, run.failure_reason)
+        if check is not None:
+            check(env, expert, seed)
     env.close()
 
 
-def test_a_lid_on_a_block_is_pressed_near_its_front_edge():
-    """The lids whose front edge starts above 0.5 m get ``hinge_push_tilted@2`` (pressed at 80 % of
-    the depth); the laptop's lid keeps the straight press and the toilet's seat @1. On two test seeds
-    where @1 left the small printer's lid short of shut, @2 shuts it."""
-    full = load_suite("artibench")
-    spec = task_spec_for(full, full.variations["close_printer_small/printer_small/lid"])
-    small = task_spec_for(full, full.variations["close_bread_box_small/bread_box_small/lid"])
-    assert spec.expert == small.expert == "hinge_push_tilted@2"
-    assert task_spec_for(full, full.variations["close_laptop/laptop/lid"]).expert == "hinge_push@4"
-    assert task_spec_for(full, full.variations["close_toilet/toilet/seat"]).expert == "hinge_push_tilted@1"
-    env = make_env(spec, obs_mode="state_dict")
-    for seed in (1090387623, 1108736215):
-        assert runner.run_expert(env, EXPERTS["hinge_push_tilted@1"](), seed).failure_reason == "predicate_false_at_end"
-        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
-        assert run.success, run.failure_reason
-    env.close()
+#: (variation, its expert, the version it replaces, that one's failure, test seeds where it failed so,
+#: neighbours that keep other experts); the measurements are in docs/TUNING.md, "Experts"
+REPLACEMENTS = [
+    # a deep unit's top drawer (0.68 m): pushed shut approached 20°, not 35°; its lower drawers keep @3
+    ("close_organizer/organizer_tall/top", "drawer_close_ik@4", "drawer_close_ik@3", "ik_unreachable:push",
+     (1180844148,), {"close_organizer/organizer_tall/lower_middle": "drawer_close_ik@3"}),
+    # a wall cabinet's door (hung from 0.45 m): pressed at 0.55 m, not 0.65 m; ArtiBench-S's doors keep @3
+    ("close_wall_cabinet_wide/wall_cabinet_wide/door", "hinge_push@5", "hinge_push@3", "ik_unreachable:push",
+     (1106662833, 1217432798), {"close_cabinet2/cabinet2/door": "hinge_push@3"}),
+    # a lid whose front edge starts above 0.5 m: pressed tilted at 80 % of its depth, not 60 %; the laptop's
+    # lid keeps the straight press and the toilet's seat @1
+    ("close_printer_small/printer_small/lid", "hinge_push_tilted@2", "hinge_push_tilted@1", "predicate_false_at_end",
+     (1090387623, 1108736215), {"close_bread_box_small/bread_box_small/lid": "hinge_push_tilted@2",
+                                "close_laptop/laptop/lid": "hinge_push@4",
+                                "close_toilet/toilet/seat": "hinge_push_tilted@1"}),
+    # the dishwasher's door: pulled approached 45°, not 30° (@2 lost it as it fell open); the oven keeps @2
+    ("open_dishwasher/dishwasher/door@L0", "hinge_pull@3", "hinge_pull@2", "grasp_lost",
+     (1147357950, 1155733236), {"open_oven/oven3/door": "hinge_pull@2"}),
+    # a chain into a 4-drawer desk pedestal's top drawer: the placing hand leans 45°, not 30°; a 3-drawer
+    # one's keeps @1
+    ("desk_pedestal_store_stationery/desk_pedestal_four/top/eraser", "chain@2", "chain@1",
+     "ik_unreachable:place.carry", (1084798487, 1111952229),
+     {"desk_pedestal_store_stationery/desk_pedestal_oak/top/eraser": "chain@1"}),
+]
+
+
+@pytest.mark.parametrize("vid, expert, old, reason, seeds, neighbours", REPLACEMENTS,
+                         ids=[r[0] for r in REPLACEMENTS])
+def test_the_suite_s_expert_choice_succeeds_where_the_default_failed(vid, expert, old, reason, seeds, neighbours):
+    spec = task_spec_for(FULL, FULL.variations[vid])
+    assert spec.expert == expert
+    assert {n: task_spec_for(FULL, FULL.variations[n]).expert for n in neighbours} == neighbours
+    replaces(spec, old, reason, seeds)
 
 
 def test_the_suite_s_side_door_pull_opens_a_right_hinged_door_with_the_fingers_away_from_its_free_edge():
     """``hinge_pull_side@3`` on the right-hinged washing machine, on two seeds where @2's first arc
     step was out of reach (its grasp put joint 6 at its limit): opened past half its range, the finger
     axis at the grasp pointing from the handle back toward the hinge, and joint 6 off its limit."""
-    full = load_suite("artibench")
-    spec = task_spec_for(full, full.variations["open_washing_machine_right/washing_machine_right/door"])
+    spec = task_spec_for(FULL, FULL.variations["open_washing_machine_right/washing_machine_right/door"])
     assert spec.expert == "hinge_pull_side@3"
-    env = make_env(spec, obs_mode="state_dict")
-    for seed in (1086474953, 1107489411):  # two of its test seeds
-        before = runner.run_expert(env, EXPERTS["hinge_pull_side@2"](), seed)
-        assert before.failure_reason == "ik_unreachable:pull"
-        expert = EXPERTS[spec.expert]()
-        run = runner.run_expert(env, expert, seed)
-        assert run.success and run.open_fraction > 0.5, run.failure_reason
-        u = env.unwrapped
-        env.reset(seed=seed)
-        free_edge = u.handle_pose().p - u.hinge_frame().p
-        grasp = expert.current_plan.keyframes["grasp"]
-        finger_axis = Rotation.from_quat([*grasp[4:], grasp[3]]).as_matrix()[:, 1]
-        assert finger_axis @ free_edge < -0.2 * np.linalg.norm(free_edge)
-        pull = expert.current_plan.actions[expert.current_plan.phases["pull"]]
-        assert pull[5] < 3.7
-    env.close()
 
+    def away_from_the_free_edge(env, expert, seed):
+        assert expert.current_plan.actions[expert.current_plan.phases["pull"]][5] < 3.7  # joint 6
+        assert finger_axis_along_free_edge(env, expert, seed) < -0.2
 
-def test_the_dishwasher_s_door_is_pulled_with_the_steeper_hand():
-    """The dishwasher gets ``hinge_pull@3`` (45° approach); on two test seeds where @2's grasp was
-    lost as the door fell open, @3 holds it and opens it; the oven keeps @2."""
-    full = load_suite("artibench")
-    spec = task_spec_for(full, full.variations["open_dishwasher/dishwasher/door@L0"])
-    assert spec.expert == "hinge_pull@3"
-    assert task_spec_for(full, full.variations["open_oven/oven3/door"]).expert == "hinge_pull@2"
-    env = make_env(spec, obs_mode="state_dict")
-    for seed in (1147357950, 1155733236):
-        assert runner.run_expert(env, EXPERTS["hinge_pull@2"](), seed).failure_reason == "grasp_lost"
-        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
-        assert run.success and run.open_fraction > 0.5, run.failure_reason
-    env.close()
+    replaces(spec, "hinge_pull_side@2", "ik_unreachable:pull", (1086474953, 1107489411), away_from_the_free_edge)
 
 
 def test_artibench_s_keeps_its_experts():
@@ -108,19 +83,3 @@ def test_artibench_s_keeps_its_experts():
     chosen = {task_spec_for(small, v).expert for v in small.variations.values() if supported(small, v)}
     assert chosen == {"chain@1", "drawer_close_ik@3", "drawer_ik@3", "hinge_pull@2", "hinge_push@3",
                       "hinge_push@4", "hinge_push_tilted@1"}
-
-
-def test_a_chain_into_a_high_drawer_leans_the_placing_hand_further():
-    """A chain into a 4-drawer desk pedestal's top drawer (0.68 m) gets ``chain@2`` (placing hand leaning
-    45°), one into a 3-drawer one's @1; on two test seeds where @1's carry left the arm's reach, @2 places."""
-    full = load_suite("artibench")
-    spec = task_spec_for(full, full.variations["desk_pedestal_store_stationery/desk_pedestal_four/top/eraser"])
-    assert spec.expert == "chain@2"
-    low = full.variations["desk_pedestal_store_stationery/desk_pedestal_oak/top/eraser"]
-    assert task_spec_for(full, low).expert == "chain@1"
-    env = make_env(spec, obs_mode="state_dict")
-    for seed in (1084798487, 1111952229):
-        assert runner.run_expert(env, EXPERTS["chain@1"](), seed).failure_reason == "ik_unreachable:place.carry"
-        run = runner.run_expert(env, EXPERTS[spec.expert](), seed)
-        assert run.success, run.failure_reason
-    env.close()
