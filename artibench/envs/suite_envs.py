@@ -97,6 +97,12 @@ def _drawer_index(joint: str) -> int:
 #: yawed, a long cabinet's front corner meets the open fingers of the arm's rest pose and throws
 #: its bottom drawer out at the first step, which the physics gate refuses (docs/TUNING.md, "Scenes")
 WIDE_CABINET, WIDE_CABINET_X = 0.7, 1.0
+#: category → where its drawer cabinets stand (centre x, m) to be opened. A filing cabinet's bottom
+#: handle (0.265–0.28 m up, 0.42 m deep body) sits at the height of the wrist camera of the arm's rest
+#: pose (0.25 m up, 0.66 m out): at the default 0.95 m, 1–9 of 50 seeds per instance touched it at
+#: reset and moved a drawer up to 11 mm at the first step, which the physics gate refused on the tall
+#: instance; at 1.0 m, 0 of 50 (docs/TUNING.md, "Scenes")
+CATEGORY_OPEN_X = {"filing_cabinet": 1.0}
 
 
 def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive: str) -> TaskSpec:
@@ -110,8 +116,11 @@ def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive
         "placement_yaw": float(np.deg2rad(placement.yaw_deg)),
         "distractors": placement.distractors,
     }
-    if primitive == "open" and env_id == "ArtiOpenDrawer-v1" and float(params.get("width", 0)) >= WIDE_CABINET:
-        kwargs["cabinet_x"] = WIDE_CABINET_X
+    if primitive == "open" and env_id == "ArtiOpenDrawer-v1":
+        if float(params.get("width", 0)) >= WIDE_CABINET:
+            kwargs["cabinet_x"] = WIDE_CABINET_X
+        elif inst.category in CATEGORY_OPEN_X:
+            kwargs["cabinet_x"] = CATEGORY_OPEN_X[inst.category]
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="prismatic",
                     instance=v.instance, part=v.part, category=inst.category)

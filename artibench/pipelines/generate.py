@@ -204,6 +204,33 @@ def require_same_source(root: DataRoot, store: DatasetStore, cfg: GenerateConfig
                              "or --overwrite")
 
 
+def require_same_scenes(store: DatasetStore, jobs: list[tuple[TaskSpec, int]]) -> None:
+    """Raise ValueError unless every episode of ``store`` (committed or staged) that this run would
+    otherwise skip was made in the scene this run plans for it: the same ``env_kwargs``; reads only.
+
+    Why: a resume skips an episode by its uid (env, variation, seed), which a change to a variation's
+    scene (an object placed elsewhere, another instance's parameters) leaves the same. Resumed after
+    such a change, one dataset would hold one variation's episodes from two scenes, and nothing in it
+    would say so.
+    """
+    planned = {episode_uid(spec.env_id, spec.variation, seed, "demo"): spec for spec, seed in jobs}
+    changed: dict[str, list[str]] = {}
+    for record in store.manifest() + [r for _, r in store.staged()]:
+        spec = planned.get(record.uid)
+        if spec is None:
+            continue
+        stored, now = json.loads(record.env_kwargs), json.loads(json.dumps(spec.env_kwargs))
+        if stored != now:
+            keys = sorted(k for k in stored.keys() | now.keys() if stored.get(k) != now.get(k))
+            changed.setdefault(record.variation, [f"{k} (stored {stored.get(k)!r}, now {now.get(k)!r})"
+                                                  for k in keys])
+    if changed:
+        first = next(iter(changed))
+        raise ValueError(f"--resume of dataset {store.name!r}: the scene of {len(changed)} variation(s) changed "
+                         f"since their episodes were made, e.g. {first!r}: {'; '.join(changed[first])}. "
+                         "Pass --overwrite to make the dataset again")
+
+
 def plan_jobs(cfg: GenerateConfig, home: Path) -> tuple[list[tuple[TaskSpec, int]], list[str], Path | None]:
     """The (spec, seed) episodes to attempt, the unsupported variation ids, and the manifest path.
 
@@ -291,6 +318,7 @@ def generate(cfg: GenerateConfig) -> GenerateSummary:
     if cfg.resume:  # what the dataset holds is what this run must write: checked before anything is written
         store.require_features()
         require_same_source(root, store, cfg)
+        require_same_scenes(store, jobs)
 
     started = time.time()
     run_id = f"generate-{datetime.now(UTC).strftime('%Y%m%dT%H%M%S')}-{os.getpid()}"

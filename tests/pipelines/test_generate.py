@@ -1,3 +1,4 @@
+import dataclasses
 import json
 import shutil
 
@@ -94,6 +95,21 @@ def test_episodes_name_their_renderer_and_a_resume_keeps_their_source(home):
                                          r"task \(stored 'open_lid', now 'open_drawer'\)\. Pass the stored values"):
         generate(same)
     assert tree_digest(home) == before
+
+
+def test_a_resume_after_a_scene_changed_is_refused_naming_the_variation_and_setting(home, monkeypatch):
+    # the code moved the quickstart's cabinet 5 cm back since the two episodes were made: their uids
+    # are the same, so a resume would skip them and mix two scenes in one dataset
+    import artibench.pipelines.generate as gen
+
+    spec = gen.get_task("open_drawer")
+    moved = dataclasses.replace(spec, env_kwargs={**spec.env_kwargs, "cabinet_x": 1.0})
+    monkeypatch.setattr(gen, "get_task", lambda task: moved)
+    before = tree_digest(home)
+    with pytest.raises(ValueError, match=rf"the scene of 1 variation\(s\) changed .*'{spec.variation}': "
+                                         r"cabinet_x \(stored None, now 1\.0\)\. Pass --overwrite"):
+        generate(GenerateConfig(episodes=3, home=home, n_points=N_POINTS, resume=True, progress=False))
+    assert tree_digest(home) == before  # refused before anything is simulated or staged
 
 
 def test_a_resume_with_another_cloud_size_is_refused_before_it_simulates(home):
