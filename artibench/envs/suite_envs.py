@@ -97,12 +97,18 @@ def _drawer_index(joint: str) -> int:
 #: yawed, a long cabinet's front corner meets the open fingers of the arm's rest pose and throws
 #: its bottom drawer out at the first step, which the physics gate refuses (docs/TUNING.md, "Scenes")
 WIDE_CABINET, WIDE_CABINET_X = 0.7, 1.0
-#: category → where its drawer cabinets stand (centre x, m) to be opened. A filing cabinet's bottom
-#: handle (0.265–0.28 m up, 0.42 m deep body) sits at the height of the wrist camera of the arm's rest
-#: pose (0.25 m up, 0.66 m out): at the default 0.95 m, 1–9 of 50 seeds per instance touched it at
-#: reset and moved a drawer up to 11 mm at the first step, which the physics gate refused on the tall
-#: instance; at 1.0 m, 0 of 50 (docs/TUNING.md, "Scenes")
-CATEGORY_OPEN_X = {"filing_cabinet": 1.0}
+#: (category, placement) → where the category's drawer cabinets stand (centre x, m) to be opened,
+#: each measured on 50 seeds (docs/TUNING.md, "Scenes"): the arm's rest pose touched them at reset
+#: and moved a drawer at the first step, at 0.95 m; where they stand now, on none of the 50:
+#: - a filing cabinet's bottom handle (0.265–0.28 m up, 0.42 m deep body) sits at the height of the
+#:   rest pose's wrist camera (0.25 m up, 0.66 m out): 1–9 seeds per instance, up to 11 mm, and the
+#:   physics gate refused the tall instance;
+#: - yawed 20° (the ``novel`` placement), the long bars of the kitchen drawers and the tool chest
+#:   (0.30 m) swing 5 cm toward the arm: 2 and 1 seeds, one drawer thrown 27 cm out. The tool chest
+#:   stands at 0.975 m: at 1.0 its top drawer (0.68 m up) left the arm's reach on 3 seeds (47/50
+#:   against 49/50). ArtiBench-S's cabinets there, with shorter bars, were touched on none: 0.95 m
+CATEGORY_OPEN_X = {("filing_cabinet", "train"): 1.0, ("filing_cabinet", "novel"): 1.0,
+                   ("kitchen_drawers", "novel"): 1.0, ("tool_chest", "novel"): 0.975}
 
 
 def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive: str) -> TaskSpec:
@@ -119,8 +125,8 @@ def _drawer_spec(suite: Suite, v: Variation, env_id: str, expert: str, primitive
     if primitive == "open" and env_id == "ArtiOpenDrawer-v1":
         if float(params.get("width", 0)) >= WIDE_CABINET:
             kwargs["cabinet_x"] = WIDE_CABINET_X
-        elif inst.category in CATEGORY_OPEN_X:
-            kwargs["cabinet_x"] = CATEGORY_OPEN_X[inst.category]
+        elif (inst.category, v.placement) in CATEGORY_OPEN_X:
+            kwargs["cabinet_x"] = CATEGORY_OPEN_X[inst.category, v.placement]
     return TaskSpec(task=v.task, variation=v.id, level=v.level, env_id=env_id, env_kwargs=kwargs,
                     instructions=v.instructions, expert=expert, primitive=primitive, articulation="prismatic",
                     instance=v.instance, part=v.part, category=inst.category)

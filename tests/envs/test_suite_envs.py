@@ -2,6 +2,9 @@
 geometry needs another version than its hinge's, and on seeds where the default failed, that the
 chosen one succeeds. ArtiBench-S keeps its experts."""
 
+import dataclasses
+
+import numpy as np
 import pytest
 
 from artibench.datasets.suite import load_suite
@@ -83,3 +86,43 @@ def test_artibench_s_keeps_its_experts():
     chosen = {task_spec_for(small, v).expert for v in small.variations.values() if supported(small, v)}
     assert chosen == {"chain@1", "drawer_close_ik@3", "drawer_ik@3", "hinge_pull@2", "hinge_push@3",
                       "hinge_push@4", "hinge_push_tilted@1"}
+
+
+def _first_steps_drift(spec, seed: int) -> float:
+    """The farthest (m) any joint of the object moves over the first 3 steps with the arm held still."""
+    env = make_env(spec, obs_mode="state_dict")
+    env.reset(seed=seed)
+    u = env.unwrapped
+    q0 = u.cabinet.get_qpos()[0].numpy().copy()
+    hold = np.concatenate([u.agent.robot.get_qpos()[0, :7].numpy(), [1.0]])
+    drift = 0.0
+    for _ in range(3):
+        env.step(hold)
+        drift = max(drift, float(np.abs(u.cabinet.get_qpos()[0].numpy() - q0).max()))
+    env.close()
+    return drift
+
+
+#: (variation, where its cabinet stands, a seed on which the rest pose touched it at the default 0.95 m)
+STAND_BACK = [("open_filing_cabinet_tall/filing_cabinet_tall/bottom", 1.0, 1154447717),
+              ("open_kitchen_drawers/kitchen_drawers/top@L0", 1.0, 2001925600),
+              ("open_tool_chest/tool_chest/top@L0", 0.975, 1852369033)]
+
+
+@pytest.mark.parametrize("vid, x, seed", STAND_BACK, ids=[r[0] for r in STAND_BACK])
+def test_a_cabinet_the_rest_pose_touched_stands_back_out_of_its_reach(vid, x, seed):
+    spec = task_spec_for(FULL, FULL.variations[vid])
+    assert spec.env_kwargs["cabinet_x"] == x
+    at_default = dataclasses.replace(spec, env_kwargs={k: v for k, v in spec.env_kwargs.items() if k != "cabinet_x"})
+    assert _first_steps_drift(at_default, seed) > 1e-3  # the arm pushed a drawer at the first step
+    assert _first_steps_drift(spec, seed) < 1e-4
+
+
+def test_artibench_s_cabinets_keep_their_place():
+    """The placements by category reach none of ArtiBench-S's drawer cabinets: only its long cabinet
+    (0.80 m, ``WIDE_CABINET``) stands back, as before them."""
+    small = load_suite("artibench-s")
+    specs = [task_spec_for(small, v) for v in small.variations.values() if supported(small, v)]
+    placed = {s.variation: s.env_kwargs.get("cabinet_x") for s in specs if "cabinet" in s.env_kwargs}
+    assert len(placed) > 10
+    assert {v: x for v, x in placed.items() if x is not None} == {"open_drawer_long/drawer_long/top": 1.0}
