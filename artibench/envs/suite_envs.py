@@ -320,8 +320,9 @@ def _chain_spec(suite: Suite, v: Variation, base: TaskSpec) -> TaskSpec:
 @register_simulator("drawer_cabinet", CHAIN)
 def _drawer_chain(suite: Suite, v: Variation) -> TaskSpec:
     spec = _chain_spec(suite, v, _drawer_spec(suite, v, "ArtiOpenDrawer-v1", "drawer_ik@1", "open"))
-    high = _drawer_z(v, spec) >= HIGH_DRAWER  # the placing hand leans further to reach above it
-    return dataclasses.replace(spec, expert="chain@2") if high else spec
+    # the placing hand leans further and lets go nearer the base to reach above it
+    high = _drawer_z(v, spec) >= HIGH_DRAWER
+    return dataclasses.replace(spec, expert="chain@3") if high else spec
 
 
 @register_simulator("hinged_box", CHAIN)

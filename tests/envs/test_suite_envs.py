@@ -49,11 +49,14 @@ REPLACEMENTS = [
     # the dishwasher's door: pulled approached 45°, not 30° (@2 lost it as it fell open); the oven keeps @2
     ("open_dishwasher/dishwasher/door@L0", "hinge_pull@3", "hinge_pull@2", "grasp_lost",
      (1147357950, 1155733236), {"open_oven/oven3/door": "hinge_pull@2"}),
-    # a chain into a 4-drawer desk pedestal's top drawer: the placing hand leans 45°, not 30°; a 3-drawer
-    # one's keeps @1
-    ("desk_pedestal_store_stationery/desk_pedestal_four/top/eraser", "chain@2", "chain@1",
-     "ik_unreachable:place.carry", (1084798487, 1111952229),
+    # a chain into a 4-drawer desk pedestal's top drawer: the placing hand leans 45°, not 30°, and lets go
+    # 4 cm nearer the base; a 3-drawer one's keeps @1
+    ("desk_pedestal_store_stationery/desk_pedestal_four/top/eraser", "chain@3", "chain@1",
+     "ik_unreachable:place.carry", (1111952229, 1133190566),
      {"desk_pedestal_store_stationery/desk_pedestal_oak/top/eraser": "chain@1"}),
+    # ... where leaning 45° alone (@2) left the hover above the drawer's middle out of reach
+    ("desk_pedestal_store_stationery/desk_pedestal_pine/top/pen", "chain@3", "chain@2",
+     "ik_unreachable:place.carry", (1102445041, 1159819784), {}),
 ]
 
 

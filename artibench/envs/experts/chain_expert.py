@@ -221,3 +221,8 @@ class ChainExpert:
 #: the arm's reach on every seed (desk pedestals 0/50). Screened on 18 seeds of two of them: 15 placed
 #: (docs/TUNING.md, "Experts")
 register_expert("chain@2", PickPlaceConfig(place_pitch_deg=45.0))(ChainExpert)
+#: chain@2 releasing the item 4 cm nearer the base than the middle of the drawer's pulled-out part:
+#: above a 4-drawer desk pedestal's open top drawer (0.68 m), @2's hover over the middle (0.67 m out,
+#: 0.80 m up) was out of the arm's reach on 9–15 of 50 seeds (``ik_unreachable:place.carry``)
+#: (docs/TUNING.md, "Experts")
+register_expert("chain@3", PickPlaceConfig(place_pitch_deg=45.0, place_nearer=0.04))(ChainExpert)

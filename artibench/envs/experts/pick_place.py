@@ -32,6 +32,7 @@ class PickPlaceConfig:
     retreat: float = 0.10  # off a handle (along the part's normal) or up from a released item
     grasp_min_z: float = 0.012  # TCP height floor: thin items are grasped above their centre
     place_pitch_deg: float = 30.0  # the placing hand leans away from the base (reach)
+    place_nearer: float = 0.0  # m: the release point moved this far from the receptacle's toward the base
     settle_steps: int = 8  # holds at the end of every approach (the arm catches up with its target)
     close_steps: int = 12
     ik_restarts: int = 12  # perturbed IK seeds tried when the plain one leaves the joint ranges
@@ -292,6 +293,7 @@ class PickPlacePlanner(IKExpert):
         q, p, rot_now = self._state()
         target = np.asarray(target)
         radial = target[:2] / np.linalg.norm(target[:2])
+        target = target - np.r_[radial, 0.0] * cfg.place_nearer
         # fingers across the way from the base to the receptacle, the hand leaning away from the base
         rot = top_down(np.array([-radial[1], radial[0], 0.0]), rot_now, cfg.place_pitch_deg)
         floor = target[2]
